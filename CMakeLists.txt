@@ -1,0 +1,43 @@
+cmake_minimum_required(VERSION 3.25)
+project(xilight VERSION 0.1.0 DESCRIPTION "Vulkan renderer and render-graph library" LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(XILIGHT_BUILD_RENDERER "Build the renderer binary (needs GLM, tinygltf, OpenImageIO, CLI11, glslang)" ON)
+option(XILIGHT_BUILD_TESTS "Build the tests" ON)
+
+if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  # Designated initializers leave the rest of a Vulkan struct zeroed on purpose.
+  add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+endif()
+
+include(GNUInstallDirs)
+find_package(Vulkan 1.3 REQUIRED)
+
+# The render-graph library: Vulkan and the standard library only.
+add_subdirectory(engine/graph)
+
+if(XILIGHT_BUILD_RENDERER)
+  find_package(glm CONFIG REQUIRED)
+  find_package(TinyGLTF CONFIG REQUIRED)
+  find_package(OpenImageIO CONFIG REQUIRED)
+  find_package(CLI11 CONFIG REQUIRED)
+  find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
+  add_subdirectory(shaders)
+  add_subdirectory(engine/gpu)
+  add_subdirectory(engine/scene)
+  add_subdirectory(engine/lighting)
+  add_subdirectory(engine/image)
+  add_subdirectory(engine/render)
+  add_subdirectory(engine/app)
+endif()
+
+if(XILIGHT_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+add_subdirectory(cmake)

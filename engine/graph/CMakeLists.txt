@@ -1,0 +1,29 @@
+# xilight::graph, the render-graph library. Depends on Vulkan and the C++
+# standard library only, so engines can link it without the renderer.
+add_library(xilight_graph
+  src/barriers.cpp
+  src/compile.cpp
+  src/cull.cpp
+  src/debug.cpp
+  src/dependencies.cpp
+  src/executable.cpp
+  src/graph.cpp
+  src/lifetimes.cpp
+  src/memory.cpp
+  src/order.cpp
+  src/usage.cpp
+  src/validate.cpp
+)
+add_library(xilight::graph ALIAS xilight_graph)
+set_target_properties(xilight_graph PROPERTIES EXPORT_NAME graph OUTPUT_NAME xilight_graph
+                      POSITION_INDEPENDENT_CODE ON)
+target_compile_features(xilight_graph PUBLIC cxx_std_20)
+target_include_directories(xilight_graph PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(xilight_graph PUBLIC Vulkan::Vulkan)
+
+install(TARGETS xilight_graph EXPORT xilightGraphTargets
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/xilight DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})

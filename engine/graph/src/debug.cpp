@@ -1,0 +1,158 @@
+#include "xilight/graph/debug.hpp"
+
+#include <sstream>
+#include <utility>
+
+namespace xilight::graph {
+namespace {
+
+template <typename Flags>
+std::string flag_names(Flags flags, std::initializer_list<std::pair<Flags, const char*>> names) {
+    if (flags == 0) return "NONE";
+    std::string text;
+    for (const auto& [bit, name] : names) {
+        if ((flags & bit) == 0) continue;
+        text += (text.empty() ? "" : "|") + std::string(name);
+        flags &= ~bit;
+    }
+    if (flags != 0) text += (text.empty() ? "" : "|") + std::to_string(static_cast<unsigned long long>(flags));
+    return text;
+}
+
+const char* kind_name(PassKind kind) {
+    switch (kind) {
+    case PassKind::graphics: return "graphics";
+    case PassKind::compute: return "compute";
+    case PassKind::transfer: return "transfer";
+    }
+    return "?";
+}
+
+std::string barrier_line(const Graph& graph, std::uint32_t resource, const ResourceState& src,
+                         const ResourceState& dst, bool is_image) {
+    const ResourceDecl& res = graph.resources()[resource];
+    std::string line = std::string(is_image ? "image '" : "buffer '") + res.name() + "'";
+    if (is_image) line += " " + layout_name(src.layout) + " -> " + layout_name(dst.layout);
+    line += " | src " + stage_names(src.stages) + " " + access_names(src.access);
+    line += " | dst " + stage_names(dst.stages) + " " + access_names(dst.access);
+    return line;
+}
+
+void write_batch(std::ostringstream& out, const Graph& graph, const BarrierBatch& batch) {
+    for (const ImageBarrier& b : batch.images) out << "  " << barrier_line(graph, b.resource, b.src, b.dst, true) << "\n";
+    for (const BufferBarrier& b : batch.buffers) out << "  " << barrier_line(graph, b.resource, b.src, b.dst, false) << "\n";
+}
+
+std::string escape(const std::string& text) {
+    std::string out;
+    for (char c : text) out += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    return out;
+}
+
+}  // namespace
+
+std::string stage_names(VkPipelineStageFlags2 stages) {
+    return flag_names<VkPipelineStageFlags2>(
+        stages, {{VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT, "VERTEX_INPUT"},
+                 {VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, "VERTEX_SHADER"},
+                 {VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT, "EARLY_FRAGMENT_TESTS"},
+                 {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, "FRAGMENT_SHADER"},
+                 {VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, "LATE_FRAGMENT_TESTS"},
+                 {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, "COLOR_ATTACHMENT_OUTPUT"},
+                 {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, "COMPUTE_SHADER"},
+                 {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, "ALL_TRANSFER"},
+                 {VK_PIPELINE_STAGE_2_HOST_BIT, "HOST"},
+                 {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, "ALL_COMMANDS"}});
+}
+
+std::string access_names(VkAccessFlags2 access) {
+    return flag_names<VkAccessFlags2>(
+        access, {{VK_ACCESS_2_INDEX_READ_BIT, "INDEX_READ"},
+                 {VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT, "VERTEX_ATTRIBUTE_READ"},
+                 {VK_ACCESS_2_UNIFORM_READ_BIT, "UNIFORM_READ"},
+                 {VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, "SHADER_SAMPLED_READ"},
+                 {VK_ACCESS_2_SHADER_STORAGE_READ_BIT, "SHADER_STORAGE_READ"},
+                 {VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, "SHADER_STORAGE_WRITE"},
+                 {VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT, "COLOR_ATTACHMENT_READ"},
+                 {VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, "COLOR_ATTACHMENT_WRITE"},
+                 {VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, "DEPTH_STENCIL_ATTACHMENT_READ"},
+                 {VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT, "DEPTH_STENCIL_ATTACHMENT_WRITE"},
+                 {VK_ACCESS_2_TRANSFER_READ_BIT, "TRANSFER_READ"},
+                 {VK_ACCESS_2_TRANSFER_WRITE_BIT, "TRANSFER_WRITE"},
+                 {VK_ACCESS_2_HOST_READ_BIT, "HOST_READ"},
+                 {VK_ACCESS_2_HOST_WRITE_BIT, "HOST_WRITE"}});
+}
+
+std::string layout_name(VkImageLayout layout) {
+    switch (layout) {
+    case VK_IMAGE_LAYOUT_UNDEFINED: return "UNDEFINED";
+    case VK_IMAGE_LAYOUT_GENERAL: return "GENERAL";
+    case VK_IMAGE_LAYOUT_ATTACHMENT_OPTIMAL: return "ATTACHMENT_OPTIMAL";
+    case VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL: return "READ_ONLY_OPTIMAL";
+    case VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL: return "SHADER_READ_ONLY_OPTIMAL";
+    case VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL: return "TRANSFER_SRC_OPTIMAL";
+    case VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL: return "TRANSFER_DST_OPTIMAL";
+    case VK_IMAGE_LAYOUT_PRESENT_SRC_KHR: return "PRESENT_SRC";
+    case VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL: return "COLOR_ATTACHMENT_OPTIMAL";
+    case VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL: return "DEPTH_STENCIL_ATTACHMENT_OPTIMAL";
+    default: return "layout " + std::to_string(static_cast<int>(layout));
+    }
+}
+
+std::string barrier_plan_text(const Graph& graph, const CompiledPlan& plan) {
+    std::ostringstream out;
+    for (const ScheduledPass& scheduled : plan.passes) {
+        const PassDecl& pass = graph.passes()[scheduled.pass];
+        out << "pass '" << pass.name << "' (" << kind_name(pass.kind) << ")\n";
+        write_batch(out, graph, scheduled.before);
+    }
+    if (!plan.final_barriers.empty()) {
+        out << "after the graph\n";
+        write_batch(out, graph, plan.final_barriers);
+    }
+    for (const CulledPass& culled : plan.culled) {
+        out << "culled '" << graph.passes()[culled.pass].name << "': " << culled.reason << "\n";
+    }
+    return out.str();
+}
+
+std::string to_dot(const Graph& graph, const CompiledPlan& plan) {
+    std::ostringstream out;
+    out << "digraph xilight {\n  rankdir=LR;\n  node [fontname=\"sans-serif\"];\n";
+    std::vector<int> position(graph.passes().size(), -1);
+    for (std::size_t i = 0; i < plan.passes.size(); ++i) position[plan.passes[i].pass] = static_cast<int>(i);
+    for (std::uint32_t p = 0; p < graph.passes().size(); ++p) {
+        const PassDecl& pass = graph.passes()[p];
+        out << "  p" << p << " [shape=box, style=\"rounded,filled\", fillcolor=\""
+            << (position[p] < 0 ? "gray85" : "lightblue") << "\", label=\"" << escape(pass.name)
+            << (position[p] < 0 ? "\\n(culled)" : "\\n#" + std::to_string(position[p])) << "\"];\n";
+    }
+    // Resource versions, named r<resource>v<version>.
+    for (std::uint32_t r = 0; r < graph.resources().size(); ++r) {
+        const ResourceDecl& res = graph.resources()[r];
+        for (std::uint32_t v = 0; v < res.versions; ++v) {
+            out << "  r" << r << "v" << v << " [shape=ellipse, label=\"" << escape(res.name()) << " v" << v
+                << (res.imported ? "\\n(imported)" : "") << (res.exported ? "\\n(exported)" : "") << "\"];\n";
+        }
+    }
+    for (std::uint32_t p = 0; p < graph.passes().size(); ++p) {
+        BarrierBatch none;
+        const BarrierBatch& batch = position[p] < 0 ? none : plan.passes[position[p]].before;
+        for (const Use& use : graph.passes()[p].uses) {
+            std::string label(usage_info(use.usage).name);
+            for (const ImageBarrier& b : batch.images) {
+                if (b.resource == use.resource) label += "\\n" + layout_name(b.src.layout) + " -> " + layout_name(b.dst.layout);
+            }
+            if (!use.reads_previous() && use.produces != invalid_index) {
+                out << "  p" << p << " -> r" << use.resource << "v" << use.produces << " [label=\"" << label << "\"];\n";
+                continue;
+            }
+            out << "  r" << use.resource << "v" << use.version << " -> p" << p << " [label=\"" << label << "\"];\n";
+            if (use.produces != invalid_index) out << "  p" << p << " -> r" << use.resource << "v" << use.produces << ";\n";
+        }
+    }
+    out << "}\n";
+    return out.str();
+}
+
+}  // namespace xilight::graph

@@ -1,0 +1,14 @@
+# Physically based CPU reference for the lighting formulas the shaders use:
+# polygon form factors, hemisphere sample sets, the default ambient term.
+add_library(xilight_lighting STATIC
+  area_light.cpp
+  hemisphere.cpp
+  ambient.cpp
+)
+add_library(xilight::lighting ALIAS xilight_lighting)
+
+# Includes "lighting/..." and the header-only "scene/scene.hpp" from engine/;
+# xilight_scene is deliberately not linked (only its data types are used).
+target_include_directories(xilight_lighting PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_features(xilight_lighting PUBLIC cxx_std_20)
+target_link_libraries(xilight_lighting PUBLIC glm::glm)

@@ -1,0 +1,26 @@
+# xilight::scene: scene data structures and the glTF loader.
+#
+# tinygltf: Debian's libtinygltf-dev ships the implementation as a shared
+# library (imported target TinyGLTF::TinyGLTF, with stb_image built in), so no
+# source file here defines TINYGLTF_IMPLEMENTATION. The loader installs its own
+# image callback, so images are never decoded.
+add_library(xilight_scene STATIC
+  area_light.cpp
+  camera.cpp
+  gltf_accessor.cpp
+  gltf_document.cpp
+  gltf_loader.cpp
+  gltf_material.cpp
+  gltf_node_objects.cpp
+  gltf_nodes.cpp
+  scene_defaults.cpp
+  world_primitive.cpp
+)
+add_library(xilight::scene ALIAS xilight_scene)
+
+target_include_directories(xilight_scene PUBLIC "${CMAKE_CURRENT_LIST_DIR}/..")
+target_compile_features(xilight_scene PUBLIC cxx_std_20)
+target_link_libraries(xilight_scene
+  PUBLIC glm::glm
+  PRIVATE TinyGLTF::TinyGLTF
+)

@@ -1,0 +1,34 @@
+// Internal to the glTF loader: the parsed document, the file it came from and
+// the warnings collected while converting it.
+#pragma once
+
+#include <tiny_gltf.h>
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace xilight::scene::gltf {
+
+// Throws SceneError("<file>: <problem>"), the one format of every loader error.
+[[noreturn]] void throw_scene_error(const std::filesystem::path& file, std::string_view problem);
+
+// Reads and parses a .gltf or .glb file (told apart by the GLB magic, not by
+// the extension). Images are never decoded: the renderer uses no textures.
+// tinygltf warnings are appended to `warnings`.
+tinygltf::Model read_document(const std::filesystem::path& file, std::vector<std::string>& warnings);
+
+struct LoadContext {
+    std::filesystem::path file;
+    tinygltf::Model model;
+    std::vector<std::string>& warnings;
+
+    [[noreturn]] void fail(std::string_view problem) const { throw_scene_error(file, problem); }
+    void warn(std::string problem) const { warnings.push_back(std::move(problem)); }
+};
+
+// "mesh 2 'floor'" or "mesh 2" when unnamed: how messages name glTF objects.
+std::string describe(std::string_view kind, int index, const std::string& name);
+
+}  // namespace xilight::scene::gltf

@@ -1,0 +1,152 @@
+// Reading the file and handing it to tinygltf (the Debian shared library, so no
+// translation unit here defines TINYGLTF_IMPLEMENTATION).
+#include "scene/gltf_context.hpp"
+#include "scene/scene.hpp"
+
+#include <cerrno>
+#include <cstdint>
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <sstream>
+
+namespace xilight::scene::gltf {
+
+namespace {
+
+constexpr std::uint32_t glb_magic = 0x46546C67;       // "glTF"
+constexpr std::uint32_t glb_json_chunk = 0x4E4F534A;  // "JSON"
+constexpr std::uint32_t glb_bin_chunk = 0x004E4942;   // "BIN\0"
+constexpr std::size_t glb_header_size = 12;
+constexpr std::size_t glb_chunk_header_size = 8;
+
+std::vector<unsigned char> read_file(const std::filesystem::path& file) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(file, ec);
+    if (!std::filesystem::exists(status)) throw_scene_error(file, "cannot open file: no such file");
+    if (!std::filesystem::is_regular_file(status)) throw_scene_error(file, "cannot open file: not a regular file");
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw_scene_error(file, std::string("cannot open file: ") + std::strerror(errno));
+    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw_scene_error(file, "read error");
+    if (bytes.empty()) throw_scene_error(file, "the file is empty");
+    // tinygltf takes the length as unsigned int.
+    if (bytes.size() > std::numeric_limits<unsigned int>::max()) throw_scene_error(file, "the file is larger than 4 GiB");
+    return bytes;
+}
+
+std::uint32_t read_u32_le(const std::vector<unsigned char>& bytes, std::size_t offset) {
+    return std::uint32_t(bytes[offset]) | std::uint32_t(bytes[offset + 1]) << 8 |
+           std::uint32_t(bytes[offset + 2]) << 16 | std::uint32_t(bytes[offset + 3]) << 24;
+}
+
+bool is_glb(const std::vector<unsigned char>& bytes) { return bytes.size() >= 4 && read_u32_le(bytes, 0) == glb_magic; }
+
+// tinygltf checks the GLB layout too, but lets a BIN chunk header's length
+// reach up to 8 bytes past the data; these checks also name the problem precisely.
+void check_glb_layout(const std::filesystem::path& file, const std::vector<unsigned char>& bytes) {
+    const std::size_t size = bytes.size();
+    if (size < glb_header_size + glb_chunk_header_size) {
+        throw_scene_error(file, "truncated .glb: " + std::to_string(size) + " bytes, less than the 20-byte headers");
+    }
+    const std::uint32_t version = read_u32_le(bytes, 4);
+    if (version != 2) throw_scene_error(file, ".glb container version " + std::to_string(version) + ", expected 2");
+    const std::uint64_t declared = read_u32_le(bytes, 8);
+    if (declared > size) {
+        throw_scene_error(file, "truncated .glb: the header declares " + std::to_string(declared) + " bytes, the file has " +
+                                    std::to_string(size));
+    }
+    std::uint64_t offset = glb_header_size;
+    for (int chunk = 0; offset < declared; ++chunk) {
+        if (declared - offset < glb_chunk_header_size) {
+            throw_scene_error(file, "truncated .glb: chunk " + std::to_string(chunk) + " header is cut off");
+        }
+        const std::uint64_t length = read_u32_le(bytes, std::size_t(offset));
+        const std::uint32_t type = read_u32_le(bytes, std::size_t(offset) + 4);
+        if (chunk == 0 && type != glb_json_chunk) throw_scene_error(file, "invalid .glb: the first chunk is not JSON");
+        if (chunk == 1 && type != glb_bin_chunk) throw_scene_error(file, "invalid .glb: the second chunk is not BIN");
+        const std::uint64_t available = declared - offset - glb_chunk_header_size;
+        if (length > available) {
+            throw_scene_error(file, std::string("truncated .glb: the ") + (chunk == 0 ? "JSON" : "BIN") + " chunk declares " +
+                                        std::to_string(length) + " bytes, only " + std::to_string(available) + " follow");
+        }
+        offset += glb_chunk_header_size + length;
+    }
+}
+
+// One line per message, so each becomes one warning or one part of the error.
+std::vector<std::string> lines_of(const std::string& text) {
+    std::vector<std::string> lines;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);) {
+        while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+        if (!line.empty()) lines.push_back(line);
+    }
+    return lines;
+}
+
+std::string join(const std::vector<std::string>& lines, std::string_view separator) {
+    std::string joined;
+    for (const auto& line : lines) {
+        if (!joined.empty()) joined += separator;
+        joined += line;
+    }
+    return joined;
+}
+
+// Accepts every image without decoding it: textures are unused, and a file
+// that has them must still load.
+bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
+    return true;
+}
+
+}  // namespace
+
+void throw_scene_error(const std::filesystem::path& file, std::string_view problem) {
+    throw SceneError(file.string() + ": " + std::string(problem));
+}
+
+std::string describe(std::string_view kind, int index, const std::string& name) {
+    std::string text = std::string(kind) + " " + std::to_string(index);
+    if (!name.empty()) text += " '" + name + "'";
+    return text;
+}
+
+tinygltf::Model read_document(const std::filesystem::path& file, std::vector<std::string>& warnings) {
+    const std::vector<unsigned char> bytes = read_file(file);
+    const std::string base_dir = file.parent_path().string();
+
+    tinygltf::TinyGLTF parser;
+    parser.SetImageLoader(&skip_image, nullptr);
+    tinygltf::Model model;
+    std::string error;
+    std::string warning;
+    bool parsed = false;
+    try {
+        if (is_glb(bytes)) {
+            check_glb_layout(file, bytes);
+            parsed = parser.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
+                                                 static_cast<unsigned int>(bytes.size()), base_dir);
+        } else {
+            parsed = parser.LoadASCIIFromString(&model, &error, &warning, reinterpret_cast<const char*>(bytes.data()),
+                                                static_cast<unsigned int>(bytes.size()), base_dir);
+        }
+    } catch (const SceneError&) {
+        throw;
+    } catch (const std::exception& e) {
+        // tinygltf reports some malformed input (e.g. empty buffers) by throwing.
+        throw_scene_error(file, std::string("glTF parse error: ") + e.what());
+    }
+
+    // tinygltf may report an error yet return true (e.g. a property of the wrong type).
+    const auto error_lines = lines_of(error);
+    if (!parsed || !error_lines.empty()) {
+        const auto why = !error_lines.empty() ? error_lines : lines_of(warning);
+        throw_scene_error(file, why.empty() ? "glTF parse error" : join(why, "; "));
+    }
+    for (auto& line : lines_of(warning)) warnings.push_back(std::move(line));
+    return model;
+}
+
+}  // namespace xilight::scene::gltf

@@ -1,0 +1,219 @@
+// load_gltf: the document's default scene as world-space triangles, materials,
+// a camera and lights, with defaults and repairs reported as warnings.
+#include "scene/area_light.hpp"
+#include "scene/gltf_accessor.hpp"
+#include "scene/gltf_context.hpp"
+#include "scene/gltf_material.hpp"
+#include "scene/gltf_node_objects.hpp"
+#include "scene/gltf_nodes.hpp"
+#include "scene/scene.hpp"
+#include "scene/scene_defaults.hpp"
+#include "scene/world_primitive.hpp"
+
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <optional>
+#include <string>
+
+namespace xilight::scene {
+
+namespace {
+
+// One kind of repair, counted over the whole file, reported as one warning.
+struct RepairTally {
+    std::size_t count = 0;
+    std::string first;  // where it first happened
+
+    void add(std::size_t n, const std::string& where) {
+        if (n > 0 && count == 0) first = where;
+        count += n;
+    }
+};
+
+class SceneAssembler {
+public:
+    SceneAssembler(const gltf::LoadContext& context, Scene& scene) : context_(context), scene_(scene) {}
+
+    void assemble() {
+        scene_.materials = gltf::convert_materials(context_);
+        std::optional<Camera> camera;
+        std::vector<Light> punctual_lights;
+        for (const gltf::NodeInstance& instance : gltf::flatten_scene_nodes(context_)) {
+            const tinygltf::Node& node = context_.model.nodes[std::size_t(instance.node)];
+            if (node.skin >= 0) skinned_nodes_.add(1, describe_node(instance.node));
+            if (node.mesh >= 0) add_mesh(instance);
+            if (!camera) camera = gltf::node_camera(context_, instance);
+            if (auto light = gltf::node_punctual_light(context_, instance)) punctual_lights.push_back(std::move(*light));
+        }
+        if (scene_.primitives.empty()) {
+            context_.fail(degenerate_.count == 0 ? "no triangles"
+                                                 : "no triangles (all " + std::to_string(degenerate_.count) +
+                                                       " were degenerate)");
+        }
+        scene_.bounds = bounds_of(scene_.primitives);
+        report_repairs();
+        place_camera(camera);
+        place_lights(std::move(punctual_lights));
+    }
+
+private:
+    std::string describe_node(int index) const {
+        return gltf::describe("node", index, context_.model.nodes[std::size_t(index)].name);
+    }
+
+    void add_mesh(const gltf::NodeInstance& instance) {
+        const int mesh_index = context_.model.nodes[std::size_t(instance.node)].mesh;
+        if (std::size_t(mesh_index) >= context_.model.meshes.size()) {
+            context_.fail(describe_node(instance.node) + " refers to mesh " + std::to_string(mesh_index) +
+                          ", but the file has " + std::to_string(context_.model.meshes.size()) + " meshes");
+        }
+        const tinygltf::Mesh& mesh = context_.model.meshes[std::size_t(mesh_index)];
+        for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
+            const std::string where = gltf::describe("mesh", mesh_index, mesh.name) + " primitive " + std::to_string(p);
+            add_primitive(mesh.primitives[p], where, instance.world);
+        }
+    }
+
+    void add_primitive(const tinygltf::Primitive& source, const std::string& where, const glm::mat4& world) {
+        if (source.mode != TINYGLTF_MODE_TRIANGLES) {
+            not_triangles_.add(1, where + ", mode " + std::to_string(source.mode));
+            return;
+        }
+        const std::uint32_t material = material_index(source.material, where);
+
+        LocalTriangles local;
+        const auto position = source.attributes.find("POSITION");
+        if (position == source.attributes.end()) context_.fail(where + " has no POSITION attribute");
+        local.positions = gltf::read_float_vec3(context_, position->second, "POSITION of " + where);
+        for (std::size_t v = 0; v < local.positions.size(); ++v) {
+            const glm::vec3 p = local.positions[v];
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+                context_.fail("POSITION of " + where + ": vertex " + std::to_string(v) + " is not finite");
+            }
+        }
+
+        if (const auto normal = source.attributes.find("NORMAL"); normal != source.attributes.end()) {
+            local.normals = gltf::read_float_vec3(context_, normal->second, "NORMAL of " + where);
+            if (local.normals.size() != local.positions.size()) {
+                context_.fail(where + " has " + std::to_string(local.normals.size()) + " normals for " +
+                              std::to_string(local.positions.size()) + " positions");
+            }
+        } else {
+            missing_normals_.add(1, where);
+        }
+
+        if (source.indices >= 0) {
+            local.indices = gltf::read_indices(context_, source.indices, "indices of " + where, local.positions.size());
+        } else {
+            local.indices.resize(local.positions.size());
+            std::iota(local.indices.begin(), local.indices.end(), 0u);
+        }
+        if (local.indices.size() % 3 != 0) {
+            context_.fail(where + " has " + std::to_string(local.indices.size()) +
+                          (source.indices >= 0 ? " indices" : " vertices and no indices") +
+                          ", not a multiple of 3 for a triangle list");
+        }
+
+        PrimitiveRepairs repairs;
+        Primitive primitive = make_world_primitive(local, world, material, repairs);
+        degenerate_.add(repairs.degenerate_triangles, where);
+        recomputed_normals_.add(repairs.recomputed_normals, where);
+        if (primitive.indices.empty()) return;
+
+        const Material& surface = scene_.materials[material];
+        if (surface.is_emissive()) area_lights_.push_back(make_area_light(primitive, surface, where));
+        scene_.primitives.push_back(std::move(primitive));
+    }
+
+    std::uint32_t material_index(int index, const std::string& where) {
+        if (index < 0) {
+            if (!default_material_) {
+                default_material_ = std::uint32_t(scene_.materials.size());
+                scene_.materials.push_back(gltf::default_material());
+            }
+            return *default_material_;
+        }
+        if (std::size_t(index) >= context_.model.materials.size()) {
+            context_.fail(where + " refers to material " + std::to_string(index) + ", but the file has " +
+                          std::to_string(context_.model.materials.size()) + " materials");
+        }
+        return std::uint32_t(index);
+    }
+
+    static Bounds bounds_of(const std::vector<Primitive>& primitives) {
+        Bounds bounds{glm::vec3(std::numeric_limits<float>::max()), glm::vec3(std::numeric_limits<float>::lowest())};
+        for (const Primitive& primitive : primitives) {
+            for (const Vertex& vertex : primitive.vertices) {
+                bounds.min = glm::min(bounds.min, vertex.position);
+                bounds.max = glm::max(bounds.max, vertex.position);
+            }
+        }
+        return bounds;
+    }
+
+    void report_repairs() {
+        if (missing_normals_.count > 0) {
+            context_.warn("computed flat normals for " + std::to_string(missing_normals_.count) +
+                          " primitives without NORMAL (first: " + missing_normals_.first + ")");
+        }
+        if (recomputed_normals_.count > 0) {
+            context_.warn("recomputed " + std::to_string(recomputed_normals_.count) +
+                          " zero-length or NaN normals from the geometry (first: " + recomputed_normals_.first + ")");
+        }
+        if (degenerate_.count > 0) {
+            context_.warn("dropped " + std::to_string(degenerate_.count) +
+                          " degenerate triangles (zero area or coincident corners; first: " + degenerate_.first + ")");
+        }
+        if (not_triangles_.count > 0) {
+            context_.warn("skipped " + std::to_string(not_triangles_.count) +
+                          " primitives that are not triangle lists (first: " + not_triangles_.first + ")");
+        }
+        if (skinned_nodes_.count > 0) {
+            context_.warn("skins are ignored: " + std::to_string(skinned_nodes_.count) +
+                          " nodes are placed by their node transforms only (first: " + skinned_nodes_.first + ")");
+        }
+    }
+
+    void place_camera(std::optional<Camera> camera) {
+        if (!camera) {
+            scene_.camera = default_camera(scene_.bounds);
+            context_.warn("no camera; using a default camera framing the scene");
+            return;
+        }
+        if (camera->zfar == 0.0f) {
+            camera->zfar = far_plane_for_bounds(camera->position, camera->znear, scene_.bounds);
+            context_.warn("the camera has no zfar; using " + std::to_string(camera->zfar) + " from the scene bounds");
+        }
+        scene_.camera = *camera;
+    }
+
+    // Area lights first: lights[0] casts the shadows, and an emitter in the
+    // scene is what the image shows lighting it.
+    void place_lights(std::vector<Light> punctual_lights) {
+        scene_.lights = std::move(area_lights_);
+        for (Light& light : punctual_lights) scene_.lights.push_back(std::move(light));
+        if (scene_.lights.empty()) {
+            scene_.lights.push_back(default_light(scene_.bounds));
+            context_.warn("no light; using a default point light near the top of the scene");
+        }
+    }
+
+    const gltf::LoadContext& context_;
+    Scene& scene_;
+    std::optional<std::uint32_t> default_material_;
+    std::vector<Light> area_lights_;
+    RepairTally missing_normals_, recomputed_normals_, degenerate_, not_triangles_, skinned_nodes_;
+};
+
+}  // namespace
+
+Scene load_gltf(const std::filesystem::path& file) {
+    Scene scene;
+    scene.source = file;
+    const gltf::LoadContext context{file, gltf::read_document(file, scene.warnings), scene.warnings};
+    SceneAssembler(context, scene).assemble();
+    return scene;
+}
+
+}  // namespace xilight::scene

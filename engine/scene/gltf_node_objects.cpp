@@ -1,0 +1,124 @@
+#include "scene/gltf_node_objects.hpp"
+
+#include <glm/gtc/constants.hpp>
+
+#include <cmath>
+#include <string>
+
+namespace xilight::scene::gltf {
+
+namespace {
+
+constexpr const char* lights_extension = "KHR_lights_punctual";
+
+std::string node_name(const LoadContext& context, const NodeInstance& instance) {
+    return describe("node", instance.node, context.model.nodes[std::size_t(instance.node)].name);
+}
+
+bool is_finite(double v) { return std::isfinite(v); }
+
+// The node's -Z axis in world space, unit length.
+glm::vec3 node_forward(const LoadContext& context, const NodeInstance& instance) {
+    const glm::vec3 forward = glm::mat3(instance.world) * glm::vec3(0.0f, 0.0f, -1.0f);
+    if (!(glm::length(forward) > 0.0f)) {
+        context.fail(node_name(context, instance) + " has a transform that collapses its -Z axis");
+    }
+    return glm::normalize(forward);
+}
+
+glm::vec3 node_position(const NodeInstance& instance) { return glm::vec3(instance.world[3]); }
+
+LightType light_type(const LoadContext& context, const std::string& name, const std::string& type) {
+    if (type == "point") return LightType::point;
+    if (type == "spot") return LightType::spot;
+    if (type == "directional") return LightType::directional;
+    context.fail(name + " has unknown type '" + type + "'");
+}
+
+}  // namespace
+
+std::optional<Camera> node_camera(const LoadContext& context, const NodeInstance& instance) {
+    const int index = context.model.nodes[std::size_t(instance.node)].camera;
+    if (index < 0) return std::nullopt;
+    if (std::size_t(index) >= context.model.cameras.size()) {
+        context.fail(node_name(context, instance) + " refers to camera " + std::to_string(index) +
+                     ", but the file has " + std::to_string(context.model.cameras.size()) + " cameras");
+    }
+    const tinygltf::Camera& source = context.model.cameras[std::size_t(index)];
+    const std::string name = describe("camera", index, source.name);
+    if (source.type == "orthographic") {
+        context.warn(name + " on " + node_name(context, instance) + " is orthographic; ignored");
+        return std::nullopt;
+    }
+    if (source.type != "perspective") context.fail(name + " has unknown type '" + source.type + "'");
+
+    const tinygltf::PerspectiveCamera& lens = source.perspective;
+    if (!(lens.yfov > 0.0 && lens.yfov < glm::pi<double>())) context.fail(name + ": yfov must be in (0, pi) radians");
+    if (!(lens.znear > 0.0) || !is_finite(lens.znear)) context.fail(name + ": znear must be a positive number");
+    if (lens.zfar != 0.0 && (!(lens.zfar > lens.znear) || !is_finite(lens.zfar))) {
+        context.fail(name + ": zfar must be greater than znear");
+    }
+
+    Camera camera;
+    camera.position = node_position(instance);
+    camera.forward = node_forward(context, instance);
+    // Gram-Schmidt: a sheared node transform may tilt +Y off the view plane.
+    const glm::vec3 up = glm::mat3(instance.world) * glm::vec3(0.0f, 1.0f, 0.0f);
+    const glm::vec3 orthogonal_up = up - glm::dot(up, camera.forward) * camera.forward;
+    if (!(glm::length(orthogonal_up) > 1e-6f * glm::length(up))) {
+        context.fail(node_name(context, instance) + " has a transform that makes its camera's up axis parallel to "
+                                                    "its view direction");
+    }
+    camera.up = glm::normalize(orthogonal_up);
+    camera.yfov = float(lens.yfov);
+    camera.znear = float(lens.znear);
+    camera.zfar = float(lens.zfar);
+    return camera;
+}
+
+std::optional<Light> node_punctual_light(const LoadContext& context, const NodeInstance& instance) {
+    const tinygltf::Node& node = context.model.nodes[std::size_t(instance.node)];
+    const auto found = node.extensions.find(lights_extension);
+    if (found == node.extensions.end()) return std::nullopt;
+    const tinygltf::Value& reference = found->second;
+    if (!reference.IsObject() || !reference.Has("light") || !reference.Get("light").IsInt()) {
+        context.fail(node_name(context, instance) + ": " + lights_extension + " must hold an integer 'light'");
+    }
+    const int index = reference.Get("light").GetNumberAsInt();
+    if (index < 0 || std::size_t(index) >= context.model.lights.size()) {
+        context.fail(node_name(context, instance) + " refers to light " + std::to_string(index) +
+                     ", but the file has " + std::to_string(context.model.lights.size()) + " lights");
+    }
+    const tinygltf::Light& source = context.model.lights[std::size_t(index)];
+    const std::string name = describe("light", index, source.name);
+
+    Light light;
+    light.name = source.name;
+    light.type = light_type(context, name, source.type);
+    glm::dvec3 color(1.0);
+    if (!source.color.empty()) {
+        if (source.color.size() != 3) context.fail(name + ": color must have 3 components");
+        color = glm::dvec3(source.color[0], source.color[1], source.color[2]);
+    }
+    for (int c = 0; c < 3; ++c) {
+        if (!(color[c] >= 0.0 && color[c] <= 1.0)) context.fail(name + ": color is outside [0, 1]");
+    }
+    if (!(source.intensity >= 0.0) || !is_finite(source.intensity)) {
+        context.fail(name + ": intensity must be a non-negative number");
+    }
+    light.color = glm::vec3(color * source.intensity);
+    light.position = node_position(instance);
+    light.direction = node_forward(context, instance);
+    if (light.type == LightType::spot) {
+        const double inner = source.spot.innerConeAngle;
+        const double outer = source.spot.outerConeAngle;
+        if (!(inner >= 0.0 && inner < outer && outer <= glm::half_pi<double>())) {
+            context.fail(name + ": spot cone angles must satisfy 0 <= innerConeAngle < outerConeAngle <= pi/2");
+        }
+        light.inner_cone = float(inner);
+        light.outer_cone = float(outer);
+    }
+    return light;
+}
+
+}  // namespace xilight::scene::gltf

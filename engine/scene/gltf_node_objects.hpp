@@ -1,0 +1,22 @@
+// Internal to the glTF loader: the camera and the punctual light a node carries.
+#pragma once
+
+#include "scene/gltf_context.hpp"
+#include "scene/gltf_nodes.hpp"
+#include "scene/scene.hpp"
+
+#include <optional>
+
+namespace xilight::scene::gltf {
+
+// The node's perspective camera, placed by the node's world transform: it looks
+// down the node's -Z with +Y up. zfar is 0 when the file gives none (an
+// infinite projection in glTF); the caller derives one from the bounds.
+// An orthographic camera gives a warning and no camera.
+std::optional<Camera> node_camera(const LoadContext& context, const NodeInstance& instance);
+
+// The node's KHR_lights_punctual light: position from the node, direction its
+// -Z, color * intensity as Light::color. Range is not used.
+std::optional<Light> node_punctual_light(const LoadContext& context, const NodeInstance& instance);
+
+}  // namespace xilight::scene::gltf

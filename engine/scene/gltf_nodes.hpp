@@ -1,0 +1,25 @@
+// Internal to the glTF loader: the node hierarchy flattened into world transforms.
+#pragma once
+
+#include "scene/gltf_context.hpp"
+
+#include <glm/glm.hpp>
+
+#include <vector>
+
+namespace xilight::scene::gltf {
+
+struct NodeInstance {
+    int node = -1;
+    glm::mat4 world{1.0f};  // node space to world space
+};
+
+// Deeper hierarchies are rejected as malformed.
+inline constexpr int max_node_depth = 256;
+
+// The nodes of the scene to load (the default scene, else scene 0, else every
+// root node), depth first in file order. Throws for out-of-range references,
+// recursive hierarchies, nodes reached twice and malformed transforms.
+std::vector<NodeInstance> flatten_scene_nodes(const LoadContext& context);
+
+}  // namespace xilight::scene::gltf

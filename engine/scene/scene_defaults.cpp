@@ -1,0 +1,50 @@
+#include "scene/scene_defaults.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace xilight::scene {
+
+namespace {
+
+float bounding_radius(const Bounds& bounds) { return 0.5f * glm::length(bounds.extent()); }
+
+}  // namespace
+
+Camera default_camera(const Bounds& bounds) {
+    Camera camera;
+    camera.yfov = glm::radians(45.0f);
+    const float radius = bounding_radius(bounds);
+    const float distance = radius / std::sin(0.5f * camera.yfov);
+    camera.position = bounds.center() + glm::vec3(0.0f, 0.0f, distance);
+    camera.forward = glm::vec3(0.0f, 0.0f, -1.0f);
+    camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
+    // The sphere lies between distance - radius and distance + radius; leave margins both ways.
+    camera.znear = 0.5f * (distance - radius);
+    camera.zfar = distance + 2.0f * radius;
+    camera.is_default = true;
+    return camera;
+}
+
+Light default_light(const Bounds& bounds) {
+    Light light;
+    light.name = "default point light";
+    light.type = LightType::point;
+    light.position = glm::vec3(bounds.center().x, bounds.max.y - 0.05f * bounds.extent().y, bounds.center().z);
+    const float radius = bounding_radius(bounds);
+    light.color = glm::vec3(radius * radius);
+    light.is_default = true;
+    return light;
+}
+
+float far_plane_for_bounds(const glm::vec3& position, float znear, const Bounds& bounds) {
+    float farthest = 0.0f;
+    for (int corner = 0; corner < 8; ++corner) {
+        const glm::vec3 point((corner & 1) ? bounds.max.x : bounds.min.x, (corner & 2) ? bounds.max.y : bounds.min.y,
+                              (corner & 4) ? bounds.max.z : bounds.min.z);
+        farthest = std::max(farthest, glm::length(point - position));
+    }
+    return std::max(1.1f * farthest, 2.0f * znear);
+}
+
+}  // namespace xilight::scene

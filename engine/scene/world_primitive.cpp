@@ -1,0 +1,143 @@
+#include "scene/world_primitive.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+namespace xilight::scene {
+
+namespace {
+
+// A triangle whose doubled area is below this fraction of its longest edge
+// squared is a line or a point at float precision.
+constexpr float degenerate_area_ratio = 1e-6f;
+
+constexpr std::uint32_t unused = std::numeric_limits<std::uint32_t>::max();
+
+struct Triangle {
+    std::array<std::uint32_t, 3> corners;
+    glm::vec3 doubled_area_normal;  // cross product of two edges: direction and twice the area
+};
+
+// Transforms normals like the inverse transpose does, up to a positive factor,
+// and stays defined when the matrix is singular: the cofactor matrix with the
+// determinant's sign.
+glm::mat3 normal_matrix(const glm::mat3& linear) {
+    const glm::mat3 cofactor(glm::cross(linear[1], linear[2]), glm::cross(linear[2], linear[0]),
+                             glm::cross(linear[0], linear[1]));
+    return glm::determinant(linear) < 0.0f ? -cofactor : cofactor;
+}
+
+bool is_unit(const glm::vec3& n) {
+    return std::isfinite(n.x) && std::isfinite(n.y) && std::isfinite(n.z) && std::abs(glm::length(n) - 1.0f) < 1e-3f;
+}
+
+// Zero-length, NaN or infinite input, or a length that underflows, gives a
+// non-unit result, which the caller treats as "no usable normal".
+glm::vec3 try_normalize(const glm::vec3& v) {
+    const float length = glm::length(v);
+    return length > 0.0f ? v / length : glm::vec3(0.0f);
+}
+
+std::vector<Triangle> kept_triangles(const std::vector<glm::vec3>& positions, const std::vector<std::uint32_t>& indices,
+                                     bool flip_winding, std::size_t& degenerate) {
+    std::vector<Triangle> triangles;
+    triangles.reserve(indices.size() / 3);
+    for (std::size_t i = 0; i + 2 < indices.size(); i += 3) {
+        std::array<std::uint32_t, 3> corners{indices[i], indices[i + 1], indices[i + 2]};
+        // A mirroring transform turns counter-clockwise into clockwise.
+        if (flip_winding) std::swap(corners[1], corners[2]);
+        const glm::vec3 a = positions[corners[0]], b = positions[corners[1]], c = positions[corners[2]];
+        const glm::vec3 normal = glm::cross(b - a, c - a);
+        const float longest_squared = std::max({glm::dot(b - a, b - a), glm::dot(c - b, c - b), glm::dot(a - c, a - c)});
+        if (!(glm::length(normal) > degenerate_area_ratio * longest_squared)) {
+            ++degenerate;
+            continue;
+        }
+        triangles.push_back({corners, normal});
+    }
+    return triangles;
+}
+
+Primitive flat_shaded(const std::vector<glm::vec3>& positions, const std::vector<Triangle>& triangles) {
+    Primitive primitive;
+    primitive.vertices.reserve(triangles.size() * 3);
+    primitive.indices.reserve(triangles.size() * 3);
+    for (const Triangle& triangle : triangles) {
+        const glm::vec3 normal = glm::normalize(triangle.doubled_area_normal);
+        for (std::uint32_t corner : triangle.corners) {
+            primitive.indices.push_back(std::uint32_t(primitive.vertices.size()));
+            primitive.vertices.push_back({positions[corner], normal});
+        }
+    }
+    return primitive;
+}
+
+// Replaces each non-unit normal by the area-weighted normal of the triangles
+// that use its vertex, or by the first such triangle's when they cancel out.
+std::size_t recompute_bad_normals(std::vector<glm::vec3>& normals, const std::vector<Triangle>& triangles) {
+    std::vector<glm::vec3> area_weighted(normals.size(), glm::vec3(0.0f));
+    std::vector<glm::vec3> first_face(normals.size(), glm::vec3(0.0f));
+    for (const Triangle& triangle : triangles) {
+        for (std::uint32_t corner : triangle.corners) {
+            area_weighted[corner] += triangle.doubled_area_normal;
+            if (first_face[corner] == glm::vec3(0.0f)) first_face[corner] = triangle.doubled_area_normal;
+        }
+    }
+    std::size_t recomputed = 0;
+    for (std::size_t v = 0; v < normals.size(); ++v) {
+        if (is_unit(normals[v]) || first_face[v] == glm::vec3(0.0f)) continue;  // fine, or used by no triangle
+        const glm::vec3 smooth = try_normalize(area_weighted[v]);
+        normals[v] = is_unit(smooth) ? smooth : glm::normalize(first_face[v]);
+        ++recomputed;
+    }
+    return recomputed;
+}
+
+// Keeps the vertices the triangles use, in their original order.
+Primitive compacted(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
+                    const std::vector<Triangle>& triangles) {
+    std::vector<std::uint32_t> new_index(positions.size(), unused);
+    for (const Triangle& triangle : triangles) {
+        for (std::uint32_t corner : triangle.corners) new_index[corner] = 0;
+    }
+    Primitive primitive;
+    for (std::size_t v = 0; v < positions.size(); ++v) {
+        if (new_index[v] == unused) continue;
+        new_index[v] = std::uint32_t(primitive.vertices.size());
+        primitive.vertices.push_back({positions[v], normals[v]});
+    }
+    primitive.indices.reserve(triangles.size() * 3);
+    for (const Triangle& triangle : triangles) {
+        for (std::uint32_t corner : triangle.corners) primitive.indices.push_back(new_index[corner]);
+    }
+    return primitive;
+}
+
+}  // namespace
+
+Primitive make_world_primitive(const LocalTriangles& local, const glm::mat4& world, std::uint32_t material,
+                               PrimitiveRepairs& repairs) {
+    const glm::mat3 linear(world);
+    std::vector<glm::vec3> positions(local.positions.size());
+    for (std::size_t v = 0; v < positions.size(); ++v) positions[v] = glm::vec3(world * glm::vec4(local.positions[v], 1.0f));
+
+    const std::vector<Triangle> triangles =
+        kept_triangles(positions, local.indices, glm::determinant(linear) < 0.0f, repairs.degenerate_triangles);
+
+    Primitive primitive;
+    if (local.normals.empty()) {
+        primitive = flat_shaded(positions, triangles);
+    } else {
+        const glm::mat3 to_world_normal = normal_matrix(linear);
+        std::vector<glm::vec3> normals(local.normals.size());
+        for (std::size_t v = 0; v < normals.size(); ++v) normals[v] = try_normalize(to_world_normal * local.normals[v]);
+        repairs.recomputed_normals += recompute_bad_normals(normals, triangles);
+        primitive = compacted(positions, normals, triangles);
+    }
+    primitive.material = material;
+    return primitive;
+}
+
+}  // namespace xilight::scene

@@ -1,0 +1,35 @@
+// Turning a triangle list as stored in a file into a world-space Primitive:
+// node transform applied, front faces kept front-facing, degenerate triangles
+// dropped and missing or unusable normals computed from the geometry.
+#pragma once
+
+#include "scene/scene.hpp"
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <vector>
+
+namespace xilight::scene {
+
+// A triangle list in its node's space, indices already checked against positions.
+struct LocalTriangles {
+    std::vector<glm::vec3> positions;  // finite
+    std::vector<glm::vec3> normals;    // one per position, or empty when the file has none
+    std::vector<std::uint32_t> indices;  // three per triangle
+};
+
+// What make_world_primitive fixed, for the loader's warnings.
+struct PrimitiveRepairs {
+    std::size_t degenerate_triangles = 0;  // dropped: zero area or coincident corners
+    std::size_t recomputed_normals = 0;    // zero-length or NaN normals replaced
+};
+
+// Normals missing from the file become flat per-triangle normals (vertices are
+// duplicated). A zero-length or NaN normal is replaced by the area-weighted
+// normal of the triangles around its vertex. Vertices no kept triangle uses are
+// removed. The result may have no triangles at all.
+Primitive make_world_primitive(const LocalTriangles& local, const glm::mat4& world, std::uint32_t material,
+                               PrimitiveRepairs& repairs);
+
+}  // namespace xilight::scene

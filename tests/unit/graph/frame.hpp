@@ -1,0 +1,65 @@
+// Graphs the GPU-free tests share: the renderer's frame and small helpers.
+#pragma once
+
+#include "xilight/graph/graph.hpp"
+#include "xilight/graph/plan.hpp"
+
+namespace xilight::graph::testing {
+
+inline void nothing(const PassContext&) {}
+
+// Bytes per texel of the formats the tests use; enough for a fake device.
+inline MemoryRequirements fake_memory(const ResourceDecl& r, VkImageUsageFlags, VkBufferUsageFlags) {
+    if (!r.is_image) return {r.buffer.size, 256, ~0u};
+    const VkDeviceSize texel = r.image.format == VK_FORMAT_R32G32B32A32_SFLOAT ? 16 : 4;
+    return {texel * r.image.extent.width * r.image.extent.height, 4096, ~0u};
+}
+
+inline CompileOptions fake_device(bool alias = true) { return {alias, fake_memory}; }
+
+struct Frame {
+    Graph graph;
+    ImageHandle back_faces, front_faces, shadow, radiance, depth, target;
+};
+
+// The renderer's frame: two depth-only shadow passes, the combine compute
+// pass, the forward pass, and a copy into an imported image.
+inline Frame shadow_frame() {
+    Frame f;
+    Graph& g = f.graph;
+    f.back_faces = g.create_image({"shadow_back_faces", VK_FORMAT_D32_SFLOAT, {1024, 1024}});
+    f.front_faces = g.create_image({"shadow_front_faces", VK_FORMAT_D32_SFLOAT, {1024, 1024}});
+    f.shadow = g.create_image({"shadow_depth", VK_FORMAT_R32_SFLOAT, {1024, 1024}});
+    f.radiance = g.create_image({"radiance", VK_FORMAT_R32G32B32A32_SFLOAT, {800, 800}});
+    f.depth = g.create_image({"camera_depth", VK_FORMAT_D32_SFLOAT, {800, 800}});
+    f.target = g.import_image({.desc = {"target", VK_FORMAT_R32G32B32A32_SFLOAT, {800, 800}},
+                               .initial = {},
+                               .final = state_after(Usage::transfer_src)});
+    g.add_pass("shadow_front_culled", PassKind::graphics,
+               [&](PassBuilder& b) { f.back_faces = b.depth_attachment(f.back_faces); }, nothing);
+    g.add_pass("shadow_back_culled", PassKind::graphics,
+               [&](PassBuilder& b) { f.front_faces = b.depth_attachment(f.front_faces); }, nothing);
+    g.add_pass("combine", PassKind::compute, [&](PassBuilder& b) {
+        b.read(f.back_faces, Usage::sampled_compute);
+        b.read(f.front_faces, Usage::sampled_compute);
+        f.shadow = b.write(f.shadow, Usage::storage_write_compute);
+    }, nothing);
+    g.add_pass("forward", PassKind::graphics, [&](PassBuilder& b) {
+        b.read(f.shadow, Usage::sampled_fragment);
+        f.radiance = b.color_attachment(f.radiance);
+        f.depth = b.depth_attachment(f.depth);
+    }, nothing);
+    g.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
+        b.read(f.radiance, Usage::transfer_src);
+        f.target = b.write(f.target, Usage::transfer_dst);
+    }, nothing);
+    return f;
+}
+
+inline std::vector<std::string> pass_names(const Graph& g, const CompiledPlan& plan) {
+    std::vector<std::string> names;
+    for (const ScheduledPass& p : plan.passes) names.push_back(g.passes()[p.pass].name);
+    return names;
+}
+
+}  // namespace xilight::graph::testing

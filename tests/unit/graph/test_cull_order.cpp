@@ -1,0 +1,121 @@
+// Culling (with the reason given) and ordering.
+#include "frame.hpp"
+
+#include <gtest/gtest.h>
+
+namespace xilight::graph {
+namespace {
+
+using testing::nothing;
+using testing::pass_names;
+
+TEST(Cull, TheFrameKeepsEveryPassInDeclarationOrder) {
+    auto f = testing::shadow_frame();
+    const CompiledPlan plan = compile(f.graph, testing::fake_device());
+    EXPECT_TRUE(plan.culled.empty());
+    EXPECT_EQ(pass_names(f.graph, plan),
+              (std::vector<std::string>{"shadow_front_culled", "shadow_back_culled", "combine", "forward", "copy_out"}));
+}
+
+TEST(Cull, APassWhoseResultsNobodyReadsIsCulledWithItsReason) {
+    auto f = testing::shadow_frame();
+    ImageHandle debug = f.graph.create_image({"debug_view", VK_FORMAT_R8G8B8A8_UNORM, {800, 800}});
+    f.graph.add_pass("debug_overlay", PassKind::graphics, [&](PassBuilder& b) {
+        b.read(f.shadow, Usage::sampled_fragment);
+        debug = b.color_attachment(debug);
+    }, nothing);
+    const CompiledPlan plan = compile(f.graph, testing::fake_device());
+    ASSERT_EQ(plan.culled.size(), 1u);
+    EXPECT_EQ(f.graph.passes()[plan.culled[0].pass].name, "debug_overlay");
+    EXPECT_EQ(plan.culled[0].reason,
+              "no kept pass reads what it writes (image 'debug_view' v1), none of it is the final contents of an "
+              "imported or exported resource, and it is not marked as having side effects");
+    EXPECT_FALSE(plan.resources[debug.index].used);
+}
+
+TEST(Cull, CullingPropagatesUpTheChain) {
+    Graph g;
+    ImageHandle a = g.create_image({"a", VK_FORMAT_R32_SFLOAT, {8, 8}});
+    ImageHandle b = g.create_image({"b", VK_FORMAT_R32_SFLOAT, {8, 8}});
+    g.add_pass("make_a", PassKind::compute, [&](PassBuilder& pb) { a = pb.write(a, Usage::storage_write_compute); }, nothing);
+    g.add_pass("a_to_b", PassKind::compute, [&](PassBuilder& pb) {
+        pb.read(a, Usage::sampled_compute);
+        b = pb.write(b, Usage::storage_write_compute);
+    }, nothing);
+    const CompiledPlan plan = compile(g, testing::fake_device());
+    EXPECT_TRUE(plan.passes.empty());
+    EXPECT_EQ(plan.culled.size(), 2u);
+}
+
+TEST(Cull, SideEffectsAndExportsKeepPasses) {
+    Graph g;
+    ImageHandle a = g.create_image({"a", VK_FORMAT_R32_SFLOAT, {8, 8}});
+    ImageHandle b = g.create_image({"b", VK_FORMAT_R32_SFLOAT, {8, 8}});
+    g.add_pass("make_a", PassKind::compute, [&](PassBuilder& pb) { a = pb.write(a, Usage::storage_write_compute); }, nothing);
+    g.add_pass("a_to_b", PassKind::compute, [&](PassBuilder& pb) {
+        pb.read(a, Usage::sampled_compute);
+        b = pb.write(b, Usage::storage_write_compute);
+    }, nothing);
+    g.add_pass("log", PassKind::transfer, [&](PassBuilder& pb) { pb.set_side_effects(); }, nothing);
+    g.export_image(b, Usage::sampled_fragment);
+    const CompiledPlan plan = compile(g, testing::fake_device());
+    EXPECT_TRUE(plan.culled.empty());
+    EXPECT_EQ(pass_names(g, plan), (std::vector<std::string>{"make_a", "a_to_b", "log"}));
+}
+
+TEST(Cull, AClearingWriteDoesNotNeedTheWriterBeforeIt) {
+    Graph g;
+    ImageHandle out = g.import_image({.desc = {"out", VK_FORMAT_R8G8B8A8_UNORM, {8, 8}}});
+    g.add_pass("first_draw", PassKind::graphics, [&](PassBuilder& b) { out = b.color_attachment(out); }, nothing);
+    g.add_pass("second_draw", PassKind::graphics, [&](PassBuilder& b) { out = b.color_attachment(out); }, nothing);
+    const CompiledPlan plan = compile(g, testing::fake_device());
+    EXPECT_EQ(pass_names(g, plan), (std::vector<std::string>{"second_draw"}));
+    ASSERT_EQ(plan.culled.size(), 1u);
+    EXPECT_EQ(g.passes()[plan.culled[0].pass].name, "first_draw");
+}
+
+TEST(Order, DependenciesWinOverDeclarationOrder) {
+    // 'consumer' is declared first but reads what 'producer' makes.
+    Graph g;
+    ImageHandle img = g.create_image({"img", VK_FORMAT_R32_SFLOAT, {8, 8}});
+    ImageHandle out = g.import_image({.desc = {"out", VK_FORMAT_R32_SFLOAT, {8, 8}}});
+    g.add_pass("consumer", PassKind::transfer, [&](PassBuilder& b) {
+        b.read(ImageHandle{img.index, 1}, Usage::transfer_src);
+        out = b.write(out, Usage::transfer_dst);
+    }, nothing);
+    g.add_pass("independent", PassKind::transfer, [&](PassBuilder& b) { b.set_side_effects(); }, nothing);
+    g.add_pass("producer", PassKind::transfer, [&](PassBuilder& b) { img = b.write(img, Usage::transfer_dst); }, nothing);
+    const CompiledPlan plan = compile(g, testing::fake_device());
+    EXPECT_EQ(pass_names(g, plan), (std::vector<std::string>{"independent", "producer", "consumer"}));
+}
+
+TEST(Order, AReaderDeclaredAfterTheWriterIsAStaleUseNotAReordering) {
+    Graph g;
+    ImageHandle img = g.import_image({.desc = {"img", VK_FORMAT_R32_SFLOAT, {8, 8}},
+                                      .initial = state_after(Usage::sampled_fragment)});
+    ImageHandle copy = g.import_image({.desc = {"copy", VK_FORMAT_R32_SFLOAT, {8, 8}}});
+    const ImageHandle original = img;
+    g.add_pass("overwrite", PassKind::transfer, [&](PassBuilder& b) { img = b.write(img, Usage::transfer_dst); }, nothing);
+    g.add_pass("save", PassKind::transfer, [&](PassBuilder& b) {
+        b.read(original, Usage::transfer_src);
+        copy = b.write(copy, Usage::transfer_dst);
+    }, nothing);
+    EXPECT_THROW(compile(g, testing::fake_device()), GraphError);
+}
+
+TEST(Order, WriteAfterReadKeepsTheReaderFirst) {
+    Graph g;
+    ImageHandle img = g.import_image({.desc = {"img", VK_FORMAT_R32_SFLOAT, {8, 8}},
+                                      .initial = state_after(Usage::transfer_dst)});
+    ImageHandle copy = g.import_image({.desc = {"copy", VK_FORMAT_R32_SFLOAT, {8, 8}}});
+    g.add_pass("save", PassKind::transfer, [&](PassBuilder& b) {
+        b.read(img, Usage::transfer_src);
+        copy = b.write(copy, Usage::transfer_dst);
+    }, nothing);
+    g.add_pass("overwrite", PassKind::transfer, [&](PassBuilder& b) { img = b.write(img, Usage::transfer_dst); }, nothing);
+    const CompiledPlan plan = compile(g, testing::fake_device());
+    EXPECT_EQ(pass_names(g, plan), (std::vector<std::string>{"save", "overwrite"}));
+}
+
+}  // namespace
+}  // namespace xilight::graph

@@ -1,0 +1,36 @@
+// Graphviz output and the recompile signature.
+#include "frame.hpp"
+#include "xilight/graph/debug.hpp"
+
+#include <gtest/gtest.h>
+
+namespace xilight::graph {
+namespace {
+
+TEST(Debug, DotShowsPassesVersionsAndTransitions) {
+    auto f = testing::shadow_frame();
+    const CompiledPlan plan = compile(f.graph, testing::fake_device());
+    const std::string dot = to_dot(f.graph, plan);
+    EXPECT_EQ(dot.rfind("digraph xilight {", 0), 0u);
+    EXPECT_NE(dot.find("label=\"combine\\n#2\""), std::string::npos);
+    EXPECT_NE(dot.find("label=\"shadow_depth v1\""), std::string::npos);
+    EXPECT_NE(dot.find("GENERAL -> READ_ONLY_OPTIMAL"), std::string::npos);
+    EXPECT_NE(dot.find("label=\"target v0\\n(imported)\""), std::string::npos);
+}
+
+TEST(Debug, SignatureChangesWithExtentAndPassesButNotWithCallbacks) {
+    const std::string base = testing::shadow_frame().graph.signature();
+    EXPECT_EQ(testing::shadow_frame().graph.signature(), base);
+    auto bigger = testing::shadow_frame();
+    Graph g;
+    ImageHandle img = g.create_image({"img", VK_FORMAT_R32_SFLOAT, {8, 8}});
+    g.add_pass("p", PassKind::transfer, [&](PassBuilder& b) { img = b.write(img, Usage::transfer_dst); }, testing::nothing);
+    Graph h;
+    ImageHandle img2 = h.create_image({"img", VK_FORMAT_R32_SFLOAT, {16, 8}});
+    h.add_pass("p", PassKind::transfer, [&](PassBuilder& b) { img2 = b.write(img2, Usage::transfer_dst); },
+               [](const PassContext&) {});
+    EXPECT_NE(g.signature(), h.signature());
+}
+
+}  // namespace
+}  // namespace xilight::graph

@@ -1,0 +1,8 @@
+xilight_add_unit_test(test_lighting
+  SOURCES
+    test_area_light.cpp
+    test_area_light_robustness.cpp
+    test_hemisphere.cpp
+    test_ambient.cpp
+  LIBS xilight::lighting
+)
