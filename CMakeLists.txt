@@ -23,7 +23,10 @@ add_subdirectory(engine/graph)
 if(XILIGHT_BUILD_RENDERER)
   find_package(glm CONFIG REQUIRED)
   find_package(TinyGLTF CONFIG REQUIRED)
-  find_package(OpenImageIO CONFIG REQUIRED)
+  # Debian 12's OpenImageIO CMake package points at OpenCV headers and the
+  # oiio tools it does not depend on; its pkg-config file is self-contained.
+  find_package(PkgConfig REQUIRED)
+  pkg_check_modules(OpenImageIO REQUIRED IMPORTED_TARGET OpenImageIO)
   find_package(CLI11 CONFIG REQUIRED)
   find_program(GLSLANG_VALIDATOR glslangValidator REQUIRED)
   add_subdirectory(shaders)

@@ -1,1 +1,35 @@
-# (filled in by the owner of shaders)
+# GLSL -> SPIR-V at build time with glslangValidator; each module becomes a
+# C header (uint32_t array) that the renderer compiles in, so the binary needs
+# no shader files at run time.
+set(XILIGHT_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/include)
+set(_includes frame.glsl irradiance.glsl shadow_test.glsl)
+list(TRANSFORM _includes PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+
+# xilight_shader(SOURCE symbol [DEFINES ...]): shaders/SOURCE -> include/spirv/symbol.h
+function(xilight_shader source symbol)
+  cmake_parse_arguments(ARG "" "" "DEFINES" ${ARGN})
+  set(header ${XILIGHT_SPIRV_DIR}/spirv/${symbol}.h)
+  list(TRANSFORM ARG_DEFINES PREPEND -D)
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${XILIGHT_SPIRV_DIR}/spirv
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 ${ARG_DEFINES} --vn ${symbol}
+            -o ${header} ${CMAKE_CURRENT_SOURCE_DIR}/${source}
+    DEPENDS ${source} ${_includes}
+    COMMENT "glslang: ${source} -> ${symbol}"
+    VERBATIM)
+  set_property(GLOBAL APPEND PROPERTY XILIGHT_SPIRV_HEADERS ${header})
+endfunction()
+
+xilight_shader(shadow.vert shadow_vert)
+xilight_shader(combine.comp combine_comp)
+xilight_shader(forward.vert forward_vert)
+xilight_shader(forward.frag forward_frag_phong DEFINES TECHNIQUE=0)
+xilight_shader(forward.frag forward_frag_hard DEFINES TECHNIQUE=1)
+xilight_shader(forward.frag forward_frag_seed DEFINES TECHNIQUE=2)
+
+get_property(_headers GLOBAL PROPERTY XILIGHT_SPIRV_HEADERS)
+add_custom_target(xilight_spirv DEPENDS ${_headers})
+add_library(xilight_shaders INTERFACE)
+add_dependencies(xilight_shaders xilight_spirv)
+target_include_directories(xilight_shaders INTERFACE ${XILIGHT_SPIRV_DIR})

@@ -1,1 +1,15 @@
-# (filled in by the owner of engine/render)
+# The renderer: the thesis's techniques as a render graph on xilight::graph.
+add_library(xilight_render STATIC
+  frame_graph.cpp
+  frame_uniforms.cpp
+  light_view.cpp
+  pipelines.cpp
+  renderer.cpp
+  scene_buffers.cpp
+  settings.cpp
+)
+add_library(xilight::render ALIAS xilight_render)
+target_include_directories(xilight_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_link_libraries(xilight_render
+  PUBLIC xilight::gpu xilight::scene xilight::lighting glm::glm
+  PRIVATE xilight_shaders)

@@ -16,7 +16,8 @@ namespace xilight::scene::gltf {
 
 // Reads and parses a .gltf or .glb file (told apart by the GLB magic, not by
 // the extension). Images are never decoded: the renderer uses no textures.
-// tinygltf warnings are appended to `warnings`.
+// Any tinygltf error, and any required extension the loader does not read,
+// throws; tinygltf warnings are appended to `warnings`.
 tinygltf::Model read_document(const std::filesystem::path& file, std::vector<std::string>& warnings);
 
 struct LoadContext {

@@ -95,6 +95,16 @@ std::string join(const std::vector<std::string>& lines, std::string_view separat
     return joined;
 }
 
+// Extensions a file may require: the loader reads these two. A file that
+// requires any other (Draco, mesh quantization, ...) cannot be read correctly.
+void check_required_extensions(const std::filesystem::path& file, const tinygltf::Model& model) {
+    for (const std::string& extension : model.extensionsRequired) {
+        if (extension != "KHR_lights_punctual" && extension != "KHR_materials_emissive_strength") {
+            throw_scene_error(file, "requires the glTF extension " + extension + ", which is not supported");
+        }
+    }
+}
+
 // Accepts every image without decoding it: textures are unused, and a file
 // that has them must still load.
 bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
@@ -145,6 +155,7 @@ tinygltf::Model read_document(const std::filesystem::path& file, std::vector<std
         const auto why = !error_lines.empty() ? error_lines : lines_of(warning);
         throw_scene_error(file, why.empty() ? "glTF parse error" : join(why, "; "));
     }
+    check_required_extensions(file, model);
     for (auto& line : lines_of(warning)) warnings.push_back(std::move(line));
     return model;
 }

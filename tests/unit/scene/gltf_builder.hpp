@@ -30,7 +30,7 @@ public:
 
     // A mesh of one triangle-list primitive; normals < 0 means none, indices < 0 none.
     int add_mesh(int positions, int normals = -1, int indices = -1, int material = -1);
-    int add_node(nlohmann::json node);  // also listed as a root of scene 0 unless `root` is false
+    int add_node(nlohmann::json node, bool root = true);  // a root is listed in scene 0
     int add_child_node(int parent, nlohmann::json node);
     int add_material(nlohmann::json material);
 

@@ -1,0 +1,22 @@
+// xilight: the standalone renderer. Subcommands live in their own files.
+#include "app/exit_codes.hpp"
+#include "app/render_command.hpp"
+
+#include <CLI/CLI.hpp>
+
+int main(int argc, char** argv) {
+    CLI::App app{"xilight: Vulkan renderer of the thesis 'Better ambient light for virtual environments using the GPU'"};
+    app.require_subcommand(1);
+    xilight::app::RenderOptions render_options;
+    CLI::App* render = xilight::app::add_render_command(app, render_options);
+    try {
+        app.parse(argc, argv);
+    } catch (const CLI::CallForHelp& e) {
+        return app.exit(e);
+    } catch (const CLI::ParseError& e) {
+        app.exit(e);
+        return xilight::app::exit_usage;
+    }
+    if (render->parsed()) return xilight::app::run_render(render_options);
+    return xilight::app::exit_usage;
+}

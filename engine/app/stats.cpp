@@ -1,0 +1,40 @@
+#include "app/stats.hpp"
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+
+namespace xilight::app {
+
+std::string stats_json(const RenderOptions& o, const gpu::Context& context, const render::Renderer& renderer,
+                       const render::FrameResult& frame) {
+    const render::RenderSettings& s = renderer.settings();
+    nlohmann::ordered_json j;
+    j["scene"] = o.scene.string();
+    j["output"] = o.output.string();
+    j["settings"] = {{"technique", render::technique_name(s.technique)},
+                     {"samples", s.samples},
+                     {"radius", renderer.radius()},
+                     {"shadow_map", s.shadow_map},
+                     {"width", s.size.x},
+                     {"height", s.size.y},
+                     {"ambient", {renderer.ambient().x, renderer.ambient().y, renderer.ambient().z}}};
+    j["device"] = {{"name", context.device_name()}, {"driver", context.driver_info()}};
+    j["executions"] = frame.frame_ms.size();
+    nlohmann::ordered_json passes = nlohmann::ordered_json::object();
+    double total = 0.0;
+    for (const auto& p : frame.pass_ms) {
+        passes[p.pass] = p.milliseconds;
+        total += p.milliseconds;
+    }
+    j["pass_ms"] = passes;
+    std::vector<double> frames = frame.frame_ms;
+    std::sort(frames.begin(), frames.end());
+    j["frame_ms_median"] = frames.empty() ? 0.0 : frames[frames.size() / 2];
+    j["frame_ms"] = frame.frame_ms;
+    j["transient_bytes"] = renderer.frame_graph().device_memory_bytes();
+    j["notes"] = renderer.notes();
+    return j.dump(2) + "\n";
+}
+
+}  // namespace xilight::app

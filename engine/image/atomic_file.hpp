@@ -1,0 +1,26 @@
+// A temporary file beside a target, renamed over it on commit() and removed
+// otherwise: the target is either the old file or the complete new one.
+#pragma once
+
+#include <filesystem>
+
+namespace xilight::image {
+
+class AtomicFile {
+public:
+    explicit AtomicFile(std::filesystem::path target);
+    ~AtomicFile();  // removes the temporary if commit() was not reached
+    AtomicFile(const AtomicFile&) = delete;
+    AtomicFile& operator=(const AtomicFile&) = delete;
+
+    // Where to write: same folder and extension as the target.
+    const std::filesystem::path& temporary() const { return temporary_; }
+    void commit();  // throws ImageError when the rename fails
+
+private:
+    std::filesystem::path target_;
+    std::filesystem::path temporary_;
+    bool committed_ = false;
+};
+
+}  // namespace xilight::image

@@ -1,0 +1,66 @@
+#include "image/image_io.hpp"
+
+#include "image/atomic_file.hpp"
+
+#include <OpenImageIO/imageio.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <fstream>
+
+namespace xilight::image {
+
+float srgb_encode(float linear) {
+    const float x = std::clamp(std::isnan(linear) ? 0.0f : linear, 0.0f, 1.0f);
+    return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
+}
+
+Format format_for(const std::filesystem::path& file) {
+    std::string ext = file.extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+    if (ext == ".png") return Format::png;
+    if (ext == ".exr") return Format::exr;
+    throw ImageError(file.string() + ": unsupported image type '" + ext + "' (use .png or .exr)");
+}
+
+void write_image(const std::filesystem::path& file, glm::uvec2 size, const std::vector<float>& rgba) {
+    const Format format = format_for(file);
+    AtomicFile out_file(file);
+    const std::string temp = out_file.temporary().string();
+    auto out = OIIO::ImageOutput::create(temp);
+    if (!out) throw ImageError(file.string() + ": " + OIIO::geterror());
+    const std::size_t pixels = std::size_t{size.x} * size.y;
+    bool ok = false;
+    if (format == Format::exr) {
+        OIIO::ImageSpec spec(static_cast<int>(size.x), static_cast<int>(size.y), 3, OIIO::TypeDesc::FLOAT);
+        std::vector<float> rgb(pixels * 3);
+        for (std::size_t i = 0; i < pixels; ++i)
+            for (int c = 0; c < 3; ++c) rgb[3 * i + c] = rgba[4 * i + c];
+        ok = out->open(temp, spec) && out->write_image(OIIO::TypeDesc::FLOAT, rgb.data());
+    } else {
+        OIIO::ImageSpec spec(static_cast<int>(size.x), static_cast<int>(size.y), 3, OIIO::TypeDesc::UINT8);
+        spec.attribute("oiio:ColorSpace", "sRGB");
+        std::vector<std::uint8_t> rgb(pixels * 3);
+        for (std::size_t i = 0; i < pixels; ++i)
+            for (int c = 0; c < 3; ++c)
+                rgb[3 * i + c] = static_cast<std::uint8_t>(std::lround(srgb_encode(rgba[4 * i + c]) * 255.0f));
+        ok = out->open(temp, spec) && out->write_image(OIIO::TypeDesc::UINT8, rgb.data());
+    }
+    ok = out->close() && ok;
+    if (!ok) throw ImageError(file.string() + ": writing failed: " + out->geterror());
+    out_file.commit();
+}
+
+void write_text_file(const std::filesystem::path& file, const std::string& text) {
+    AtomicFile out_file(file);
+    {
+        std::ofstream out(out_file.temporary(), std::ios::binary);
+        out << text;
+        out.flush();
+        if (!out) throw ImageError(file.string() + ": cannot write");
+    }
+    out_file.commit();
+}
+
+}  // namespace xilight::image

@@ -1,0 +1,52 @@
+#include "render/frame_uniforms.hpp"
+
+#include "scene/camera.hpp"
+
+#include <cmath>
+#include <stdexcept>
+
+namespace xilight::render {
+namespace {
+
+float light_type_code(scene::LightType type) {
+    switch (type) {
+    case scene::LightType::area: return 0.0f;
+    case scene::LightType::point: return 1.0f;
+    case scene::LightType::spot: return 2.0f;
+    case scene::LightType::directional: return 3.0f;
+    }
+    return 0.0f;
+}
+
+}  // namespace
+
+FrameUniforms make_frame_uniforms(const scene::Scene& scene, const LightView& light_view, const RenderSettings& settings,
+                                  glm::vec3 ambient, float radius) {
+    const scene::Light& light = scene.lights.front();
+    const float aspect = static_cast<float>(settings.size.x) / static_cast<float>(settings.size.y);
+    FrameUniforms u{};
+    u.camera_view_proj = scene::projection_matrix(scene.camera, aspect) * scene::view_matrix(scene.camera);
+    u.light_view = light_view.view;
+    u.light_proj = light_view.proj;
+    u.camera_position = glm::vec4(scene.camera.position, 1.0f);
+    u.light_position = glm::vec4(light.position, light_type_code(light.type));
+    u.light_direction = glm::vec4(glm::normalize(light.direction), 0.0f);
+    u.light_color = glm::vec4(light.color, 0.0f);
+    u.spot_cones = glm::vec4(std::cos(light.outer_cone), std::cos(light.inner_cone), 0.0f, 0.0f);
+    u.ambient = glm::vec4(ambient, 0.0f);
+    u.shadow = glm::vec4(light_view.near, light_view.far, light_view.orthographic ? 1.0f : 0.0f, light_view.texel_size);
+    u.seed = glm::vec4(radius, static_cast<float>(settings.samples), static_cast<float>(settings.shadow_map), 0.0f);
+    if (light.type == scene::LightType::area) {
+        const std::size_t triangles = light.triangles.size() / 3;
+        if (triangles > static_cast<std::size_t>(max_emitter_triangles)) {
+            throw std::runtime_error(scene.source.string() + ": the area light '" + light.name + "' has " +
+                                     std::to_string(triangles) + " triangles; at most " +
+                                     std::to_string(max_emitter_triangles) + " are supported");
+        }
+        u.counts.x = static_cast<int>(triangles);
+        for (std::size_t i = 0; i < light.triangles.size(); ++i) u.emitter[i] = glm::vec4(light.triangles[i], 1.0f);
+    }
+    return u;
+}
+
+}  // namespace xilight::render

@@ -1,0 +1,36 @@
+// The C++ twin of shaders/frame.glsl (std140: every member a vec4 or mat4).
+#pragma once
+
+#include "render/light_view.hpp"
+#include "render/settings.hpp"
+#include "scene/scene.hpp"
+
+#include <glm/glm.hpp>
+
+namespace xilight::render {
+
+inline constexpr int max_emitter_triangles = 16;
+
+struct FrameUniforms {
+    glm::mat4 camera_view_proj;
+    glm::mat4 light_view;
+    glm::mat4 light_proj;
+    glm::vec4 camera_position;
+    glm::vec4 light_position;   // w: light type, see frame.glsl
+    glm::vec4 light_direction;
+    glm::vec4 light_color;
+    glm::vec4 spot_cones;
+    glm::vec4 ambient;
+    glm::vec4 shadow;           // near, far, orthographic, texel size
+    glm::vec4 seed;             // radius, samples, shadow-map size
+    glm::ivec4 counts;          // emitter triangles
+    glm::vec4 emitter[3 * max_emitter_triangles];
+};
+static_assert(sizeof(FrameUniforms) == 3 * 64 + 8 * 16 + 16 + 3 * max_emitter_triangles * 16);
+
+// Everything a frame needs to know, in shader units. `ambient` and `radius`
+// are the resolved values (defaults already applied).
+FrameUniforms make_frame_uniforms(const scene::Scene& scene, const LightView& light_view, const RenderSettings& settings,
+                                  glm::vec3 ambient, float radius);
+
+}  // namespace xilight::render

@@ -1,0 +1,31 @@
+// What to render and how: the technique and its parameters.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <optional>
+#include <string>
+#include <string_view>
+
+namespace xilight::render {
+
+enum class Technique {
+    phong,  // constant ambient, no shadows (thesis Fig. 4.2)
+    hard,   // plus a binary shadow-map test (Fig. 4.3)
+    seed,   // the thesis's hemisphere-sampled shadow factor (eq. 3.15, 3.16)
+};
+
+std::string_view technique_name(Technique technique);
+std::optional<Technique> parse_technique(std::string_view name);
+
+struct RenderSettings {
+    Technique technique = Technique::seed;
+    std::uint32_t samples = 36;          // N, points on the hemisphere
+    std::optional<float> radius;         // r in scene units; default: 5% of the scene's largest extent
+    std::uint32_t shadow_map = 2048;     // texels per side of each shadow map
+    glm::uvec2 size{800, 800};           // image width and height
+    std::optional<glm::vec3> ambient;    // constant ambient irradiance; default: from the scene
+};
+
+}  // namespace xilight::render

@@ -1,0 +1,43 @@
+#version 460
+// Combines the two shadow maps into the texture the forward pass tests.
+// front_faces: depth of the nearest surface facing the light (back faces culled);
+// back_faces: depth of the nearest surface facing away (front faces culled).
+// Output .r: the depth a point may reach and still be lit; .g: thickness.
+//  - both layers, back behind front: a closed occluder; test against the
+//    midpoint between entry and exit (Woo 1992), which needs no depth bias;
+//  - one layer only (open, single-sided geometry such as the Cornell box's
+//    walls, or a surface seen from behind): that surface, with .g = 0 so the
+//    forward pass adds a bias. Taking the nearer of the two keeps single-sided
+//    occluders opaque from both sides: no light leaks through them.
+//  - nothing: lit (+infinity).
+#extension GL_GOOGLE_include_directive : require
+#include "frame.glsl"
+
+layout(local_size_x = 8, local_size_y = 8) in;
+layout(set = 0, binding = 1) uniform sampler2D front_faces;
+layout(set = 0, binding = 2) uniform sampler2D back_faces;
+layout(set = 0, binding = 3, rg32f) uniform writeonly image2D combined;
+
+// Hardware depth (0 near .. 1 far) back to linear depth along the light's axis.
+float linear_depth(float d) {
+    float near = frame.shadow.x, far = frame.shadow.y;
+    if (frame.shadow.z > 0.5) return near + d * (far - near);
+    return near * far / (far - d * (far - near));
+}
+
+void main() {
+    ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+    if (any(greaterThanEqual(texel, imageSize(combined)))) return;
+    float front = texelFetch(front_faces, texel, 0).r;
+    float back = texelFetch(back_faces, texel, 0).r;
+    const float INF = uintBitsToFloat(0x7f800000u);
+    vec2 result = vec2(INF, 0.0);
+    bool has_front = front < 1.0, has_back = back < 1.0;
+    if (has_front && has_back && back > front) {
+        float entry = linear_depth(front), exit = linear_depth(back);
+        result = vec2(0.5 * (entry + exit), exit - entry);
+    } else if (has_front || has_back) {
+        result = vec2(linear_depth(min(has_front ? front : 1.0, has_back ? back : 1.0)), 0.0);
+    }
+    imageStore(combined, texel, vec4(result, 0.0, 0.0));
+}

@@ -1,0 +1,80 @@
+#version 460
+// The forward lighting pass: linear radiance, Lambertian reflection
+// (albedo / pi times irradiance). TECHNIQUE is set when compiling:
+//   0 phong: constant ambient + unshadowed direct light (thesis Fig. 4.2)
+//   1 hard:  plus the binary shadow-map test (Fig. 4.3)
+//   2 seed:  the thesis's model, eq. 3.15 and 3.16: for a point in shadow,
+//            xi = the fraction of N points on a hemisphere of radius r around
+//            it that the shadow map sees lit; xi scales ambient and diffuse.
+#extension GL_GOOGLE_include_directive : require
+#include "frame.glsl"
+#include "irradiance.glsl"
+#if TECHNIQUE != 0
+#include "shadow_test.glsl"
+#endif
+
+layout(constant_id = 0) const bool has_specular = false;  // only scenes with glossy materials pay for it
+
+layout(push_constant) uniform Material {
+    vec4 base_color;  // rgb albedo; a: 1 if double-sided
+    vec4 emission;    // rgb radiance
+    vec4 specular;    // rgb: k_s, a: Phong exponent
+} material;
+
+#if TECHNIQUE == 2
+layout(set = 0, binding = 2, std430) readonly buffer Hemisphere { vec4 directions[]; } hemisphere;
+
+// Duff et al. 2017: an orthonormal basis around n without branches on its axis.
+mat3 tangent_frame(vec3 n) {
+    float s = n.z >= 0.0 ? 1.0 : -1.0;
+    float a = -1.0 / (s + n.z);
+    float b = n.x * n.y * a;
+    return mat3(vec3(1.0 + s * n.x * n.x * a, s * b, -s * n.x), vec3(b, s + n.y * n.y * a, -n.y), n);
+}
+
+// Eq. 3.15: the fraction of hemisphere points around p that are lit.
+float xi(vec3 p, vec3 n) {
+    mat3 frame_n = tangent_frame(n);
+    int count = int(frame.seed.y);
+    float lit = 0.0;
+    for (int i = 0; i < count; ++i) {
+        vec3 s = p + frame.seed.x * (frame_n * hemisphere.directions[i].xyz);
+        lit += visibility(s, 1.0);
+    }
+    return lit / float(count);
+}
+#endif
+
+layout(location = 0) in vec3 world_position;
+layout(location = 1) in vec3 world_normal;
+layout(location = 0) out vec4 radiance;
+
+void main() {
+    vec3 p = world_position;
+    vec3 n = normalize(world_normal);
+    if (!gl_FrontFacing) n = -n;  // only double-sided materials reach here from behind
+    vec3 albedo = material.base_color.rgb;
+    vec3 ambient = albedo / PI * frame.ambient.rgb;   // i_a, eq. 3.13
+    vec3 diffuse = albedo / PI * direct_irradiance(p, n);  // i_d, eq. 3.10
+    vec3 specular = vec3(0.0);
+    if (has_specular) {  // normalised Phong lobe about the light's direction, eq. 3.11
+        vec3 l = light_vector(p);
+        vec3 v = normalize(frame.camera_position.xyz - p);
+        vec3 r = reflect(-l, n);
+        float e = material.specular.a;
+        specular = material.specular.rgb * (e + 2.0) / (2.0 * PI) * pow(max(dot(r, v), 0.0), e) *
+                   direct_irradiance(p, n);
+    }
+    vec3 color;
+#if TECHNIQUE == 0
+    color = ambient + diffuse + specular;
+#else
+    bool lit = diffuse == vec3(0.0) || surface_visibility(p, n) > 0.5;
+#if TECHNIQUE == 1
+    color = lit ? ambient + diffuse + specular : ambient;
+#else
+    color = lit ? ambient + diffuse + specular : xi(p, n) * (ambient + diffuse) + specular;  // eq. 3.16
+#endif
+#endif
+    radiance = vec4(color + material.emission.rgb, 1.0);
+}

@@ -1,0 +1,9 @@
+#version 460
+// Depth-only shadow passes: scene vertices into the light's clip space. The
+// two passes differ only in which faces they cull.
+#extension GL_GOOGLE_include_directive : require
+#include "frame.glsl"
+
+layout(location = 0) in vec3 position;
+
+void main() { gl_Position = frame.light_proj * frame.light_view * vec4(position, 1.0); }

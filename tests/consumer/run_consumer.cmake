@@ -1,0 +1,41 @@
+# cmake -P run_consumer.cmake: install BUILD_DIR into a scratch prefix, then
+# configure, build and run the consumer project against it. Any failing step
+# stops the test with that step's output.
+foreach(var BUILD_DIR PROJECT_DIR WORK_DIR GENERATOR CXX_COMPILER)
+  if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
+    message(FATAL_ERROR "run_consumer.cmake needs -D${var}=...")
+  endif()
+endforeach()
+if("${CONFIG}" STREQUAL "")
+  set(CONFIG Release)
+endif()
+
+set(prefix ${WORK_DIR}/prefix)
+set(build ${WORK_DIR}/build)
+file(REMOVE_RECURSE ${WORK_DIR})  # a stale prefix or cache must not hide a broken package
+
+function(step description)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
+  if(NOT result EQUAL 0)
+    message(FATAL_ERROR "${description} failed (${result}):\n${output}")
+  endif()
+  message(STATUS "${description}: ok")
+  set(step_output "${output}" PARENT_SCOPE)
+endfunction()
+
+step("installing ${BUILD_DIR} into ${prefix}"
+     ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --config ${CONFIG})
+
+set(make_program)
+if(NOT "${MAKE_PROGRAM}" STREQUAL "")
+  set(make_program -DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM})
+endif()
+step("configuring the consumer project"
+     ${CMAKE_COMMAND} -S ${PROJECT_DIR} -B ${build} -G ${GENERATOR} ${make_program}
+     -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=${CONFIG} -DCMAKE_PREFIX_PATH=${prefix})
+step("building the consumer project" ${CMAKE_COMMAND} --build ${build} --config ${CONFIG})
+
+# Single-config generators put the binary in the build folder, multi-config ones in a folder per config.
+find_program(consumer NAMES consumer PATHS ${build} ${build}/${CONFIG} NO_DEFAULT_PATH REQUIRED)
+step("running the consumer" ${consumer})
+message("${step_output}")

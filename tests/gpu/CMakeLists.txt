@@ -1,0 +1,32 @@
+# GPU tests of the render graph: real graphs on a Vulkan 1.3 device (Mesa
+# lavapipe without a GPU) under validation and synchronization validation.
+# They skip themselves when no device can be created. Labels: unit, gpu.
+
+# Test shaders, compiled to SPIR-V C headers: shaders/NAME.STAGE becomes
+# test_spirv/NAME.STAGE.h defining `const uint32_t NAME_STAGE[]`.
+set(gpu_test_shaders
+  add_coords.comp combine.comp fill.comp forward.frag fullscreen.vert image_to_buffer.comp step.comp)
+set(gpu_test_shader_headers)
+foreach(shader IN LISTS gpu_test_shaders)
+  string(REPLACE "." "_" symbol ${shader})
+  set(source ${CMAKE_CURRENT_SOURCE_DIR}/shaders/${shader})
+  set(header ${CMAKE_CURRENT_BINARY_DIR}/test_spirv/${shader}.h)
+  add_custom_command(
+    OUTPUT ${header}
+    COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/test_spirv
+    COMMAND ${GLSLANG_VALIDATOR} -V --target-env vulkan1.3 --vn ${symbol} -o ${header} ${source}
+    DEPENDS ${source}
+    COMMENT "Compiling test shader ${shader} to SPIR-V"
+    VERBATIM)
+  list(APPEND gpu_test_shader_headers ${header})
+endforeach()
+
+xilight_add_unit_test(test_graph_gpu
+  SOURCES support.cpp test_clear_compute.cpp test_imported_image.cpp test_aliasing.cpp test_shadow_frame.cpp
+          ${gpu_test_shader_headers}
+  LIBS xilight::gpu)
+target_include_directories(test_graph_gpu PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+
+# Every test discovered in this directory also gets the label "gpu"
+# (`ctest -L gpu`, or `-LE gpu` to leave them out).
+set_property(DIRECTORY APPEND PROPERTY LABELS gpu)

@@ -1,0 +1,68 @@
+// A graphics pass clears a transient image, a compute pass reads it and
+// writes a transient buffer, a transfer pass copies that into a host buffer.
+#include "support.hpp"
+
+#include "xilight/graph/graph.hpp"
+
+#include <cstdint>
+
+#include "test_spirv/image_to_buffer.comp.h"
+
+namespace xilight::gpu_tests {
+namespace {
+
+using namespace xilight::graph;
+
+constexpr VkExtent2D extent{8, 8};
+constexpr std::uint32_t texels = extent.width * extent.height;
+constexpr float clear[4] = {0.25f, 0.5f, 0.75f, 1.0f};
+
+TEST_F(GraphGpuTest, ClearThenComputeThenCopyToTheHost) {
+    const VkDeviceSize bytes = texels * 4 * sizeof(float);
+    gpu::Buffer host = readback_buffer(context(), bytes, "readback");
+    const Pipeline to_buffer = compute_pipeline(
+        device(), image_to_buffer_comp,
+        {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER});
+    Descriptors descriptors(device());
+    const VkDescriptorSet set = descriptors.allocate(to_buffer);
+
+    Graph g;
+    ImageHandle colour = g.create_image({"cleared", VK_FORMAT_R32G32B32A32_SFLOAT, extent});
+    BufferHandle values = g.create_buffer({"values", bytes});
+    BufferHandle readback = g.import_buffer(
+        {.desc = {"readback", bytes}, .buffer = host.handle(), .final = state_after(Usage::host_read)});
+    g.add_pass("clear", PassKind::graphics, [&](PassBuilder& b) {
+        colour = b.color_attachment(colour, AttachmentOps::clear_color(clear[0], clear[1], clear[2], clear[3]));
+    }, [](const PassContext&) {});  // the load op does the work
+    g.add_pass("image_to_buffer", PassKind::compute, [&](PassBuilder& b) {
+        b.read(colour, Usage::sampled_compute);
+        values = b.write(values, Usage::storage_write_compute);
+    }, [&](const PassContext& pass) {
+        bind(pass.cmd, to_buffer, set);
+        dispatch_over(pass.cmd, extent);
+    });
+    g.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
+        b.read(values, Usage::transfer_src);
+        readback = b.write(readback, Usage::transfer_dst);
+    }, [&](const PassContext& pass) {
+        const VkBufferCopy region{0, 0, bytes};
+        vkCmdCopyBuffer(pass.cmd, pass.buffer(values), pass.buffer(readback), 1, &region);
+    });
+
+    ExecutableGraph executable(graph_device(), std::move(g));
+    descriptors.sampled(set, 0, executable.view(colour));
+    descriptors.storage_buffer(set, 1, executable.buffer(values));
+    context().submit_and_wait([&](VkCommandBuffer cmd) { executable.record(cmd); });
+
+    ASSERT_EQ(executable.plan().passes.size(), 3u);
+    const std::vector<float> result = floats(host);
+    for (std::uint32_t i = 0; i < texels; ++i) {
+        EXPECT_EQ(result[4 * i + 0], clear[0]) << "texel " << i;
+        EXPECT_EQ(result[4 * i + 1], clear[1]) << "texel " << i;
+        EXPECT_EQ(result[4 * i + 2], clear[2]) << "texel " << i;
+        EXPECT_EQ(result[4 * i + 3], clear[3] + static_cast<float>(i)) << "texel " << i;
+    }
+}
+
+}  // namespace
+}  // namespace xilight::gpu_tests

@@ -1,0 +1,140 @@
+// View/projection conventions, and the Cornell box camera of the thesis's
+// Table 4.1 checked against the analytic pinhole projection.
+#include "scene/camera.hpp"
+#include "scene_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace xilight::scene {
+namespace {
+
+Camera camera_at_origin_looking_down_minus_z() {
+    Camera camera;
+    camera.position = glm::vec3(0.0f);
+    camera.forward = glm::vec3(0.0f, 0.0f, -1.0f);
+    camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
+    camera.yfov = glm::radians(60.0f);
+    camera.znear = 0.5f;
+    camera.zfar = 100.0f;
+    return camera;
+}
+
+TEST(CameraProjection, ViewAxisLandsOnImageCentre) {
+    const glm::vec2 pixel = project_to_pixel(camera_at_origin_looking_down_minus_z(), {640, 480}, {0.0f, 0.0f, -7.0f});
+    EXPECT_NEAR(pixel.x, 320.0f, 1e-3f);
+    EXPECT_NEAR(pixel.y, 240.0f, 1e-3f);
+}
+
+TEST(CameraProjection, UpIsTheTopRowAndRightIsTheRightColumn) {
+    const Camera camera = camera_at_origin_looking_down_minus_z();
+    const glm::vec2 above = project_to_pixel(camera, {640, 480}, {0.0f, 1.0f, -5.0f});
+    const glm::vec2 right = project_to_pixel(camera, {640, 480}, {1.0f, 0.0f, -5.0f});
+    EXPECT_LT(above.y, 240.0f);
+    EXPECT_NEAR(above.x, 320.0f, 1e-3f);
+    EXPECT_GT(right.x, 320.0f);
+    EXPECT_NEAR(right.y, 240.0f, 1e-3f);
+}
+
+TEST(CameraProjection, TopOfTheFieldOfViewIsRowZero) {
+    const Camera camera = camera_at_origin_looking_down_minus_z();
+    const float depth = 5.0f;
+    const glm::vec2 top = project_to_pixel(camera, {640, 480}, {0.0f, depth * std::tan(0.5f * camera.yfov), -depth});
+    EXPECT_NEAR(top.y, 0.0f, 1e-3f);
+}
+
+TEST(CameraProjection, DepthIsZeroAtNearAndOneAtFar) {
+    const Camera camera = camera_at_origin_looking_down_minus_z();
+    const glm::mat4 clip_from_world = projection_matrix(camera, 1.0f) * view_matrix(camera);
+    const glm::vec4 near_point = clip_from_world * glm::vec4(0.0f, 0.0f, -camera.znear, 1.0f);
+    const glm::vec4 far_point = clip_from_world * glm::vec4(0.0f, 0.0f, -camera.zfar, 1.0f);
+    EXPECT_NEAR(near_point.z / near_point.w, 0.0f, 1e-6f);
+    EXPECT_NEAR(far_point.z / far_point.w, 1.0f, 1e-6f);
+}
+
+TEST(CameraProjection, ViewMatrixMovesTheCameraToTheOrigin) {
+    Camera camera = camera_at_origin_looking_down_minus_z();
+    camera.position = glm::vec3(3.0f, -2.0f, 8.0f);
+    const glm::vec4 eye = view_matrix(camera) * glm::vec4(camera.position, 1.0f);
+    EXPECT_NEAR(glm::length(glm::vec3(eye)), 0.0f, 1e-5f);
+}
+
+// Table 4.1: pinhole at (278, 273, -800) looking along +z, focal length
+// 0.035 m, film 0.025 m over 800 pixels. Looking along +z with +y up, +x is to
+// the left of the image, so x_pixel falls as world x grows.
+glm::dvec2 table_4_1_pixel(glm::dvec3 world) {
+    const double focal_in_pixels = 0.035 / 0.025 * 800.0;
+    const double depth = world.z - (-800.0);
+    return {400.0 - (world.x - 278.0) / depth * focal_in_pixels, 400.0 - (world.y - 273.0) / depth * focal_in_pixels};
+}
+
+class CornellBoxCamera : public ::testing::Test {
+protected:
+    static void SetUpTestSuite() { scene_ = new Scene(load_gltf(test::source_dir() / "scenes/cornell_box.gltf")); }
+    static void TearDownTestSuite() {
+        delete scene_;
+        scene_ = nullptr;
+    }
+    static const Scene& scene() { return *scene_; }
+
+private:
+    static inline Scene* scene_ = nullptr;
+};
+
+TEST_F(CornellBoxCamera, BackWallCornersProjectToTheAnalyticPixels) {
+    const glm::dvec3 corners[] = {{549.6, 0, 559.2}, {0, 0, 559.2}, {0, 548.8, 559.2}, {556, 548.8, 559.2}};
+    for (const glm::dvec3& corner : corners) {
+        const glm::vec2 pixel = project_to_pixel(scene().camera, {800, 800}, glm::vec3(corner));
+        const glm::dvec2 expected = table_4_1_pixel(corner);
+        EXPECT_NEAR(pixel.x, expected.x, 0.01) << corner.x << " " << corner.y << " " << corner.z;
+        EXPECT_NEAR(pixel.y, expected.y, 0.01) << corner.x << " " << corner.y << " " << corner.z;
+    }
+}
+
+TEST_F(CornellBoxCamera, MatchesTable41) {
+    const Camera& camera = scene().camera;
+    EXPECT_FALSE(camera.is_default);
+    EXPECT_EQ(camera.position, glm::vec3(278.0f, 273.0f, -800.0f));
+    EXPECT_NEAR(glm::distance(camera.forward, glm::vec3(0, 0, 1)), 0.0f, 1e-6f);
+    EXPECT_NEAR(glm::distance(camera.up, glm::vec3(0, 1, 0)), 0.0f, 1e-6f);
+    EXPECT_NEAR(camera.yfov, 2.0 * std::atan(0.0125 / 0.035), 1e-7);
+    EXPECT_NEAR(glm::degrees(camera.yfov), 39.31f, 0.01f);
+    EXPECT_EQ(camera.znear, 10.0f);
+    EXPECT_EQ(camera.zfar, 3000.0f);
+}
+
+std::uint32_t material_named(const Scene& scene, const std::string& name) {
+    for (std::uint32_t m = 0; m < scene.materials.size(); ++m) {
+        if (scene.materials[m].name == name) return m;
+    }
+    ADD_FAILURE() << "no material " << name;
+    return 0;
+}
+
+// Every vertex of the walls of `material` lands on one side of the image's centre column.
+void expect_walls_project_to(const Scene& scene, const std::string& material, bool left_half) {
+    const std::uint32_t wanted = material_named(scene, material);
+    int vertices = 0;
+    for (const Primitive& primitive : scene.primitives) {
+        if (primitive.material != wanted) continue;
+        for (const Vertex& vertex : primitive.vertices) {
+            const float x = project_to_pixel(scene.camera, {800, 800}, vertex.position).x;
+            if (left_half) {
+                EXPECT_LT(x, 400.0f) << material;
+            } else {
+                EXPECT_GT(x, 400.0f) << material;
+            }
+            ++vertices;
+        }
+    }
+    EXPECT_GT(vertices, 0) << material;
+}
+
+TEST_F(CornellBoxCamera, RedWallIsOnTheLeftAndGreenWallOnTheRight) {
+    expect_walls_project_to(scene(), "red", true);
+    expect_walls_project_to(scene(), "green", false);
+}
+
+}  // namespace
+}  // namespace xilight::scene

@@ -1,0 +1,161 @@
+// load_gltf on broken files: each throws one SceneError line naming the file
+// and the problem.
+#include "gltf_builder.hpp"
+#include "scene_test_support.hpp"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+
+namespace xilight::scene {
+namespace {
+
+using test::expect_scene_error;
+using test::GltfBuilder;
+
+// One triangle on one node: the file every test below breaks in one place.
+GltfBuilder triangle_scene() {
+    GltfBuilder builder;
+    builder.add_node({{"name", "triangle"}, {"mesh", builder.add_triangle_mesh()}});
+    return builder;
+}
+
+std::filesystem::path written(const GltfBuilder& builder) {
+    return builder.write_gltf(test::fresh_test_directory() / "broken.gltf");
+}
+
+void write_bytes(const std::filesystem::path& file, const std::vector<unsigned char>& bytes) {
+    std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
+}
+
+TEST(LoaderErrors, MissingFile) {
+    expect_scene_error(test::fresh_test_directory() / "does_not_exist.gltf", {"cannot open file", "no such file"});
+}
+
+TEST(LoaderErrors, TruncatedJson) { expect_scene_error(test::data_file("truncated.gltf"), {"parse error"}); }
+
+TEST(LoaderErrors, GlbCutShortOfItsDeclaredLength) {
+    auto bytes = triangle_scene().glb_bytes();
+    bytes.resize(bytes.size() - 16);
+    const auto file = test::fresh_test_directory() / "cut.glb";
+    write_bytes(file, bytes);
+    expect_scene_error(file, {"truncated .glb", "the header declares"});
+}
+
+TEST(LoaderErrors, GlbBinaryChunkLongerThanTheFile) {
+    auto bytes = triangle_scene().glb_bytes();
+    const std::uint32_t json_length = std::uint32_t(bytes[12]) | std::uint32_t(bytes[13]) << 8 |
+                                      std::uint32_t(bytes[14]) << 16 | std::uint32_t(bytes[15]) << 24;
+    bytes[20 + json_length] += 64;  // the BIN chunk's length field, least significant byte
+    const auto file = test::fresh_test_directory() / "long_chunk.glb";
+    write_bytes(file, bytes);
+    expect_scene_error(file, {"truncated .glb", "BIN chunk declares"});
+}
+
+TEST(LoaderErrors, AccessorReadsPastItsBufferView) {
+    GltfBuilder builder = triangle_scene();
+    builder.json["accessors"][0]["count"] = 4;
+    expect_scene_error(written(builder), {"accessor 0 (POSITION of mesh 0 primitive 0)", "reads past the end of buffer view 0"});
+}
+
+TEST(LoaderErrors, AbsurdAccessorCountFailsWithoutAllocating) {
+    GltfBuilder builder = triangle_scene();
+    builder.json["accessors"][0]["count"] = std::uint64_t(1) << 60;
+    expect_scene_error(written(builder), {"accessor 0", "reads past the end of buffer view 0"});
+}
+
+TEST(LoaderErrors, BufferViewPastItsBuffer) {
+    GltfBuilder builder = triangle_scene();
+    builder.json["bufferViews"][1]["byteLength"] = 4096;
+    expect_scene_error(written(builder), {"buffer view 1", "extends past the end of buffer 0"});
+}
+
+TEST(LoaderErrors, IndexOutOfRange) {
+    GltfBuilder builder;
+    const int positions = builder.add_vec3({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    builder.add_node({{"mesh", builder.add_mesh(positions, -1, builder.add_indices({0, 1, 3}, test::gl_unsigned_short))}});
+    expect_scene_error(written(builder), {"index 3 at element 2 of accessor 1", "out of range", "3 vertices"});
+}
+
+TEST(LoaderErrors, PositionWithTheWrongAccessorType) {
+    GltfBuilder builder;
+    const int flat = builder.add_vec2({{0, 0}, {1, 0}, {0, 1}});
+    builder.add_node({{"mesh", builder.add_mesh(flat)}});
+    expect_scene_error(written(builder), {"accessor 0 (POSITION of mesh 0 primitive 0)", "has type VEC2, expected VEC3"});
+}
+
+TEST(LoaderErrors, PositionWithTheWrongComponentType) {
+    GltfBuilder builder = triangle_scene();
+    builder.json["accessors"][0]["componentType"] = test::gl_unsigned_byte;
+    expect_scene_error(written(builder), {"accessor 0", "component type unsigned byte (5121), expected float (5126)"});
+}
+
+TEST(LoaderErrors, SparseAccessor) {
+    GltfBuilder builder = triangle_scene();
+    builder.json["accessors"][0]["sparse"] = {{"count", 1},
+                                              {"indices", {{"bufferView", 2}, {"componentType", test::gl_unsigned_short}}},
+                                              {"values", {{"bufferView", 1}}}};
+    expect_scene_error(written(builder), {"accessor 0", "sparse accessors are not supported"});
+}
+
+TEST(LoaderErrors, MissingBufferFile) { expect_scene_error(test::data_file("missing_buffer.gltf"), {"missing.bin"}); }
+
+TEST(LoaderErrors, RecursiveNodeHierarchy) {
+    expect_scene_error(test::data_file("recursive_nodes.gltf"), {"node 1 'loop' is its own ancestor"});
+}
+
+TEST(LoaderErrors, NodeWithTwoParents) {
+    GltfBuilder builder = triangle_scene();
+    builder.add_node({{"children", {0}}});
+    expect_scene_error(written(builder), {"node 0 'triangle' is reached twice"});
+}
+
+TEST(LoaderErrors, HierarchyDeeperThanTheCap) {
+    GltfBuilder builder = triangle_scene();
+    int parent = 0;
+    for (int level = 0; level < 300; ++level) parent = builder.add_child_node(parent, nlohmann::json::object());
+    expect_scene_error(written(builder), {"the node hierarchy is deeper than 256 levels"});
+}
+
+TEST(LoaderErrors, NoTriangles) { expect_scene_error(test::data_file("no_triangles.gltf"), {"no triangles"}); }
+
+TEST(LoaderErrors, OnlyDegenerateTriangles) {
+    GltfBuilder builder;
+    builder.add_node({{"mesh", builder.add_mesh(builder.add_vec3({{0, 0, 0}, {1, 1, 1}, {2, 2, 2}}))}});
+    expect_scene_error(written(builder), {"no triangles (all 1 were degenerate)"});
+}
+
+TEST(LoaderErrors, MeshIndexOutOfRange) {
+    GltfBuilder builder = triangle_scene();
+    builder.json["nodes"][0]["mesh"] = 7;
+    expect_scene_error(written(builder), {"node 0 'triangle' refers to mesh 7, but the file has 1 meshes"});
+}
+
+TEST(LoaderErrors, MaterialIndexOutOfRange) {
+    GltfBuilder builder = triangle_scene();
+    builder.json["meshes"][0]["primitives"][0]["material"] = 2;
+    expect_scene_error(written(builder), {"mesh 0 primitive 0 refers to material 2, but the file has 0 materials"});
+}
+
+TEST(LoaderErrors, MalformedNodeMatrix) {
+    GltfBuilder builder = triangle_scene();
+    builder.json["nodes"][0]["matrix"] = {1, 0, 0, 1};
+    expect_scene_error(written(builder), {"node 0 'triangle' has a matrix of 4 numbers, expected 16"});
+}
+
+TEST(LoaderErrors, UnsupportedRequiredExtension) {
+    GltfBuilder builder = triangle_scene();
+    builder.json["extensionsUsed"] = {"KHR_draco_mesh_compression"};
+    builder.json["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+    expect_scene_error(written(builder), {"requires the glTF extension KHR_draco_mesh_compression, which is not supported"});
+}
+
+TEST(LoaderErrors, IndexCountNotAMultipleOfThree) {
+    GltfBuilder builder;
+    const int positions = builder.add_vec3({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}});
+    builder.add_node({{"mesh", builder.add_mesh(positions, -1, builder.add_indices({0, 1, 2, 0}, test::gl_unsigned_byte))}});
+    expect_scene_error(written(builder), {"mesh 0 primitive 0 has 4 indices, not a multiple of 3"});
+}
+
+}  // namespace
+}  // namespace xilight::scene
