@@ -1,5 +1,6 @@
 // A graphics pass clears a transient image, a compute pass reads it and
-// writes a transient buffer, a transfer pass copies that into a host buffer.
+// writes a transient buffer, a transfer pass copies that into a host buffer;
+// and a transient image that only transfers touch.
 #include "support.hpp"
 
 #include "xilight/graph/graph.hpp"
@@ -62,6 +63,36 @@ TEST_F(GraphGpuTest, ClearThenComputeThenCopyToTheHost) {
         EXPECT_EQ(result[4 * i + 2], clear[2]) << "texel " << i;
         EXPECT_EQ(result[4 * i + 3], clear[3] + static_cast<float>(i)) << "texel " << i;
     }
+}
+
+// Such an image gets no view: a view of an image without a shader or
+// attachment usage is invalid (VUID-VkImageViewCreateInfo-image-04441).
+TEST_F(GraphGpuTest, TransientImageTouchedOnlyByTransfers) {
+    const VkDeviceSize bytes = texels * 4 * sizeof(float);
+    gpu::Buffer host = readback_buffer(context(), bytes, "readback");
+    Graph g;
+    ImageHandle staging = g.create_image({"staging", VK_FORMAT_R32G32B32A32_SFLOAT, extent});
+    BufferHandle readback = g.import_buffer(
+        {.desc = {"readback", bytes}, .buffer = host.handle(), .final = state_after(Usage::host_read)});
+    g.add_pass("clear", PassKind::transfer, [&](PassBuilder& b) {
+        staging = b.write(staging, Usage::transfer_dst);
+    }, [&](const PassContext& pass) {
+        const VkClearColorValue colour{{clear[0], clear[1], clear[2], clear[3]}};
+        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vkCmdClearColorImage(pass.cmd, pass.image(staging), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &colour, 1, &range);
+    });
+    g.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
+        b.read(staging, Usage::transfer_src);
+        readback = b.write(readback, Usage::transfer_dst);
+    }, [&](const PassContext& pass) {
+        copy_image_to_buffer(pass.cmd, pass.image(staging), extent, pass.buffer(readback));
+    });
+
+    ExecutableGraph executable(graph_device(), std::move(g));
+    EXPECT_EQ(executable.view(staging), VK_NULL_HANDLE);
+    context().submit_and_wait([&](VkCommandBuffer cmd) { executable.record(cmd); });
+    const std::vector<float> result = floats(host);
+    for (std::uint32_t i = 0; i < 4 * texels; ++i) EXPECT_EQ(result[i], clear[i % 4]) << "float " << i;
 }
 
 }  // namespace

@@ -1,5 +1,6 @@
 #include "xilight/graph/debug.hpp"
 
+#include <set>
 #include <sstream>
 #include <utility>
 
@@ -127,10 +128,20 @@ std::string to_dot(const Graph& graph, const CompiledPlan& plan) {
             << (position[p] < 0 ? "gray85" : "lightblue") << "\", label=\"" << escape(pass.name)
             << (position[p] < 0 ? "\\n(culled)" : "\\n#" + std::to_string(position[p])) << "\"];\n";
     }
-    // Resource versions, named r<resource>v<version>.
+    // Resource versions, named r<resource>v<version>; a transient's initial
+    // contents appear only if some pass reads them.
+    std::set<std::pair<std::uint32_t, std::uint32_t>> shown;
+    for (const PassDecl& pass : graph.passes()) {
+        for (const Use& use : pass.uses) {
+            if (use.reads_previous()) shown.insert({use.resource, use.version});
+            if (use.produces != invalid_index) shown.insert({use.resource, use.produces});
+        }
+    }
     for (std::uint32_t r = 0; r < graph.resources().size(); ++r) {
         const ResourceDecl& res = graph.resources()[r];
+        if (res.imported) shown.insert({r, 0});
         for (std::uint32_t v = 0; v < res.versions; ++v) {
+            if (!shown.count({r, v})) continue;
             out << "  r" << r << "v" << v << " [shape=ellipse, label=\"" << escape(res.name()) << " v" << v
                 << (res.imported ? "\\n(imported)" : "") << (res.exported ? "\\n(exported)" : "") << "\"];\n";
         }

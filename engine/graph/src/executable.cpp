@@ -43,6 +43,11 @@ VkBufferCreateInfo buffer_info(const BufferDesc& desc, VkBufferUsageFlags usage)
             .sharingMode = VK_SHARING_MODE_EXCLUSIVE};
 }
 
+// Usages that need (and allow) an image view; transfers work on the image itself.
+constexpr VkImageUsageFlags view_usages = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
+                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
+                                          VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
+
 // Asks the device what a transient will need, before creating it (Vulkan 1.3).
 MemoryOracle device_oracle(VkDevice device) {
     return [device](const ResourceDecl& res, VkImageUsageFlags image_usage, VkBufferUsageFlags buffer_usage) {
@@ -149,6 +154,8 @@ void ExecutableGraph::create_transients() {
             const VkImageCreateInfo iinfo = image_info(res.image, plan.image_usage);
             check(vkCreateImage(device_.device, &iinfo, nullptr, &images_[r]), what.c_str());
             check(vkBindImageMemory(device_.device, images_[r], memory, 0), what.c_str());
+            // An image only transfers touch cannot have a view (VUID-VkImageViewCreateInfo-image-04441).
+            if ((plan.image_usage & view_usages) == 0) continue;
             // Views of depth images see the depth aspect only, which is what sampling wants.
             const VkImageAspectFlags aspect =
                 is_depth_format(res.image.format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;

@@ -42,7 +42,18 @@ int main() {
     const CompiledPlan plan = build_and_compile(graph);
     const std::string text = barrier_plan_text(graph, plan);
     std::cout << text;
-    const std::string expected = "";
+    const std::string expected =
+        "pass 'draw' (graphics)\n"
+        "  image 'scene' UNDEFINED -> ATTACHMENT_OPTIMAL | src FRAGMENT_SHADER NONE"
+        " | dst COLOR_ATTACHMENT_OUTPUT COLOR_ATTACHMENT_READ|COLOR_ATTACHMENT_WRITE\n"
+        "pass 'tonemap' (graphics)\n"
+        "  image 'scene' ATTACHMENT_OPTIMAL -> READ_ONLY_OPTIMAL | src COLOR_ATTACHMENT_OUTPUT COLOR_ATTACHMENT_WRITE"
+        " | dst FRAGMENT_SHADER SHADER_SAMPLED_READ\n"
+        "  image 'swapchain' UNDEFINED -> ATTACHMENT_OPTIMAL | src COLOR_ATTACHMENT_OUTPUT NONE"
+        " | dst COLOR_ATTACHMENT_OUTPUT COLOR_ATTACHMENT_READ|COLOR_ATTACHMENT_WRITE\n"
+        "after the graph\n"
+        "  image 'swapchain' ATTACHMENT_OPTIMAL -> PRESENT_SRC | src COLOR_ATTACHMENT_OUTPUT COLOR_ATTACHMENT_WRITE"
+        " | dst NONE NONE\n";
     if (text != expected) {
         std::cerr << "consumer: the barrier plan differs from the documented one:\n" << expected;
         return 1;

@@ -1,7 +1,7 @@
 # Unit tests of xilight::scene: the glTF loader, the camera matrices and the
 # committed Cornell box file.
 find_package(nlohmann_json CONFIG REQUIRED)
-find_package(Python3 COMPONENTS Interpreter)
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
 
 get_filename_component(xilight_source_dir "${CMAKE_CURRENT_LIST_DIR}/../../.." ABSOLUTE)
 
@@ -18,10 +18,6 @@ xilight_add_unit_test(test_scene
 # Tests read scenes/cornell_box.gltf and tests/data/gltf/ from the source tree.
 target_compile_definitions(test_scene PRIVATE XILIGHT_SOURCE_DIR="${xilight_source_dir}")
 
-if(Python3_Interpreter_FOUND)
-  add_test(NAME cornell_box_gltf_is_up_to_date
-           COMMAND "${Python3_EXECUTABLE}" "${xilight_source_dir}/scripts/make_cornell_box.py" --check)
-  set_tests_properties(cornell_box_gltf_is_up_to_date PROPERTIES LABELS unit)
-else()
-  message(WARNING "Python 3 not found: the cornell_box_gltf_is_up_to_date test is not registered")
-endif()
+add_test(NAME cornell_box_gltf_is_up_to_date
+         COMMAND "${Python3_EXECUTABLE}" "${xilight_source_dir}/scripts/make_cornell_box.py" --check)
+set_tests_properties(cornell_box_gltf_is_up_to_date PROPERTIES LABELS unit)

@@ -1,0 +1,3 @@
+# The command line: exit codes, error messages, atomic outputs.
+add_test(NAME cli COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_cli.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli PROPERTIES LABELS cli)
