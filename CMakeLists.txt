@@ -8,10 +8,16 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(XILIGHT_BUILD_RENDERER "Build the renderer binary (needs GLM, tinygltf, OpenImageIO, CLI11, glslang)" ON)
 option(XILIGHT_BUILD_TESTS "Build the tests" ON)
+option(XILIGHT_BUILD_BENCHMARKS "Build the render-graph benchmark bench_graph (needs XILIGHT_BUILD_RENDERER)" ON)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # Designated initializers leave the rest of a Vulkan struct zeroed on purpose.
   add_compile_options(-Wall -Wextra -Wpedantic -Wno-missing-field-initializers)
+endif()
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_LESS 13)
+  # GCC 12 at -O2 misreports std::string code inside libstdc++: concatenation
+  # (GCC bug 105329) and string members of designated-initializer temporaries.
+  add_compile_options(-Wno-restrict -Wno-maybe-uninitialized)
 endif()
 
 include(GNUInstallDirs)
@@ -41,6 +47,9 @@ endif()
 if(XILIGHT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(XILIGHT_BUILD_BENCHMARKS)
+  add_subdirectory(tests/bench)  # benchmarks write numbers; they are not tests
 endif()
 
 add_subdirectory(cmake)

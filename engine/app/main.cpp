@@ -1,4 +1,5 @@
 // xilight: the standalone renderer. Subcommands live in their own files.
+#include "app/devices_command.hpp"
 #include "app/exit_codes.hpp"
 #include "app/render_command.hpp"
 
@@ -9,6 +10,8 @@ int main(int argc, char** argv) {
     app.require_subcommand(1);
     xilight::app::RenderOptions render_options;
     CLI::App* render = xilight::app::add_render_command(app, render_options);
+    xilight::app::DevicesOptions devices_options;
+    CLI::App* devices = xilight::app::add_devices_command(app, devices_options);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -18,5 +21,6 @@ int main(int argc, char** argv) {
         return xilight::app::exit_usage;
     }
     if (render->parsed()) return xilight::app::run_render(render_options);
+    if (devices->parsed()) return xilight::app::run_devices(devices_options);
     return xilight::app::exit_usage;
 }

@@ -23,7 +23,9 @@ target_include_directories(xilight_graph PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(xilight_graph PUBLIC Vulkan::Vulkan)
 
+# Install component "graph": `cmake --install <build> --component graph`
+# installs the library without the renderer.
 install(TARGETS xilight_graph EXPORT xilightGraphTargets
-        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
-        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
-install(DIRECTORY include/xilight DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+        ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT graph
+        LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR} COMPONENT graph)
+install(DIRECTORY include/xilight DESTINATION ${CMAKE_INSTALL_INCLUDEDIR} COMPONENT graph)

@@ -1,5 +1,6 @@
-# Image files: writing renders (PNG, EXR) with OpenImageIO, atomically.
-add_library(xilight_image STATIC atomic_file.cpp image_io.cpp)
+# Image files: writing renders (PNG, EXR) with OpenImageIO, atomically, and
+# comparing images (xilight diff).
+add_library(xilight_image STATIC atomic_file.cpp diff.cpp image_io.cpp)
 add_library(xilight::image ALIAS xilight_image)
 target_include_directories(xilight_image PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(xilight_image PUBLIC glm::glm PRIVATE PkgConfig::OpenImageIO)

@@ -40,7 +40,6 @@ void write_image(const std::filesystem::path& file, glm::uvec2 size, const std::
         ok = out->open(temp, spec) && out->write_image(OIIO::TypeDesc::FLOAT, rgb.data());
     } else {
         OIIO::ImageSpec spec(static_cast<int>(size.x), static_cast<int>(size.y), 3, OIIO::TypeDesc::UINT8);
-        spec.attribute("oiio:ColorSpace", "sRGB");
         std::vector<std::uint8_t> rgb(pixels * 3);
         for (std::size_t i = 0; i < pixels; ++i)
             for (int c = 0; c < 3; ++c)

@@ -1,12 +1,14 @@
-# The installed package works for a project outside this tree: install this
-# build into a scratch prefix, then configure, build and run
-# tests/consumer/project against it with find_package(xilight CONFIG ...).
+# The installed package works for a project outside this tree: install the
+# "graph" component of this build into a scratch prefix, then configure,
+# build and run tests/consumer/project against it with
+# find_package(xilight CONFIG REQUIRED COMPONENTS graph).
 add_test(NAME package_consumer
   COMMAND ${CMAKE_COMMAND}
           -DBUILD_DIR=${CMAKE_BINARY_DIR}
+          -DCOMPONENT=graph
           -DPROJECT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/project
           -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
-          -DGENERATOR=${CMAKE_GENERATOR}
+          "-DGENERATOR=${CMAKE_GENERATOR}"
           -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
           -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
           -DCONFIG=$<CONFIG>

@@ -1,7 +1,7 @@
-# cmake -P run_consumer.cmake: install BUILD_DIR into a scratch prefix, then
-# configure, build and run the consumer project against it. Any failing step
-# stops the test with that step's output.
-foreach(var BUILD_DIR PROJECT_DIR WORK_DIR GENERATOR CXX_COMPILER)
+# cmake -P run_consumer.cmake: install the install component COMPONENT of
+# BUILD_DIR into a scratch prefix, then configure, build and run the consumer
+# project against it. Any failing step stops the test with that step's output.
+foreach(var BUILD_DIR COMPONENT PROJECT_DIR WORK_DIR GENERATOR CXX_COMPILER)
   if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
     message(FATAL_ERROR "run_consumer.cmake needs -D${var}=...")
   endif()
@@ -23,8 +23,9 @@ function(step description)
   set(step_output "${output}" PARENT_SCOPE)
 endfunction()
 
-step("installing ${BUILD_DIR} into ${prefix}"
-     ${CMAKE_COMMAND} --install ${BUILD_DIR} --prefix ${prefix} --config ${CONFIG})
+# Only the component: the package must not need anything else installed.
+step("installing component '${COMPONENT}' of ${BUILD_DIR} into ${prefix}"
+     ${CMAKE_COMMAND} --install ${BUILD_DIR} --component ${COMPONENT} --prefix ${prefix} --config ${CONFIG})
 
 set(make_program)
 if(NOT "${MAKE_PROGRAM}" STREQUAL "")

@@ -5,7 +5,7 @@
 #include <cstdint>
 #include <cstring>
 #include <iostream>
-#include <stdexcept>
+#include <exception>
 
 // The generated headers use uint32_t without including anything.
 #include "test_spirv/fullscreen.vert.h"
@@ -156,8 +156,8 @@ void bind(VkCommandBuffer cmd, const Pipeline& pipeline, VkDescriptorSet set, co
     vkCmdBindPipeline(cmd, pipeline.bind_point, pipeline.pipeline.get());
     if (set) vkCmdBindDescriptorSets(cmd, pipeline.bind_point, pipeline.layout.get(), 0, 1, &set, 0, nullptr);
     const bool graphics = pipeline.bind_point == VK_PIPELINE_BIND_POINT_GRAPHICS;
-    vkCmdPushConstants(cmd, pipeline.layout.get(), graphics ? graphics_stages : VkShaderStageFlags{VK_SHADER_STAGE_COMPUTE_BIT}, 0,
-                       sizeof(Params), &params);
+    const VkShaderStageFlags push_stages = graphics ? graphics_stages : VkShaderStageFlags{VK_SHADER_STAGE_COMPUTE_BIT};
+    vkCmdPushConstants(cmd, pipeline.layout.get(), push_stages, 0, sizeof(Params), &params);
     if (!graphics) return;
     const VkViewport viewport{0.0f, 0.0f, static_cast<float>(extent.width), static_cast<float>(extent.height),
                               0.0f, 1.0f};
@@ -337,6 +337,18 @@ gpu::Buffer readback_buffer(const gpu::Context& context, VkDeviceSize size, cons
     gpu::Buffer buffer(context, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, name);
     std::memset(buffer.mapped(), 0xff, size);  // NaNs: a value never written cannot pass by luck
     return buffer;
+}
+
+graph::BufferHandle import_readback(graph::Graph& graph, const gpu::Buffer& buffer, const std::string& name,
+                                    const graph::ResourceState& initial) {
+    // Filled member by member: GCC 12 warns falsely about the std::string of
+    // a designated-initializer temporary.
+    graph::ImportedBuffer readback;
+    readback.desc = {name, buffer.size()};
+    readback.buffer = buffer.handle();
+    readback.initial = initial;
+    readback.final = graph::state_after(graph::Usage::host_read);
+    return graph.import_buffer(readback);
 }
 
 std::vector<float> floats(const gpu::Buffer& buffer) {

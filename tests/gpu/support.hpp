@@ -5,6 +5,7 @@
 #include "gpu/buffer.hpp"
 #include "gpu/context.hpp"
 #include "xilight/graph/executable.hpp"
+#include "xilight/graph/graph.hpp"
 
 #include <gtest/gtest.h>
 
@@ -12,6 +13,7 @@
 #include <functional>
 #include <memory>
 #include <span>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -146,5 +148,10 @@ void transfer_to_host_barrier(VkCommandBuffer cmd, VkBuffer buffer);
 // A host-visible readback buffer, and its contents as floats.
 gpu::Buffer readback_buffer(const gpu::Context& context, VkDeviceSize size, const char* name);
 std::vector<float> floats(const gpu::Buffer& buffer);
+
+// Imports `buffer` whole; the graph leaves it ready for the host to read
+// (final host_read). `initial`: its state before each execution.
+graph::BufferHandle import_readback(graph::Graph& graph, const gpu::Buffer& buffer, const std::string& name,
+                                    const graph::ResourceState& initial = {});
 
 }  // namespace xilight::gpu_tests

@@ -50,22 +50,17 @@ struct Chain {
 };
 
 // The readback buffer is imported in the state the host leaves it in
-// (host_read), which is true before every execution but the first.
-Chain build_chain(const gpu::Context& context, ChainPipelines& p, VkBuffer host, bool alias) {
+// (host_read): true before every execution after the first, harmless before it.
+Chain build_chain(const gpu::Context& context, ChainPipelines& p, const gpu::Buffer& host, bool alias) {
     Graph g;
     Chain chain;
+    const std::array<const char*, 4> image_names = {"a", "b", "c", "d"};
+    for (std::size_t i = 0; i < image_names.size(); ++i) {
+        chain.images[i] = g.create_image({image_names[i], VK_FORMAT_R32_SFLOAT, extent});
+    }
     ImageHandle& a = chain.images[0];
-    ImageHandle& b = chain.images[1];
-    ImageHandle& c = chain.images[2];
     ImageHandle& d = chain.images[3];
-    a = g.create_image({"a", VK_FORMAT_R32_SFLOAT, extent});
-    b = g.create_image({"b", VK_FORMAT_R32_SFLOAT, extent});
-    c = g.create_image({"c", VK_FORMAT_R32_SFLOAT, extent});
-    d = g.create_image({"d", VK_FORMAT_R32_SFLOAT, extent});
-    BufferHandle readback = g.import_buffer({.desc = {"readback", bytes},
-                                             .buffer = host,
-                                             .initial = state_after(Usage::host_read),
-                                             .final = state_after(Usage::host_read)});
+    BufferHandle readback = import_readback(g, host, "readback", state_after(Usage::host_read));
     g.add_pass("fill_a", PassKind::compute, [&](PassBuilder& builder) {
         a = builder.write(a, Usage::storage_write_compute);
     }, [&p](const PassContext& pass) {
@@ -116,7 +111,7 @@ TEST_F(GraphGpuTest, AliasingSavesMemoryAndGivesTheSameResult) {
 
     VkDeviceSize separate_bytes = 0;
     {
-        Chain separate = build_chain(context(), pipelines, host.handle(), false);
+        Chain separate = build_chain(context(), pipelines, host, false);
         EXPECT_EQ(separate.executable->plan().blocks.size(), 4u);
         separate_bytes = separate.executable->device_memory_bytes();
         context().submit_and_wait([&](VkCommandBuffer cmd) { separate.executable->record(cmd); });
@@ -124,7 +119,7 @@ TEST_F(GraphGpuTest, AliasingSavesMemoryAndGivesTheSameResult) {
     }
 
     std::fill_n(static_cast<float*>(host.mapped()), texels, -1.0f);
-    Chain aliased = build_chain(context(), pipelines, host.handle(), true);
+    Chain aliased = build_chain(context(), pipelines, host, true);
     const CompiledPlan& plan = aliased.executable->plan();
     ASSERT_EQ(plan.blocks.size(), 2u);
     EXPECT_EQ(plan.resources[aliased.images[0].index].block, plan.resources[aliased.images[2].index].block);
@@ -143,7 +138,7 @@ TEST_F(GraphGpuTest, AliasingSavesMemoryAndGivesTheSameResult) {
 TEST_F(GraphGpuTest, AliasedGraphExecutesManyTimesWithoutHazards) {
     gpu::Buffer host = readback_buffer(context(), bytes, "readback");
     ChainPipelines pipelines(device());
-    Chain aliased = build_chain(context(), pipelines, host.handle(), true);
+    Chain aliased = build_chain(context(), pipelines, host, true);
     ASSERT_EQ(aliased.executable->plan().blocks.size(), 2u);
 
     context().submit_and_wait([&](VkCommandBuffer cmd) {

@@ -30,8 +30,7 @@ TEST_F(GraphGpuTest, ClearThenComputeThenCopyToTheHost) {
     Graph g;
     ImageHandle colour = g.create_image({"cleared", VK_FORMAT_R32G32B32A32_SFLOAT, extent});
     BufferHandle values = g.create_buffer({"values", bytes});
-    BufferHandle readback = g.import_buffer(
-        {.desc = {"readback", bytes}, .buffer = host.handle(), .final = state_after(Usage::host_read)});
+    BufferHandle readback = import_readback(g, host, "readback");
     g.add_pass("clear", PassKind::graphics, [&](PassBuilder& b) {
         colour = b.color_attachment(colour, AttachmentOps::clear_color(clear[0], clear[1], clear[2], clear[3]));
     }, [](const PassContext&) {});  // the load op does the work
@@ -72,8 +71,7 @@ TEST_F(GraphGpuTest, TransientImageTouchedOnlyByTransfers) {
     gpu::Buffer host = readback_buffer(context(), bytes, "readback");
     Graph g;
     ImageHandle staging = g.create_image({"staging", VK_FORMAT_R32G32B32A32_SFLOAT, extent});
-    BufferHandle readback = g.import_buffer(
-        {.desc = {"readback", bytes}, .buffer = host.handle(), .final = state_after(Usage::host_read)});
+    BufferHandle readback = import_readback(g, host, "readback");
     g.add_pass("clear", PassKind::transfer, [&](PassBuilder& b) {
         staging = b.write(staging, Usage::transfer_dst);
     }, [&](const PassContext& pass) {

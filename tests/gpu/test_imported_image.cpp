@@ -82,12 +82,16 @@ TEST_F(GraphGpuTest, ImportedImageGoesFromItsInitialToItsFinalState) {
     descriptors.storage_image(second_set, 0, second.view());
     VkDescriptorSet bound = first_set;
 
+    // Filled member by member: GCC 12 warns falsely about the std::string of
+    // a designated-initializer temporary.
+    ImportedImage engine_import;
+    engine_import.desc = {"engine_image", format, extent};
+    engine_import.image = first.image();
+    engine_import.view = first.view();
+    engine_import.initial = state_after(Usage::transfer_dst);  // what clear_outside_the_graph left
+    engine_import.final = state_after(Usage::transfer_src);    // what read_outside_the_graph needs
     Graph g;
-    ImageHandle engine = g.import_image({.desc = {"engine_image", format, extent},
-                                         .image = first.image(),
-                                         .view = first.view(),
-                                         .initial = state_after(Usage::transfer_dst),
-                                         .final = state_after(Usage::transfer_src)});
+    ImageHandle engine = g.import_image(engine_import);
     g.add_pass("add_coords", PassKind::compute, [&](PassBuilder& b) {
         engine = b.write(engine, Usage::storage_read_write_compute);
     }, [&](const PassContext& pass) {

@@ -50,8 +50,7 @@ public:
         ImageHandle shadow = g.create_image({"shadow_depth", VK_FORMAT_R32_SFLOAT, shadow_extent});
         ImageHandle radiance = g.create_image({"radiance", VK_FORMAT_R32G32B32A32_SFLOAT, camera_extent});
         ImageHandle depth = g.create_image({"camera_depth", VK_FORMAT_D32_SFLOAT, camera_extent});
-        BufferHandle target = g.import_buffer(
-            {.desc = {"target", radiance_bytes}, .buffer = host.handle(), .final = state_after(Usage::host_read)});
+        BufferHandle target = import_readback(g, host, "target");
         auto draw_at = [this](float z) {
             return [this, z](const PassContext& pass) {
                 Params params;
@@ -116,8 +115,9 @@ std::vector<std::string> scheduled_names(const ExecutableGraph& e) {
 
 TEST_F(GraphGpuTest, ShadowFrameRendersTheCombinedShadow) {
     ShadowFrame frame(context());
-    EXPECT_EQ(scheduled_names(*frame.executable),
-              (std::vector<std::string>{"shadow_front_culled", "shadow_back_culled", "combine", "forward", "copy_out"}));
+    const std::vector<std::string> order = {"shadow_front_culled", "shadow_back_culled", "combine", "forward",
+                                            "copy_out"};
+    EXPECT_EQ(scheduled_names(*frame.executable), order);
     context().submit_and_wait([&](VkCommandBuffer cmd) { frame.executable->record(cmd); });
 
     const std::vector<float> radiance = floats(frame.host);

@@ -33,28 +33,23 @@ bool Use::reads_previous() const {
 
 // Builder ------------------------------------------------------------------
 
-ImageHandle PassBuilder::use_image(ImageHandle image, Usage usage, AttachmentOps ops) {
-    Use use{.is_image = true, .resource = image.index, .version = image.version, .usage = usage,
-            .ops = ops};
-    ImageHandle result = image;
-    if (usage_info(usage).writes && image.index < graph_.resources_.size()) {
-        use.produces = graph_.resources_[image.index].versions++;
-        result.version = use.produces;
+// Records a use; a writing use makes the next version and returns its handle.
+template <typename Handle>
+Handle PassBuilder::use(Handle handle, bool is_image, Usage usage, AttachmentOps ops) {
+    Use use{.is_image = is_image, .resource = handle.index, .version = handle.version, .usage = usage, .ops = ops};
+    if (usage_info(usage).writes && handle.index < graph_.resources_.size()) {
+        use.produces = graph_.resources_[handle.index].versions++;
+        handle.version = use.produces;
     }
     pass_.uses.push_back(use);
-    return result;
+    return handle;
 }
 
-BufferHandle PassBuilder::use_buffer(BufferHandle buffer, Usage usage) {
-    Use use{.is_image = false, .resource = buffer.index, .version = buffer.version, .usage = usage};
-    BufferHandle result = buffer;
-    if (usage_info(usage).writes && buffer.index < graph_.resources_.size()) {
-        use.produces = graph_.resources_[buffer.index].versions++;
-        result.version = use.produces;
-    }
-    pass_.uses.push_back(use);
-    return result;
+ImageHandle PassBuilder::use_image(ImageHandle image, Usage usage, AttachmentOps ops) {
+    return use(image, true, usage, ops);
 }
+
+BufferHandle PassBuilder::use_buffer(BufferHandle buffer, Usage usage) { return use(buffer, false, usage, {}); }
 
 ImageHandle PassBuilder::color_attachment(ImageHandle image, AttachmentOps ops) {
     return use_image(image, Usage::color_attachment, ops);
@@ -88,25 +83,38 @@ std::uint32_t Graph::add_resource(ResourceDecl decl) {
 }
 
 ImageHandle Graph::create_image(const ImageDesc& desc) {
-    return {add_resource({.is_image = true, .image = desc}), 0};
+    ResourceDecl decl;
+    decl.image = desc;
+    return {add_resource(std::move(decl)), 0};
 }
 
 BufferHandle Graph::create_buffer(const BufferDesc& desc) {
-    return {add_resource({.is_image = false, .buffer = desc}), 0};
+    ResourceDecl decl;
+    decl.is_image = false;
+    decl.buffer = desc;
+    return {add_resource(std::move(decl)), 0};
 }
 
 ImageHandle Graph::import_image(const ImportedImage& image) {
-    return {add_resource({.is_image = true, .image = image.desc, .imported = true,
-                          .external_image = image.image, .external_view = image.view,
-                          .initial = image.initial, .final = image.final}),
-            0};
+    ResourceDecl decl;
+    decl.image = image.desc;
+    decl.imported = true;
+    decl.external_image = image.image;
+    decl.external_view = image.view;
+    decl.initial = image.initial;
+    decl.final = image.final;
+    return {add_resource(std::move(decl)), 0};
 }
 
 BufferHandle Graph::import_buffer(const ImportedBuffer& buffer) {
-    return {add_resource({.is_image = false, .buffer = buffer.desc, .imported = true,
-                          .external_buffer = buffer.buffer, .initial = buffer.initial,
-                          .final = buffer.final}),
-            0};
+    ResourceDecl decl;
+    decl.is_image = false;
+    decl.buffer = buffer.desc;
+    decl.imported = true;
+    decl.external_buffer = buffer.buffer;
+    decl.initial = buffer.initial;
+    decl.final = buffer.final;
+    return {add_resource(std::move(decl)), 0};
 }
 
 void Graph::export_image(ImageHandle image, Usage usage) {
@@ -136,7 +144,8 @@ std::string Graph::signature() const {
         out << (r.is_image ? 'I' : 'B') << r.name() << ':' << r.image.format << ':' << r.image.extent.width
             << 'x' << r.image.extent.height << ':' << r.image.mip_levels << ':' << r.image.array_layers << ':'
             << r.image.samples << ':' << r.buffer.size << ':' << r.imported << r.exported << ':'
-            << r.initial.layout << ':' << r.final.layout << ':' << r.final.stages << ';';
+            << r.initial.layout << ':' << r.initial.stages << ':' << r.initial.access << ':' << r.final.layout << ':'
+            << r.final.stages << ':' << r.final.access << ';';  // states decide the first and last barriers
     }
     for (const PassDecl& p : passes_) {
         out << 'P' << p.name << ':' << static_cast<int>(p.kind) << ':' << p.side_effects;

@@ -21,7 +21,6 @@ TEST(Debug, DotShowsPassesVersionsAndTransitions) {
 TEST(Debug, SignatureChangesWithExtentAndPassesButNotWithCallbacks) {
     const std::string base = testing::shadow_frame().graph.signature();
     EXPECT_EQ(testing::shadow_frame().graph.signature(), base);
-    auto bigger = testing::shadow_frame();
     Graph g;
     ImageHandle img = g.create_image({"img", VK_FORMAT_R32_SFLOAT, {8, 8}});
     g.add_pass("p", PassKind::transfer, [&](PassBuilder& b) { img = b.write(img, Usage::transfer_dst); }, testing::nothing);
@@ -30,6 +29,20 @@ TEST(Debug, SignatureChangesWithExtentAndPassesButNotWithCallbacks) {
     h.add_pass("p", PassKind::transfer, [&](PassBuilder& b) { img2 = b.write(img2, Usage::transfer_dst); },
                [](const PassContext&) {});
     EXPECT_NE(g.signature(), h.signature());
+}
+
+TEST(Debug, SignatureChangesWithAnImportsInitialState) {
+    auto with = [](ResourceState initial) {
+        Graph g;
+        ImageHandle img = g.import_image({.desc = {"img", VK_FORMAT_R32_SFLOAT, {8, 8}}, .initial = initial});
+        g.add_pass("read", PassKind::compute, [&](PassBuilder& b) {
+            b.read(img, Usage::storage_read_compute);
+            b.set_side_effects();
+        }, testing::nothing);
+        return g.signature();
+    };
+    EXPECT_NE(with({VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT, VK_IMAGE_LAYOUT_GENERAL}),
+              with({VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL}));
 }
 
 }  // namespace

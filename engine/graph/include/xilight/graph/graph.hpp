@@ -89,6 +89,8 @@ public:
 private:
     friend class Graph;
     PassBuilder(Graph& graph, PassDecl& pass) : graph_(graph), pass_(pass) {}
+    template <typename Handle>
+    Handle use(Handle handle, bool is_image, Usage usage, AttachmentOps ops);
     ImageHandle use_image(ImageHandle image, Usage usage, AttachmentOps ops);
     BufferHandle use_buffer(BufferHandle buffer, Usage usage);
     Graph& graph_;

@@ -1,0 +1,15 @@
+"""Evaluation of xilight against a path-traced ground truth (issue 4).
+
+The modules are small and reused by the scripts and the tests:
+
+- ``gltf``: reads the part of a glTF scene that both renderers must agree on;
+- ``mitsuba_scene``: turns it into a Mitsuba 3 scene (geometry, camera,
+  materials, emitters) and renders it;
+- ``references``: cached ground-truth renders and their measured noise;
+- ``visibility``: per-pixel geometry and light visibility by ray casting, for
+  the shadow masks;
+- ``metrics``: RMSE, relative MSE and FLIP, over the image or a mask;
+- ``xilight_runner``: runs ``xilight render`` and reads its image and stats;
+- ``sweep``, ``plots``, ``report``: the speed-against-error sweep, its figures
+  and ``docs/results.md``.
+"""

@@ -1,0 +1,57 @@
+"""Reading speed against error: the Pareto front and equal-time / equal-error comparisons.
+
+Mitsuba's curve is a few (time, error) points at increasing sample counts. A
+technique is compared with it on the log-log curve through them: Monte Carlo
+error falls as a power of time, which is a straight line there. Outside the
+measured range the end segments are extended, and the result says so.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+
+def pareto_front(costs: list[float], errors: list[float]) -> list[int]:
+    """Indices of the points no other point beats in both cost and error, by increasing cost."""
+    order = sorted(range(len(costs)), key=lambda i: (costs[i], errors[i]))
+    front, best = [], float("inf")
+    for i in order:
+        if errors[i] < best:
+            front.append(i)
+            best = errors[i]
+    return front
+
+
+@dataclass(frozen=True)
+class Interpolated:
+    value: float
+    extrapolated: bool  # outside the measured range: the end segment was extended
+
+
+def loglog_interpolate(xs: list[float], ys: list[float], x: float) -> Interpolated:
+    """y at x on the piecewise-linear curve through (log xs, log ys); xs need not be sorted."""
+    order = np.argsort(xs)
+    lx, ly = np.log(np.asarray(xs, float)[order]), np.log(np.asarray(ys, float)[order])
+    if len(lx) < 2:
+        raise ValueError("a curve needs two points")
+    t = np.log(x)
+    k = int(np.clip(np.searchsorted(lx, t) - 1, 0, len(lx) - 2))
+    slope = (ly[k + 1] - ly[k]) / (lx[k + 1] - lx[k])
+    return Interpolated(float(np.exp(ly[k] + slope * (t - lx[k]))), bool(t < lx[0] or t > lx[-1]))
+
+
+@dataclass(frozen=True)
+class Versus:
+    equal_time_error: Interpolated  # the path tracer's error in the technique's time
+    equal_error_time: Interpolated  # the path tracer's time to the technique's error
+    error_ratio: float  # technique error / path tracer error at equal time (< 1: technique better)
+    speedup: float  # path tracer time / technique time at equal error (> 1: technique faster)
+
+
+def versus(time: float, error: float, curve_times: list[float], curve_errors: list[float]) -> Versus:
+    """A technique's (time, error) against a path tracer's (time, error) curve."""
+    at_time = loglog_interpolate(curve_times, curve_errors, time)
+    at_error = loglog_interpolate(curve_errors, curve_times, error)
+    return Versus(at_time, at_error, error / at_time.value, at_error.value / time)

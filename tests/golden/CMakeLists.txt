@@ -1,0 +1,31 @@
+# Golden-image tests: each scene in scenes/ with each technique, rendered on
+# the Vulkan device and compared with tests/golden/*.png by `xilight diff`.
+# The default tolerance is exact: lavapipe renders these bit-identically run
+# after run and whatever LP_NUM_THREADS is (test_determinism.sh measures it).
+include(${PROJECT_SOURCE_DIR}/cmake/XilightGoldenTest.cmake)
+set(golden_dir ${CMAKE_CURRENT_SOURCE_DIR})
+set(driver_file ${golden_dir}/DRIVER)
+
+xilight_add_golden_driver_check(DRIVER_FILE ${driver_file})
+foreach(technique phong hard seed)
+  xilight_add_golden_test(NAME cornell_box_${technique}
+                          SCENE ${PROJECT_SOURCE_DIR}/scenes/cornell_box.gltf
+                          GOLDEN ${golden_dir}/cornell_box_${technique}.png
+                          DRIVER_FILE ${driver_file}
+                          ARGS --technique ${technique} --size 256x256 --shadow-map 1024)
+endforeach()
+
+# Goldens stay small: the folder must not grow past 2 MiB.
+add_test(NAME golden_budget
+         COMMAND bash -c "size=$(du -sb '${golden_dir}' | cut -f1); echo \"goldens: $size bytes of 2097152\"; [ $size -le 2097152 ]")
+set_tests_properties(golden_budget PROPERTIES LABELS golden)
+
+# A golden test made to fail writes its artifacts and report, and blessing mends it.
+add_test(NAME golden_selftest
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_golden_selftest.sh $<TARGET_FILE:xilight>
+                 ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/cmake/xilight-golden-test.sh)
+set_tests_properties(golden_selftest PROPERTIES LABELS golden SKIP_RETURN_CODE 77)
+
+add_test(NAME golden_determinism
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_determinism.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(golden_determinism PROPERTIES LABELS golden SKIP_RETURN_CODE 77)
