@@ -100,7 +100,7 @@ fi
 
 # shellcheck disable=SC2086 # the tolerance is a list of options
 "$xilight" diff "$golden" "$out/actual.png" $tolerance --json "$out/diff.json" --heatmap "$out/heatmap.png" \
-  -o "$out/difference.png" >"$out/diff.log" 2>&1
+  -o "$out/difference.png" --abs --scale 16 >"$out/diff.log" 2>&1
 verdict=$?
 summary=$(head -n 1 "$out/diff.log")
 case $verdict in

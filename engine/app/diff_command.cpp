@@ -22,12 +22,11 @@ using image::DiffVerdict;
 // thresholds would silently pass everything.
 CLI::Validator number_in(double low, double high, const std::string& description) {
     return CLI::Validator(
-        [low, high](std::string& text) -> std::string {
+        [low, high, description](std::string& text) -> std::string {
             char* end = nullptr;
             const double value = std::strtod(text.c_str(), &end);
             if (end == text.c_str() || *end != '\0' || std::isnan(value) || value < low || value > high) {
-                return "expected " + CLI::detail::to_string(low) + " to " + CLI::detail::to_string(high) +
-                       ", got '" + text + "'";
+                return "expected a number " + description + ", got '" + text + "'";
             }
             return {};
         },
@@ -118,7 +117,7 @@ std::string result_json(const DiffResult& r) {
     return j.dump(2) + "\n";
 }
 
-int fail(int code, const std::string& message) {
+int error_exit(int code, const std::string& message) {
     std::fprintf(stderr, "xilight: %s\n", message.c_str());
     return code;
 }
@@ -142,7 +141,7 @@ CLI::App* add_diff_command(CLI::App& app, DiffOptions& o) {
         ->check(number_in(0.0, inf, ">= 0"));
     cmd->add_option("--failpercent", o.tolerances.fail_percent,
                     "P: failing pixels up to P percent of the image give a warning, not a failure (default 0)")
-        ->check(number_in(0.0, 100.0, "0-100"));
+        ->check(number_in(0.0, 100.0, "from 0 to 100"));
     cmd->add_option("--hardfail", o.tolerances.hard_fail,
                     "H: any value differing by more than H fails, whatever --failpercent and --allowfailures say "
                     "(default: none)")
@@ -156,10 +155,11 @@ CLI::App* add_diff_command(CLI::App& app, DiffOptions& o) {
         ->check(number_in(0.0, inf, ">= 0"));
     cmd->add_option("--warnpercent", o.tolerances.warn_percent,
                     "P: warning pixels up to P percent of the image give no warning (default 0)")
-        ->check(number_in(0.0, 100.0, "0-100"));
+        ->check(number_in(0.0, 100.0, "from 0 to 100"));
     cmd->add_option("--psnr-min", o.tolerances.psnr_min,
-                    "DB: fail when the PSNR, 20 log10(1 / RMS error), is below DB (default: none)")
-        ->check(number_in(-inf, inf, "not NaN"));
+                    "DB: fail when the PSNR, 20 log10(peak / RMS error), is below DB; the peak is 1, or the "
+                    "largest value in either image if larger (default: none)")
+        ->check(number_in(-inf, inf, "(not NaN)"));
     CLI::Option* difference =
         cmd->add_option("-o,--output", o.difference,
                         "Write the colour channels' difference, golden - actual, as .exr (float) or .png (8-bit, "
@@ -186,10 +186,10 @@ int run_diff(const DiffOptions& o) {
     try {
         if (!o.difference.empty()) image::format_for(o.difference);
         if (!o.heatmap.empty() && image::format_for(o.heatmap) != image::Format::png) {
-            return fail(exit_usage, o.heatmap.string() + ": --heatmap writes a .png");
+            return error_exit(exit_usage, o.heatmap.string() + ": --heatmap writes a .png");
         }
     } catch (const image::ImageError& e) {
-        return fail(exit_usage, e.what());
+        return error_exit(exit_usage, e.what());
     }
     image::DiffTolerances tolerances = o.tolerances;
     tolerances.warn = o.warn.value_or(tolerances.fail);
@@ -209,7 +209,7 @@ int run_diff(const DiffOptions& o) {
         if (result.compared() && !o.heatmap.empty()) image::write_heatmap(o.heatmap, result);
         if (!o.json.empty()) image::write_text_file(o.json, result_json(result));
     } catch (const image::ImageError& e) {
-        return fail(diff_file_error, e.what());
+        return error_exit(diff_file_error, e.what());
     }
     return exit_code(result.verdict);
 }

@@ -25,7 +25,11 @@ std::string joined(const std::vector<std::string>& names) {
 // Reads the whole file as floats; false (with `error` naming the file) when it cannot.
 bool read_image(std::string_view role, const std::filesystem::path& file, OIIO::ImageBuf& buffer,
                 DiffImageInfo& info, std::string& error) {
-    buffer.reset(file.string());
+    // Values as stored: no premultiplying an unassociated alpha (as OIIO does
+    // for PNG by default), so an RGBA file's colours compare with an RGB one's.
+    OIIO::ImageSpec config;
+    config.attribute("oiio:UnassociatedAlpha", 1);
+    buffer.reset(file.string(), 0, 0, nullptr, &config);
     if (!buffer.read(0, 0, /*force=*/true, OIIO::TypeDesc::FLOAT)) {
         error = "cannot read the " + std::string(role) + " image " + file.string() + ": " + buffer.geterror();
         return false;
@@ -235,9 +239,10 @@ void write_heatmap(const std::filesystem::path& file, const DiffResult& result) 
         }
         if (std::isfinite(errors[p])) largest_finite = std::max(largest_finite, double(errors[p]));
     }
-    // Errors under the failure threshold stay dark; above it, the worst pixel is the brightest.
+    // Errors under the failure threshold stay dark; above it, the worst pixel
+    // is the brightest. Non-finite errors (and any error over a range of 0) map to 1.
     const double range = std::max(result.tolerances.fail, largest_finite);
-    for (float& e : errors) e = range > 0.0 ? static_cast<float>(std::min(1.0, e / range)) : 0.0f;
+    for (float& e : errors) e = e > 0.0f ? static_cast<float>(std::min(1.0, e / range)) : 0.0f;
     OIIO::ImageBuf error_image(OIIO::ImageSpec(result.golden.width, result.golden.height, 1, OIIO::TypeDesc::FLOAT));
     error_image.set_pixels(error_image.roi(), OIIO::TypeDesc::FLOAT, errors.data());
     OIIO::ImageBuf heatmap = OIIO::ImageBufAlgo::color_map(error_image, 0, "inferno");

@@ -36,7 +36,9 @@ std::string_view verdict_name(DiffVerdict verdict);  // "pass", "warning", ...
 struct DiffMetrics {
     double mean_error = 0.0;  // mean |difference| over all compared values (finite ones)
     double rms_error = 0.0;
-    double psnr = std::numeric_limits<double>::infinity();  // 20 log10(1 / RMS), for a peak of 1.0
+    // 20 log10(peak / RMS), the peak being 1 or, if larger, the largest value
+    // in either image (OIIO's definition, for HDR images); infinite if equal.
+    double psnr = std::numeric_limits<double>::infinity();
     double max_error = 0.0;   // infinite where a non-finite value differs
     int max_x = 0, max_y = 0;
     std::string max_channel;  // the golden image's name for it

@@ -1,6 +1,7 @@
 # cmake -P run_consumer.cmake: install the install component COMPONENT of
 # BUILD_DIR into a scratch prefix, then configure, build and run the consumer
-# project against it. Any failing step stops the test with that step's output.
+# project against it (RUN_CTEST: run its tests instead). Any failing step
+# stops the test with that step's output.
 foreach(var BUILD_DIR COMPONENT PROJECT_DIR WORK_DIR GENERATOR CXX_COMPILER)
   if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
     message(FATAL_ERROR "run_consumer.cmake needs -D${var}=...")
@@ -33,8 +34,18 @@ if(NOT "${MAKE_PROGRAM}" STREQUAL "")
 endif()
 step("configuring the consumer project"
      ${CMAKE_COMMAND} -S ${PROJECT_DIR} -B ${build} -G ${GENERATOR} ${make_program}
-     -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=${CONFIG} -DCMAKE_PREFIX_PATH=${prefix})
+     -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=${CONFIG} -DCMAKE_PREFIX_PATH=${prefix}
+     ${CONSUMER_DEFINES})
 step("building the consumer project" ${CMAKE_COMMAND} --build ${build} --config ${CONFIG})
+
+if(RUN_CTEST)
+  # A golden-test project: bless its golden once, then the test must pass.
+  step("blessing the consumer's golden" ${CMAKE_COMMAND} -E env XILIGHT_BLESS=1
+       ${CMAKE_CTEST_COMMAND} --test-dir ${build} --output-on-failure)
+  step("running the consumer's tests" ${CMAKE_CTEST_COMMAND} --test-dir ${build} --output-on-failure)
+  message("${step_output}")
+  return()
+endif()
 
 # Single-config generators put the binary in the build folder, multi-config ones in a folder per config.
 find_program(consumer NAMES consumer PATHS ${build} ${build}/${CONFIG} NO_DEFAULT_PATH REQUIRED)

@@ -45,7 +45,10 @@ protected:
         const fs::path file = folder_ / name;
         const bool png = file.extension() == ".png";
         OIIO::ImageSpec spec(image.w, image.h, image.channels, png ? OIIO::TypeDesc::UINT8 : OIIO::TypeDesc::FLOAT);
-        if (image.channels == 4) spec.alpha_channel = 3;
+        if (image.channels == 4) {
+            spec.alpha_channel = 3;
+            spec.attribute("oiio:UnassociatedAlpha", 1);  // store the values as given
+        }
         auto out = OIIO::ImageOutput::create(file.string());
         EXPECT_TRUE(out && out->open(file.string(), spec) && out->write_image(OIIO::TypeDesc::FLOAT, image.values.data()) &&
                     out->close())
@@ -232,6 +235,14 @@ TEST_F(DiffTest, AlphaIsComparedOnlyWhenBothImagesHaveIt) {
     EXPECT_EQ(both.metrics.max_channel, "A");
     EXPECT_EQ(both.metrics.max_x, 2);
     EXPECT_EQ(both.metrics.max_y, 3);
+}
+
+TEST_F(DiffTest, RgbaPngColoursAreComparedAsStoredNotPremultiplied) {
+    const fs::path rgb = write("rgb.png", TestImage(128.0f / 255.0f));
+    const fs::path rgba = write("rgba.png", TestImage(128.0f / 255.0f, 4));  // alpha 0.5 too
+    const DiffResult r = compare_images(rgb, rgba, DiffTolerances{});
+    EXPECT_EQ(r.verdict, DiffVerdict::pass);
+    EXPECT_EQ(r.metrics.max_error, 0.0);
 }
 
 TEST_F(DiffTest, AMissingFileIsUnreadableAndNamed) {
