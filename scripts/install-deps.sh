@@ -7,6 +7,7 @@ packages=(
   build-essential cmake ninja-build pkg-config python3
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libglm-dev libtinygltf-dev nlohmann-json3-dev libopenimageio-dev libcli11-dev libgtest-dev
+  libglfw3-dev glslang-dev libimgui-dev xvfb xauth
 )
 
 missing=()

@@ -27,6 +27,11 @@ xilight_shader(forward.vert forward_vert)
 xilight_shader(forward.frag forward_frag_phong DEFINES TECHNIQUE=0)
 xilight_shader(forward.frag forward_frag_hard DEFINES TECHNIQUE=1)
 xilight_shader(forward.frag forward_frag_seed DEFINES TECHNIQUE=2)
+# The viewer's own passes (engine/view): present onto the swapchain, the panel.
+xilight_shader(fullscreen.vert fullscreen_vert)
+xilight_shader(present.frag present_frag)
+xilight_shader(panel.vert panel_vert)
+xilight_shader(panel.frag panel_frag)
 
 get_property(_headers GLOBAL PROPERTY XILIGHT_SPIRV_HEADERS)
 add_custom_target(xilight_spirv DEPENDS ${_headers})

@@ -1,7 +1,9 @@
 // xilight: the standalone renderer. Subcommands live in their own files.
 #include "app/devices_command.hpp"
+#include "app/diff_command.hpp"
 #include "app/exit_codes.hpp"
 #include "app/render_command.hpp"
+#include "app/view_command.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -12,6 +14,10 @@ int main(int argc, char** argv) {
     CLI::App* render = xilight::app::add_render_command(app, render_options);
     xilight::app::DevicesOptions devices_options;
     CLI::App* devices = xilight::app::add_devices_command(app, devices_options);
+    xilight::app::DiffOptions diff_options;
+    CLI::App* diff = xilight::app::add_diff_command(app, diff_options);
+    xilight::app::ViewOptions view_options;
+    CLI::App* view = xilight::app::add_view_command(app, view_options);
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -22,5 +28,7 @@ int main(int argc, char** argv) {
     }
     if (render->parsed()) return xilight::app::run_render(render_options);
     if (devices->parsed()) return xilight::app::run_devices(devices_options);
+    if (diff->parsed()) return xilight::app::run_diff(diff_options);
+    if (view->parsed()) return xilight::app::run_view(view_options);
     return xilight::app::exit_usage;
 }

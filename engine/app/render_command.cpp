@@ -4,10 +4,12 @@
 #include "app/stats.hpp"
 #include "gpu/context.hpp"
 #include "image/image_io.hpp"
+#include "render/frame_uniforms.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 #include "xilight/graph/debug.hpp"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <optional>
@@ -31,74 +33,141 @@ std::optional<glm::vec3> parse_ambient(const std::string& text) {
     return std::nullopt;
 }
 
+std::optional<glm::vec3> parse_point(const std::string& text) {
+    float x = 0, y = 0, z = 0;
+    char extra = 0;
+    if (std::sscanf(text.c_str(), "%f,%f,%f%c", &x, &y, &z, &extra) != 3) return std::nullopt;
+    const glm::vec3 p(x, y, z);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return std::nullopt;
+    return p;
+}
+
+}  // namespace
+
 int fail(int code, const std::string& message) {
     std::fprintf(stderr, "xilight: %s\n", message.c_str());
     return code;
 }
 
-}  // namespace
+void add_scene_options(CLI::App& cmd, RenderOptions& o) {
+    cmd.add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")->required();
+    cmd.add_option("--technique", o.technique,
+                   "phong: constant ambient, no shadows; hard: plus a binary shadow-map test; "
+                   "seed: the thesis's hemisphere-sampled shadow factor scaling ambient and diffuse")
+        ->check(CLI::IsMember({"phong", "hard", "seed"}))
+        ->capture_default_str();
+    cmd.add_option("--samples", o.settings.samples, "N, points on the hemisphere per shadowed pixel (seed), 1-4096")
+        ->check(CLI::Range(1u, 4096u))
+        ->capture_default_str();
+    cmd.add_option("--radius", o.radius,
+                   "r, radius of the hemisphere in scene units (seed); default: 5% of the scene's largest extent")
+        ->check(CLI::NonNegativeNumber);
+    cmd.add_option("--shadow-map", o.settings.shadow_map,
+                   "Texels per side of each shadow map (512, 1024, 2048, ...); clamped to the device limit")
+        ->check(CLI::PositiveNumber)
+        ->capture_default_str();
+    cmd.add_option("--size", o.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    cmd.add_option("--ambient", o.ambient,
+                   "Constant ambient irradiance, one value or R,G,B; default: derived from the scene's emitted "
+                   "power, areas and reflectances");
+    cmd.add_option("--camera-position", o.camera_position,
+                   "Camera position X,Y,Z in scene units, with --camera-target; default: the scene's camera");
+    cmd.add_option("--camera-target", o.camera_target, "Point X,Y,Z the camera looks at, with --camera-position");
+    cmd.add_option("--camera-up", o.camera_up, "Camera up direction X,Y,Z; default: the scene camera's");
+    cmd.add_option("--fov", o.fov, "Vertical field of view in degrees; default: the scene camera's")
+        ->check(CLI::Range(0.01f, 179.0f));
+    cmd.add_option("--light-position", o.light_position,
+                   "Move the shadow-casting light to X,Y,Z (an area light's emitter with it; a directional light "
+                   "then shines from there towards the scene's centre)");
+    cmd.add_option("--device", o.device,
+                   "Vulkan device: index or part of its name (overrides XILIGHT_DEVICE); default: the first "
+                   "discrete or integrated GPU, else the first device (lavapipe)");
+    cmd.add_flag("--validate", o.validate,
+                 "Enable the Vulkan validation layers with synchronization validation; exit 3 if they report");
+}
 
 CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
     CLI::App* cmd = app.add_subcommand("render", "Render a glTF scene to an image, offscreen");
-    cmd->add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")->required();
+    add_scene_options(*cmd, o);
     cmd->add_option("-o,--output", o.output, "Output image: .png (sRGB, 8-bit) or .exr (linear float radiance)")
         ->required();
-    cmd->add_option("--technique", o.technique,
-                    "phong: constant ambient, no shadows; hard: plus a binary shadow-map test; "
-                    "seed: the thesis's hemisphere-sampled shadow factor scaling ambient and diffuse")
-        ->check(CLI::IsMember({"phong", "hard", "seed"}))
-        ->capture_default_str();
-    cmd->add_option("--samples", o.settings.samples, "N, points on the hemisphere per shadowed pixel (seed), 1-4096")
-        ->check(CLI::Range(1u, 4096u))
-        ->capture_default_str();
-    cmd->add_option("--radius", o.radius,
-                    "r, radius of the hemisphere in scene units (seed); default: 5% of the scene's largest extent")
-        ->check(CLI::NonNegativeNumber);
-    cmd->add_option("--shadow-map", o.settings.shadow_map,
-                    "Texels per side of each shadow map (512, 1024, 2048, ...); clamped to the device limit")
-        ->check(CLI::PositiveNumber)
-        ->capture_default_str();
-    cmd->add_option("--size", o.size, "Image size WIDTHxHEIGHT")->capture_default_str();
-    cmd->add_option("--ambient", o.ambient,
-                    "Constant ambient irradiance, one value or R,G,B; default: derived from the scene's emitted "
-                    "power, areas and reflectances");
     cmd->add_option("--stats", o.stats, "Write settings, device and per-pass GPU milliseconds as JSON");
     cmd->add_option("--dot", o.dot, "Write the frame's render graph as Graphviz");
     cmd->add_option("--repeat", o.repeat, "Execute the frame this many times; timings are medians")
         ->check(CLI::Range(1u, 100000u))
         ->capture_default_str();
-    cmd->add_option("--device", o.device,
-                    "Vulkan device: index or part of its name (overrides XILIGHT_DEVICE); default: the first "
-                    "discrete or integrated GPU, else the first device (lavapipe)");
-    cmd->add_flag("--validate", o.validate,
-                  "Enable the Vulkan validation layers with synchronization validation; exit 3 if they report");
     return cmd;
 }
 
-int run_render(RenderOptions& o) {
+std::optional<std::string> parse_scene_options(RenderOptions& o) {
     const auto size = parse_size(o.size);
-    if (!size) return fail(exit_usage, "--size: expected WIDTHxHEIGHT, got '" + o.size + "'");
+    if (!size) return "--size: expected WIDTHxHEIGHT, got '" + o.size + "'";
     o.settings.size = *size;
     o.settings.technique = *render::parse_technique(o.technique);
     if (o.radius >= 0.0f) o.settings.radius = o.radius;
     if (!o.ambient.empty()) {
         o.settings.ambient = parse_ambient(o.ambient);
-        if (!o.settings.ambient) return fail(exit_usage, "--ambient: expected a number or R,G,B, got '" + o.ambient + "'");
+        if (!o.settings.ambient) return "--ambient: expected a number or R,G,B, got '" + o.ambient + "'";
     }
-    try {
-        image::format_for(o.output);
-    } catch (const image::ImageError& e) {
-        return fail(exit_usage, e.what());
+    if (o.camera_position.empty() != o.camera_target.empty()) {
+        return "--camera-position and --camera-target go together";
     }
-    if (!std::ifstream(o.scene)) return fail(exit_no_input, o.scene.string() + ": cannot open the file");
+    if (!o.camera_position.empty()) {
+        const auto position = parse_point(o.camera_position);
+        const auto target = parse_point(o.camera_target);
+        if (!position) return "--camera-position: expected X,Y,Z, got '" + o.camera_position + "'";
+        if (!target) return "--camera-target: expected X,Y,Z, got '" + o.camera_target + "'";
+        if (*position == *target) return "--camera-target must differ from --camera-position";
+        o.settings.camera = render::CameraPose{.position = *position, .target = *target};
+    }
+    if (!o.camera_up.empty()) {
+        const auto up = parse_point(o.camera_up);
+        if (!up || *up == glm::vec3(0.0f)) return "--camera-up: expected a non-zero X,Y,Z, got '" + o.camera_up + "'";
+    }
+    if (!o.light_position.empty()) {
+        o.settings.light_position = parse_point(o.light_position);
+        if (!o.settings.light_position) return "--light-position: expected X,Y,Z, got '" + o.light_position + "'";
+    }
+    return std::nullopt;
+}
 
-    scene::Scene scene;
+void complete_camera(RenderOptions& o, const scene::Camera& scene_camera) {
+    if (!o.settings.camera && (o.fov > 0.0f || !o.camera_up.empty())) {
+        o.settings.camera = render::pose_of(scene_camera);
+    }
+    if (!o.settings.camera) return;
+    o.settings.camera->up = o.camera_up.empty() ? scene_camera.up : *parse_point(o.camera_up);
+    o.settings.camera->yfov_degrees = o.fov > 0.0f ? o.fov : glm::degrees(scene_camera.yfov);
+    if (glm::length(glm::cross(o.settings.camera->target - o.settings.camera->position, o.settings.camera->up)) == 0.0f) {
+        throw std::invalid_argument("--camera-up must not be parallel to the view direction");
+    }
+}
+
+int load_scene(const RenderOptions& o, scene::Scene& scene) {
+    if (!std::ifstream(o.scene)) return fail(exit_no_input, o.scene.string() + ": cannot open the file");
     try {
         scene = scene::load_gltf(o.scene);
     } catch (const scene::SceneError& e) {
         return fail(exit_bad_scene, e.what());
     }
     for (const std::string& w : scene.warnings) std::fprintf(stderr, "xilight: warning: %s\n", w.c_str());
+    return exit_ok;
+}
+
+int run_render(RenderOptions& o) {
+    if (const auto error = parse_scene_options(o)) return fail(exit_usage, *error);
+    try {
+        image::format_for(o.output);
+    } catch (const image::ImageError& e) {
+        return fail(exit_usage, e.what());
+    }
+    scene::Scene scene;
+    if (const int code = load_scene(o, scene); code != exit_ok) return code;
+    try {
+        complete_camera(o, scene.camera);
+    } catch (const std::invalid_argument& e) {
+        return fail(exit_usage, e.what());
+    }
 
     std::optional<gpu::Context> context;
     try {

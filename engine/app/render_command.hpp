@@ -2,10 +2,12 @@
 #pragma once
 
 #include "render/settings.hpp"
+#include "scene/scene.hpp"
 
 #include <CLI/CLI.hpp>
 
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace xilight::app {
@@ -18,6 +20,9 @@ struct RenderOptions {
     std::string technique = "seed";
     std::string size = "800x800";
     std::string ambient;  // empty: derived from the scene
+    std::string camera_position, camera_target, camera_up;  // "x,y,z"; empty: the scene's camera
+    float fov = -1.0f;                                      // degrees; < 0: the scene camera's
+    std::string light_position;                             // "x,y,z"; empty: the scene's
     render::RenderSettings settings;
     float radius = -1.0f;  // < 0: default
     std::string device;
@@ -27,6 +32,23 @@ struct RenderOptions {
 
 // Adds the subcommand and its options to `app`; `options` receives the values.
 CLI::App* add_render_command(CLI::App& app, RenderOptions& options);
+
+// The options `render` shares with `view`: the scene, the technique and its
+// parameters, image size, camera, light, device and validation.
+void add_scene_options(CLI::App& command, RenderOptions& options);
+
+// Turns the shared options' text into options.settings; the message of a bad
+// value (exit_usage) on failure. The camera options that need the scene
+// (--camera-up, --fov defaults) are completed by complete_camera().
+std::optional<std::string> parse_scene_options(RenderOptions& options);
+void complete_camera(RenderOptions& options, const scene::Camera& scene_camera);
+
+// Loads options.scene, printing its warnings; exit_ok or the exit code of the
+// failure (already reported on stderr).
+int load_scene(const RenderOptions& options, scene::Scene& scene);
+
+// Prints "xilight: MESSAGE" on stderr and returns `code`.
+int fail(int code, const std::string& message);
 
 // Runs it; returns the process exit code. Errors are printed as one line.
 int run_render(RenderOptions& options);

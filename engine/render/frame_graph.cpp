@@ -15,13 +15,20 @@ graph::Graph Renderer::build_frame_graph() {
     const VkExtent2D extent{settings_.size.x, settings_.size.y};
     graph::ImageHandle radiance = g.create_image({"radiance", radiance_format, extent});
     graph::ImageHandle depth = g.create_image({"camera_depth", depth_format, extent});
-    graph::BufferHandle readback = g.import_buffer({.desc = {"readback", readback_.size()},
-                                                    .buffer = readback_.handle(),
-                                                    .final = graph::state_after(Usage::host_read)});
+    std::optional<graph::BufferHandle> readback;
+    if (!output_.consume) {
+        readback = g.import_buffer({.desc = {"readback", readback_->size()},
+                                    .buffer = readback_->handle(),
+                                    .final = graph::state_after(Usage::host_read)});
+    }
     std::optional<graph::ImageHandle> shadow;
     if (settings_.technique != Technique::phong) shadow = add_shadow_passes(g);
     add_forward_pass(g, shadow, radiance, depth);
-    add_readback_pass(g, radiance, readback);
+    if (readback) {
+        add_readback_pass(g, radiance, *readback);
+    } else {
+        output_.consume(g, radiance);
+    }
     return g;
 }
 

@@ -2,6 +2,7 @@
 
 #include "scene/camera.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -20,15 +21,34 @@ float light_type_code(scene::LightType type) {
 
 }  // namespace
 
+scene::Camera camera_for(const scene::Scene& scene, const std::optional<CameraPose>& pose) {
+    if (!pose) return scene.camera;
+    scene::Camera camera = scene.camera;
+    camera.position = pose->position;
+    camera.forward = glm::normalize(pose->target - pose->position);
+    const glm::vec3 right = glm::normalize(glm::cross(camera.forward, pose->up));
+    camera.up = glm::cross(right, camera.forward);
+    camera.yfov = glm::radians(pose->yfov_degrees);
+    const float reach = glm::distance(pose->position, scene.bounds.center()) + glm::length(scene.bounds.extent());
+    camera.zfar = std::max(scene.camera.zfar, reach);
+    camera.is_default = false;
+    return camera;
+}
+
+CameraPose pose_of(const scene::Camera& camera) {
+    return {camera.position, camera.position + camera.forward, camera.up, glm::degrees(camera.yfov)};
+}
+
 FrameUniforms make_frame_uniforms(const scene::Scene& scene, const LightView& light_view, const RenderSettings& settings,
                                   glm::vec3 ambient, float radius) {
     const scene::Light& light = scene.lights.front();
     const float aspect = static_cast<float>(settings.size.x) / static_cast<float>(settings.size.y);
+    const scene::Camera camera = camera_for(scene, settings.camera);
     FrameUniforms u{};
-    u.camera_view_proj = scene::projection_matrix(scene.camera, aspect) * scene::view_matrix(scene.camera);
+    u.camera_view_proj = scene::projection_matrix(camera, aspect) * scene::view_matrix(camera);
     u.light_view = light_view.view;
     u.light_proj = light_view.proj;
-    u.camera_position = glm::vec4(scene.camera.position, 1.0f);
+    u.camera_position = glm::vec4(camera.position, 1.0f);
     u.light_position = glm::vec4(light.position, light_type_code(light.type));
     u.light_direction = glm::vec4(glm::normalize(light.direction), 0.0f);
     u.light_color = glm::vec4(light.color, 0.0f);

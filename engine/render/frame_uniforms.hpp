@@ -7,6 +7,8 @@
 
 #include <glm/glm.hpp>
 
+#include <optional>
+
 namespace xilight::render {
 
 inline constexpr int max_emitter_triangles = 16;
@@ -27,6 +29,13 @@ struct FrameUniforms {
     glm::vec4 emitter[3 * max_emitter_triangles];
 };
 static_assert(sizeof(FrameUniforms) == 3 * 64 + 8 * 16 + 16 + 3 * max_emitter_triangles * 16);
+
+// The camera the frame is seen through: the scene's, or one at `pose`. A
+// pose keeps the scene camera's near plane and moves the far plane out as far
+// as the whole scene is from it, so that no zoom or flight clips the scene.
+scene::Camera camera_for(const scene::Scene& scene, const std::optional<CameraPose>& pose);
+// A pose that sees what `camera` sees (target one unit ahead).
+CameraPose pose_of(const scene::Camera& camera);
 
 // Everything a frame needs to know, in shader units. `ambient` and `radius`
 // are the resolved values (defaults already applied).

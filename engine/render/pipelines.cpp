@@ -10,7 +10,6 @@
 #include "spirv/forward_vert.h"
 #include "spirv/shadow_vert.h"
 
-#include <span>
 #include <vector>
 
 namespace xilight::render {
@@ -19,8 +18,8 @@ namespace {
 using gpu::check;
 
 template <std::size_t N>
-std::span<const std::uint32_t> words(const std::uint32_t (&code)[N]) {
-    return {code, N};
+std::vector<std::uint32_t> words(const std::uint32_t (&code)[N]) {
+    return {code, code + N};
 }
 
 VkDescriptorSetLayout make_set_layout(VkDevice device, const std::vector<VkDescriptorType>& bindings,
@@ -130,7 +129,17 @@ VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
 
 }  // namespace
 
-Pipelines::Pipelines(const gpu::Context& context, Technique technique, bool has_specular) : device_(context.device()) {
+const ShaderCode& ShaderCode::built_in() {
+    // The generated arrays live in the global namespace; the members share their names.
+    static const ShaderCode code{words(::forward_vert),
+                                 {words(::forward_frag_phong), words(::forward_frag_hard), words(::forward_frag_seed)},
+                                 words(::shadow_vert),
+                                 words(::combine_comp)};
+    return code;
+}
+
+Pipelines::Pipelines(const gpu::Context& context, Technique technique, bool has_specular, const ShaderCode& code)
+    : device_(context.device()) {
     const VkShaderStageFlags graphics = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
     const VkDescriptorType ubo = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
     const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
@@ -140,26 +149,22 @@ Pipelines::Pipelines(const gpu::Context& context, Technique technique, bool has_
         if (technique == Technique::seed) forward_bindings.push_back(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
         forward.set_layout = make_set_layout(device_, forward_bindings, graphics);
         forward.layout = make_layout(device_, forward.set_layout, sizeof(MaterialConstants));
-        const gpu::ShaderModule vert(device_, words(forward_vert), "forward.vert");
-        const gpu::ShaderModule frag(device_,
-                                     technique == Technique::phong  ? words(forward_frag_phong)
-                                     : technique == Technique::hard ? words(forward_frag_hard)
-                                                                    : words(forward_frag_seed),
-                                     "forward.frag");
+        const gpu::ShaderModule vert(device_, code.forward_vert, "forward.vert");
+        const gpu::ShaderModule frag(device_, code.forward_frag[static_cast<int>(technique)], "forward.frag");
         forward.pipeline = make_graphics(device_, {forward.layout, vert.handle(), frag.handle(), true, has_specular,
                                                    VK_CULL_MODE_NONE, true});
         if (technique == Technique::phong) return;
 
         shadow.set_layout = make_set_layout(device_, {ubo}, VK_SHADER_STAGE_VERTEX_BIT);
         shadow.layout = make_layout(device_, shadow.set_layout, 0);
-        const gpu::ShaderModule shadow_vert_module(device_, words(shadow_vert), "shadow.vert");
+        const gpu::ShaderModule shadow_vert_module(device_, code.shadow_vert, "shadow.vert");
         shadow.pipeline = make_graphics(device_, {shadow.layout, shadow_vert_module.handle(), VK_NULL_HANDLE, false,
                                                   false, VK_CULL_MODE_NONE, true});
 
         combine.set_layout = make_set_layout(device_, {ubo, sampled, sampled, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
                                              VK_SHADER_STAGE_COMPUTE_BIT);
         combine.layout = make_layout(device_, combine.set_layout, 0);
-        const gpu::ShaderModule comp(device_, words(combine_comp), "combine.comp");
+        const gpu::ShaderModule comp(device_, code.combine_comp, "combine.comp");
         const VkComputePipelineCreateInfo info{
             .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
             .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_COMPUTE_BIT,

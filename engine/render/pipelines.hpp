@@ -7,6 +7,9 @@
 
 #include <vulkan/vulkan.h>
 
+#include <cstdint>
+#include <vector>
+
 namespace xilight::render {
 
 inline constexpr VkFormat radiance_format = VK_FORMAT_R32G32B32A32_SFLOAT;  // linear radiance, exact in EXR
@@ -19,9 +22,21 @@ struct PassPipeline {
     VkPipeline pipeline = VK_NULL_HANDLE;
 };
 
+// SPIR-V of the frame's shaders. built_in() is what shaders/ compiled to at
+// build time; the viewer swaps in code it recompiled from edited sources.
+struct ShaderCode {
+    std::vector<std::uint32_t> forward_vert;
+    std::vector<std::uint32_t> forward_frag[3];  // indexed by Technique: TECHNIQUE=0, 1, 2
+    std::vector<std::uint32_t> shadow_vert;
+    std::vector<std::uint32_t> combine_comp;
+
+    static const ShaderCode& built_in();
+    bool operator==(const ShaderCode&) const = default;
+};
+
 class Pipelines {
 public:
-    Pipelines(const gpu::Context& context, Technique technique, bool has_specular);
+    Pipelines(const gpu::Context& context, Technique technique, bool has_specular, const ShaderCode& code);
     ~Pipelines();
     Pipelines(const Pipelines&) = delete;
     Pipelines& operator=(const Pipelines&) = delete;

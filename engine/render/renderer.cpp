@@ -36,6 +36,37 @@ RenderSettings checked(RenderSettings s, const gpu::Context& context, std::vecto
     return s;
 }
 
+// make_area_light copies its primitive's triangles in index order.
+bool is_emitter_of(const scene::Primitive& primitive, const scene::Light& light, const scene::Scene& scene) {
+    if (!scene.materials.at(primitive.material).is_emissive() || primitive.indices.size() != light.triangles.size()) {
+        return false;
+    }
+    for (std::size_t i = 0; i < primitive.indices.size(); ++i)
+        if (primitive.vertices[primitive.indices[i]].position != light.triangles[i]) return false;
+    return true;
+}
+
+// The scene with lights[0] moved to `position`. An area light's emitter
+// primitive moves with it; a directional light keeps shining from there
+// towards the scene's centre. The bounds stay the file's, so the defaults that
+// follow from the scene's size do not change as the light moves.
+scene::Scene with_light_at(const scene::Scene& scene, glm::vec3 position) {
+    scene::Scene moved = scene;
+    scene::Light& light = moved.lights.front();
+    const glm::vec3 shift = position - light.position;
+    light.position = position;
+    for (glm::vec3& corner : light.triangles) corner += shift;
+    if (light.type == scene::LightType::directional && position != scene.bounds.center()) {
+        light.direction = glm::normalize(scene.bounds.center() - position);
+    }
+    for (scene::Primitive& primitive : moved.primitives) {
+        if (light.type != scene::LightType::area || !is_emitter_of(primitive, scene.lights.front(), scene)) continue;
+        for (scene::Vertex& v : primitive.vertices) v.position += shift;
+        break;
+    }
+    return moved;
+}
+
 float default_radius(const scene::Scene& scene) {
     const glm::vec3 e = scene.bounds.extent();
     return 0.05f * std::max({e.x, e.y, e.z});
@@ -43,24 +74,25 @@ float default_radius(const scene::Scene& scene) {
 
 }  // namespace
 
-Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, RenderSettings settings)
+Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, RenderSettings settings,
+                   FrameOutput output, const ShaderCode& shaders)
     : context_(context),
-      scene_(scene),
       settings_(checked(settings, context, notes_)),
-      radius_(settings_.radius.value_or(default_radius(scene))),
-      ambient_(settings_.ambient.value_or(lighting::default_ambient_irradiance(scene))),
-      light_view_(fit_light_view(scene, scene.lights.front(), settings_.shadow_map)),
-      buffers_(context, scene),
-      pipelines_(context, settings_.technique, buffers_.has_specular),
-      uniforms_(context, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame uniforms"),
-      readback_(context, VkDeviceSize{settings_.size.x} * settings_.size.y * 4 * sizeof(float),
-                VK_BUFFER_USAGE_TRANSFER_DST_BIT, "readback") {
-    if (scene.lights.size() > 1) {
-        notes_.push_back("the scene has " + std::to_string(scene.lights.size()) + " lights; only the first ('" +
-                         scene.lights.front().name + "') is rendered");
+      moved_light_scene_(settings_.light_position ? std::optional(with_light_at(scene, *settings_.light_position))
+                                                  : std::nullopt),
+      scene_(moved_light_scene_ ? *moved_light_scene_ : scene),
+      output_(std::move(output)),
+      radius_(settings_.radius.value_or(default_radius(scene_))),
+      ambient_(settings_.ambient.value_or(lighting::default_ambient_irradiance(scene_))),
+      light_view_(fit_light_view(scene_, scene_.lights.front(), settings_.shadow_map)),
+      buffers_(context, scene_),
+      pipelines_(context, settings_.technique, buffers_.has_specular, shaders),
+      uniforms_(context, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame uniforms") {
+    if (scene_.lights.size() > 1) {
+        notes_.push_back("the scene has " + std::to_string(scene_.lights.size()) + " lights; only the first ('" +
+                         scene_.lights.front().name + "') is rendered");
     }
-    const FrameUniforms uniforms = make_frame_uniforms(scene, light_view_, settings_, ambient_, radius_);
-    uniforms_.upload(std::span<const FrameUniforms>(&uniforms, 1));
+    upload_uniforms();
     if (settings_.technique == Technique::seed) {
         std::vector<glm::vec4> directions;
         for (const glm::vec3& d : lighting::hemisphere_points(settings_.samples)) directions.emplace_back(d, 0.0f);
@@ -68,12 +100,40 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
                             "hemisphere samples");
         hemisphere_->upload(std::span<const glm::vec4>(directions));
     }
-    graph_ = std::make_unique<graph::ExecutableGraph>(context.graph_device(), build_frame_graph());
-    create_descriptors();
+    compile_frame();
 }
 
 Renderer::~Renderer() {
     if (pool_) vkDestroyDescriptorPool(context_.device(), pool_, nullptr);
+}
+
+void Renderer::upload_uniforms() {
+    const FrameUniforms uniforms = make_frame_uniforms(scene_, light_view_, settings_, ambient_, radius_);
+    uniforms_.upload(std::span<const FrameUniforms>(&uniforms, 1));
+}
+
+void Renderer::compile_frame() {
+    graph_.reset();  // its transients are freed before the new graph allocates its own
+    if (!output_.consume) {
+        readback_.emplace(context_, VkDeviceSize{settings_.size.x} * settings_.size.y * 4 * sizeof(float),
+                          VK_BUFFER_USAGE_TRANSFER_DST_BIT, "readback");
+    }
+    graph_ = std::make_unique<graph::ExecutableGraph>(context_.graph_device(), build_frame_graph());
+    create_descriptors();
+}
+
+void Renderer::set_camera(const std::optional<CameraPose>& camera) {
+    settings_.camera = camera;
+    upload_uniforms();
+}
+
+void Renderer::resize(glm::uvec2 size) {
+    RenderSettings resized = settings_;
+    resized.size = size;
+    std::vector<std::string> ignored;
+    settings_ = checked(resized, context_, ignored);
+    upload_uniforms();  // the projection's aspect ratio
+    compile_frame();
 }
 
 void Renderer::create_descriptors() {
@@ -84,7 +144,11 @@ void Renderer::create_descriptors() {
                                           {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}};
     const VkDescriptorPoolCreateInfo pool{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                           .maxSets = 3, .poolSizeCount = 4, .pPoolSizes = sizes};
-    check(vkCreateDescriptorPool(device, &pool, nullptr, &pool_), "creating the descriptor pool");
+    if (pool_) {
+        check(vkResetDescriptorPool(device, pool_, 0), "resetting the descriptor pool");
+    } else {
+        check(vkCreateDescriptorPool(device, &pool, nullptr, &pool_), "creating the descriptor pool");
+    }
     auto allocate = [&](VkDescriptorSetLayout layout) {
         const VkDescriptorSetAllocateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
                                                .descriptorPool = pool_, .descriptorSetCount = 1,
@@ -170,6 +234,7 @@ void Renderer::draw_forward(const graph::PassContext& pass) const {
 }
 
 FrameResult Renderer::render(std::uint32_t executions) {
+    if (!readback_) throw std::logic_error("Renderer::render() needs the readback output");
     std::vector<std::vector<double>> per_pass;
     std::vector<std::string> names;
     FrameResult result;
@@ -192,7 +257,7 @@ FrameResult Renderer::render(std::uint32_t executions) {
     }
     result.size = settings_.size;
     result.rgba.resize(std::size_t{settings_.size.x} * settings_.size.y * 4);
-    std::memcpy(result.rgba.data(), readback_.mapped(), result.rgba.size() * sizeof(float));
+    std::memcpy(result.rgba.data(), readback_->mapped(), result.rgba.size() * sizeof(float));
     return result;
 }
 

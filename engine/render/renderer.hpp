@@ -1,5 +1,5 @@
 // Renders a scene with one technique through the render graph: shadow
-// passes, combine, forward lighting, readback.
+// passes, combine, forward lighting, then a readback or the caller's passes.
 #pragma once
 
 #include "gpu/buffer.hpp"
@@ -11,6 +11,7 @@
 #include "scene/scene.hpp"
 #include "xilight/graph/executable.hpp"
 
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -25,17 +26,38 @@ struct FrameResult {
     std::vector<double> frame_ms;             // GPU time of each execution, all passes
 };
 
+// Where the frame's radiance goes after the forward pass. Without `consume`,
+// a readback pass copies it into a host buffer and render() returns it
+// (xilight render). With it, the graph ends with the passes `consume` adds,
+// which read the radiance image (sampled_fragment or transfer_src); the
+// viewer's encode it into an imported swapchain image. It is called each time
+// the graph is built, and its passes' callbacks must outlive the Renderer's graph.
+struct FrameOutput {
+    std::function<void(graph::Graph&, graph::ImageHandle radiance)> consume;
+};
+
 class Renderer {
 public:
     // Checks and completes the settings against the scene and the device
     // (defaults resolved, out-of-range values clamped with a note).
-    Renderer(const gpu::Context& context, const scene::Scene& scene, RenderSettings settings);
+    Renderer(const gpu::Context& context, const scene::Scene& scene, RenderSettings settings, FrameOutput output = {},
+             const ShaderCode& shaders = ShaderCode::built_in());
     ~Renderer();
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // Executes the compiled frame `executions` times (recorded once).
+    // Executes the compiled frame `executions` times (recorded once). Readback output only.
     FrameResult render(std::uint32_t executions = 1);
+
+    // Moves the camera by rewriting the frame's uniforms. No execution of the
+    // frame may be pending on the GPU.
+    void set_camera(const std::optional<CameraPose>& camera);
+    // A new image size: rebuilds and recompiles the graph (new transients).
+    // No execution of the frame may be pending on the GPU.
+    void resize(glm::uvec2 size);
+    // The recorded frame, for a caller that records and submits it itself
+    // (rebinding imported images, reading timings).
+    graph::ExecutableGraph& frame_graph() { return *graph_; }
 
     const RenderSettings& settings() const { return settings_; }
     float radius() const { return radius_; }
@@ -52,11 +74,15 @@ private:
     void draw_shadow(const graph::PassContext& pass, VkCullModeFlags cull) const;
     void draw_forward(const graph::PassContext& pass) const;
     void create_descriptors();
+    void compile_frame();
+    void upload_uniforms();
 
     const gpu::Context& context_;
-    const scene::Scene& scene_;
+    std::vector<std::string> notes_;  // before settings_: checking the settings adds to it
     RenderSettings settings_;
-    std::vector<std::string> notes_;
+    std::optional<scene::Scene> moved_light_scene_;  // the scene with settings_.light_position applied
+    const scene::Scene& scene_;                     // the caller's scene or moved_light_scene_
+    FrameOutput output_;
     float radius_ = 0.0f;
     glm::vec3 ambient_{0.0f};
     LightView light_view_;
@@ -64,7 +90,7 @@ private:
     Pipelines pipelines_;
     gpu::Buffer uniforms_;
     std::optional<gpu::Buffer> hemisphere_;
-    gpu::Buffer readback_;
+    std::optional<gpu::Buffer> readback_;  // readback output only
     VkDescriptorPool pool_ = VK_NULL_HANDLE;
     VkDescriptorSet forward_set_ = VK_NULL_HANDLE;
     VkDescriptorSet shadow_set_ = VK_NULL_HANDLE;

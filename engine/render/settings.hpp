@@ -19,6 +19,14 @@ enum class Technique {
 std::string_view technique_name(Technique technique);
 std::optional<Technique> parse_technique(std::string_view name);
 
+// Where the camera is and what it looks at, instead of the scene's camera.
+struct CameraPose {
+    glm::vec3 position{0.0f};
+    glm::vec3 target{0.0f, 0.0f, -1.0f};
+    glm::vec3 up{0.0f, 1.0f, 0.0f};  // need not be orthogonal to the view direction
+    float yfov_degrees = 45.0f;      // vertical field of view
+};
+
 struct RenderSettings {
     Technique technique = Technique::seed;
     std::uint32_t samples = 36;          // N, points on the hemisphere
@@ -26,6 +34,10 @@ struct RenderSettings {
     std::uint32_t shadow_map = 2048;     // texels per side of each shadow map
     glm::uvec2 size{800, 800};           // image width and height
     std::optional<glm::vec3> ambient;    // constant ambient irradiance; default: from the scene
+    std::optional<CameraPose> camera;    // default: the scene's camera
+    // Moves the shadow-casting light (lights[0]) here; an area light's emitter
+    // moves with it, its centroid landing on this point. Default: where the scene puts it.
+    std::optional<glm::vec3> light_position;
 };
 
 }  // namespace xilight::render

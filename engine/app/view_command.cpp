@@ -1,0 +1,121 @@
+#include "app/view_command.hpp"
+
+#include "app/exit_codes.hpp"
+#include "gpu/context.hpp"
+#include "image/image_io.hpp"
+#include "view/viewer.hpp"
+
+#include <algorithm>
+#include <cstdio>
+#include <fstream>
+#include <sstream>
+
+namespace xilight::app {
+namespace {
+
+// The shaders the binary was built from, when they are still there.
+std::filesystem::path default_shaders() {
+    const std::filesystem::path source = XILIGHT_SHADERS_DIR;
+    std::error_code error;
+    return std::filesystem::is_directory(source, error) ? source : std::filesystem::path();
+}
+
+}  // namespace
+
+CLI::App* add_view_command(CLI::App& app, ViewOptions& o) {
+    CLI::App* cmd = app.add_subcommand("view", "Look at a glTF scene in a window and tune the technique live");
+    add_scene_options(*cmd, o.render);
+    cmd->add_option("--frames", o.frames, "Quit after this many frames (scripted runs); default: when the window closes");
+    cmd->add_option("--screenshot", o.screenshot,
+                    "Write the last frame here (.png or .exr) with FILE.sh, its `xilight render` command line; the "
+                    "screenshot key writes here too (default for the key: xilight-view-N.png)");
+    cmd->add_option("--script", o.script, "Timed input events, one per line: FRAME EVENT ARGS (docs/viewer.md)");
+    cmd->add_option("--shaders", o.shaders,
+                    "The shaders/ folder to watch and hot-reload; default: the source tree's, when it exists");
+    cmd->add_flag("--no-hot-reload", o.no_hot_reload, "Do not watch any shaders folder");
+    cmd->add_option("--swapchain", o.swapchain,
+                    "srgb: an *_SRGB swapchain encodes (default, when the window has one); unorm: the present "
+                    "shader encodes")
+        ->check(CLI::IsMember({"srgb", "unorm"}))
+        ->capture_default_str();
+    return cmd;
+}
+
+int run_view(ViewOptions& o) {
+    RenderOptions& r = o.render;
+    if (const auto error = parse_scene_options(r)) return fail(exit_usage, *error);
+    view::ViewerOptions options;
+    if (!o.screenshot.empty()) {
+        try {
+            image::format_for(o.screenshot);
+        } catch (const image::ImageError& e) {
+            return fail(exit_usage, e.what());
+        }
+    }
+    if (!o.script.empty()) {
+        std::ifstream in(o.script);
+        if (!in) return fail(exit_no_input, o.script.string() + ": cannot open the file");
+        std::ostringstream text;
+        text << in.rdbuf();
+        try {
+            options.script = view::parse_script(text.str(), o.script.string());
+        } catch (const view::ScriptError& e) {
+            return fail(exit_usage, e.what());
+        }
+    }
+    const bool appends = std::any_of(options.script.begin(), options.script.end(), [](const view::ScriptEvent& e) {
+        return e.kind == view::ScriptEvent::Kind::append;
+    });
+    if (appends && o.shaders.empty()) {
+        return fail(exit_usage, "the script's append events need --shaders: they edit files in that folder");
+    }
+    if (!o.no_hot_reload) options.shaders = o.shaders.empty() ? default_shaders() : o.shaders;
+    if (!options.shaders.empty() && !std::filesystem::is_directory(options.shaders)) {
+        return fail(exit_no_input, options.shaders.string() + ": not a folder");
+    }
+    scene::Scene scene;
+    if (const int code = load_scene(r, scene); code != exit_ok) return code;
+    try {
+        complete_camera(r, scene.camera);
+    } catch (const std::invalid_argument& e) {
+        return fail(exit_usage, e.what());
+    }
+    options.scene_file = r.scene;
+    options.settings = r.settings;
+    if (o.frames > 0) options.frames = o.frames;
+    options.screenshot = o.screenshot;
+    options.prefer_srgb = o.swapchain == "srgb";
+
+    std::optional<view::Window> window;
+    std::optional<gpu::Context> context;
+    try {
+        window.emplace(r.settings.size, "xilight view: " + r.scene.filename().string());
+        context.emplace(gpu::ContextOptions{.validation = r.validate,
+                                            .device = r.device,
+                                            .instance_extensions = window->instance_extensions(),
+                                            .device_extensions = {VK_KHR_SWAPCHAIN_EXTENSION_NAME}});
+    } catch (const std::exception& e) {
+        return fail(exit_no_device, e.what());
+    }
+    std::fprintf(stderr, "xilight: device: %s (%s)\n", context->device_name().c_str(), context->driver_info().c_str());
+    try {
+        view::Viewer viewer(*window, *context, scene, std::move(options));
+        viewer.run();
+    } catch (const std::invalid_argument& e) {
+        return fail(exit_usage, e.what());
+    } catch (const image::ImageError& e) {
+        return fail(exit_cannot_write, e.what());
+    } catch (const graph::VulkanError& e) {
+        return fail(exit_vulkan, std::string("Vulkan error: ") + e.what());
+    } catch (const view::WindowError& e) {
+        return fail(exit_no_device, e.what());
+    } catch (const std::runtime_error& e) {
+        return fail(exit_no_device, e.what());
+    }
+    if (r.validate && context->validation_messages() > 0) {
+        return fail(exit_validation, std::to_string(context->validation_messages()) + " validation messages");
+    }
+    return exit_ok;
+}
+
+}  // namespace xilight::app

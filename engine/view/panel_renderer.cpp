@@ -1,0 +1,157 @@
+#include "view/panel_renderer.hpp"
+
+#include "spirv/panel_frag.h"
+#include "spirv/panel_vert.h"
+#include "view/screen_pipeline.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+namespace xilight::view {
+namespace {
+
+using gpu::check;
+
+// The atlas as panel.frag reads it: a header, then the coverage bytes.
+std::vector<std::uint32_t> atlas_words() {
+    unsigned char* pixels = nullptr;
+    int width = 0, height = 0;
+    ImGui::GetIO().Fonts->GetTexDataAsAlpha8(&pixels, &width, &height);
+    const std::size_t count = std::size_t(width) * height;
+    std::vector<std::uint32_t> words(2 + (count + 3) / 4, 0u);
+    words[0] = std::uint32_t(width);
+    words[1] = std::uint32_t(height);
+    std::memcpy(words.data() + 2, pixels, count);  // little-endian: texel i is byte i % 4 of word i / 4
+    return words;
+}
+
+struct Transform {
+    float scale[2];
+    float offset[2];
+};
+
+}  // namespace
+
+PanelRenderer::PanelRenderer(const gpu::Context& context, VkFormat target_format, bool target_is_srgb)
+    : context_(context) {
+    const VkDevice device = context.device();
+    try {
+        const std::vector<std::uint32_t> words = atlas_words();
+        atlas_.emplace(context, words.size() * sizeof(std::uint32_t), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "panel font");
+        atlas_->upload(std::span<const std::uint32_t>(words));
+        ImGui::GetIO().Fonts->SetTexID(reinterpret_cast<ImTextureID>(atlas_->handle()));
+
+        const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
+                                                   VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
+        const VkDescriptorSetLayoutCreateInfo set{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                                  .bindingCount = 1, .pBindings = &binding};
+        check(vkCreateDescriptorSetLayout(device, &set, nullptr, &set_layout_), "creating the panel set layout");
+        layout_ = make_pipeline_layout(device, set_layout_, sizeof(Transform));
+        pipeline_ = make_screen_pipeline(
+            device, {.layout = layout_,
+                     .vertex = panel_vert,
+                     .fragment = panel_frag,
+                     .color_format = target_format,
+                     .fragment_constant = target_is_srgb ? VK_TRUE : VK_FALSE,
+                     .bindings = {{0, sizeof(ImDrawVert), VK_VERTEX_INPUT_RATE_VERTEX}},
+                     .attributes = {{0, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, pos)},
+                                    {1, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, uv)},
+                                    {2, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(ImDrawVert, col)}},
+                     .alpha_blend = true});
+        const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
+        const VkDescriptorPoolCreateInfo pool{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
+                                              .maxSets = 1, .poolSizeCount = 1, .pPoolSizes = &size};
+        check(vkCreateDescriptorPool(device, &pool, nullptr, &pool_), "creating the panel descriptor pool");
+        const VkDescriptorSetAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
+                                                .descriptorPool = pool_, .descriptorSetCount = 1,
+                                                .pSetLayouts = &set_layout_};
+        check(vkAllocateDescriptorSets(device, &alloc, &set_), "allocating the panel descriptor set");
+        const VkDescriptorBufferInfo buffer{atlas_->handle(), 0, VK_WHOLE_SIZE};
+        const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = set_,
+                                         .dstBinding = 0, .descriptorCount = 1,
+                                         .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .pBufferInfo = &buffer};
+        vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
+    } catch (...) {
+        release();
+        throw;
+    }
+}
+
+PanelRenderer::~PanelRenderer() { release(); }
+
+void PanelRenderer::release() {
+    const VkDevice device = context_.device();
+    if (pool_) vkDestroyDescriptorPool(device, pool_, nullptr);
+    if (pipeline_) vkDestroyPipeline(device, pipeline_, nullptr);
+    if (layout_) vkDestroyPipelineLayout(device, layout_, nullptr);
+    if (set_layout_) vkDestroyDescriptorSetLayout(device, set_layout_, nullptr);
+    pool_ = VK_NULL_HANDLE;
+    pipeline_ = VK_NULL_HANDLE;
+    layout_ = VK_NULL_HANDLE;
+    set_layout_ = VK_NULL_HANDLE;
+}
+
+graph::ImageHandle PanelRenderer::add(graph::Graph& g, graph::ImageHandle target) {
+    g.add_pass("panel", graph::PassKind::graphics,
+               [&](graph::PassBuilder& b) { target = b.color_attachment(target, graph::AttachmentOps::keep()); },
+               [this](const graph::PassContext& pass) { draw(pass); });
+    return target;
+}
+
+void PanelRenderer::draw(const graph::PassContext& pass) {
+    const ImDrawData* data = ImGui::GetDrawData();
+    if (!data || data->TotalVtxCount == 0) return;
+    // The previous frame has finished (the viewer waits for it), so the buffers are free to refill.
+    const VkDeviceSize vertex_bytes = VkDeviceSize(data->TotalVtxCount) * sizeof(ImDrawVert);
+    const VkDeviceSize index_bytes = VkDeviceSize(data->TotalIdxCount) * sizeof(ImDrawIdx);
+    if (!vertices_ || vertices_->size() < vertex_bytes)
+        vertices_.emplace(context_, 2 * vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "panel vertices");
+    if (!indices_ || indices_->size() < index_bytes)
+        indices_.emplace(context_, 2 * index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "panel indices");
+    VkDeviceSize vertex_at = 0, index_at = 0;
+    for (int i = 0; i < data->CmdListsCount; ++i) {
+        const ImDrawList* list = data->CmdLists[i];
+        vertices_->upload(std::span<const ImDrawVert>(list->VtxBuffer.Data, list->VtxBuffer.Size), vertex_at);
+        indices_->upload(std::span<const ImDrawIdx>(list->IdxBuffer.Data, list->IdxBuffer.Size), index_at);
+        vertex_at += list->VtxBuffer.Size * sizeof(ImDrawVert);
+        index_at += list->IdxBuffer.Size * sizeof(ImDrawIdx);
+    }
+
+    const VkCommandBuffer cmd = pass.cmd;
+    const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
+    vkCmdSetViewport(cmd, 0, 1, &viewport);
+    vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
+    const VkBuffer vertex_buffer = vertices_->handle();
+    const VkDeviceSize zero = 0;
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &zero);
+    vkCmdBindIndexBuffer(cmd, indices_->handle(), 0, sizeof(ImDrawIdx) == 2 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32);
+    const Transform transform{{2.0f / data->DisplaySize.x, 2.0f / data->DisplaySize.y},
+                              {-1.0f - data->DisplayPos.x * 2.0f / data->DisplaySize.x,
+                               -1.0f - data->DisplayPos.y * 2.0f / data->DisplaySize.y}};
+    vkCmdPushConstants(cmd, layout_, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(transform), &transform);
+
+    const ImVec2 origin = data->DisplayPos, scale = data->FramebufferScale;
+    std::uint32_t first_vertex = 0, first_index = 0;
+    for (int i = 0; i < data->CmdListsCount; ++i) {
+        const ImDrawList* list = data->CmdLists[i];
+        for (const ImDrawCmd& c : list->CmdBuffer) {
+            const float x0 = std::max((c.ClipRect.x - origin.x) * scale.x, 0.0f);
+            const float y0 = std::max((c.ClipRect.y - origin.y) * scale.y, 0.0f);
+            const float x1 = std::min((c.ClipRect.z - origin.x) * scale.x, float(pass.render_extent.width));
+            const float y1 = std::min((c.ClipRect.w - origin.y) * scale.y, float(pass.render_extent.height));
+            if (x1 <= x0 || y1 <= y0) continue;
+            const VkRect2D scissor{{std::int32_t(x0), std::int32_t(y0)},
+                                   {std::uint32_t(x1 - std::int32_t(x0)), std::uint32_t(y1 - std::int32_t(y0))}};
+            vkCmdSetScissor(cmd, 0, 1, &scissor);
+            vkCmdDrawIndexed(cmd, c.ElemCount, 1, first_index + c.IdxOffset, std::int32_t(first_vertex + c.VtxOffset), 0);
+        }
+        first_vertex += std::uint32_t(list->VtxBuffer.Size);
+        first_index += std::uint32_t(list->IdxBuffer.Size);
+    }
+}
+
+}  // namespace xilight::view

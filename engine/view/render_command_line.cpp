@@ -1,0 +1,52 @@
+#include "view/render_command_line.hpp"
+
+#include <cstdio>
+#include <cstdlib>
+
+namespace xilight::view {
+namespace {
+
+std::string triple(glm::vec3 v) { return exact(v.x) + "," + exact(v.y) + "," + exact(v.z); }
+
+}  // namespace
+
+std::string exact(float value) {
+    char text[32];
+    for (int digits = 6; digits <= 9; ++digits) {
+        std::snprintf(text, sizeof text, "%.*g", digits, double(value));
+        if (std::strtof(text, nullptr) == value) break;
+    }
+    return text;
+}
+
+std::string shell_quote(std::string_view text) {
+    if (!text.empty() && text.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789"
+                                                "_-./,=+:@%") == std::string_view::npos) {
+        return std::string(text);
+    }
+    std::string quoted = "'";
+    for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return quoted + "'";
+}
+
+std::string render_command_line(const std::filesystem::path& scene, const std::filesystem::path& output,
+                                const render::RenderSettings& s) {
+    // Paths absolute, so the line works from any folder; values after '=', so
+    // that a negative number is not taken for an option.
+    std::string line = "xilight render " + shell_quote(std::filesystem::absolute(scene).string()) + " -o " +
+                       shell_quote(std::filesystem::absolute(output).string());
+    line += " --technique=" + std::string(render::technique_name(s.technique));
+    line += " --samples=" + std::to_string(s.samples);
+    if (s.radius) line += " --radius=" + exact(*s.radius);
+    line += " --shadow-map=" + std::to_string(s.shadow_map);
+    line += " --size=" + std::to_string(s.size.x) + "x" + std::to_string(s.size.y);
+    if (s.ambient) line += " --ambient=" + triple(*s.ambient);
+    if (s.camera) {
+        line += " --camera-position=" + triple(s.camera->position) + " --camera-target=" + triple(s.camera->target) +
+                " --camera-up=" + triple(s.camera->up) + " --fov=" + exact(s.camera->yfov_degrees);
+    }
+    if (s.light_position) line += " --light-position=" + triple(*s.light_position);
+    return line;
+}
+
+}  // namespace xilight::view

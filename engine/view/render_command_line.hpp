@@ -1,0 +1,23 @@
+// The `xilight render` command line that makes the image the viewer shows:
+// every setting the viewer may have changed, floats with enough digits to
+// read back bit for bit, so the render is the same image.
+#pragma once
+
+#include "render/settings.hpp"
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace xilight::view {
+
+std::string render_command_line(const std::filesystem::path& scene, const std::filesystem::path& output,
+                                const render::RenderSettings& settings);
+
+// The shortest text that reads back as exactly `value` ("%.9g" at most).
+std::string exact(float value);
+
+// `text` as one POSIX shell word.
+std::string shell_quote(std::string_view text);
+
+}  // namespace xilight::view

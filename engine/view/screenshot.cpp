@@ -1,0 +1,21 @@
+#include "view/screenshot.hpp"
+
+#include "image/image_io.hpp"
+#include "render/renderer.hpp"
+#include "view/render_command_line.hpp"
+
+namespace xilight::view {
+
+Screenshot save_screenshot(const gpu::Context& context, const scene::Scene& scene,
+                           const std::filesystem::path& scene_file, const render::RenderSettings& settings,
+                           const render::ShaderCode& shaders, const std::filesystem::path& file) {
+    image::format_for(file);  // a bad extension fails before any work
+    render::Renderer renderer(context, scene, settings, {}, shaders);
+    const render::FrameResult frame = renderer.render();
+    Screenshot shot{file, std::filesystem::path(file).replace_extension(".sh")};
+    image::write_image(shot.image, frame.size, frame.rgba);
+    image::write_text_file(shot.command_file, render_command_line(scene_file, file, settings) + "\n");
+    return shot;
+}
+
+}  // namespace xilight::view

@@ -1,0 +1,50 @@
+#include "view/shader_reload.hpp"
+
+#include <system_error>
+
+namespace xilight::view {
+
+ShaderReloader::ShaderReloader(std::filesystem::path folder) : folder_(std::move(folder)), seen_(stamps()) {}
+
+ShaderReloader::Stamps ShaderReloader::stamps() const {
+    Stamps result;
+    std::error_code error;
+    for (const auto& entry : std::filesystem::directory_iterator(folder_, error)) {
+        if (!entry.is_regular_file(error)) continue;
+        // Size as well as time: two writes within the clock's resolution still differ.
+        result[entry.path().filename().string()] = {entry.last_write_time(error), entry.file_size(error)};
+    }
+    return result;
+}
+
+std::optional<ShaderReload> ShaderReloader::poll() {
+    Stamps now = stamps();
+    if (now == seen_) return std::nullopt;
+    seen_ = std::move(now);
+    return compile_all();
+}
+
+ShaderReload ShaderReloader::compile_all() const {
+    render::ShaderCode code;
+    std::string errors;
+    auto build = [&](const char* file, std::vector<std::string> defines, std::vector<std::uint32_t>& into) {
+        CompiledShader shader = compiler_.compile(folder_ / file, defines);
+        if (shader.ok()) {
+            into = std::move(shader.spirv);
+            return;
+        }
+        errors += std::string(file);
+        for (const std::string& d : defines) errors += " (" + d + ")";
+        errors += ":\n" + shader.log;
+        if (!errors.empty() && errors.back() != '\n') errors += '\n';
+    };
+    build("forward.vert", {}, code.forward_vert);
+    for (int technique = 0; technique < 3; ++technique)
+        build("forward.frag", {"TECHNIQUE=" + std::to_string(technique)}, code.forward_frag[technique]);
+    build("shadow.vert", {}, code.shadow_vert);
+    build("combine.comp", {}, code.combine_comp);
+    if (!errors.empty()) return {std::nullopt, errors};
+    return {std::move(code), {}};
+}
+
+}  // namespace xilight::view

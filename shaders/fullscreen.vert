@@ -1,0 +1,7 @@
+#version 460
+// One triangle that covers the whole viewport, made from gl_VertexIndex
+// alone (no vertex buffer): the viewer's present pass draws it.
+void main() {
+    vec2 corner = vec2((gl_VertexIndex << 1) & 2, gl_VertexIndex & 2);
+    gl_Position = vec4(corner * 2.0 - 1.0, 0.0, 1.0);
+}

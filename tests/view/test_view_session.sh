@@ -1,0 +1,101 @@
+#!/usr/bin/env bash
+# `xilight view` in a real window under Xvfb, on the Vulkan device, with the
+# validation layers: a scripted session orbits, zooms, flies, switches the
+# technique, resizes the window 20 times (each recompiles the frame graph),
+# edits a shader well and then badly, takes screenshots and copies what the
+# window shows. It must exit 0
+# with no validation message (object tracking reports anything left undestroyed
+# when the device goes), and its screenshots must be bit for bit what
+# `xilight render` makes of the same camera and settings; the window's own
+# pixels (sRGB-encoded by the swapchain or by present.frag) must match them
+# to one 8-bit step.
+# Usage: test_view_session.sh XILIGHT_BINARY SOURCE_DIR; exit 77 = skipped.
+set -u
+xilight=$1
+src=$2
+command -v xvfb-run >/dev/null || { echo "SKIP: xvfb-run is missing (Debian: xvfb xauth)"; exit 77; }
+"$xilight" devices >/dev/null 2>&1 || { echo "SKIP: no Vulkan device"; exit 77; }
+xvfb-run -a true >/dev/null 2>&1 || { echo "SKIP: Xvfb cannot start a display"; exit 77; }
+
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+check() {  # check DESCRIPTION COMMAND...
+  local what=$1
+  shift
+  if "$@"; then passes=$((passes + 1)); else failures=$((failures + 1)); echo "FAIL: $what"; fi
+}
+log_has() { grep -qF -- "$1" "$work/log"; }
+log_count() { grep -cF -- "$1" "$work/log"; }
+# reproduce SHOT: runs SHOT.sh, the render command line the viewer saved, into SHOT.again.png.
+reproduce() {
+  local line
+  line=$(cat "$1.sh")
+  line=${line#xilight }
+  line=${line/-o $1.png/-o $1.again.png}
+  eval "\"$xilight\" $line" >"$work/render.log" 2>&1 && cmp -s "$1.png" "$1.again.png"
+}
+
+box=$src/scenes/cornell_box.gltf
+small=(--shadow-map 256 --samples 16)
+cp -r "$src/shaders" "$work/shaders"
+
+{
+  echo "1 orbit 35 12"
+  echo "2 zoom 1.5"
+  echo "3 key W"
+  echo "4 key T"   # seed -> phong
+  echo "5 key T"   # phong -> hard
+  for i in $(seq 0 19); do echo "$((6 + i)) resize $((96 + 8 * (i % 5))) $((80 + 4 * (i % 3)))"; done
+  echo "26 resize 120 90"
+  echo "27 screenshot $work/orbit.png"
+  echo "28 key R"  # the scene's camera again
+  echo "29 screenshot $work/scene_camera.png"
+  echo "30 append forward.frag // an edit that changes no code"
+  echo "32 append forward.frag this line is not GLSL"
+  echo "34 key T"  # hard -> seed: rebuilt with the last good shaders
+  echo "35 orbit -20 0"
+  echo "36 key H"  # hide the panel, then copy what the window shows
+  echo "37 capture $work/window.png"
+} >"$work/script.txt"
+
+xvfb-run -a -s "-screen 0 640x480x24" "$xilight" view "$box" "${small[@]}" --size 128x96 --validate \
+  --shaders "$work/shaders" --script "$work/script.txt" --frames 38 --screenshot "$work/final.png" >"$work/out" 2>"$work/log"
+code=$?
+check "the session exits 0 (got $code)" test "$code" -eq 0
+check "no validation messages" test "$(log_count 'vulkan validation')" -eq 0
+check "all 38 frames were drawn" log_has "done, 38 frames"
+check "each of the 21 resizes recompiled the graph" test "$(log_count 'frame graph recompiled')" -eq 21
+check "the technique switches were applied" log_has "hard, N 16"
+check "the good shader edit was reloaded" log_has "shaders reloaded from $work/shaders"
+check "the broken shader is reported with its file and line" log_has "forward.frag:"
+check "the viewer says the last good shaders keep running" log_has "the last good shaders keep running"
+check "the switch after the broken edit still rebuilt" log_has "seed, N 16"
+
+# At the scene's camera the screenshot is what a plain `render` makes.
+"$xilight" render "$box" -o "$work/plain.png" "${small[@]}" --technique hard --size 120x90 2>"$work/render.log"
+check "the scene-camera screenshot equals xilight render of the same settings" cmp -s "$work/scene_camera.png" "$work/plain.png"
+check "the orbit screenshot's command line names the camera" grep -q -- "--camera-position=" "$work/orbit.sh"
+check "the orbit screenshot's command line reproduces it bit for bit" reproduce "$work/orbit"
+check "the last screenshot (seed, after the broken edit) is reproduced too" reproduce "$work/final"
+check "the orbit and scene-camera images differ" bash -c "! cmp -s '$work/orbit.png' '$work/scene_camera.png'"
+# What the window shows (hardware sRGB encoding) is the screenshot, to one 8-bit step.
+check "the window was captured" log_has "captured the window into $work/window.png"
+check "the window (B8G8R8A8_SRGB) shows the screenshot within 1/255" \
+  "$xilight" diff "$work/final.png" "$work/window.png" --fail 0.004
+
+# The same through a UNORM swapchain, where present.frag encodes.
+printf '0 key H\n1 capture %s\n' "$work/unorm_window.png" >"$work/unorm.txt"
+xvfb-run -a -s "-screen 0 640x480x24" "$xilight" view "$box" "${small[@]}" --size 100x80 --validate --no-hot-reload \
+  --swapchain unorm --script "$work/unorm.txt" --frames 3 --screenshot "$work/unorm.png" >"$work/out" 2>"$work/unorm.log"
+code=$?
+check "the UNORM session exits 0 (got $code)" test "$code" -eq 0
+check "the UNORM session has no validation messages" test "$(grep -c 'vulkan validation' "$work/unorm.log")" -eq 0
+check "the UNORM session used a UNORM swapchain" grep -q "UNORM (present.frag encodes sRGB)" "$work/unorm.log"
+check "the window (UNORM, shader encoding) shows the screenshot within 1/255" \
+  "$xilight" diff "$work/unorm.png" "$work/unorm_window.png" --fail 0.004
+
+if [ "$failures" -ne 0 ]; then sed 's/^/    /' "$work/log" | tail -40; fi
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]
