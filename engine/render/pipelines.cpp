@@ -1,5 +1,6 @@
 #include "render/pipelines.hpp"
 
+#include "gpu/layouts.hpp"
 #include "gpu/shader.hpp"
 #include "render/scene_buffers.hpp"
 #include "scene/scene.hpp"
@@ -20,30 +21,6 @@ using gpu::check;
 template <std::size_t N>
 std::vector<std::uint32_t> words(const std::uint32_t (&code)[N]) {
     return {code, code + N};
-}
-
-VkDescriptorSetLayout make_set_layout(VkDevice device, const std::vector<VkDescriptorType>& bindings,
-                                      VkShaderStageFlags stages) {
-    std::vector<VkDescriptorSetLayoutBinding> list;
-    for (std::uint32_t i = 0; i < bindings.size(); ++i) list.push_back({i, bindings[i], 1, stages, nullptr});
-    const VkDescriptorSetLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                               .bindingCount = static_cast<std::uint32_t>(list.size()),
-                                               .pBindings = list.data()};
-    VkDescriptorSetLayout layout = VK_NULL_HANDLE;
-    check(vkCreateDescriptorSetLayout(device, &info, nullptr, &layout), "creating a descriptor set layout");
-    return layout;
-}
-
-VkPipelineLayout make_layout(VkDevice device, VkDescriptorSetLayout set, std::uint32_t push_bytes) {
-    const VkPushConstantRange push{VK_SHADER_STAGE_FRAGMENT_BIT, 0, push_bytes};
-    const VkPipelineLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-                                          .setLayoutCount = 1,
-                                          .pSetLayouts = &set,
-                                          .pushConstantRangeCount = push_bytes ? 1u : 0u,
-                                          .pPushConstantRanges = &push};
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    check(vkCreatePipelineLayout(device, &info, nullptr, &layout), "creating a pipeline layout");
-    return layout;
 }
 
 struct GraphicsDesc {
@@ -147,23 +124,24 @@ Pipelines::Pipelines(const gpu::Context& context, Technique technique, bool has_
         std::vector<VkDescriptorType> forward_bindings = {ubo};
         if (technique != Technique::phong) forward_bindings.push_back(sampled);
         if (technique == Technique::seed) forward_bindings.push_back(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-        forward.set_layout = make_set_layout(device_, forward_bindings, graphics);
-        forward.layout = make_layout(device_, forward.set_layout, sizeof(MaterialConstants));
+        forward.set_layout = gpu::create_set_layout(device_, forward_bindings, graphics, "forward");
+        forward.layout = gpu::create_pipeline_layout(device_, forward.set_layout, VK_SHADER_STAGE_FRAGMENT_BIT,
+                                                     sizeof(MaterialConstants), "forward");
         const gpu::ShaderModule vert(device_, code.forward_vert, "forward.vert");
         const gpu::ShaderModule frag(device_, code.forward_frag[static_cast<int>(technique)], "forward.frag");
         forward.pipeline = make_graphics(device_, {forward.layout, vert.handle(), frag.handle(), true, has_specular,
                                                    VK_CULL_MODE_NONE, true});
         if (technique == Technique::phong) return;
 
-        shadow.set_layout = make_set_layout(device_, {ubo}, VK_SHADER_STAGE_VERTEX_BIT);
-        shadow.layout = make_layout(device_, shadow.set_layout, 0);
+        shadow.set_layout = gpu::create_set_layout(device_, {ubo}, VK_SHADER_STAGE_VERTEX_BIT, "shadow");
+        shadow.layout = gpu::create_pipeline_layout(device_, shadow.set_layout, 0, 0, "shadow");
         const gpu::ShaderModule shadow_vert_module(device_, code.shadow_vert, "shadow.vert");
         shadow.pipeline = make_graphics(device_, {shadow.layout, shadow_vert_module.handle(), VK_NULL_HANDLE, false,
                                                   false, VK_CULL_MODE_NONE, true});
 
-        combine.set_layout = make_set_layout(device_, {ubo, sampled, sampled, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                                             VK_SHADER_STAGE_COMPUTE_BIT);
-        combine.layout = make_layout(device_, combine.set_layout, 0);
+        combine.set_layout = gpu::create_set_layout(device_, {ubo, sampled, sampled, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
+                                                    VK_SHADER_STAGE_COMPUTE_BIT, "combine");
+        combine.layout = gpu::create_pipeline_layout(device_, combine.set_layout, 0, 0, "combine");
         const gpu::ShaderModule comp(device_, code.combine_comp, "combine.comp");
         const VkComputePipelineCreateInfo info{
             .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,

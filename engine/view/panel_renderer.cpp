@@ -1,5 +1,6 @@
 #include "view/panel_renderer.hpp"
 
+#include "gpu/layouts.hpp"
 #include "spirv/panel_frag.h"
 #include "spirv/panel_vert.h"
 #include "view/screen_pipeline.hpp"
@@ -44,12 +45,8 @@ PanelRenderer::PanelRenderer(const gpu::Context& context, VkFormat target_format
         atlas_->upload(std::span<const std::uint32_t>(words));
         ImGui::GetIO().Fonts->SetTexID(reinterpret_cast<ImTextureID>(atlas_->handle()));
 
-        const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1,
-                                                   VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-        const VkDescriptorSetLayoutCreateInfo set{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                                  .bindingCount = 1, .pBindings = &binding};
-        check(vkCreateDescriptorSetLayout(device, &set, nullptr, &set_layout_), "creating the panel set layout");
-        layout_ = make_pipeline_layout(device, set_layout_, sizeof(Transform));
+        set_layout_ = gpu::create_set_layout(device, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, VK_SHADER_STAGE_FRAGMENT_BIT, "panel");
+        layout_ = gpu::create_pipeline_layout(device, set_layout_, VK_SHADER_STAGE_VERTEX_BIT, sizeof(Transform), "panel");
         pipeline_ = make_screen_pipeline(
             device, {.layout = layout_,
                      .vertex = panel_vert,

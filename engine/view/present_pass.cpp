@@ -1,5 +1,6 @@
 #include "view/present_pass.hpp"
 
+#include "gpu/layouts.hpp"
 #include "spirv/fullscreen_vert.h"
 #include "spirv/present_frag.h"
 #include "view/screen_pipeline.hpp"
@@ -21,12 +22,8 @@ graph::ImageHandle find_image(const graph::Graph& graph, const std::string& name
 PresentPass::PresentPass(const gpu::Context& context, VkFormat swapchain_format, bool encode)
     : device_(context.device()), format_(swapchain_format) {
     try {
-        const VkDescriptorSetLayoutBinding binding{0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1,
-                                                   VK_SHADER_STAGE_FRAGMENT_BIT, nullptr};
-        const VkDescriptorSetLayoutCreateInfo set{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                                  .bindingCount = 1, .pBindings = &binding};
-        check(vkCreateDescriptorSetLayout(device_, &set, nullptr, &set_layout_), "creating the present set layout");
-        layout_ = make_pipeline_layout(device_, set_layout_, 0);
+        set_layout_ = gpu::create_set_layout(device_, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, VK_SHADER_STAGE_FRAGMENT_BIT, "present");
+        layout_ = gpu::create_pipeline_layout(device_, set_layout_, 0, 0, "present");
         pipeline_ = make_screen_pipeline(device_, {.layout = layout_,
                                                    .vertex = fullscreen_vert,
                                                    .fragment = present_frag,

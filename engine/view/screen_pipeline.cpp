@@ -69,16 +69,4 @@ VkPipeline make_screen_pipeline(VkDevice device, const ScreenPipelineDesc& d) {
     return pipeline;
 }
 
-VkPipelineLayout make_pipeline_layout(VkDevice device, VkDescriptorSetLayout set, std::uint32_t push_bytes) {
-    const VkPushConstantRange push{VK_SHADER_STAGE_VERTEX_BIT, 0, push_bytes};
-    const VkPipelineLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-                                          .setLayoutCount = 1,
-                                          .pSetLayouts = &set,
-                                          .pushConstantRangeCount = push_bytes ? 1u : 0u,
-                                          .pPushConstantRanges = &push};
-    VkPipelineLayout layout = VK_NULL_HANDLE;
-    gpu::check(vkCreatePipelineLayout(device, &info, nullptr, &layout), "creating a viewer pipeline layout");
-    return layout;
-}
-
 }  // namespace xilight::view

@@ -25,6 +25,5 @@ VkPipeline make_screen_pipeline(VkDevice device, const ScreenPipelineDesc& desc)
 
 // A pipeline layout with one descriptor set and, when push_bytes > 0, a
 // vertex-stage push constant range.
-VkPipelineLayout make_pipeline_layout(VkDevice device, VkDescriptorSetLayout set, std::uint32_t push_bytes);
 
 }  // namespace xilight::view
