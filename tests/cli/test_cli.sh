@@ -5,37 +5,8 @@
 set -u
 xilight=$1
 src=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-
-# expect CODE DESCRIPTION -- COMMAND...: runs it, checks the exit code; stderr is kept in $work/err.
-expect() {
-  local want=$1 what=$2
-  shift 3
-  "$@" >"$work/out" 2>"$work/err"
-  local got=$?
-  if [ "$got" -eq "$want" ]; then
-    passes=$((passes + 1))
-  else
-    failures=$((failures + 1))
-    echo "FAIL: $what: exit $got, expected $want"
-    sed 's/^/    /' "$work/err" | head -5
-  fi
-}
-
-# stderr_has TEXT DESCRIPTION
-stderr_has() {
-  if grep -qF -- "$1" "$work/err"; then passes=$((passes + 1)); else
-    failures=$((failures + 1)); echo "FAIL: $2: stderr lacks '$1'"; sed 's/^/    /' "$work/err" | head -5; fi
-}
-
-check() {  # check DESCRIPTION COMMAND...: a condition that must hold
-  local what=$1
-  shift
-  if "$@"; then passes=$((passes + 1)); else failures=$((failures + 1)); echo "FAIL: $what"; fi
-}
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
 
 box=$src/scenes/cornell_box.gltf
 small=(--size 64x64 --shadow-map 256)
@@ -52,20 +23,20 @@ expect 64 "unknown technique" -- "$xilight" render "$box" -o "$work/a.png" --tec
 expect 64 "zero samples" -- "$xilight" render "$box" -o "$work/a.png" --samples 0
 expect 64 "bad size" -- "$xilight" render "$box" -o "$work/a.png" --size 10
 expect 64 "unsupported output type" -- "$xilight" render "$box" -o "$work/a.bmp"
-stderr_has "a.bmp" "the bad output names the file"
+has "$work/err" "a.bmp" "the bad output names the file"
 
 expect 66 "missing scene" -- "$xilight" render "$work/missing.gltf" -o "$work/a.png"
-stderr_has "missing.gltf: cannot open the file" "missing scene is named"
+has "$work/err" "missing.gltf: cannot open the file" "missing scene is named"
 
 # A malformed scene must fail before anything is written, and leave an
 # existing output alone.
 echo "precious" >"$work/keep.png"
 expect 65 "truncated glTF" -- "$xilight" render "$src/tests/data/gltf/truncated.gltf" -o "$work/keep.png"
-stderr_has "truncated.gltf" "the malformed scene is named"
+has "$work/err" "truncated.gltf" "the malformed scene is named"
 check "an existing output survives a failed run" grep -q precious "$work/keep.png"
 
 expect 73 "unwritable output folder" -- "$xilight" render "$box" -o "$work/no/such/dir/a.png" "${small[@]}"
-stderr_has "does not exist" "the unwritable folder is explained"
+has "$work/err" "does not exist" "the unwritable folder is explained"
 
 expect 0 "render PNG with stats, validation on" -- \
   "$xilight" render "$box" -o "$work/box.png" --stats "$work/stats.json" --validate "${small[@]}"
@@ -80,5 +51,4 @@ expect 0 "render EXR" -- "$xilight" render "$box" -o "$work/box.exr" --technique
 check "the EXR exists" test -s "$work/box.exr"
 check "no temporary files are left behind" test -z "$(find "$work" -name '.*tmp*')"
 
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish

@@ -9,37 +9,8 @@
 set -u
 xilight=$1
 src=$2
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-failures=0
-passes=0
-
-# expect CODE DESCRIPTION -- COMMAND...: runs it, checks the exit code; stdout in $work/out, stderr in $work/err.
-expect() {
-  local want=$1 what=$2
-  shift 3
-  "$@" >"$work/out" 2>"$work/err"
-  local got=$?
-  if [ "$got" -eq "$want" ]; then
-    passes=$((passes + 1))
-  else
-    failures=$((failures + 1))
-    echo "FAIL: $what: exit $got, expected $want"
-    sed 's/^/    /' "$work/out" "$work/err" | head -5
-  fi
-}
-
-# has FILE TEXT DESCRIPTION: FILE ($work/out or $work/err) contains TEXT
-has() {
-  if grep -qF -- "$2" "$1"; then passes=$((passes + 1)); else
-    failures=$((failures + 1)); echo "FAIL: $3: $(basename "$1") lacks '$2'"; sed 's/^/    /' "$1" | head -5; fi
-}
-
-check() {  # check DESCRIPTION COMMAND...: a condition that must hold
-  local what=$1
-  shift
-  if "$@"; then passes=$((passes + 1)); else failures=$((failures + 1)); echo "FAIL: $what"; fi
-}
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
 
 # png FILE WIDTH HEIGHT CHANNELS VALUE: a constant 8-bit PNG (1 grey, 3 RGB, 4 RGBA channels).
 png() {
@@ -199,5 +170,4 @@ import json, sys
 json.load(open(sys.argv[1]))" "$work/replace.json"
 check "no temporary files are left behind" test -z "$(find "$work" -name '.*tmp*')"
 
-echo "$passes passed, $failures failed"
-[ "$failures" -eq 0 ]
+finish
