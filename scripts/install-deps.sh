@@ -8,6 +8,7 @@ packages=(
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
   libglm-dev libtinygltf-dev nlohmann-json3-dev libopenimageio-dev libcli11-dev libgtest-dev
   libglfw3-dev glslang-dev libimgui-dev xvfb xauth
+  python3-venv libllvm19
 )
 
 missing=()

@@ -13,12 +13,16 @@ from dataclasses import dataclass
 import numpy as np
 
 
-def pareto_front(costs: list[float], errors: list[float]) -> list[int]:
-    """Indices of the points no other point beats in both cost and error, by increasing cost."""
+def pareto_front(costs: list[float], errors: list[float], tolerance: float = 0.0) -> list[int]:
+    """Indices of the points no other point beats in both cost and error, by increasing cost.
+
+    An error counts as lower only when it is lower by more than ``tolerance``: set to the
+    reference's own error, it keeps differences the reference cannot resolve (and the timing
+    noise that would then pick among them) off the front."""
     order = sorted(range(len(costs)), key=lambda i: (costs[i], errors[i]))
     front, best = [], float("inf")
     for i in order:
-        if errors[i] < best:
+        if errors[i] < best - tolerance:
             front.append(i)
             best = errors[i]
     return front
@@ -39,7 +43,9 @@ def loglog_interpolate(xs: list[float], ys: list[float], x: float) -> Interpolat
     t = np.log(x)
     k = int(np.clip(np.searchsorted(lx, t) - 1, 0, len(lx) - 2))
     slope = (ly[k + 1] - ly[k]) / (lx[k + 1] - lx[k])
-    return Interpolated(float(np.exp(ly[k] + slope * (t - lx[k]))), bool(t < lx[0] or t > lx[-1]))
+    with np.errstate(over="ignore"):  # a far extrapolation may overflow to inf, which is then what it shows
+        value = float(np.exp(ly[k] + slope * (t - lx[k])))
+    return Interpolated(value, bool(t < lx[0] or t > lx[-1]))
 
 
 @dataclass(frozen=True)

@@ -1,4 +1,4 @@
-"""Image error metrics: RMSE and relative MSE on linear radiance, mean FLIP on sRGB-encoded images.
+"""Image error metrics: RMSE, relative MSE and bias on linear radiance, mean FLIP on sRGB-encoded images.
 
 Each can be restricted to a mask, because the thesis's model only changes
 shadowed pixels and a whole-image mean would dilute exactly the difference
@@ -37,6 +37,12 @@ def rmse(test: np.ndarray, reference: np.ndarray, mask: np.ndarray | None = None
     return float(np.sqrt(np.mean(d * d)))
 
 
+def bias(test: np.ndarray, reference: np.ndarray, mask: np.ndarray | None = None) -> float:
+    """Mean signed difference test - reference: whether an error is too much light or too little."""
+    _check(test, reference)
+    return float(np.mean(_selected(test.astype(np.float64) - reference, mask)))
+
+
 def relmse(test: np.ndarray, reference: np.ndarray, mask: np.ndarray | None = None,
            epsilon: float = RELMSE_EPSILON) -> float:
     """Mean of (test - ref)^2 / (ref^2 + epsilon) over pixels and channels: error relative to brightness."""
@@ -71,11 +77,12 @@ def mean_flip(test: np.ndarray, reference: np.ndarray, mask: np.ndarray | None =
 
 
 def evaluate(test: np.ndarray, reference: np.ndarray, masks: dict[str, np.ndarray | None]) -> dict[str, float]:
-    """Every metric on every mask, keyed ``{metric}_{mask}``, e.g. ``rmse_all``, ``flip_shadow``."""
+    """Every metric on every mask, keyed ``{metric}_{mask}``, e.g. ``rmse_image``, ``flip_shadow``."""
     error = flip_map(test, reference)
     result: dict[str, float] = {}
     for name, mask in masks.items():
         result[f"rmse_{name}"] = rmse(test, reference, mask)
+        result[f"bias_{name}"] = bias(test, reference, mask)
         result[f"relmse_{name}"] = relmse(test, reference, mask)
         result[f"flip_{name}"] = mean_flip(test, reference, mask, error)
     return result

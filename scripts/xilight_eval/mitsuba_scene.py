@@ -30,9 +30,9 @@ from . import gltf
 
 VARIANT = "llvm_ad_rgb"
 # Correlated multi-jittered samples: for the same error, about 8x fewer samples than independent
-# ones on this scene (measured: RMSE 0.0018 against 0.0147 at 256 spp, direct light), and any
-# sample count works (ldsampler needs a power of four, at least 4). Different seeds give
-# independent randomizations, so two renders still measure the noise.
+# ones on this scene (measured: RMSE 0.0018 against 0.0147 at 256 spp, direct light). The count
+# must be a square (the sampler rounds others up); unlike ldsampler's powers of four from 4 on,
+# 1 works. Different seeds give independent randomizations, so two renders measure the noise.
 SAMPLER = "multijitter"
 EMITTER_OFFSET = 1e-4
 # Debian 12's default LLVM 15 crashes Dr.Jit's LLVM backend; 19 works.
@@ -86,7 +86,7 @@ def sensor_dict(mi: ModuleType, camera: gltf.Camera, width: int, height: int) ->
         "near_clip": 1e-3,
         "far_clip": 1e7,
         "to_world": mi.ScalarTransform4f().look_at(
-            origin=origin, target=[float(o + f) for o, f in zip(origin, camera.forward)],
+            origin=origin, target=[float(o + f) for o, f in zip(origin, camera.forward, strict=True)],
             up=[float(c) for c in camera.up]),
         "film": {"type": "hdrfilm", "width": width, "height": height, "pixel_format": "rgb",
                  "rfilter": {"type": "box"}},
@@ -130,6 +130,8 @@ def load(scene: gltf.Scene, width: int, height: int, max_depth: int, camera: glt
 
 def render(mi_scene, spp: int, seed: int) -> tuple[np.ndarray, float]:
     """(linear RGB image as float32 H x W x 3, wall seconds of the render including JIT and sync)."""
+    if spp < 1 or math.isqrt(spp) ** 2 != spp:
+        raise ValueError(f"spp {spp}: the {SAMPLER} sampler needs a square sample count")
     mi = import_mitsuba()
     import drjit as dr
 
@@ -139,3 +141,15 @@ def render(mi_scene, spp: int, seed: int) -> tuple[np.ndarray, float]:
     dr.sync_thread()
     seconds = time.perf_counter() - start
     return np.array(image, dtype=np.float32)[..., :3], seconds
+
+
+def read_exr(path: Path) -> np.ndarray:
+    """An EXR's RGB as float32 (H, W, 3): Mitsuba's Bitmap is the EXR codec, no extra dependency."""
+    mi = import_mitsuba()
+    return np.array(mi.Bitmap(str(path)), dtype=np.float32)[..., :3]
+
+
+def write_exr(path: Path, image: np.ndarray) -> None:
+    mi = import_mitsuba()
+    path.parent.mkdir(parents=True, exist_ok=True)
+    mi.Bitmap(np.ascontiguousarray(image, dtype=np.float32)).write(str(path))

@@ -1,16 +1,22 @@
 """The speed-against-error sweep: every technique and setting against both references.
 
 For each point xilight renders twice: with its default (scene-derived)
-ambient, timed over ``repeat`` executions and compared with the global
-illumination reference; and with ``--ambient 0``, once, compared with the
-direct-only reference, which isolates how well each technique's shadows
-match the area light's. Mitsuba's own curve (its error at increasing sample
-counts, against the same references) is measured in the same run.
+ambient, compared with the global-illumination reference; and with
+``--ambient 0``, compared with the direct-only reference, which isolates how
+well each technique's shadows match the area light's. Mitsuba's own curve
+(its error at increasing sample counts, against the same references) is
+measured in the same run.
+
+Timing goes round robin: every point is timed in each of ``rounds`` passes
+over the grid, and its time is the median of all its frames. On a machine
+shared with other jobs the load drifts over minutes; this way a busy spell
+slows one round of every point instead of every frame of a few points.
 """
 
 from __future__ import annotations
 
 import csv
+import hashlib
 import json
 import os
 import platform
@@ -19,6 +25,7 @@ import subprocess
 import sys
 import time
 from dataclasses import asdict, dataclass, field
+from datetime import UTC, datetime
 from pathlib import Path
 
 import numpy as np
@@ -39,6 +46,7 @@ class Point:
     radius: float | None = None  # seed only
 
     def settings(self, ambient: float | None) -> xilight_runner.Settings:
+        """The command-line settings; the placeholders for N and map size are ignored where unused."""
         return xilight_runner.Settings(self.technique, self.samples or 1, self.radius, self.shadow_map or 512, ambient)
 
     @property
@@ -55,9 +63,10 @@ class Config:
     name: str
     size: int  # square images, as in the thesis
     points: list[Point]
-    repeats: dict[int, int]  # executions per timed render, by N (phong and hard: by N = 0)
-    reference_spp: dict[str, int]  # by reference name, in total (two halves)
-    mitsuba_spp: dict[str, list[int]]  # Mitsuba's own curve, by reference name
+    rounds: int  # passes over the grid for timing
+    repeats: dict[int, int]  # frames per point and round, by N (phong and hard: by N = 0)
+    reference_spp: dict[str, int]  # by reference name, in total (two halves, each a square)
+    mitsuba_spp: dict[str, list[int]]  # Mitsuba's own curve, by reference name (squares, <= 1/8 of the reference)
     strip: list[Point] = field(default_factory=list)  # points whose images are kept for the strips
 
     def repeat(self, point: Point) -> int:
@@ -75,9 +84,10 @@ FULL = Config(
     name="full",
     size=800,
     points=_grid((15.0, 30.0, 60.0)),
-    repeats={0: 9, 36: 9, 72: 9, 162: 7, 648: 5, 2592: 3},
-    reference_spp={"global": 1024, "direct": 1024},
-    mitsuba_spp={"global": [1, 2, 4, 8, 16, 32, 64, 128], "direct": [1, 2, 4, 8, 16, 32, 64, 128]},
+    rounds=3,
+    repeats={0: 3, 36: 3, 72: 3, 162: 3, 648: 1, 2592: 1},
+    reference_spp={"global": 800, "direct": 800},
+    mitsuba_spp={"global": [1, 4, 9, 16, 36, 64, 100], "direct": [1, 4, 9, 16, 36, 64, 100]},
     strip=[Point("phong"), Point("hard", shadow_map=2048), Point("seed", 36, 2048, 30.0),
            Point("seed", 2592, 2048, 30.0), Point("seed", 648, 2048, 60.0)],
 )
@@ -87,8 +97,9 @@ CI = Config(
     name="ci",
     size=64,
     points=[Point("phong"), Point("hard", shadow_map=512), Point("seed", 36, 512, 30.0)],
+    rounds=2,
     repeats={0: 2, 36: 2},
-    reference_spp={"global": 32, "direct": 32},
+    reference_spp={"global": 32, "direct": 32},  # two halves of 16
     mitsuba_spp={"global": [1, 4], "direct": [1, 4]},
     strip=[Point("phong"), Point("hard", shadow_map=512), Point("seed", 36, 512, 30.0)],
 )
@@ -96,9 +107,9 @@ PRESETS = {c.name: c for c in (FULL, CI)}
 
 
 def _git(*args: str) -> str:
-    root = xilight_runner.REPO_ROOT
+    command = ["git", "-C", str(xilight_runner.REPO_ROOT), *args]
     try:
-        return subprocess.run(["git", "-C", str(root), *args], capture_output=True, text=True, check=True).stdout.strip()
+        return subprocess.run(command, capture_output=True, text=True, check=True).stdout.strip()
     except (OSError, subprocess.CalledProcessError):
         return "unknown"
 
@@ -112,6 +123,7 @@ def machine_info() -> dict:
     dirty = _git("status", "--porcelain", "--untracked-files=no")
     return {
         "cpus": len(os.sched_getaffinity(0)),
+        "niceness": os.nice(0),
         "cpu_model": cpu,
         "memory_gib": round(os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") / 2**30, 1),
         "os": Path("/etc/os-release").read_text().split('PRETTY_NAME="', 1)[-1].split('"', 1)[0],
@@ -124,17 +136,19 @@ def machine_info() -> dict:
     }
 
 
-def _save_exr(path: Path, image: np.ndarray) -> None:
-    mi = mitsuba_scene.import_mitsuba()
-    path.parent.mkdir(parents=True, exist_ok=True)
-    mi.Bitmap(np.ascontiguousarray(image, dtype=np.float32)).write(str(path))
+def _binary_info(exe: Path) -> dict:
+    """Which binary was measured: the tree's commit alone does not say when it was built."""
+    path = exe.resolve()
+    shown = path.relative_to(xilight_runner.REPO_ROOT) if path.is_relative_to(xilight_runner.REPO_ROOT) else path
+    return {"path": str(shown), "sha256": hashlib.sha256(path.read_bytes()).hexdigest(),
+            "modified": datetime.fromtimestamp(path.stat().st_mtime, UTC).isoformat(timespec="seconds")}
 
 
 def _image_name(point: Point, reference: str) -> str:
     return point.label.replace(" ", "_") + f"_{reference}.exr"
 
 
-def _noise(ref: references.Reference, masks: dict[str, np.ndarray | None]) -> dict[str, float]:
+def _noise(ref: references.Reference, masks: dict[str, np.ndarray]) -> dict[str, float]:
     """The reference's own error in each metric: RMSE and relMSE of the mean of the halves; for FLIP,
     which is not additive, the FLIP between the two halves (each with half the samples): an upper bound."""
     flip = metrics.flip_map(*ref.halves)
@@ -147,7 +161,7 @@ def _noise(ref: references.Reference, masks: dict[str, np.ndarray | None]) -> di
 
 
 def _mitsuba_curve(scene: gltf.Scene, config: Config, name: str, ref: references.Reference,
-                   masks: dict[str, np.ndarray | None], progress: tqdm) -> list[dict]:
+                   masks: dict[str, np.ndarray], progress: tqdm) -> list[dict]:
     """Mitsuba's time and error at increasing sample counts; seeds differ from the reference's.
     The first render compiles the kernels and is not timed; counts up to 16 are timed three times."""
     mi_scene = mitsuba_scene.load(scene, config.size, config.size, REFERENCE_NAMES[name])
@@ -170,7 +184,7 @@ def run(config: Config, scene_path: Path, out: Path, xilight: Path | None = None
     exe = xilight_runner.binary(xilight)
     scene = gltf.load(scene_path)
     size = config.size
-    steps = 2 + len(config.points) + sum(len(v) for v in config.mitsuba_spp.values())
+    steps = 2 + config.rounds * len(config.points) + sum(len(v) for v in config.mitsuba_spp.values())
     progress = tqdm(total=steps, desc=f"sweep {config.name}", unit="step", file=sys.stderr, dynamic_ncols=True)
 
     refs: dict[str, references.Reference] = {}
@@ -178,32 +192,47 @@ def run(config: Config, scene_path: Path, out: Path, xilight: Path | None = None
         progress.set_postfix_str(f"reference {name}, {config.reference_spp[name]} spp")
         refs[name] = references.reference(scene, references.ReferenceSpec(size, size, config.reference_spp[name],
                                                                           depth), cache)
-        _save_exr(out / "images" / f"reference_{name}.exr", refs[name].image)
+        mitsuba_scene.write_exr(out / "images" / f"reference_{name}.exr", refs[name].image)
         progress.update(1)
 
     geometry = visibility.pixel_geometry(scene, mitsuba_scene.load(scene, size, size, references.DIRECT_ONLY),
                                          size, size)
-    masks = {"all": None, "shadow": visibility.shadowed(geometry)}
+    masks = visibility.evaluation_masks(geometry, scene)
+    np.savez_compressed(out / "masks.npz", **masks)
     reference_info = {name: {"spp": r.spec.spp, "max_depth": r.spec.max_depth, "seconds": r.seconds,
-                             "noise": _noise(r, masks)} for name, r in refs.items()}
+                             "from_cache": r.from_cache, "noise": _noise(r, masks)} for name, r in refs.items()}
 
     rows, device = [], {}
     for point in config.points:
-        progress.set_postfix_str(point.label)
+        progress.set_postfix_str(f"{point.label}, round 1")
         timed = xilight_runner.render(scene_path, point.settings(None), size, size, config.repeat(point), exe)
         direct = xilight_runner.render(scene_path, point.settings(0.0), size, size, 1, exe)
         device = timed.stats["device"]
         row = {**asdict(point), "label": point.label, "radius_used": timed.stats["settings"]["radius"],
-               "ambient": timed.stats["settings"]["ambient"], "repeat": config.repeat(point),
-               "ms": timed.stats["frame_ms_median"],
-               **{f"pass_ms_{k}": v for k, v in timed.stats["pass_ms"].items()}}
+               "ambient": timed.stats["settings"]["ambient"], "_stats": [timed.stats], "_load": [os.getloadavg()[0]]}
         row.update({f"global_{k}": v for k, v in metrics.evaluate(timed.image, refs["global"].image, masks).items()})
         row.update({f"direct_{k}": v for k, v in metrics.evaluate(direct.image, refs["direct"].image, masks).items()})
         rows.append(row)
         if point in config.strip:
-            _save_exr(out / "images" / _image_name(point, "global"), timed.image)
-            _save_exr(out / "images" / _image_name(point, "direct"), direct.image)
+            mitsuba_scene.write_exr(out / "images" / _image_name(point, "global"), timed.image)
+            mitsuba_scene.write_exr(out / "images" / _image_name(point, "direct"), direct.image)
         progress.update(1)
+    for k in range(1, config.rounds):
+        for point, row in zip(config.points, rows, strict=True):
+            progress.set_postfix_str(f"{point.label}, round {k + 1}")
+            row["_load"].append(os.getloadavg()[0])
+            timed = xilight_runner.render(scene_path, point.settings(None), size, size, config.repeat(point), exe)
+            row["_stats"].append(timed.stats)
+            progress.update(1)
+    frames = {}
+    for row in rows:
+        stats, load = row.pop("_stats"), row.pop("_load")
+        frames[row["label"]] = [ms for s in stats for ms in s["frame_ms"]]
+        row["frames"] = len(frames[row["label"]])
+        row["ms"] = float(np.median(frames[row["label"]]))
+        row["load"] = float(np.mean(load))
+        for name in stats[0]["pass_ms"]:
+            row[f"pass_ms_{name}"] = float(np.median([s["pass_ms"][name] for s in stats]))
 
     curve = []
     for name in REFERENCE_NAMES:
@@ -217,10 +246,11 @@ def run(config: Config, scene_path: Path, out: Path, xilight: Path | None = None
         "command": command or shlex.join(sys.argv),
         "machine": machine_info(),
         "device": device,
-        "xilight": str(exe),
-        "mask_pixels": {"all": size * size, "shadow": int(masks["shadow"].sum())},
+        "xilight": _binary_info(exe),
+        "mask_pixels": {"total": size * size, **{k: int(m.sum()) for k, m in masks.items()}},
         "references": reference_info,
         "points": rows,
+        "frame_ms": frames,
         "mitsuba": curve,
         "strip": [{"label": p.label, **{r: _image_name(p, r) for r in REFERENCE_NAMES}} for p in config.strip],
         "seconds": time.time() - started,

@@ -19,6 +19,9 @@ from . import gltf, mitsuba_scene
 
 # Light points per emitter triangle: STRATA^2 equal-area cells (64).
 STRATA = 8
+# Neighbouring pixels lie in the same plane when their plane offsets differ by less than this
+# fraction of the scene's extent (0.56 mm in the Cornell box).
+PLANE_TOLERANCE = 1e-3
 
 
 @dataclass(frozen=True)
@@ -90,7 +93,7 @@ def pixel_geometry(scene: gltf.Scene, mi_scene, width: int, height: int) -> Pixe
     normal = si.sh_frame.n
     total = dr.zeros(mi.Float, width * height)
     visible = dr.zeros(mi.Float, width * height)
-    for q, nq, area in zip(points, light_normals, areas):
+    for q, nq, area in zip(points, light_normals, areas, strict=True):
         target = mi.Point3f(*(dr.opaque(mi.Float, float(c)) for c in q))
         d = target - si.p
         dist2 = dr.squared_norm(d)
@@ -132,15 +135,36 @@ def erode(mask: np.ndarray, radius: int) -> np.ndarray:
     return result
 
 
-def fully_lit(geometry: PixelGeometry, radius: int, plane_tolerance: float) -> np.ndarray:
+def _plane_tolerance(scene: gltf.Scene) -> float:
+    return PLANE_TOLERANCE * mitsuba_scene.scene_extent(scene)
+
+
+def fully_lit(geometry: PixelGeometry, scene: gltf.Scene, radius: int) -> np.ndarray:
     """Pixels that see every light point, whose neighbours within ``radius`` pixels do too and lie
     in the same plane: there a pixel's direct light is the unshadowed polygon irradiance, and it
     does not matter whether it is sampled at the pixel centre or averaged over the pixel."""
     lit = geometry.facing & (geometry.visibility >= 1.0) & ~geometry.emissive
-    return erode(lit, radius) & geometry.same_plane_neighbourhood(radius, plane_tolerance)
+    return erode(lit, radius) & geometry.same_plane_neighbourhood(radius, _plane_tolerance(scene))
 
 
-def shadowed(geometry: PixelGeometry) -> np.ndarray:
-    """Shadow and penumbra: surfaces facing the light that do not see all of it. Surfaces facing
-    away get no direct light and no shadow test in any technique, so they are left out."""
-    return geometry.facing & (geometry.visibility < 1.0) & ~geometry.emissive
+def evaluation_masks(geometry: PixelGeometry, scene: gltf.Scene) -> dict[str, np.ndarray]:
+    """The pixels the metrics are taken over.
+
+    ``image``: every pixel showing the scene except the light and pixels next to it or to a
+    geometric edge (the light lies in the ceiling's plane, so it needs its own margin). Those
+    are the same in every technique but differ between a rasteriser's pixel-centre sample and
+    the reference's pixel average: next to the light (radiance 18 against about 0.5) they would
+    dominate any mean and hide the lighting being compared.
+    ``lit``: of those, surfaces that see all of the light, where every technique computes the
+    same exact direct light and differs from the truth only by its ambient term.
+    ``shadow``: of those, shadow and penumbra, i.e. surfaces facing the light that do not see
+    all of it. Surfaces facing away get no direct light and no shadow test in any technique.
+    ``umbra`` (no part of the light visible) and ``penumbra`` (some) split ``shadow``: the
+    thesis's model darkens the first and blurs the second, and they can go different ways.
+    ``away``: the rest of ``image``, surfaces facing away from the light, lit by ambient alone.
+    """
+    image = geometry.same_plane_neighbourhood(1, _plane_tolerance(scene)) & erode(~geometry.emissive, 1)
+    shadow = image & geometry.facing & (geometry.visibility < 1.0)
+    return {"image": image, "lit": image & geometry.facing & (geometry.visibility >= 1.0), "shadow": shadow,
+            "umbra": shadow & (geometry.visibility <= 0.0),
+            "penumbra": shadow & (geometry.visibility > 0.0), "away": image & ~geometry.facing}

@@ -49,11 +49,6 @@ class Result:
     stats: dict
 
 
-def read_exr(path: Path) -> np.ndarray:
-    mi = mitsuba_scene.import_mitsuba()
-    return np.array(mi.Bitmap(str(path)), dtype=np.float32)[..., :3]
-
-
 def render(scene: Path, settings: Settings, width: int, height: int, repeat: int = 1,
            xilight: Path | None = None) -> Result:
     """One ``xilight render`` run; timings in ``stats`` are medians over ``repeat`` executions."""
@@ -65,4 +60,4 @@ def render(scene: Path, settings: Settings, width: int, height: int, repeat: int
         done = subprocess.run(command, capture_output=True, text=True)
         if done.returncode != 0:
             raise RuntimeError(f"{' '.join(command)} exited {done.returncode}: {done.stderr.strip()}")
-        return Result(read_exr(exr), json.loads(stats.read_text()))
+        return Result(mitsuba_scene.read_exr(exr), json.loads(stats.read_text()))

@@ -1,0 +1,49 @@
+#!/usr/bin/env python3
+"""Renders (or finds in the cache) the path-traced references of an xilight glTF scene:
+full global illumination and direct light only, with their measured noise.
+
+Usage: ground-truth.py [SCENE] [--size N] [--spp-global S] [--spp-direct S] [--cache DIR]
+       [--dump FILE.json]   also write the Mitsuba scene description (meshes as PLY beside it)
+Run it inside the project's virtual environment (scripts/python-env.sh).
+"""
+
+import argparse
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+
+from xilight_eval import gltf, mitsuba_scene, references, sweep, xilight_runner  # noqa: E402
+
+
+def main() -> int:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("scene", type=Path, nargs="?", default=xilight_runner.REPO_ROOT / "scenes" / "cornell_box.gltf")
+    parser.add_argument("--size", type=int, default=sweep.FULL.size)
+    parser.add_argument("--spp-global", type=int, default=sweep.FULL.reference_spp["global"])
+    parser.add_argument("--spp-direct", type=int, default=sweep.FULL.reference_spp["direct"])
+    parser.add_argument("--cache", type=Path, default=references.DEFAULT_CACHE)
+    parser.add_argument("--dump", type=Path, help="write the Mitsuba scene dictionary as JSON")
+    args = parser.parse_args()
+    scene = gltf.load(args.scene)
+    if args.dump:
+        description = mitsuba_scene.scene_dict(scene, args.dump.parent / (args.dump.stem + "_meshes"), args.size,
+                                               args.size, references.GLOBAL_ILLUMINATION)
+        description["sensor"]["to_world"] = np.array(description["sensor"]["to_world"].matrix).tolist()
+        args.dump.write_text(json.dumps(description, indent=2) + "\n")
+        print(f"wrote {args.dump}")
+    for name, depth, spp in (("global", references.GLOBAL_ILLUMINATION, args.spp_global),
+                             ("direct", references.DIRECT_ONLY, args.spp_direct)):
+        spec = references.ReferenceSpec(args.size, args.size, spp, depth)
+        ref = references.reference(scene, spec, args.cache)
+        where = args.cache / references.cache_key(scene, spec)
+        print(f"{name}: {spp} spp, {ref.seconds:.1f} s{' (cached)' if ref.from_cache else ''}, "
+              f"noise RMSE {ref.noise_rmse:.5f} -> {where}")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
