@@ -11,6 +11,7 @@ add_test(NAME package_consumer
           "-DGENERATOR=${CMAKE_GENERATOR}"
           -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
           -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+          "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
           -DCONFIG=$<CONFIG>
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 600)
@@ -27,6 +28,7 @@ if(TARGET xilight)
             "-DGENERATOR=${CMAKE_GENERATOR}"
             -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
             -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+            "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
             -DCONFIG=$<CONFIG>
             -DRUN_CTEST=ON
             -DCONSUMER_DEFINES=-DXILIGHT_SCENE=${PROJECT_SOURCE_DIR}/scenes/cornell_box.gltf

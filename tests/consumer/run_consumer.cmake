@@ -35,6 +35,7 @@ endif()
 step("configuring the consumer project"
      ${CMAKE_COMMAND} -S ${PROJECT_DIR} -B ${build} -G ${GENERATOR} ${make_program}
      -DCMAKE_CXX_COMPILER=${CXX_COMPILER} -DCMAKE_BUILD_TYPE=${CONFIG} -DCMAKE_PREFIX_PATH=${prefix}
+     "-DCMAKE_CXX_FLAGS=${CXX_FLAGS}"  # a sanitizer build's library needs the same flags to link
      ${CONSUMER_DEFINES})
 step("building the consumer project" ${CMAKE_COMMAND} --build ${build} --config ${CONFIG})
 
