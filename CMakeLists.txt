@@ -8,6 +8,7 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 option(XILIGHT_BUILD_RENDERER "Build the renderer binary (needs GLM, tinygltf, OpenImageIO, CLI11, glslang)" ON)
 option(XILIGHT_BUILD_TESTS "Build the tests" ON)
+option(XILIGHT_BUILD_FUZZERS "Build the libFuzzer target of the glTF loader (clang only; scripts/fuzz.sh)" OFF)
 option(XILIGHT_BUILD_BENCHMARKS "Build the render-graph benchmark bench_graph (needs XILIGHT_BUILD_RENDERER)" ON)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
@@ -49,6 +50,9 @@ endif()
 if(XILIGHT_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(XILIGHT_BUILD_FUZZERS)
+  add_subdirectory(tests/fuzz)
 endif()
 if(XILIGHT_BUILD_BENCHMARKS)
   add_subdirectory(tests/bench)  # benchmarks write numbers; they are not tests

@@ -19,10 +19,35 @@ namespace xilight::app {
 namespace {
 
 std::optional<glm::uvec2> parse_size(const std::string& text) {
-    unsigned w = 0, h = 0;
-    char x = 0, extra = 0;
-    if (std::sscanf(text.c_str(), "%u%c%u%c", &w, &x, &h, &extra) != 3 || (x != 'x' && x != 'X')) return std::nullopt;
-    return glm::uvec2(w, h);
+    // At most 9 digits each, so that a value cannot wrap around as %u would.
+    char w[10] = {}, h[10] = {}, extra = 0;
+    if (std::sscanf(text.c_str(), "%9[0-9]%*1[xX]%9[0-9]%c", w, h, &extra) != 2) return std::nullopt;
+    return glm::uvec2(std::stoul(w), std::stoul(h));
+}
+
+// Checked before anything is rendered, so that a run which cannot write all
+// of its outputs replaces none of them.
+std::optional<std::string> unwritable_output(const RenderOptions& o) {
+    for (const std::filesystem::path& output : {o.output, o.stats, o.dot}) {
+        if (output.empty()) continue;
+        const std::filesystem::path folder = output.has_parent_path() ? output.parent_path() : ".";
+        std::error_code ec;
+        if (!std::filesystem::is_directory(folder, ec)) {
+            return output.string() + ": the folder " + folder.string() + " does not exist";
+        }
+    }
+    return std::nullopt;
+}
+
+// Missing, not a regular file (a folder; a FIFO, whose opening would block)
+// or unreadable.
+std::optional<std::string> unreadable_scene(const std::filesystem::path& scene) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(scene, ec);
+    if (!std::filesystem::exists(status)) return scene.string() + ": cannot open the file: no such file";
+    if (!std::filesystem::is_regular_file(status)) return scene.string() + ": cannot open the file: not a regular file";
+    if (!std::ifstream(scene)) return scene.string() + ": cannot open the file";
+    return std::nullopt;
 }
 
 std::optional<glm::vec3> parse_ambient(const std::string& text) {
@@ -104,7 +129,7 @@ std::optional<std::string> parse_scene_options(RenderOptions& o) {
     if (!size) return "--size: expected WIDTHxHEIGHT, got '" + o.size + "'";
     o.settings.size = *size;
     o.settings.technique = *render::parse_technique(o.technique);
-    if (o.radius >= 0.0f) o.settings.radius = o.radius;
+    if (!(o.radius < 0.0f)) o.settings.radius = o.radius;  // NaN too: the renderer rejects it
     if (!o.ambient.empty()) {
         o.settings.ambient = parse_ambient(o.ambient);
         if (!o.settings.ambient) return "--ambient: expected a number or R,G,B, got '" + o.ambient + "'";
@@ -144,7 +169,7 @@ void complete_camera(RenderOptions& o, const scene::Camera& scene_camera) {
 }
 
 int load_scene(const RenderOptions& o, scene::Scene& scene) {
-    if (!std::ifstream(o.scene)) return fail(exit_no_input, o.scene.string() + ": cannot open the file");
+    if (const auto error = unreadable_scene(o.scene)) return fail(exit_no_input, *error);
     try {
         scene = scene::load_gltf(o.scene);
     } catch (const scene::SceneError& e) {
@@ -161,6 +186,7 @@ int run_render(RenderOptions& o) {
     } catch (const image::ImageError& e) {
         return fail(exit_usage, e.what());
     }
+    if (const auto error = unwritable_output(o)) return fail(exit_cannot_write, *error);
     scene::Scene scene;
     if (const int code = load_scene(o, scene); code != exit_ok) return code;
     try {

@@ -38,11 +38,13 @@ graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g) {
     front_faces_ = g.create_image({"shadow_front_faces", depth_format, map});
     back_faces_ = g.create_image({"shadow_back_faces", depth_format, map});
     combined_ = g.create_image({"shadow_combined", combined_shadow_format, map});
+    // The light's depth is reversed (light_view.hpp): 0 is the far plane, where nothing is.
+    const AttachmentOps clear_far = AttachmentOps::clear_depth(0.0f);
     g.add_pass("shadow_back_faces_culled", PassKind::graphics,
-               [&](PassBuilder& b) { front_faces_ = b.depth_attachment(front_faces_); },
+               [&](PassBuilder& b) { front_faces_ = b.depth_attachment(front_faces_, clear_far); },
                [this](const PassContext& pass) { draw_shadow(pass, VK_CULL_MODE_BACK_BIT); });
     g.add_pass("shadow_front_faces_culled", PassKind::graphics,
-               [&](PassBuilder& b) { back_faces_ = b.depth_attachment(back_faces_); },
+               [&](PassBuilder& b) { back_faces_ = b.depth_attachment(back_faces_, clear_far); },
                [this](const PassContext& pass) { draw_shadow(pass, VK_CULL_MODE_FRONT_BIT); });
     g.add_pass("combine", PassKind::compute,
                [&](PassBuilder& b) {

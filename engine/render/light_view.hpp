@@ -11,7 +11,7 @@ namespace xilight::render {
 
 struct LightView {
     glm::mat4 view{1.0f};  // world -> light view space (looks down -z)
-    glm::mat4 proj{1.0f};  // light view -> Vulkan clip space (y down, depth 0..1)
+    glm::mat4 proj{1.0f};  // light view -> Vulkan clip space (y down, reversed depth: 1 at near, 0 at far)
     float near = 0.0f;     // depth range along the light's axis
     float far = 1.0f;
     bool orthographic = false;

@@ -31,6 +31,7 @@ struct GraphicsDesc {
     bool specular;
     VkCullModeFlags cull;  // ignored when cull_is_dynamic
     bool cull_is_dynamic;
+    VkCompareOp depth_compare;  // GREATER for the shadow maps: the light's depth is reversed
 };
 
 VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
@@ -70,7 +71,7 @@ VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
         .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
     const VkPipelineDepthStencilStateCreateInfo depth{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
-        .depthTestEnable = VK_TRUE, .depthWriteEnable = VK_TRUE, .depthCompareOp = VK_COMPARE_OP_LESS};
+        .depthTestEnable = VK_TRUE, .depthWriteEnable = VK_TRUE, .depthCompareOp = d.depth_compare};
     const VkPipelineColorBlendAttachmentState blend{.colorWriteMask = 0xF};
     const VkPipelineColorBlendStateCreateInfo colour{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
                                                      .attachmentCount = d.colour ? 1u : 0u,
@@ -130,14 +131,14 @@ Pipelines::Pipelines(const gpu::Context& context, Technique technique, bool has_
         const gpu::ShaderModule vert(device_, code.forward_vert, "forward.vert");
         const gpu::ShaderModule frag(device_, code.forward_frag[static_cast<int>(technique)], "forward.frag");
         forward.pipeline = make_graphics(device_, {forward.layout, vert.handle(), frag.handle(), true, has_specular,
-                                                   VK_CULL_MODE_NONE, true});
+                                                   VK_CULL_MODE_NONE, true, VK_COMPARE_OP_LESS});
         if (technique == Technique::phong) return;
 
         shadow.set_layout = gpu::create_set_layout(device_, {ubo}, VK_SHADER_STAGE_VERTEX_BIT, "shadow");
         shadow.layout = gpu::create_pipeline_layout(device_, shadow.set_layout, 0, 0, "shadow");
         const gpu::ShaderModule shadow_vert_module(device_, code.shadow_vert, "shadow.vert");
         shadow.pipeline = make_graphics(device_, {shadow.layout, shadow_vert_module.handle(), VK_NULL_HANDLE, false,
-                                                  false, VK_CULL_MODE_NONE, true});
+                                                  false, VK_CULL_MODE_NONE, true, VK_COMPARE_OP_GREATER});
 
         combine.set_layout = gpu::create_set_layout(device_, {ubo, sampled, sampled, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
                                                     VK_SHADER_STAGE_COMPUTE_BIT, "combine");

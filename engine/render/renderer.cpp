@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <stdexcept>
 
 namespace xilight::render {
@@ -21,6 +22,11 @@ RenderSettings checked(RenderSettings s, const gpu::Context& context, std::vecto
     }
     if (s.radius && !(std::isfinite(*s.radius) && *s.radius >= 0.0f)) {
         throw std::invalid_argument("--radius must be a finite number >= 0");
+    }
+    // NaN fails both comparisons.
+    if (s.ambient && !(glm::all(glm::greaterThanEqual(*s.ambient, glm::vec3(0.0f))) &&
+                       glm::all(glm::lessThan(*s.ambient, glm::vec3(std::numeric_limits<float>::infinity()))))) {
+        throw std::invalid_argument("--ambient must be finite and >= 0");
     }
     const std::uint32_t max_dim = context.max_image_dimension();
     if (s.size.x < 1 || s.size.y < 1 || s.size.x > max_dim || s.size.y > max_dim) {

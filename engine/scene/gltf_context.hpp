@@ -5,6 +5,7 @@
 #include <tiny_gltf.h>
 
 #include <filesystem>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -14,11 +15,17 @@ namespace xilight::scene::gltf {
 // Throws SceneError("<file>: <problem>"), the one format of every loader error.
 [[noreturn]] void throw_scene_error(const std::filesystem::path& file, std::string_view problem);
 
-// Reads and parses a .gltf or .glb file (told apart by the GLB magic, not by
-// the extension). Images are never decoded: the renderer uses no textures.
+// The bytes of a scene file; throws unless it is a readable regular file.
+std::vector<unsigned char> read_file(const std::filesystem::path& file);
+
+// Parses the contents of a .gltf or .glb file (told apart by the GLB magic,
+// not by the extension; at most 4 GiB, as tinygltf takes the length as
+// unsigned int). Images are never decoded: the renderer uses no textures.
+// External URIs are looked up beside `file`, and only regular files are read.
 // Any tinygltf error, and any required extension the loader does not read,
 // throws; tinygltf warnings are appended to `warnings`.
-tinygltf::Model read_document(const std::filesystem::path& file, std::vector<std::string>& warnings);
+tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::filesystem::path& file,
+                               std::vector<std::string>& warnings);
 
 struct LoadContext {
     std::filesystem::path file;

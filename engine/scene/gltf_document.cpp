@@ -3,6 +3,10 @@
 #include "scene/gltf_context.hpp"
 #include "scene/scene.hpp"
 
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
@@ -21,31 +25,24 @@ constexpr std::uint32_t glb_bin_chunk = 0x004E4942;   // "BIN\0"
 constexpr std::size_t glb_header_size = 12;
 constexpr std::size_t glb_chunk_header_size = 8;
 
-std::vector<unsigned char> read_file(const std::filesystem::path& file) {
-    std::error_code ec;
-    const auto status = std::filesystem::status(file, ec);
-    if (!std::filesystem::exists(status)) throw_scene_error(file, "cannot open file: no such file");
-    if (!std::filesystem::is_regular_file(status)) throw_scene_error(file, "cannot open file: not a regular file");
-    std::ifstream in(file, std::ios::binary);
-    if (!in) throw_scene_error(file, std::string("cannot open file: ") + std::strerror(errno));
-    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw_scene_error(file, "read error");
-    if (bytes.empty()) throw_scene_error(file, "the file is empty");
-    // tinygltf takes the length as unsigned int.
-    if (bytes.size() > std::numeric_limits<unsigned int>::max()) throw_scene_error(file, "the file is larger than 4 GiB");
-    return bytes;
-}
+// tinygltf converts JSON values (extras, extensions) recursively: deeper
+// nesting overflows the stack. glTF itself nests a handful of levels.
+constexpr int max_json_depth = 256;
 
-std::uint32_t read_u32_le(const std::vector<unsigned char>& bytes, std::size_t offset) {
+// External buffers and images larger than this are refused, like scene files.
+constexpr std::uint64_t max_external_file_size = std::numeric_limits<unsigned int>::max();
+
+
+std::uint32_t read_u32_le(std::span<const unsigned char> bytes, std::size_t offset) {
     return std::uint32_t(bytes[offset]) | std::uint32_t(bytes[offset + 1]) << 8 |
            std::uint32_t(bytes[offset + 2]) << 16 | std::uint32_t(bytes[offset + 3]) << 24;
 }
 
-bool is_glb(const std::vector<unsigned char>& bytes) { return bytes.size() >= 4 && read_u32_le(bytes, 0) == glb_magic; }
+bool is_glb(std::span<const unsigned char> bytes) { return bytes.size() >= 4 && read_u32_le(bytes, 0) == glb_magic; }
 
 // tinygltf checks the GLB layout too, but lets a BIN chunk header's length
 // reach up to 8 bytes past the data; these checks also name the problem precisely.
-void check_glb_layout(const std::filesystem::path& file, const std::vector<unsigned char>& bytes) {
+void check_glb_layout(const std::filesystem::path& file, std::span<const unsigned char> bytes) {
     const std::size_t size = bytes.size();
     if (size < glb_header_size + glb_chunk_header_size) {
         throw_scene_error(file, "truncated .glb: " + std::to_string(size) + " bytes, less than the 20-byte headers");
@@ -56,6 +53,11 @@ void check_glb_layout(const std::filesystem::path& file, const std::vector<unsig
     if (declared > size) {
         throw_scene_error(file, "truncated .glb: the header declares " + std::to_string(declared) + " bytes, the file has " +
                                     std::to_string(size));
+    }
+    // The JSON chunk must lie within the declared length (found by fuzzing).
+    if (declared < glb_header_size + glb_chunk_header_size) {
+        throw_scene_error(file, "invalid .glb: the header declares " + std::to_string(declared) +
+                                    " bytes, less than the 20-byte headers");
     }
     std::uint64_t offset = glb_header_size;
     for (int chunk = 0; offset < declared; ++chunk) {
@@ -73,6 +75,72 @@ void check_glb_layout(const std::filesystem::path& file, const std::vector<unsig
         }
         offset += glb_chunk_header_size + length;
     }
+}
+
+// Counts brackets outside strings; stops at the first level too deep.
+void check_json_nesting(const std::filesystem::path& file, std::span<const unsigned char> json) {
+    int depth = 0;
+    bool in_string = false, escaped = false;
+    for (const unsigned char c : json) {
+        if (in_string) {
+            if (escaped) escaped = false;
+            else if (c == '\\') escaped = true;
+            else if (c == '"') in_string = false;
+        } else if (c == '"') {
+            in_string = true;
+        } else if (c == '[' || c == '{') {
+            if (++depth > max_json_depth) {
+                throw_scene_error(file, "the JSON nests deeper than " + std::to_string(max_json_depth) + " levels");
+            }
+        } else if (c == ']' || c == '}') {
+            --depth;
+        }
+    }
+}
+
+// The JSON of a .glb: its first chunk, which check_glb_layout has bounded.
+std::span<const unsigned char> glb_json(std::span<const unsigned char> bytes) {
+    const std::size_t length = read_u32_le(bytes, glb_header_size);
+    return bytes.subspan(glb_header_size + glb_chunk_header_size, length);
+}
+
+// File callbacks for tinygltf's external buffers and images: only regular
+// files are opened, with O_NONBLOCK, so a URI naming a FIFO or a device
+// cannot block the loader or feed it endless data.
+bool external_file_exists(const std::string& path, void*) {
+    struct stat info {};
+    return ::stat(path.c_str(), &info) == 0;
+}
+
+std::string external_file_path(const std::string& path, void*) { return path; }
+
+bool read_external_file(std::vector<unsigned char>* out, std::string* err, const std::string& path, void*) {
+    const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+    if (fd < 0) {
+        *err += std::string("cannot open: ") + std::strerror(errno);
+        return false;
+    }
+    struct stat info {};
+    bool ok = ::fstat(fd, &info) == 0 && S_ISREG(info.st_mode) && std::uint64_t(info.st_size) <= max_external_file_size;
+    if (!ok) {
+        *err += S_ISREG(info.st_mode) ? "larger than 4 GiB" : "not a regular file";
+    } else {
+        out->resize(std::size_t(info.st_size));
+        std::size_t done = 0;
+        while (ok && done < out->size()) {
+            const ssize_t n = ::read(fd, out->data() + done, out->size() - done);
+            ok = n > 0;
+            if (ok) done += std::size_t(n);
+        }
+        if (!ok) *err += "read error";
+    }
+    ::close(fd);
+    return ok;
+}
+
+bool refuse_writing(std::string* err, const std::string&, const std::vector<unsigned char>&, void*) {
+    *err += "the loader never writes files";
+    return false;
 }
 
 // One line per message, so each becomes one warning or one part of the error.
@@ -93,6 +161,15 @@ std::string join(const std::vector<std::string>& lines, std::string_view separat
         joined += line;
     }
     return joined;
+}
+
+// glTF's major version decides the format; 2.x files are read (a minor
+// version only adds what older readers may ignore).
+void check_version(const std::filesystem::path& file, const tinygltf::Model& model) {
+    const std::string& version = model.asset.version;
+    if (version.rfind("2.", 0) != 0) {
+        throw_scene_error(file, "asset.version is '" + version + "'; only glTF 2.x files can be read");
+    }
 }
 
 // Extensions a file may require: the loader reads these two. A file that
@@ -123,12 +200,27 @@ std::string describe(std::string_view kind, int index, const std::string& name) 
     return text;
 }
 
-tinygltf::Model read_document(const std::filesystem::path& file, std::vector<std::string>& warnings) {
-    const std::vector<unsigned char> bytes = read_file(file);
+std::vector<unsigned char> read_file(const std::filesystem::path& file) {
+    std::error_code ec;
+    const auto status = std::filesystem::status(file, ec);
+    if (!std::filesystem::exists(status)) throw_scene_error(file, "cannot open file: no such file");
+    if (!std::filesystem::is_regular_file(status)) throw_scene_error(file, "cannot open file: not a regular file");
+    std::ifstream in(file, std::ios::binary);
+    if (!in) throw_scene_error(file, std::string("cannot open file: ") + std::strerror(errno));
+    std::vector<unsigned char> bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw_scene_error(file, "read error");
+    return bytes;
+}
+
+tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::filesystem::path& file,
+                               std::vector<std::string>& warnings) {
+    if (bytes.empty()) throw_scene_error(file, "the file is empty");
+    if (bytes.size() > std::numeric_limits<unsigned int>::max()) throw_scene_error(file, "the file is larger than 4 GiB");
     const std::string base_dir = file.parent_path().string();
 
     tinygltf::TinyGLTF parser;
     parser.SetImageLoader(&skip_image, nullptr);
+    parser.SetFsCallbacks({&external_file_exists, &external_file_path, &read_external_file, &refuse_writing, nullptr});
     tinygltf::Model model;
     std::string error;
     std::string warning;
@@ -136,9 +228,11 @@ tinygltf::Model read_document(const std::filesystem::path& file, std::vector<std
     try {
         if (is_glb(bytes)) {
             check_glb_layout(file, bytes);
+            check_json_nesting(file, glb_json(bytes));
             parsed = parser.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
                                                  static_cast<unsigned int>(bytes.size()), base_dir);
         } else {
+            check_json_nesting(file, bytes);
             parsed = parser.LoadASCIIFromString(&model, &error, &warning, reinterpret_cast<const char*>(bytes.data()),
                                                 static_cast<unsigned int>(bytes.size()), base_dir);
         }
@@ -155,6 +249,7 @@ tinygltf::Model read_document(const std::filesystem::path& file, std::vector<std
         const auto why = !error_lines.empty() ? error_lines : lines_of(warning);
         throw_scene_error(file, why.empty() ? "glTF parse error" : join(why, "; "));
     }
+    check_version(file, model);
     check_required_extensions(file, model);
     for (auto& line : lines_of(warning)) warnings.push_back(std::move(line));
     return model;

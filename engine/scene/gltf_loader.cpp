@@ -39,7 +39,9 @@ public:
         scene_.materials = gltf::convert_materials(context_);
         std::optional<Camera> camera;
         std::vector<Light> punctual_lights;
-        for (const gltf::NodeInstance& instance : gltf::flatten_scene_nodes(context_)) {
+        const std::vector<gltf::NodeInstance> instances = gltf::flatten_scene_nodes(context_);
+        check_vertex_budget(instances);
+        for (const gltf::NodeInstance& instance : instances) {
             const tinygltf::Node& node = context_.model.nodes[std::size_t(instance.node)];
             if (node.skin >= 0) skinned_nodes_.add(1, describe_node(instance.node));
             if (node.mesh >= 0) add_mesh(instance);
@@ -60,6 +62,38 @@ public:
 private:
     std::string describe_node(int index) const {
         return gltf::describe("node", index, context_.model.nodes[std::size_t(index)].name);
+    }
+
+    // The vertices a POSITION accessor can hold: 0 when a reference is out of
+    // range or the count exceeds the bytes, which reading it reports precisely.
+    std::size_t stored_positions(const tinygltf::Primitive& primitive) const {
+        const auto& model = context_.model;
+        const auto position = primitive.attributes.find("POSITION");
+        if (position == primitive.attributes.end() || position->second < 0 ||
+            std::size_t(position->second) >= model.accessors.size()) {
+            return 0;
+        }
+        const tinygltf::Accessor& accessor = model.accessors[std::size_t(position->second)];
+        if (accessor.bufferView < 0 || std::size_t(accessor.bufferView) >= model.bufferViews.size()) return 0;
+        const std::size_t bytes = model.bufferViews[std::size_t(accessor.bufferView)].byteLength;
+        return accessor.count <= bytes / sizeof(glm::vec3) ? accessor.count : 0;
+    }
+
+    // Before anything is read: a small file may instance a mesh many times.
+    void check_vertex_budget(const std::vector<gltf::NodeInstance>& instances) const {
+        const auto& model = context_.model;
+        std::size_t total = 0;
+        for (const gltf::NodeInstance& instance : instances) {
+            const int mesh = model.nodes[std::size_t(instance.node)].mesh;
+            if (mesh < 0 || std::size_t(mesh) >= model.meshes.size()) continue;  // reported when it is read
+            for (const tinygltf::Primitive& primitive : model.meshes[std::size_t(mesh)].primitives) {
+                total += stored_positions(primitive);
+                if (total > max_scene_vertices) {
+                    context_.fail("the scene has more than " + std::to_string(max_scene_vertices) +
+                                  " vertices once its nodes are instanced (" + describe_node(instance.node) + ")");
+                }
+            }
+        }
     }
 
     void add_mesh(const gltf::NodeInstance& instance) {
@@ -208,12 +242,14 @@ private:
 
 }  // namespace
 
-Scene load_gltf(const std::filesystem::path& file) {
+Scene load_gltf_from_memory(std::span<const unsigned char> bytes, const std::filesystem::path& file) {
     Scene scene;
     scene.source = file;
-    const gltf::LoadContext context{file, gltf::read_document(file, scene.warnings), scene.warnings};
+    const gltf::LoadContext context{file, gltf::parse_document(bytes, file, scene.warnings), scene.warnings};
     SceneAssembler(context, scene).assemble();
     return scene;
 }
+
+Scene load_gltf(const std::filesystem::path& file) { return load_gltf_from_memory(gltf::read_file(file), file); }
 
 }  // namespace xilight::scene

@@ -6,6 +6,7 @@
 
 #include <cstdint>
 #include <filesystem>
+#include <span>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -88,5 +89,14 @@ struct Scene {
 
 // Reads a .gltf or .glb file. Throws SceneError naming the file and the problem.
 Scene load_gltf(const std::filesystem::path& file);
+
+// The same for a file's contents already in memory: `file` names it in
+// messages, and its folder is where external buffers are looked up.
+Scene load_gltf_from_memory(std::span<const unsigned char> bytes, const std::filesystem::path& file);
+
+// Scenes larger than this many vertices (after node instancing) are refused:
+// the renderer indexes them with 32 bits, and a small file that instances a
+// mesh many times must fail rather than exhaust memory.
+inline constexpr std::size_t max_scene_vertices = std::size_t(1) << 25;
 
 }  // namespace xilight::scene

@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Builds the glTF loader's libFuzzer target with clang (build/fuzz) and runs it
+# for SECONDS (default 60), seeded with every scene and malformed file in the
+# repository. A crash, sanitizer report, timeout or out-of-memory input is
+# copied into tests/malformed/fuzz/, where tests/malformed/test_malformed.sh
+# replays it through `xilight render` from then on; the script then fails.
+# Usage: scripts/fuzz.sh [SECONDS]      (needs: apt-get install clang libclang-rt-14-dev)
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+build=build/fuzz
+if ! command -v clang++ >/dev/null; then
+  echo "fuzz: clang++ is missing; install clang and libclang-rt-14-dev" >&2
+  exit 1
+fi
+cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
+  -DXILIGHT_BUILD_FUZZERS=ON -DXILIGHT_BUILD_TESTS=OFF -DXILIGHT_BUILD_BENCHMARKS=OFF >/dev/null
+cmake --build "$build" --target fuzz_load_gltf
+
+corpus=$build/corpus
+artifacts=$build/artifacts
+mkdir -p "$corpus" "$artifacts" tests/malformed/fuzz
+rm -f "$artifacts"/*
+status=0
+# The first folder collects the corpus the fuzzer grows; the others are seeds.
+"$build/tests/fuzz/fuzz_load_gltf" "$corpus" scenes scenes/hard tests/data/gltf tests/malformed \
+  -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
+  -dict=tests/fuzz/gltf.dict -artifact_prefix="$artifacts/" -print_final_stats=1 || status=$?
+
+found=0
+for input in "$artifacts"/*; do
+  [ -f "$input" ] || continue
+  cp "$input" tests/malformed/fuzz/
+  echo "fuzz: kept $(basename "$input") in tests/malformed/fuzz/ as a regression input"
+  found=$((found + 1))
+done
+if [ "$status" -ne 0 ] || [ "$found" -ne 0 ]; then
+  echo "fuzz: the loader failed on $found input(s) (fuzzer exit $status)" >&2
+  exit 1
+fi
+echo "fuzz: no failures in $seconds s"

@@ -1,0 +1,24 @@
+# Hard cases of numerical stability (issue 6, docs/robustness.md): the scenes
+# of scenes/hard/ rendered in-process on the Vulkan device with the
+# validation layers on. Each test prints the property it checks and its
+# measured margin (ctest --verbose, or Testing/Temporary/LastTest.log).
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+
+add_executable(test_hard
+  ground_truth.cpp
+  hard_case.cpp
+  test_degenerate.cpp
+  test_depth_range.cpp
+  test_grazing.cpp
+  test_light_placement.cpp
+  test_occluders.cpp
+  test_parameter_extremes.cpp
+  test_scale.cpp
+)
+target_link_libraries(test_hard PRIVATE xilight::render GTest::gtest_main)
+target_compile_definitions(test_hard PRIVATE XILIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_hard PROPERTIES LABELS hard DISCOVERY_TIMEOUT 60)
+
+add_test(NAME hard_scenes_are_up_to_date
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/make_hard_scenes.py" --check)
+set_tests_properties(hard_scenes_are_up_to_date PROPERTIES LABELS hard)

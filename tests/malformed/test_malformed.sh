@@ -1,0 +1,180 @@
+#!/usr/bin/env bash
+# Bad input through `xilight render`: every malformed scene in this folder
+# (expected.tsv), every input the fuzzer ever crashed (fuzz/), bad files made
+# here (FIFOs, folders, a nesting bomb, an instancing bomb), unwritable outputs,
+# an interrupted run and bad options. Each must give one error line naming the
+# file (or the option) and its problem, the documented exit code, no crash and
+# no hang, and must leave an existing output file untouched.
+# Usage: test_malformed.sh XILIGHT_BINARY SOURCE_DIR
+set -u
+xilight=$1
+src=$2
+here=$src/tests/malformed
+work=$(mktemp -d)
+trap 'rm -rf "$work"' EXIT
+failures=0
+passes=0
+small=(--size 8x8 --shadow-map 16)
+box=$src/scenes/cornell_box.gltf
+
+fail() {
+  failures=$((failures + 1))
+  echo "FAIL: $1"
+  sed 's/^/    /' "$work/err" | head -5
+}
+
+# The lines of stderr that are errors: not the device, a warning or a note.
+error_lines() { grep -v -e '^xilight: device: ' -e '^xilight: warning: ' -e '^xilight: note: ' "$work/err"; }
+
+# check_run CODE NAME TEXT -- COMMAND...: runs COMMAND (20 s at most) with an
+# existing output file, then checks the exit code; for a failure, that there
+# is exactly one error line, naming NAME and containing TEXT, and that the
+# output file and the folder are as before.
+check_run() {
+  local want=$1 name=$2 text=$3
+  shift 4
+  cp "$work/existing" "$work/out/keep.png"
+  timeout 20 "$@" >"$work/stdout" 2>"$work/err"
+  local got=$?
+  if [ "$got" -eq 124 ]; then fail "$name: hung (killed after 20 s)"; return; fi
+  if [ "$got" -ge 128 ]; then fail "$name: killed by signal $((got - 128))"; return; fi
+  if [ "$got" -ne "$want" ]; then fail "$name: exit $got, expected $want"; return; fi
+  if [ "$want" -eq 0 ]; then
+    grep -qF -- "$text" "$work/err" || { fail "$name: stderr lacks '$text'"; return; }
+    passes=$((passes + 1))
+    return
+  fi
+  local lines
+  lines=$(error_lines)
+  if [ "$(printf '%s\n' "$lines" | grep -c .)" -ne 1 ]; then fail "$name: expected one error line"; return; fi
+  case "$lines" in
+    *"$name"*"$text"*) ;;
+    *) fail "$name: the error does not name '$name' and '$text'"; return ;;
+  esac
+  if ! cmp -s "$work/existing" "$work/out/keep.png"; then fail "$name: the existing output was changed"; return; fi
+  if ! no_temporary_files; then fail "$name: a temporary file was left behind"; return; fi
+  passes=$((passes + 1))
+}
+
+# AtomicFile writes ".NAME.tmpPID.EXT" beside the target.
+no_temporary_files() { [ -z "$(find "$work/out" -name '.*tmp*')" ]; }
+
+render() { check_run "$1" "$2" "$3" -- "$xilight" render "$2" -o "$work/out/keep.png" "${small[@]}"; }
+
+mkdir -p "$work/out"
+printf 'an existing output\n' >"$work/existing"
+
+# The hand-made corpus. The files are copied so that their errors name a path
+# without surprises and external URIs resolve beside them.
+cp -r "$here" "$work/corpus"
+while IFS=$'\t' read -r file code text _; do
+  case "$file" in '#'* | '') continue ;; esac
+  render "$code" "$work/corpus/$file" "$text"
+done <"$here/expected.tsv"
+listed=$(grep -vc '^#' "$here/expected.tsv")
+present=$(find "$here" -maxdepth 1 \( -name '*.gltf' -o -name '*.glb' \) | wc -l)
+[ "$listed" -eq "$present" ] && passes=$((passes + 1)) || { failures=$((failures + 1)); echo "FAIL: expected.tsv lists $listed files, the folder has $present"; }
+
+# Inputs the fuzzer found (scripts/fuzz.sh): each is malformed, whatever it is.
+for input in "$here"/fuzz/*; do
+  [ -f "$input" ] || continue
+  cp "$input" "$work/fuzz-input"
+  timeout 20 "$xilight" render "$work/fuzz-input" -o "$work/out/keep.png" "${small[@]}" >"$work/stdout" 2>"$work/err"
+  got=$?
+  case "$got" in
+    0 | 65 | 66) [ "$(error_lines | grep -c .)" -le 1 ] && passes=$((passes + 1)) || fail "fuzz/$(basename "$input"): several error lines" ;;
+    *) fail "fuzz/$(basename "$input"): exit $got, expected 0, 65 or 66" ;;
+  esac
+done
+
+# Made here: what a repository cannot hold, or should not.
+python3 - "$work" "$src/tests/data/gltf/triangle.gltf" <<'EOF'
+import json, sys
+work, triangle = sys.argv[1], json.load(open(sys.argv[2]))
+def write(name, doc):
+    open(f"{work}/{name}", "w").write(json.dumps(doc) if not isinstance(doc, str) else doc)
+deep = dict(triangle, extras="NEST")
+write("nesting_bomb.gltf", json.dumps(deep).replace('"NEST"', "[" * 100000 + "]" * 100000))
+write("fifo_buffer.gltf", dict(triangle, buffers=[dict(triangle["buffers"][0], uri="fifo.bin")]))
+write("fifo_image.gltf", dict(triangle, images=[{"uri": "fifo.bin"}]))
+# 40000 nodes instancing a 1000-vertex mesh: 40 million vertices from a small file.
+import base64, struct
+positions = b"".join(struct.pack("<3f", i, i % 7, 0) for i in range(1000))
+bomb = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": list(range(40000))}],
+        "nodes": [{"mesh": 0}] * 40000, "meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}],
+        "accessors": [{"bufferView": 0, "componentType": 5126, "count": 999, "type": "VEC3"}],
+        "bufferViews": [{"buffer": 0, "byteLength": len(positions)}],
+        "buffers": [{"byteLength": len(positions),
+                     "uri": "data:application/octet-stream;base64," + base64.b64encode(positions).decode()}]}
+write("instancing_bomb.gltf", bomb)
+EOF
+mkfifo "$work/fifo.bin" "$work/fifo.gltf"
+mkdir "$work/folder.gltf"
+render 65 "$work/nesting_bomb.gltf" "nests deeper than 256 levels"
+render 65 "$work/fifo_buffer.gltf" "not a regular file"
+render 0 "$work/fifo_image.gltf" "warning: File read error"
+render 65 "$work/instancing_bomb.gltf" "vertices once its nodes are instanced"
+render 66 "$work/missing.gltf" "cannot open the file"
+render 66 "$work/folder.gltf" "cannot open the file"
+render 66 "$work/fifo.gltf" "cannot open the file"
+if [ "$(id -u)" -ne 0 ]; then  # root reads any file
+  cp "$box" "$work/unreadable.gltf" && chmod 000 "$work/unreadable.gltf"
+  render 66 "$work/unreadable.gltf" "cannot open the file"
+fi
+
+# Outputs that cannot be written: nothing may be replaced.
+mkdir "$work/out/folder.png"
+check_run 73 "$work/out/folder.png" "cannot move the finished file into place" -- \
+  "$xilight" render "$box" -o "$work/out/folder.png" "${small[@]}"
+rmdir "$work/out/folder.png"
+check_run 73 "$work/no/such/folder/a.png" "does not exist" -- "$xilight" render "$box" -o "$work/no/such/folder/a.png" "${small[@]}"
+check_run 73 "$work/no/stats.json" "does not exist" -- \
+  "$xilight" render "$box" -o "$work/out/keep.png" --stats "$work/no/stats.json" "${small[@]}"
+check_run 73 "$work/no/frame.dot" "does not exist" -- \
+  "$xilight" render "$box" -o "$work/out/keep.png" --dot "$work/no/frame.dot" "${small[@]}"
+
+# An interrupted run leaves the existing output and no temporary file.
+cp "$work/existing" "$work/out/keep.png"
+"$xilight" render "$box" -o "$work/out/keep.png" --size 1024x1024 --samples 4096 >/dev/null 2>&1 &
+sleep 1
+kill -TERM $! 2>/dev/null
+wait $! 2>/dev/null
+if cmp -s "$work/existing" "$work/out/keep.png" && no_temporary_files; then
+  passes=$((passes + 1))
+else
+  failures=$((failures + 1)); echo "FAIL: an interrupted run changed the output folder"
+fi
+
+# Bad options: exit 64, and the message names the option. The other sizes are
+# small, so that an option wrongly accepted costs little.
+option() {
+  local name=$1
+  shift
+  local others=()
+  [ "$name" != --size ] && others+=(--size 8x8)
+  [ "$name" != --shadow-map ] && others+=(--shadow-map 16)
+  timeout 20 "$xilight" render "$box" -o "$work/out/keep.png" "${others[@]}" "$@" >"$work/stdout" 2>"$work/err"
+  local got=$?
+  if [ "$got" -ne 64 ]; then fail "render $*: exit $got, expected 64"; return; fi
+  grep -qF -- "$name" "$work/err" && passes=$((passes + 1)) || fail "render $*: the message does not name $name"
+}
+option --samples --samples 0
+option --samples --samples 5000
+option --radius --radius -1
+option --radius --radius nan
+option --ambient --ambient nan
+option --ambient --ambient -1
+option --ambient --ambient 1,inf,1
+option --ambient --ambient 1,2
+option --size --size 0x0
+option --size --size 10
+option --size --size -5x10
+option --size --size 4294967297x4
+option --size --size 99999x99999
+option --shadow-map --shadow-map 0
+option --shadow-map --shadow-map -1
+option --repeat --repeat 0
+option --technique --technique soft
+
+echo "$passes passed, $failures failed"
+[ "$failures" -eq 0 ]
