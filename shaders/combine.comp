@@ -18,11 +18,12 @@ layout(set = 0, binding = 1) uniform sampler2D front_faces;
 layout(set = 0, binding = 2) uniform sampler2D back_faces;
 layout(set = 0, binding = 3, rg32f) uniform writeonly image2D combined;
 
-// Hardware depth (0 near .. 1 far) back to linear depth along the light's axis.
+// Hardware depth, reversed (1 at near .. 0 at far, light_view.cpp), back to
+// linear depth along the light's axis.
 float linear_depth(float d) {
     float near = frame.shadow.x, far = frame.shadow.y;
-    if (frame.shadow.z > 0.5) return near + d * (far - near);
-    return near * far / (far - d * (far - near));
+    if (frame.shadow.z > 0.5) return far - d * (far - near);
+    return near * far / (near + d * (far - near));
 }
 
 void main() {
@@ -32,12 +33,13 @@ void main() {
     float back = texelFetch(back_faces, texel, 0).r;
     const float INF = uintBitsToFloat(0x7f800000u);
     vec2 result = vec2(INF, 0.0);
-    bool has_front = front < 1.0, has_back = back < 1.0;
-    if (has_front && has_back && back > front) {
+    // The maps are cleared to 0, the far plane; a smaller value is deeper.
+    bool has_front = front > 0.0, has_back = back > 0.0;
+    if (has_front && has_back && back < front) {
         float entry = linear_depth(front), exit = linear_depth(back);
         result = vec2(0.5 * (entry + exit), exit - entry);
     } else if (has_front || has_back) {
-        result = vec2(linear_depth(min(has_front ? front : 1.0, has_back ? back : 1.0)), 0.0);
+        result = vec2(linear_depth(max(front, back)), 0.0);
     }
     imageStore(combined, texel, vec4(result, 0.0, 0.0));
 }
