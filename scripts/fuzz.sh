@@ -4,15 +4,13 @@
 # repository. A crash, sanitizer report, timeout or out-of-memory input is
 # copied into tests/malformed/fuzz/, where tests/malformed/test_malformed.sh
 # replays it through `xilight render` from then on; the script then fails.
-# Usage: scripts/fuzz.sh [SECONDS]      (needs: apt-get install clang libclang-rt-14-dev)
+# It installs what it needs (scripts/install-deps.sh fuzz: clang, libFuzzer).
+# Usage: scripts/fuzz.sh [SECONDS]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
 build=build/fuzz
-if ! command -v clang++ >/dev/null; then
-  echo "fuzz: clang++ is missing; install clang and libclang-rt-14-dev" >&2
-  exit 1
-fi
+bash scripts/install-deps.sh fuzz
 cmake -S . -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_COMPILER=clang++ \
   -DXILIGHT_BUILD_FUZZERS=ON -DXILIGHT_BUILD_TESTS=OFF -DXILIGHT_BUILD_BENCHMARKS=OFF >/dev/null
 cmake --build "$build" --target fuzz_load_gltf

@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
-# Installs the Debian 12 packages xilight needs to build, render and test.
+# Installs the Debian 12 packages xilight needs to build, render and test;
+# with "fuzz", also clang and its libFuzzer runtime (scripts/fuzz.sh).
 # Does nothing when they are all present already.
+# Usage: scripts/install-deps.sh [fuzz]
 set -euo pipefail
 
 packages=(
@@ -10,6 +12,11 @@ packages=(
   libglfw3-dev glslang-dev libimgui-dev xvfb xauth
   python3-venv libllvm19
 )
+case "${1:-}" in
+  "") ;;
+  fuzz) packages+=(clang libclang-rt-14-dev) ;;
+  *) echo "install-deps: unknown group '$1' (expected: fuzz)" >&2; exit 64 ;;
+esac
 
 missing=()
 for p in "${packages[@]}"; do

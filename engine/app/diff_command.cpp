@@ -1,6 +1,7 @@
 #include "app/diff_command.hpp"
 
 #include "app/exit_codes.hpp"
+#include "app/option_checks.hpp"
 #include "image/image_io.hpp"
 
 #include <nlohmann/json.hpp>
@@ -17,21 +18,6 @@ namespace {
 
 using image::DiffResult;
 using image::DiffVerdict;
-
-// A number in [low, high]. CLI11's own range checks let NaN through, and NaN
-// thresholds would silently pass everything.
-CLI::Validator number_in(double low, double high, const std::string& description) {
-    return CLI::Validator(
-        [low, high, description](std::string& text) -> std::string {
-            char* end = nullptr;
-            const double value = std::strtod(text.c_str(), &end);
-            if (end == text.c_str() || *end != '\0' || std::isnan(value) || value < low || value > high) {
-                return "expected a number " + description + ", got '" + text + "'";
-            }
-            return {};
-        },
-        description);
-}
 
 int exit_code(DiffVerdict verdict) {
     switch (verdict) {
@@ -148,7 +134,7 @@ CLI::App* add_diff_command(CLI::App& app, DiffOptions& o) {
         ->check(number_in(0.0, inf, ">= 0"));
     cmd->add_option("--allowfailures", o.tolerances.allow_failures,
                     "N: up to N failing pixels pass, with no warning (default 0)")
-        ->check(CLI::NonNegativeNumber);
+        ->check(whole_number_in(0.0, 1e15, ">= 0"));
     cmd->add_option("--warn", o.warn,
                     "W: pixels over W are warning pixels (default: the --fail value; a W above --fail acts as "
                     "--fail)")

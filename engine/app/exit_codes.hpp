@@ -11,7 +11,7 @@ enum ExitCode : int {
     exit_bad_scene = 65,        // the scene file is malformed or unusable
     exit_no_input = 66,         // the scene file is missing or unreadable
     exit_no_device = 69,        // no usable Vulkan 1.3 device (or validation layers missing)
-    exit_vulkan = 70,           // a Vulkan call failed while rendering
+    exit_vulkan = 70,           // a Vulkan call failed while rendering (device lost, out of memory), or host memory ran out
     exit_cannot_write = 73,     // an output file cannot be written
 };
 

@@ -2,6 +2,7 @@
 #include "app/devices_command.hpp"
 #include "app/diff_command.hpp"
 #include "app/exit_codes.hpp"
+#include "app/failure.hpp"
 #include "app/render_command.hpp"
 #include "app/view_command.hpp"
 
@@ -23,12 +24,17 @@ int main(int argc, char** argv) {
     } catch (const CLI::CallForHelp& e) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
-        app.exit(e);
-        return xilight::app::exit_usage;
+        // One line, like every other error (CLI11's own report takes two).
+        return xilight::app::fail(xilight::app::exit_usage, std::string(e.what()) + " (see xilight --help)");
     }
-    if (render->parsed()) return xilight::app::run_render(render_options);
-    if (devices->parsed()) return xilight::app::run_devices(devices_options);
-    if (diff->parsed()) return xilight::app::run_diff(diff_options);
-    if (view->parsed()) return xilight::app::run_view(view_options);
+    try {
+        if (render->parsed()) return xilight::app::run_render(render_options);
+        if (devices->parsed()) return xilight::app::run_devices(devices_options);
+        if (diff->parsed()) return xilight::app::run_diff(diff_options);
+        if (view->parsed()) return xilight::app::run_view(view_options);
+    } catch (...) {
+        // What the commands do not expect (std::bad_alloc, say) still ends in one line and a documented code.
+        return xilight::app::fail_with_current_exception(xilight::app::exit_vulkan);
+    }
     return xilight::app::exit_usage;
 }

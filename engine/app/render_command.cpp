@@ -1,6 +1,8 @@
 #include "app/render_command.hpp"
 
 #include "app/exit_codes.hpp"
+#include "app/failure.hpp"
+#include "app/option_checks.hpp"
 #include "app/stats.hpp"
 #include "gpu/context.hpp"
 #include "image/image_io.hpp"
@@ -69,11 +71,6 @@ std::optional<glm::vec3> parse_point(const std::string& text) {
 
 }  // namespace
 
-int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "xilight: %s\n", message.c_str());
-    return code;
-}
-
 void add_scene_options(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")->required();
     cmd.add_option("--technique", o.technique,
@@ -82,14 +79,14 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
         ->check(CLI::IsMember({"phong", "hard", "seed"}))
         ->capture_default_str();
     cmd.add_option("--samples", o.settings.samples, "N, points on the hemisphere per shadowed pixel (seed), 1-4096")
-        ->check(CLI::Range(1u, 4096u))
+        ->check(whole_number_in(1, 4096, "from 1 to 4096"))
         ->capture_default_str();
     cmd.add_option("--radius", o.radius,
                    "r, radius of the hemisphere in scene units (seed); default: 5% of the scene's largest extent")
-        ->check(CLI::NonNegativeNumber);
+        ->check(number_in(0.0, HUGE_VAL, ">= 0"));
     cmd.add_option("--shadow-map", o.settings.shadow_map,
                    "Texels per side of each shadow map (512, 1024, 2048, ...); clamped to the device limit")
-        ->check(CLI::PositiveNumber)
+        ->check(whole_number_in(1, 4294967295.0, ">= 1"))
         ->capture_default_str();
     cmd.add_option("--size", o.size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd.add_option("--ambient", o.ambient,
@@ -100,7 +97,7 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--camera-target", o.camera_target, "Point X,Y,Z the camera looks at, with --camera-position");
     cmd.add_option("--camera-up", o.camera_up, "Camera up direction X,Y,Z; default: the scene camera's");
     cmd.add_option("--fov", o.fov, "Vertical field of view in degrees; default: the scene camera's")
-        ->check(CLI::Range(0.01f, 179.0f));
+        ->check(number_in(0.01, 179.0, "from 0.01 to 179"));
     cmd.add_option("--light-position", o.light_position,
                    "Move the shadow-casting light to X,Y,Z (an area light's emitter with it; a directional light "
                    "then shines from there towards the scene's centre)");
@@ -119,7 +116,7 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
     cmd->add_option("--stats", o.stats, "Write settings, device and per-pass GPU milliseconds as JSON");
     cmd->add_option("--dot", o.dot, "Write the frame's render graph as Graphviz");
     cmd->add_option("--repeat", o.repeat, "Execute the frame this many times; timings are medians")
-        ->check(CLI::Range(1u, 100000u))
+        ->check(whole_number_in(1, 100000, "from 1 to 100000"))
         ->capture_default_str();
     return cmd;
 }
@@ -212,14 +209,8 @@ int run_render(RenderOptions& o) {
         if (!o.dot.empty()) {
             image::write_text_file(o.dot, graph::to_dot(renderer.frame_graph().graph(), renderer.frame_graph().plan()));
         }
-    } catch (const std::invalid_argument& e) {
-        return fail(exit_usage, e.what());
-    } catch (const image::ImageError& e) {
-        return fail(exit_cannot_write, e.what());
-    } catch (const graph::VulkanError& e) {
-        return fail(exit_vulkan, std::string("Vulkan error: ") + e.what());
-    } catch (const std::runtime_error& e) {
-        return fail(exit_bad_scene, e.what());
+    } catch (...) {
+        return fail_with_current_exception(exit_bad_scene);  // e.g. a scene the device cannot hold
     }
     if (o.validate && context->validation_messages() > 0) {
         return fail(exit_validation, std::to_string(context->validation_messages()) + " validation messages");

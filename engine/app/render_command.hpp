@@ -47,9 +47,6 @@ void complete_camera(RenderOptions& options, const scene::Camera& scene_camera);
 // failure (already reported on stderr).
 int load_scene(const RenderOptions& options, scene::Scene& scene);
 
-// Prints "xilight: MESSAGE" on stderr and returns `code`.
-int fail(int code, const std::string& message);
-
 // Runs it; returns the process exit code. Errors are printed as one line.
 int run_render(RenderOptions& options);
 

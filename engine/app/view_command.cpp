@@ -1,6 +1,7 @@
 #include "app/view_command.hpp"
 
 #include "app/exit_codes.hpp"
+#include "app/failure.hpp"
 #include "gpu/context.hpp"
 #include "image/image_io.hpp"
 #include "view/viewer.hpp"
@@ -101,16 +102,8 @@ int run_view(ViewOptions& o) {
     try {
         view::Viewer viewer(*window, *context, scene, std::move(options));
         viewer.run();
-    } catch (const std::invalid_argument& e) {
-        return fail(exit_usage, e.what());
-    } catch (const image::ImageError& e) {
-        return fail(exit_cannot_write, e.what());
-    } catch (const graph::VulkanError& e) {
-        return fail(exit_vulkan, std::string("Vulkan error: ") + e.what());
-    } catch (const view::WindowError& e) {
-        return fail(exit_no_device, e.what());
-    } catch (const std::runtime_error& e) {
-        return fail(exit_no_device, e.what());
+    } catch (...) {
+        return fail_with_current_exception(exit_no_device);  // e.g. view::WindowError: the window is gone
     }
     if (r.validate && context->validation_messages() > 0) {
         return fail(exit_validation, std::to_string(context->validation_messages()) + " validation messages");

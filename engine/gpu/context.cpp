@@ -4,6 +4,8 @@
 #include <cstdlib>
 #include <cstring>
 #include <stdexcept>
+#include <string>
+#include <utility>
 
 namespace xilight::gpu {
 namespace {
@@ -94,6 +96,12 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::on_message(VkDebugUtilsMessageSeverityFl
                                                    VkDebugUtilsMessageTypeFlagsEXT,
                                                    const VkDebugUtilsMessengerCallbackDataEXT* data, void* self) {
     if (severity < VK_DEBUG_UTILS_MESSAGE_SEVERITY_WARNING_BIT_EXT) return VK_FALSE;
+    // The loader's own remarks (e.g. that VK_INSTANCE_LAYERS added a layer)
+    // are not validation messages: they must not fail a --validate run.
+    if (data->pMessageIdName && std::strcmp(data->pMessageIdName, "Loader Message") == 0) {
+        std::fprintf(stderr, "xilight: note: Vulkan loader: %s\n", data->pMessage);
+        return VK_FALSE;
+    }
     static_cast<Context*>(self)->messages_++;
     std::fprintf(stderr, "vulkan validation: %s\n", data->pMessage);
     return VK_FALSE;
@@ -199,8 +207,14 @@ void Context::create_device(const ContextOptions& options) {
     VkPhysicalDeviceVulkan13Features v13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES};
     VkPhysicalDeviceFeatures2 supported{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_FEATURES_2, .pNext = &v13};
     vkGetPhysicalDeviceFeatures2(physical_, &supported);
-    if (!v13.synchronization2 || !v13.dynamicRendering || !v13.maintenance4) {
-        throw std::runtime_error(device_name_ + " lacks the synchronization2, dynamicRendering or maintenance4 feature");
+    std::string missing;
+    for (const auto& [supported_feature, name] : {std::pair{v13.synchronization2, "synchronization2"},
+                                                  std::pair{v13.dynamicRendering, "dynamicRendering"},
+                                                  std::pair{v13.maintenance4, "maintenance4"}}) {
+        if (!supported_feature) missing += std::string(missing.empty() ? "" : ", ") + name;
+    }
+    if (!missing.empty()) {
+        throw std::runtime_error(device_name_ + " lacks Vulkan 1.3 features xilight needs: " + missing);
     }
     // maintenance4: glslang's SPIR-V 1.6 declares compute workgroup sizes with LocalSizeId.
     VkPhysicalDeviceVulkan13Features enable13{.sType = VK_STRUCTURE_TYPE_PHYSICAL_DEVICE_VULKAN_1_3_FEATURES,

@@ -145,8 +145,9 @@ else
   failures=$((failures + 1)); echo "FAIL: an interrupted run changed the output folder"
 fi
 
-# Bad options: exit 64, and the message names the option. The other sizes are
-# small, so that an option wrongly accepted costs little.
+# Bad options: exit 64, and one "xilight: " line that names the option and
+# prints no 20-digit number (CLI11's own checks print DBL_MAX in full). The
+# other sizes are small, so that an option wrongly accepted costs little.
 option() {
   local name=$1
   shift
@@ -156,6 +157,9 @@ option() {
   timeout 20 "$xilight" render "$box" -o "$work/out/keep.png" "${others[@]}" "$@" >"$work/stdout" 2>"$work/err"
   local got=$?
   if [ "$got" -ne 64 ]; then fail "render $*: exit $got, expected 64"; return; fi
+  if [ "$(error_lines | grep -c .)" -ne 1 ]; then fail "render $*: expected one error line"; return; fi
+  if ! error_lines | grep -q '^xilight: '; then fail "render $*: the line does not start with 'xilight: '"; return; fi
+  if grep -qE '[0-9]{20}' "$work/err"; then fail "render $*: the message prints a huge number"; return; fi
   grep -qF -- "$name" "$work/err" && passes=$((passes + 1)) || fail "render $*: the message does not name $name"
 }
 option --samples --samples 0
@@ -175,6 +179,12 @@ option --shadow-map --shadow-map 0
 option --shadow-map --shadow-map -1
 option --repeat --repeat 0
 option --technique --technique soft
+option --shadow-map --shadow-map 1.5
+option --shadow-map --shadow-map abc
+option --fov --fov 200
+option --radius --radius abc
+option --bogus --bogus
+option --samples --samples
 
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

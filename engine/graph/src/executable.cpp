@@ -103,7 +103,7 @@ ExecutableGraph::ExecutableGraph(const DeviceContext& device, Graph graph, Compi
             const VkQueryPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
                                              .queryType = VK_QUERY_TYPE_TIMESTAMP,
                                              .queryCount = static_cast<std::uint32_t>(2 * plan_.passes.size())};
-            check(vkCreateQueryPool(device.device, &info, nullptr, &timestamps_), "vkCreateQueryPool (pass timings)");
+            check(vkCreateQueryPool(device.device, &info, nullptr, &timestamps_), "creating the query pool of the pass timings");
         }
     } catch (...) {
         destroy();
@@ -136,8 +136,12 @@ void ExecutableGraph::create_transients() {
                                         .allocationSize = block.size,
                                         .memoryTypeIndex = pick_memory_type(device_.physical_device,
                                                                             block.memory_type_bits)};
+        std::string names;
+        for (std::uint32_t r : block.resources) names += (names.empty() ? "'" : ", '") + decls[r].name() + "'";
+        const std::string allocating =
+            "allocating " + std::to_string(block.size) + " bytes of device memory for the transients " + names;
         VkDeviceMemory memory = VK_NULL_HANDLE;
-        check(vkAllocateMemory(device_.device, &info, nullptr, &memory), "vkAllocateMemory (render-graph transients)");
+        check(vkAllocateMemory(device_.device, &info, nullptr, &memory), allocating.c_str());
         memory_.push_back(memory);
         allocated_bytes_ += block.size;
         for (std::uint32_t r : block.resources) {
@@ -297,7 +301,7 @@ std::vector<PassTiming> ExecutableGraph::timings() const {
     check(vkGetQueryPoolResults(device_.device, timestamps_, 0, static_cast<std::uint32_t>(ticks.size()),
                                 ticks.size() * sizeof(std::uint64_t), ticks.data(), sizeof(std::uint64_t),
                                 VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
-          "vkGetQueryPoolResults (pass timings)");
+          "reading the pass timings");
     for (std::size_t i = 0; i < plan_.passes.size(); ++i) {
         const double ns = static_cast<double>(ticks[2 * i + 1] - ticks[2 * i]) * timestamp_period_ns_;
         result.push_back({graph_.passes()[plan_.passes[i].pass].name, ns * 1e-6});
