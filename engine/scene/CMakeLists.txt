@@ -13,14 +13,16 @@ add_library(xilight_scene STATIC
   gltf_material.cpp
   gltf_node_objects.cpp
   gltf_nodes.cpp
+  gltf_schema.cpp
   scene_defaults.cpp
   world_primitive.cpp
 )
 add_library(xilight::scene ALIAS xilight_scene)
+find_package(nlohmann_json CONFIG REQUIRED)  # the JSON tinygltf itself parses with
 
 target_include_directories(xilight_scene PUBLIC "${CMAKE_CURRENT_LIST_DIR}/..")
 target_compile_features(xilight_scene PUBLIC cxx_std_20)
 target_link_libraries(xilight_scene
   PUBLIC glm::glm
-  PRIVATE TinyGLTF::TinyGLTF
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
 )

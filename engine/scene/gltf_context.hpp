@@ -27,6 +27,11 @@ std::vector<unsigned char> read_file(const std::filesystem::path& file);
 tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::filesystem::path& file,
                                std::vector<std::string>& warnings);
 
+// Throws when a property the loader reads has the wrong JSON type or an index
+// is out of int's range ("nodes[3].mesh is a string, expected an index"):
+// tinygltf would skip or wrap it silently. Called by parse_document.
+void check_property_types(const std::filesystem::path& file, std::span<const unsigned char> json_text);
+
 struct LoadContext {
     std::filesystem::path file;
     tinygltf::Model model;

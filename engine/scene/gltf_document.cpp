@@ -229,10 +229,12 @@ tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::
         if (is_glb(bytes)) {
             check_glb_layout(file, bytes);
             check_json_nesting(file, glb_json(bytes));
+            check_property_types(file, glb_json(bytes));
             parsed = parser.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
                                                  static_cast<unsigned int>(bytes.size()), base_dir);
         } else {
             check_json_nesting(file, bytes);
+            check_property_types(file, bytes);
             parsed = parser.LoadASCIIFromString(&model, &error, &warning, reinterpret_cast<const char*>(bytes.data()),
                                                 static_cast<unsigned int>(bytes.size()), base_dir);
         }

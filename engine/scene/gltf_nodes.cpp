@@ -22,26 +22,18 @@ void check_finite(const LoadContext& context, int index, const std::vector<doubl
     }
 }
 
-void check_length(const LoadContext& context, int index, const std::vector<double>& values, const char* property,
-                  std::size_t expected) {
-    if (!values.empty() && values.size() != expected) {
-        context.fail(node_name(context, index) + " has a " + property + " of " + std::to_string(values.size()) +
-                     " numbers, expected " + std::to_string(expected));
-    }
-    check_finite(context, index, values, property);
-}
-
 glm::mat4 local_transform(const LoadContext& context, int index) {
     const tinygltf::Node& node = context.model.nodes[std::size_t(index)];
-    check_length(context, index, node.matrix, "matrix", 16);
+    // Their lengths were checked on the JSON (gltf_schema.cpp); 1e999 parses as infinity.
+    check_finite(context, index, node.matrix, "matrix");
     if (!node.matrix.empty()) {
         glm::dmat4 matrix;
         std::copy(node.matrix.begin(), node.matrix.end(), glm::value_ptr(matrix));  // both column-major
         return glm::mat4(matrix);
     }
-    check_length(context, index, node.translation, "translation", 3);
-    check_length(context, index, node.rotation, "rotation", 4);
-    check_length(context, index, node.scale, "scale", 3);
+    check_finite(context, index, node.translation, "translation");
+    check_finite(context, index, node.rotation, "rotation");
+    check_finite(context, index, node.scale, "scale");
 
     glm::dmat4 transform(1.0);
     if (!node.translation.empty()) {

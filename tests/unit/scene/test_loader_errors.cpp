@@ -140,7 +140,64 @@ TEST(LoaderErrors, MaterialIndexOutOfRange) {
 TEST(LoaderErrors, MalformedNodeMatrix) {
     GltfBuilder builder = triangle_scene();
     builder.json["nodes"][0]["matrix"] = {1, 0, 0, 1};
-    expect_scene_error(written(builder), {"node 0 'triangle' has a matrix of 4 numbers, expected 16"});
+    expect_scene_error(written(builder), {"nodes[0].matrix has 4 elements, expected 16 numbers"});
+}
+
+// tinygltf skips an optional property of the wrong type without a word, and
+// casts an index to int: each of these would render a different scene.
+TEST(LoaderErrors, PropertiesOfTheWrongTypeAreErrors) {
+    struct Case {
+        const char* what;
+        void (*breaks)(nlohmann::json&);
+        const char* message;
+    };
+    const Case cases[] = {
+        {"a mesh index as a string", [](nlohmann::json& j) { j["nodes"][0]["mesh"] = "0"; },
+         "nodes[0].mesh is a string, expected an index (an integer from 0 to 2147483647)"},
+        {"an index of 2^32, which int would wrap to 0", [](nlohmann::json& j) { j["nodes"][0]["mesh"] = 4294967296LL; },
+         "nodes[0].mesh is 4294967296, expected an index"},
+        {"a fractional index", [](nlohmann::json& j) { j["nodes"][0]["mesh"] = 0.5; },
+         "nodes[0].mesh is 0.5, expected an index"},
+        {"children as one number", [](nlohmann::json& j) { j["nodes"][0]["children"] = 1; },
+         "nodes[0].children is 1, expected an array of indices"},
+        {"a translation as a string", [](nlohmann::json& j) { j["nodes"][0]["translation"] = "up"; },
+         "nodes[0].translation is a string, expected an array of 3 numbers"},
+        {"a rotation with a null", [](nlohmann::json& j) { j["nodes"][0]["rotation"] = {0, 0, 0, nullptr}; },
+         "nodes[0].rotation[3] is null, expected a number"},
+        {"a primitive's material as a string",
+         [](nlohmann::json& j) { j["meshes"][0]["primitives"][0]["material"] = "white"; },
+         "meshes[0].primitives[0].material is a string, expected an index"},
+        {"a byteOffset as a string", [](nlohmann::json& j) { j["bufferViews"][0]["byteOffset"] = "12"; },
+         "bufferViews[0].byteOffset is a string, expected an integer >= 0"},
+        {"the default scene as a string", [](nlohmann::json& j) { j["scene"] = "0"; },
+         "scene is a string, expected an index"},
+        {"nodes as an object", [](nlohmann::json& j) { j["nodes"] = nlohmann::json::object(); },
+         "nodes is an object, expected an array of objects"},
+        {"a base colour as a word",
+         [](nlohmann::json& j) { j["materials"] = {{{"pbrMetallicRoughness", {{"baseColorFactor", "red"}}}}}; },
+         "materials[0].pbrMetallicRoughness.baseColorFactor is a string, expected an array of 4 numbers"},
+        {"a light's intensity as a string",
+         [](nlohmann::json& j) {
+             j["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", "bright"}}};
+         },
+         "extensions.KHR_lights_punctual.lights[0].intensity is a string, expected a number"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.what);
+        GltfBuilder builder = triangle_scene();
+        c.breaks(builder.json);
+        expect_scene_error(written(builder), {c.message});
+    }
+}
+
+// What the check leaves alone: extras, unknown extensions and properties the
+// loader does not read may hold anything.
+TEST(LoaderErrors, UnreadPropertiesMayHoldAnything) {
+    GltfBuilder builder = triangle_scene();
+    builder.json["nodes"][0]["extras"] = {{"mesh", "not an index"}};
+    builder.json["nodes"][0]["extensions"]["EXT_something"] = {{"light", "x"}};
+    builder.json["nodes"][0]["weights"] = "ignored";
+    EXPECT_NO_THROW(load_gltf(written(builder)));
 }
 
 TEST(LoaderErrors, UnsupportedRequiredExtension) {
