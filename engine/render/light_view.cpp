@@ -136,6 +136,15 @@ LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, s
     lv.far = 1.01f * z_max;
     lv.proj = reversed_perspective(tan_half, lv.near, lv.far);
     lv.texel_size = 2.0f * tan_half / static_cast<float>(map_size);
+    if (light.type == scene::LightType::point) {
+        for (const auto& prim : scene.primitives) {
+            for (const auto& v : prim.vertices) {
+                const glm::vec3 p = glm::vec3(lv.view * glm::vec4(v.position, 1.0f));
+                const float z = -p.z;
+                if (z <= coplanar || std::max(std::abs(p.x), std::abs(p.y)) > tan_half * z) ++lv.unshadowed_vertices;
+            }
+        }
+    }
     return lv;
 }
 

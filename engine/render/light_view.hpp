@@ -17,15 +17,19 @@ struct LightView {
     bool orthographic = false;
     // World size of one shadow-map texel: at unit depth (perspective) or anywhere (orthographic).
     float texel_size = 0.0f;
+    // Point lights only: vertices behind the light or beyond its frustum,
+    // which its light reaches without any shadow test.
+    std::size_t unshadowed_vertices = 0;
 };
 
 // Perspective from the light's position along its axis (the emitter's normal
 // for area lights, towards the scene for point lights), orthographic for
-// directional lights. The frustum covers every vertex deeper than a quarter of
-// the scene's depth below the light, up to 80 degrees off the axis; receivers
-// outside it count as lit. near is half the depth of the nearest vertex in
-// front of the light, so geometry coplanar with an emitter (the Cornell box's
-// ceiling) does not squeeze the depth range.
+// directional lights. The frustum covers every vertex in front of the light,
+// up to 80 degrees off the axis (less for a spot light's cone); receivers
+// outside it count as lit. near is half the nearest depth of any triangle
+// clipped to the frustum, leaving out surfaces coplanar with the light (the
+// Cornell box's ceiling around its emitter), which would squeeze the depth
+// range to nothing (docs/robustness.md).
 LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, std::uint32_t map_size);
 
 }  // namespace xilight::render

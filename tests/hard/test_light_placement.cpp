@@ -57,6 +57,29 @@ TEST_F(LightPlacement, PointLightInsideAClosedBoxIsShadowedWithinItsFrustum) {
     box.expect_common_properties();
 }
 
+// What the one map cannot shadow is said, not left for the user to find: the
+// renderer notes the point light's vertices outside its frustum; the spot
+// light, whose cone the map covers, gets no such note.
+TEST_F(LightPlacement, APointLightSaysWhatItsMapCannotShadow) {
+    const auto unshadowed_note = [&](scene::LightType type) {
+        scene::Scene scene = load_scene("scenes/hard/light_in_box.gltf");
+        scene.lights.front().type = type;
+        render::RenderSettings settings;
+        settings.technique = render::Technique::hard;
+        settings.size = {8, 8};
+        settings.shadow_map = 64;
+        const render::Renderer renderer(*device(), scene, settings);
+        for (const std::string& note : renderer.notes()) {
+            if (note.find("where its light casts no shadow") != std::string::npos) return note;
+        }
+        return std::string();
+    };
+    const std::string point = unshadowed_note(scene::LightType::point);
+    std::printf("[light_in_box as a point light] note: %s\n", point.empty() ? "(none)" : point.c_str());
+    EXPECT_NE(point, "");
+    EXPECT_EQ(unshadowed_note(scene::LightType::spot), "");
+}
+
 // The light sits on the box's top face: every ray from it downwards runs
 // through the box, so the floor is in shadow everywhere.
 TEST_F(LightPlacement, LightTouchingGeometry) {
