@@ -17,6 +17,7 @@
 #include <vulkan/vulkan.h>
 
 #include <atomic>
+#include <cstdio>
 #include <cstdlib>
 #include <cstring>
 #include <string_view>
@@ -32,6 +33,8 @@ Fault configured_fault() {
     if (fault == "out-of-device-memory") return Fault::out_of_device_memory;
     if (fault == "missing-features") return Fault::missing_features;
     if (fault == "feature-not-present") return Fault::feature_not_present;
+    // A misspelt fault would make a test pass for the wrong reason.
+    if (!fault.empty()) std::fprintf(stderr, "VK_LAYER_XILIGHT_fault_injection: unknown XILIGHT_FAULT '%s'\n", name);
     return Fault::none;
 }
 
