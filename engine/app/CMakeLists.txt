@@ -1,6 +1,6 @@
 # The xilight binary.
 find_package(nlohmann_json CONFIG REQUIRED)
-add_executable(xilight main.cpp devices_command.cpp diff_command.cpp failure.cpp option_checks.cpp render_command.cpp stats.cpp view_command.cpp)
+add_executable(xilight main.cpp devices_command.cpp diff_command.cpp failure.cpp option_checks.cpp path_checks.cpp render_command.cpp stats.cpp view_command.cpp)
 target_include_directories(xilight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(xilight PRIVATE xilight::render xilight::image xilight::view CLI11::CLI11 nlohmann_json::nlohmann_json)
 # `view` hot-reloads from the source tree's shaders when they are there.

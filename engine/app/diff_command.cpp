@@ -2,6 +2,7 @@
 
 #include "app/exit_codes.hpp"
 #include "app/option_checks.hpp"
+#include "app/path_checks.hpp"
 #include "image/image_io.hpp"
 
 #include <nlohmann/json.hpp>
@@ -176,6 +177,19 @@ int run_diff(const DiffOptions& o) {
         }
     } catch (const image::ImageError& e) {
         return error_exit(exit_usage, e.what());
+    }
+    // An output over an image being compared, or over another output, would
+    // destroy it (GOLDEN and ACTUAL may be one file); a missing folder would
+    // fail after the first output was written.
+    for (const NamedPath& input : {NamedPath{"GOLDEN", o.golden}, NamedPath{"ACTUAL", o.actual}}) {
+        if (const auto error =
+                same_file_twice({input, {"-o", o.difference}, {"--heatmap", o.heatmap}, {"--json", o.json}})) {
+            return error_exit(exit_usage, *error);
+        }
+    }
+    for (const std::filesystem::path& output : {o.difference, o.heatmap, o.json}) {
+        if (output.empty()) continue;
+        if (const auto error = unwritable_output(output)) return error_exit(diff_file_error, *error);
     }
     image::DiffTolerances tolerances = o.tolerances;
     tolerances.warn = o.warn.value_or(tolerances.fail);

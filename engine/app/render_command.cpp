@@ -3,6 +3,7 @@
 #include "app/exit_codes.hpp"
 #include "app/failure.hpp"
 #include "app/option_checks.hpp"
+#include "app/path_checks.hpp"
 #include "app/stats.hpp"
 #include "gpu/context.hpp"
 #include "image/image_io.hpp"
@@ -29,14 +30,10 @@ std::optional<glm::uvec2> parse_size(const std::string& text) {
 
 // Checked before anything is rendered, so that a run which cannot write all
 // of its outputs replaces none of them.
-std::optional<std::string> unwritable_output(const RenderOptions& o) {
+std::optional<std::string> unwritable_outputs(const RenderOptions& o) {
     for (const std::filesystem::path& output : {o.output, o.stats, o.dot}) {
         if (output.empty()) continue;
-        const std::filesystem::path folder = output.has_parent_path() ? output.parent_path() : ".";
-        std::error_code ec;
-        if (!std::filesystem::is_directory(folder, ec)) {
-            return output.string() + ": the folder " + folder.string() + " does not exist";
-        }
+        if (auto error = unwritable_output(output)) return error;
     }
     return std::nullopt;
 }
@@ -86,7 +83,7 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
         ->check(number_in(0.0, HUGE_VAL, ">= 0"));
     cmd.add_option("--shadow-map", o.settings.shadow_map,
                    "Texels per side of each shadow map (512, 1024, 2048, ...); clamped to the device limit")
-        ->check(whole_number_in(1, 4294967295.0, ">= 1"))
+        ->check(whole_number_in(1, 4294967295.0, "from 1 to 4294967295"))
         ->capture_default_str();
     cmd.add_option("--size", o.size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd.add_option("--ambient", o.ambient,
@@ -183,7 +180,10 @@ int run_render(RenderOptions& o) {
     } catch (const image::ImageError& e) {
         return fail(exit_usage, e.what());
     }
-    if (const auto error = unwritable_output(o)) return fail(exit_cannot_write, *error);
+    if (const auto error = same_file_twice({{"the scene", o.scene}, {"-o", o.output}, {"--stats", o.stats}, {"--dot", o.dot}})) {
+        return fail(exit_usage, *error);
+    }
+    if (const auto error = unwritable_outputs(o)) return fail(exit_cannot_write, *error);
     scene::Scene scene;
     if (const int code = load_scene(o, scene); code != exit_ok) return code;
     try {
@@ -204,11 +204,13 @@ int run_render(RenderOptions& o) {
         render::Renderer renderer(*context, scene, o.settings);
         for (const std::string& n : renderer.notes()) std::fprintf(stderr, "xilight: note: %s\n", n.c_str());
         const render::FrameResult frame = renderer.render(o.repeat);
-        image::write_image(o.output, frame.size, frame.rgba);
-        if (!o.stats.empty()) image::write_text_file(o.stats, stats_json(o, *context, renderer, frame));
+        image::OutputFiles outputs;  // all of them, or none
+        outputs.add_image(o.output, frame.size, frame.rgba);
+        if (!o.stats.empty()) outputs.add_text(o.stats, stats_json(o, *context, renderer, frame));
         if (!o.dot.empty()) {
-            image::write_text_file(o.dot, graph::to_dot(renderer.frame_graph().graph(), renderer.frame_graph().plan()));
+            outputs.add_text(o.dot, graph::to_dot(renderer.frame_graph().graph(), renderer.frame_graph().plan()));
         }
+        outputs.commit();
     } catch (...) {
         return fail_with_current_exception(exit_bad_scene);  // e.g. a scene the device cannot hold
     }

@@ -1,5 +1,7 @@
 // A temporary file beside a target, renamed over it on commit() and removed
-// otherwise: the target is either the old file or the complete new one.
+// otherwise: the target is either the old file or the complete new one. The
+// temporary is also removed when SIGINT, SIGTERM or SIGHUP ends the process
+// (unless the program handles those signals itself).
 #pragma once
 
 #include <filesystem>
@@ -21,6 +23,7 @@ private:
     std::filesystem::path target_;
     std::filesystem::path temporary_;
     bool committed_ = false;
+    int signal_slot_ = -1;  // its entry in the table the signal handler removes
 };
 
 }  // namespace xilight::image

@@ -27,6 +27,13 @@ bool read_image(std::string_view role, const std::filesystem::path& file, OIIO::
                 DiffImageInfo& info, std::string& error) {
     // Values as stored: no premultiplying an unassociated alpha (as OIIO does
     // for PNG by default), so an RGBA file's colours compare with an RGB one's.
+    // A FIFO or a device would block the reader or feed it without end.
+    std::error_code ec;
+    const auto status = std::filesystem::status(file, ec);
+    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
+        error = "cannot read the " + std::string(role) + " image " + file.string() + ": not a regular file";
+        return false;
+    }
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
     buffer.reset(file.string(), 0, 0, nullptr, &config);

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdint>
 #include <fstream>
+#include <memory>
 
 namespace xilight::image {
 
@@ -24,9 +25,12 @@ Format format_for(const std::filesystem::path& file) {
     throw ImageError(file.string() + ": unsupported image type '" + ext + "' (use .png or .exr)");
 }
 
-void write_image(const std::filesystem::path& file, glm::uvec2 size, const std::vector<float>& rgba) {
+namespace {
+
+// Writes the image to `out_file`'s temporary; errors name the target `file`.
+void write_image_to(const AtomicFile& out_file, const std::filesystem::path& file, glm::uvec2 size,
+                    const std::vector<float>& rgba) {
     const Format format = format_for(file);
-    AtomicFile out_file(file);
     const std::string temp = out_file.temporary().string();
     auto out = OIIO::ImageOutput::create(temp);
     if (!out) throw ImageError(file.string() + ": " + OIIO::geterror());
@@ -48,18 +52,45 @@ void write_image(const std::filesystem::path& file, glm::uvec2 size, const std::
     }
     ok = out->close() && ok;
     if (!ok) throw ImageError(file.string() + ": writing failed: " + out->geterror());
-    out_file.commit();
+}
+
+void write_text_to(const AtomicFile& out_file, const std::filesystem::path& file, const std::string& text) {
+    std::ofstream out(out_file.temporary(), std::ios::binary);
+    out << text;
+    out.flush();
+    if (!out) throw ImageError(file.string() + ": cannot write");
+}
+
+}  // namespace
+
+OutputFiles::OutputFiles() = default;
+OutputFiles::~OutputFiles() = default;
+
+void OutputFiles::add_image(const std::filesystem::path& file, glm::uvec2 size, const std::vector<float>& rgba) {
+    pending_.push_back(std::make_unique<AtomicFile>(file));
+    write_image_to(*pending_.back(), file, size, rgba);
+}
+
+void OutputFiles::add_text(const std::filesystem::path& file, const std::string& text) {
+    pending_.push_back(std::make_unique<AtomicFile>(file));
+    write_text_to(*pending_.back(), file, text);
+}
+
+void OutputFiles::commit() {
+    for (const auto& file : pending_) file->commit();
+    pending_.clear();
+}
+
+void write_image(const std::filesystem::path& file, glm::uvec2 size, const std::vector<float>& rgba) {
+    OutputFiles out;
+    out.add_image(file, size, rgba);
+    out.commit();
 }
 
 void write_text_file(const std::filesystem::path& file, const std::string& text) {
-    AtomicFile out_file(file);
-    {
-        std::ofstream out(out_file.temporary(), std::ios::binary);
-        out << text;
-        out.flush();
-        if (!out) throw ImageError(file.string() + ": cannot write");
-    }
-    out_file.commit();
+    OutputFiles out;
+    out.add_text(file, text);
+    out.commit();
 }
 
 }  // namespace xilight::image

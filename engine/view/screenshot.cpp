@@ -13,8 +13,10 @@ Screenshot save_screenshot(const gpu::Context& context, const scene::Scene& scen
     render::Renderer renderer(context, scene, settings, {}, shaders);
     const render::FrameResult frame = renderer.render();
     Screenshot shot{file, std::filesystem::path(file).replace_extension(".sh")};
-    image::write_image(shot.image, frame.size, frame.rgba);
-    image::write_text_file(shot.command_file, render_command_line(scene_file, file, settings) + "\n");
+    image::OutputFiles outputs;
+    outputs.add_image(shot.image, frame.size, frame.rgba);
+    outputs.add_text(shot.command_file, render_command_line(scene_file, file, settings) + "\n");
+    outputs.commit();
     return shot;
 }
 

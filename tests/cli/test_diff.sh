@@ -145,9 +145,22 @@ has "$work/err" "junk.png" "the unreadable file is named"
 expect 4 "an output folder that does not exist" -- \
   "$xilight" diff "$work/phong.png" "$work/hard.png" --heatmap "$work/no/such/dir/h.png"
 has "$work/err" "does not exist" "the unwritable output is explained"
+cp "$work/phong.png" "$work/kept.png"
+expect 4 "a missing output folder is found before any output is written" -- \
+  "$xilight" diff "$work/phong.png" "$work/hard.png" -o "$work/kept.png" --json "$work/no/such/dir/d.json"
+check "-o is left alone when --json cannot be written" cmp -s "$work/phong.png" "$work/kept.png"
+mkfifo "$work/fifo.png"
+expect 4 "a FIFO as an image, at once (reading it would block)" -- \
+  timeout 20 "$xilight" diff "$work/fifo.png" "$work/phong.png"
+has "$work/err" "not a regular file" "the FIFO is explained"
 
 # 64: usage
 expect 64 "no images" -- "$xilight" diff
+expect 64 "--json over the golden" -- "$xilight" diff "$work/kept.png" "$work/hard.png" --json "$work/kept.png"
+has "$work/err" "GOLDEN and --json name the same file" "the overwrite is explained"
+check "the golden is unchanged" cmp -s "$work/phong.png" "$work/kept.png"
+expect 64 "-o over the actual image" -- "$xilight" diff "$work/hard.png" "$work/kept.png" -o "$work/kept.png"
+expect 0 "GOLDEN and ACTUAL may be one file" -- "$xilight" diff "$work/kept.png" "$work/kept.png"
 expect 64 "one image" -- "$xilight" diff "$work/phong.png"
 expect 64 "unknown option" -- "$xilight" diff "$work/phong.png" "$work/hard.png" --no-such-option
 expect 64 "negative --fail" -- "$xilight" diff "$work/phong.png" "$work/hard.png" --fail -0.1

@@ -23,6 +23,12 @@ fail() {
   sed 's/^/    /' "$work/err" | head -5
 }
 
+check() {  # check DESCRIPTION COMMAND...: a condition that must hold
+  local what=$1
+  shift
+  if "$@"; then passes=$((passes + 1)); else failures=$((failures + 1)); echo "FAIL: $what"; fi
+}
+
 # The lines of stderr that are errors: not the device, a warning or a note.
 error_lines() { grep -v -e '^xilight: device: ' -e '^xilight: warning: ' -e '^xilight: note: ' "$work/err"; }
 
@@ -124,7 +130,7 @@ fi
 
 # Outputs that cannot be written: nothing may be replaced.
 mkdir "$work/out/folder.png"
-check_run 73 "$work/out/folder.png" "cannot move the finished file into place" -- \
+check_run 73 "$work/out/folder.png" "exists and is not a regular file" -- \
   "$xilight" render "$box" -o "$work/out/folder.png" "${small[@]}"
 rmdir "$work/out/folder.png"
 check_run 73 "$work/no/such/folder/a.png" "does not exist" -- "$xilight" render "$box" -o "$work/no/such/folder/a.png" "${small[@]}"
@@ -132,6 +138,43 @@ check_run 73 "$work/no/stats.json" "does not exist" -- \
   "$xilight" render "$box" -o "$work/out/keep.png" --stats "$work/no/stats.json" "${small[@]}"
 check_run 73 "$work/no/frame.dot" "does not exist" -- \
   "$xilight" render "$box" -o "$work/out/keep.png" --dot "$work/no/frame.dot" "${small[@]}"
+
+# An output that is not a regular file, or that names the scene or another
+# output, is refused before rendering; the image named by -o is kept.
+mkdir "$work/out/adir"
+check_run 73 "$work/out/adir" "exists and is not a regular file" -- \
+  "$xilight" render "$box" -o "$work/out/keep.png" --stats "$work/out/adir" "${small[@]}"
+mkfifo "$work/out/fifo.json"
+check_run 73 "$work/out/fifo.json" "exists and is not a regular file" -- \
+  "$xilight" render "$box" -o "$work/out/keep.png" --stats "$work/out/fifo.json" "${small[@]}"
+check_run 64 "-o and --stats name the same file" "keep.png" -- \
+  "$xilight" render "$box" -o "$work/out/keep.png" --stats "$work/out/../out/keep.png" "${small[@]}"
+cp "$box" "$work/out/scene.gltf"
+check_run 64 "the scene and --dot name the same file" "scene.gltf" -- \
+  "$xilight" render "$work/out/scene.gltf" -o "$work/out/keep.png" --dot "$work/out/scene.gltf" "${small[@]}"
+check "the FIFO is still a FIFO" [ -p "$work/out/fifo.json" ]
+check "the scene is unchanged" cmp -s "$box" "$work/out/scene.gltf"
+rm -r "$work/out/adir" "$work/out/fifo.json" "$work/out/scene.gltf"
+
+# A run killed while it writes the image removes its temporary file (the
+# signal handler of engine/image/atomic_file.cpp) and keeps the old output.
+cp "$work/existing" "$work/out/big.exr"
+"$xilight" render "$box" -o "$work/out/big.exr" --technique phong --size 3000x3000 --shadow-map 16 >/dev/null 2>&1 &
+writer=$!
+caught=no
+for _ in $(seq 1 6000); do
+  if [ -n "$(find "$work/out" -name '.big.tmp*')" ]; then kill -TERM $writer; caught=yes; break; fi
+  sleep 0.005
+done
+wait $writer 2>/dev/null
+status=$?
+check "killed while writing: no temporary file is left" no_temporary_files
+if [ $caught = yes ] && [ $status -eq 143 ]; then
+  check "killed while writing: the old output is kept" cmp -s "$work/existing" "$work/out/big.exr"
+else
+  echo "note: the render finished (exit $status) before the signal came; the old-output check did not run"
+fi
+rm -f "$work/out/big.exr"
 
 # An interrupted run leaves the existing output and no temporary file.
 cp "$work/existing" "$work/out/keep.png"
