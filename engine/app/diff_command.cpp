@@ -1,6 +1,7 @@
 #include "app/diff_command.hpp"
 
 #include "app/exit_codes.hpp"
+#include "app/failure.hpp"
 #include "app/option_checks.hpp"
 #include "app/path_checks.hpp"
 #include "image/image_io.hpp"
@@ -104,11 +105,6 @@ std::string result_json(const DiffResult& r) {
     return j.dump(2) + "\n";
 }
 
-int error_exit(int code, const std::string& message) {
-    std::fprintf(stderr, "xilight: %s\n", message.c_str());
-    return code;
-}
-
 }  // namespace
 
 CLI::App* add_diff_command(CLI::App& app, DiffOptions& o) {
@@ -173,10 +169,10 @@ int run_diff(const DiffOptions& o) {
     try {
         if (!o.difference.empty()) image::format_for(o.difference);
         if (!o.heatmap.empty() && image::format_for(o.heatmap) != image::Format::png) {
-            return error_exit(exit_usage, o.heatmap.string() + ": --heatmap writes a .png");
+            return fail(exit_usage, o.heatmap.string() + ": --heatmap writes a .png");
         }
     } catch (const image::ImageError& e) {
-        return error_exit(exit_usage, e.what());
+        return fail(exit_usage, e.what());
     }
     // An output over an image being compared, or over another output, would
     // destroy it (GOLDEN and ACTUAL may be one file); a missing folder would
@@ -184,12 +180,12 @@ int run_diff(const DiffOptions& o) {
     for (const NamedPath& input : {NamedPath{"GOLDEN", o.golden}, NamedPath{"ACTUAL", o.actual}}) {
         if (const auto error =
                 same_file_twice({input, {"-o", o.difference}, {"--heatmap", o.heatmap}, {"--json", o.json}})) {
-            return error_exit(exit_usage, *error);
+            return fail(exit_usage, *error);
         }
     }
     for (const std::filesystem::path& output : {o.difference, o.heatmap, o.json}) {
         if (output.empty()) continue;
-        if (const auto error = unwritable_output(output)) return error_exit(diff_file_error, *error);
+        if (const auto error = unwritable_output(output)) return fail(diff_file_error, *error);
     }
     image::DiffTolerances tolerances = o.tolerances;
     tolerances.warn = o.warn.value_or(tolerances.fail);
@@ -199,7 +195,7 @@ int run_diff(const DiffOptions& o) {
         print_summary(result);
         std::fflush(stdout);  // the summary first, then any notes
     } else {
-        std::fprintf(stderr, "xilight: %s\n", result.message.c_str());
+        std::fprintf(stderr, "xilight: %s\n", one_line(result.message).c_str());
     }
     for (const std::string& note : result.notes) std::fprintf(stderr, "xilight: note: %s\n", note.c_str());
     try {
@@ -209,7 +205,7 @@ int run_diff(const DiffOptions& o) {
         if (result.compared() && !o.heatmap.empty()) image::write_heatmap(o.heatmap, result);
         if (!o.json.empty()) image::write_text_file(o.json, result_json(result));
     } catch (const image::ImageError& e) {
-        return error_exit(diff_file_error, e.what());
+        return fail(diff_file_error, e.what());
     }
     return exit_code(result.verdict);
 }

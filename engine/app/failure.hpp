@@ -6,7 +6,11 @@
 
 namespace xilight::app {
 
-// Prints "xilight: MESSAGE" on stderr and returns `code`.
+// `text` with its control characters escaped ("\n", "\x1b"), so that a file
+// name holding a newline cannot split an error across lines.
+std::string one_line(const std::string& text);
+
+// Prints "xilight: MESSAGE" (as one line) on stderr and returns `code`.
 int fail(int code, const std::string& message);
 
 // For a `catch (...)` block around rendering: reports the exception being

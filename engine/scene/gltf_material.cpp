@@ -19,8 +19,8 @@ float emissive_strength(const LoadContext& context, const tinygltf::Material& ma
     if (!extension.Has("emissiveStrength")) return 1.0f;  // the extension's default
     const tinygltf::Value& strength = extension.Get("emissiveStrength");
     const double value = strength.IsNumber() ? strength.GetNumberAsDouble() : -1.0;
-    if (!(value >= 0.0) || !std::isfinite(value)) {
-        context.fail(name + ": " + emissive_strength_extension + ".emissiveStrength must be a non-negative number");
+    if (!(value >= 0.0 && value <= max_scene_value)) {
+        context.fail(name + ": " + emissive_strength_extension + ".emissiveStrength must be a number from 0 to 1e18");
     }
     return float(value);
 }

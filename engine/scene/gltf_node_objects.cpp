@@ -3,6 +3,7 @@
 #include <glm/gtc/constants.hpp>
 
 #include <cmath>
+#include <limits>
 #include <string>
 
 namespace xilight::scene::gltf {
@@ -15,7 +16,8 @@ std::string node_name(const LoadContext& context, const NodeInstance& instance) 
     return describe("node", instance.node, context.model.nodes[std::size_t(instance.node)].name);
 }
 
-bool is_finite(double v) { return std::isfinite(v); }
+// Finite and representable where the renderer uses it (single precision).
+bool is_finite(double v) { return std::isfinite(v) && std::abs(v) <= std::numeric_limits<float>::max(); }
 
 // The node's -Z axis in world space, unit length.
 glm::vec3 node_forward(const LoadContext& context, const NodeInstance& instance) {
@@ -55,9 +57,8 @@ std::optional<Camera> node_camera(const LoadContext& context, const NodeInstance
     const tinygltf::PerspectiveCamera& lens = source.perspective;
     if (!(lens.yfov > 0.0 && lens.yfov < glm::pi<double>())) context.fail(name + ": yfov must be in (0, pi) radians");
     if (!(lens.znear > 0.0) || !is_finite(lens.znear)) context.fail(name + ": znear must be a positive number");
-    if (lens.zfar != 0.0 && (!(lens.zfar > lens.znear) || !is_finite(lens.zfar))) {
-        context.fail(name + ": zfar must be greater than znear");
-    }
+    if (lens.zfar != 0.0 && !is_finite(lens.zfar)) context.fail(name + ": zfar is beyond single precision (3.4e38)");
+    if (lens.zfar != 0.0 && !(lens.zfar > lens.znear)) context.fail(name + ": zfar must be greater than znear");
 
     Camera camera;
     camera.position = node_position(instance);
@@ -103,8 +104,8 @@ std::optional<Light> node_punctual_light(const LoadContext& context, const NodeI
     for (int c = 0; c < 3; ++c) {
         if (!(color[c] >= 0.0 && color[c] <= 1.0)) context.fail(name + ": color is outside [0, 1]");
     }
-    if (!(source.intensity >= 0.0) || !is_finite(source.intensity)) {
-        context.fail(name + ": intensity must be a non-negative number");
+    if (!(source.intensity >= 0.0 && source.intensity <= max_scene_value)) {
+        context.fail(name + ": intensity must be a number from 0 to 1e18");
     }
     light.color = glm::vec3(color * source.intensity);
     light.position = node_position(instance);

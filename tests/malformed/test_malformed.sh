@@ -156,6 +156,9 @@ check "the FIFO is still a FIFO" [ -p "$work/out/fifo.json" ]
 check "the scene is unchanged" cmp -s "$box" "$work/out/scene.gltf"
 rm -r "$work/out/adir" "$work/out/fifo.json" "$work/out/scene.gltf"
 
+# A newline in a file name is escaped, so the error stays one line.
+check_run 66 'no\nsuch.gltf' "no such file" -- "$xilight" render "$work/no"$'\n'"such.gltf" -o "$work/out/keep.png"
+
 # A run killed while it writes the image removes its temporary file (the
 # signal handler of engine/image/atomic_file.cpp) and keeps the old output.
 cp "$work/existing" "$work/out/big.exr"
