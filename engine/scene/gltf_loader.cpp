@@ -103,6 +103,9 @@ private:
                           ", but the file has " + std::to_string(context_.model.meshes.size()) + " meshes");
         }
         const tinygltf::Mesh& mesh = context_.model.meshes[std::size_t(mesh_index)];
+        if (mesh.primitives.empty()) {
+            context_.fail(gltf::describe("mesh", mesh_index, mesh.name) + " has no primitives (glTF requires one)");
+        }
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
             const std::string where = gltf::describe("mesh", mesh_index, mesh.name) + " primitive " + std::to_string(p);
             add_primitive(mesh.primitives[p], where, instance.world);
@@ -115,6 +118,8 @@ private:
             return;
         }
         const std::uint32_t material = material_index(source.material, where);
+        if (!source.targets.empty()) morph_targets_.add(1, where);
+        if (source.attributes.count("COLOR_0")) vertex_colors_.add(1, where);
 
         LocalTriangles local;
         const auto position = source.attributes.find("POSITION");
@@ -218,6 +223,14 @@ private:
             context_.warn("skipped " + std::to_string(not_triangles_.count) +
                           " primitives that are not triangle lists (first: " + not_triangles_.first + ")");
         }
+        if (morph_targets_.count > 0) {
+            context_.warn("morph targets are ignored: " + std::to_string(morph_targets_.count) +
+                          " primitives are drawn in their base shape (first: " + morph_targets_.first + ")");
+        }
+        if (vertex_colors_.count > 0) {
+            context_.warn("vertex colours (COLOR_0) are ignored: " + std::to_string(vertex_colors_.count) +
+                          " primitives use their material's colour only (first: " + vertex_colors_.first + ")");
+        }
         if (skinned_nodes_.count > 0) {
             context_.warn("skins are ignored: " + std::to_string(skinned_nodes_.count) +
                           " nodes are placed by their node transforms only (first: " + skinned_nodes_.first + ")");
@@ -252,7 +265,8 @@ private:
     Scene& scene_;
     std::optional<std::uint32_t> default_material_;
     std::vector<Light> area_lights_;
-    RepairTally missing_normals_, recomputed_normals_, degenerate_, not_triangles_, skinned_nodes_;
+    RepairTally missing_normals_, recomputed_normals_, degenerate_, not_triangles_, skinned_nodes_, morph_targets_,
+        vertex_colors_;
 };
 
 }  // namespace

@@ -38,8 +38,10 @@ Material convert(const LoadContext& context, int index) {
     const auto& pbr = source.pbrMetallicRoughness;
 
     for (std::size_t c = 0; c < 3; ++c) {
-        if (!in_unit_range(pbr.baseColorFactor[c])) context.fail(name + ": baseColorFactor is outside [0, 1]");
         if (!in_unit_range(source.emissiveFactor[c])) context.fail(name + ": emissiveFactor is outside [0, 1]");
+    }
+    for (std::size_t c = 0; c < 4; ++c) {
+        if (!in_unit_range(pbr.baseColorFactor[c])) context.fail(name + ": baseColorFactor is outside [0, 1]");
     }
     if (!in_unit_range(pbr.metallicFactor)) context.fail(name + ": metallicFactor is outside [0, 1]");
     if (!in_unit_range(pbr.roughnessFactor)) context.fail(name + ": roughnessFactor is outside [0, 1]");
@@ -59,14 +61,19 @@ Material convert(const LoadContext& context, int index) {
 
 std::vector<Material> convert_materials(const LoadContext& context) {
     std::vector<Material> materials;
-    std::size_t textured = 0;
+    std::size_t textured = 0, translucent = 0;
     for (std::size_t i = 0; i < context.model.materials.size(); ++i) {
         materials.push_back(convert(context, int(i)));
         if (uses_textures(context.model.materials[i])) ++textured;
+        if (context.model.materials[i].alphaMode != "OPAQUE") ++translucent;
     }
     if (textured > 0) {
         context.warn("textures are ignored (" + std::to_string(textured) +
                      " materials use them); only the material factors are read");
+    }
+    if (translucent > 0) {
+        context.warn("alphaMode MASK and BLEND are ignored (" + std::to_string(translucent) +
+                     " materials use them); every surface is opaque");
     }
     return materials;
 }

@@ -107,6 +107,9 @@ std::optional<Light> node_punctual_light(const LoadContext& context, const NodeI
     if (!(source.intensity >= 0.0 && source.intensity <= max_scene_value)) {
         context.fail(name + ": intensity must be a number from 0 to 1e18");
     }
+    if (source.range > 0.0) {
+        context.warn(name + ": range is ignored; the light falls off with the inverse square at every distance");
+    }
     light.color = glm::vec3(color * source.intensity);
     light.position = node_position(instance);
     light.direction = node_forward(context, instance);

@@ -22,6 +22,7 @@ enum class Kind {
     size,      // an integer >= 0: counts, offsets, lengths
     integer,   // an enumerated value such as componentType or mode
     number,
+    positive,  // a number > 0
     boolean,
     string,
     strings,   // an array of strings
@@ -41,7 +42,7 @@ struct Field {
 
 const std::vector<Field> spot = {{"innerConeAngle", Kind::number}, {"outerConeAngle", Kind::number}};
 const std::vector<Field> light = {{"type", Kind::string},      {"color", Kind::numbers, nullptr, 3},
-                                  {"intensity", Kind::number}, {"range", Kind::number},
+                                  {"intensity", Kind::number}, {"range", Kind::positive},
                                   {"spot", Kind::object, &spot}, {"name", Kind::string}};
 const std::vector<Field> lights_punctual = {{"lights", Kind::objects, &light}};
 const std::vector<Field> root_extensions = {{"KHR_lights_punctual", Kind::object, &lights_punctual}};
@@ -80,9 +81,10 @@ const std::vector<Field> material = {{"name", Kind::string},
                                      {"pbrMetallicRoughness", Kind::object, &pbr},
                                      {"emissiveFactor", Kind::numbers, nullptr, 3},
                                      {"doubleSided", Kind::boolean},
+                                     {"alphaMode", Kind::string},
                                      {"extensions", Kind::object, &material_extensions}};
-const std::vector<Field> perspective = {{"yfov", Kind::number}, {"znear", Kind::number},
-                                        {"zfar", Kind::number}, {"aspectRatio", Kind::number}};
+const std::vector<Field> perspective = {{"yfov", Kind::positive}, {"znear", Kind::positive},
+                                        {"zfar", Kind::positive}, {"aspectRatio", Kind::positive}};
 const std::vector<Field> camera = {{"type", Kind::string}, {"perspective", Kind::object, &perspective}};
 const std::vector<Field> scene = {{"name", Kind::string}, {"nodes", Kind::indices}};
 const std::vector<Field> asset = {{"version", Kind::string}, {"minVersion", Kind::string}};
@@ -151,6 +153,9 @@ private:
         case Kind::number:
             if (!value.is_number()) wrong(path, value, "a number");
             return;
+        case Kind::positive:
+            if (!value.is_number() || !(value.get<double>() > 0.0)) wrong(path, value, "a number > 0");
+            return;
         case Kind::boolean:
             if (!value.is_boolean()) wrong(path, value, "true or false");
             return;
@@ -210,6 +215,16 @@ void check_property_types(const std::filesystem::path& file, std::span<const uns
     const json document = json::parse(json_text.begin(), json_text.end(), nullptr, false);
     if (!document.is_object()) return;
     TypeChecker(file).check_fields(document, root, "");
+    // tinygltf keeps the matrix and drops the rest without a word.
+    const auto nodes = document.find("nodes");
+    for (std::size_t i = 0; nodes != document.end() && i < nodes->size(); ++i) {
+        const json& node = (*nodes)[i];
+        if (node.contains("matrix") && (node.contains("translation") || node.contains("rotation") || node.contains("scale"))) {
+            throw_scene_error(file, "nodes[" + std::to_string(i) +
+                                        "] has both a matrix and translation, rotation or scale (glTF allows one or "
+                                        "the other)");
+        }
+    }
 }
 
 }  // namespace xilight::scene::gltf

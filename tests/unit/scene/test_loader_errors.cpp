@@ -176,6 +176,22 @@ TEST(LoaderErrors, PropertiesOfTheWrongTypeAreErrors) {
         {"a base colour as a word",
          [](nlohmann::json& j) { j["materials"] = {{{"pbrMetallicRoughness", {{"baseColorFactor", "red"}}}}}; },
          "materials[0].pbrMetallicRoughness.baseColorFactor is a string, expected an array of 4 numbers"},
+        {"a matrix and a translation", [](nlohmann::json& j) {
+             j["nodes"][0]["matrix"] = {1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1, 0, 0, 0, 0, 1};
+             j["nodes"][0]["translation"] = {1, 0, 0};
+         },
+         "nodes[0] has both a matrix and translation, rotation or scale"},
+        {"a mesh without primitives", [](nlohmann::json& j) { j["meshes"][0]["primitives"] = nlohmann::json::array(); },
+         "mesh 0 has no primitives"},
+        {"a base colour's alpha of 7",
+         [](nlohmann::json& j) { j["materials"] = {{{"pbrMetallicRoughness", {{"baseColorFactor", {1, 1, 1, 7}}}}}}; },
+         "material 0: baseColorFactor is outside [0, 1]"},
+        {"a camera's aspect ratio of 0",
+         [](nlohmann::json& j) { j["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.7}, {"znear", 0.1}, {"aspectRatio", 0}}}}}; },
+         "cameras[0].perspective.aspectRatio is 0, expected a number > 0"},
+        {"a light's range of 0",
+         [](nlohmann::json& j) { j["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"range", 0}}}; },
+         "extensions.KHR_lights_punctual.lights[0].range is 0, expected a number > 0"},
         {"a light's intensity as a string",
          [](nlohmann::json& j) {
              j["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"intensity", "bright"}}};

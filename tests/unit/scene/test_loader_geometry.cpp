@@ -243,6 +243,50 @@ TEST(LoaderFiles, ImagesAreNeverDecodedAndMissingOnesDoNotFail) {
     EXPECT_TRUE(test::has_warning(scene, "textures are ignored")) << test::all_warnings(scene);
 }
 
+// What the renderer does not model changes the image, so it is never ignored
+// silently: each of these loads with a warning that names it.
+TEST(LoaderFiles, FeaturesTheRendererIgnoresAreWarnedAbout) {
+    struct Case {
+        const char* what;
+        void (*adds)(GltfBuilder&, int mesh);
+        const char* warning;
+    };
+    const Case cases[] = {
+        {"a morph target",
+         [](GltfBuilder& b, int mesh) {
+             b.json["meshes"][mesh]["primitives"][0]["targets"] = {{{"POSITION", b.add_vec3({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}})}}};
+         },
+         "morph targets are ignored: 1 primitives"},
+        {"vertex colours",
+         [](GltfBuilder& b, int mesh) {
+             b.json["meshes"][mesh]["primitives"][0]["attributes"]["COLOR_0"] = b.add_vec3({{1, 0, 0}, {1, 0, 0}, {1, 0, 0}});
+         },
+         "vertex colours (COLOR_0) are ignored"},
+        {"a blended material",
+         [](GltfBuilder& b, int mesh) {
+             b.json["meshes"][mesh]["primitives"][0]["material"] = b.add_material({{"alphaMode", "BLEND"}});
+         },
+         "alphaMode MASK and BLEND are ignored (1 materials"},
+        {"a light's range",
+         [](GltfBuilder& b, int) {
+             b.json["extensionsUsed"] = {"KHR_lights_punctual"};
+             b.json["extensions"]["KHR_lights_punctual"]["lights"] = {{{"type", "point"}, {"range", 2.0}}};
+             b.add_node({{"translation", {0, 2, 0}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
+         },
+         "light 0: range is ignored"},
+    };
+    for (const Case& c : cases) {
+        SCOPED_TRACE(c.what);
+        GltfBuilder builder;
+        const int mesh = builder.add_triangle_mesh();
+        builder.add_node({{"mesh", mesh}});
+        c.adds(builder, mesh);
+        const Scene scene = load(builder);
+        EXPECT_EQ(scene.primitives.size(), 1u);
+        EXPECT_TRUE(test::has_warning(scene, c.warning)) << test::all_warnings(scene);
+    }
+}
+
 TEST(LoaderMaterials, PrimitivesWithoutMaterialShareOneDefaultWhite) {
     GltfBuilder builder;
     const int mesh = builder.add_triangle_mesh();
