@@ -8,6 +8,8 @@
 
 #include <CLI/CLI.hpp>
 
+#include <cstdio>
+
 int main(int argc, char** argv) {
     CLI::App app{"xilight: Vulkan renderer of the thesis 'Better ambient light for virtual environments using the GPU'"};
     app.require_subcommand(1);
@@ -25,16 +27,25 @@ int main(int argc, char** argv) {
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         // One line, like every other error (CLI11's own report takes two).
-        return xilight::app::fail(xilight::app::exit_usage, std::string(e.what()) + " (see xilight --help)");
+        std::string message = e.what();
+        if (argc > 1 && argv[1][0] != '-' && app.get_subcommands([&](CLI::App* c) { return c->check_name(argv[1]); }).empty()) {
+            message = std::string("unknown command '") + argv[1] + "' (expected render, view, diff or devices)";
+        }
+        return xilight::app::fail(xilight::app::exit_usage, message + " (see xilight --help)");
     }
+    int code = xilight::app::exit_usage;
     try {
-        if (render->parsed()) return xilight::app::run_render(render_options);
-        if (devices->parsed()) return xilight::app::run_devices(devices_options);
-        if (diff->parsed()) return xilight::app::run_diff(diff_options);
-        if (view->parsed()) return xilight::app::run_view(view_options);
+        if (render->parsed()) code = xilight::app::run_render(render_options);
+        if (devices->parsed()) code = xilight::app::run_devices(devices_options);
+        if (diff->parsed()) code = xilight::app::run_diff(diff_options);
+        if (view->parsed()) code = xilight::app::run_view(view_options);
     } catch (...) {
         // What the commands do not expect (std::bad_alloc, say) still ends in one line and a documented code.
         return xilight::app::fail_with_current_exception(xilight::app::exit_vulkan);
     }
-    return xilight::app::exit_usage;
+    // A listing or a verdict summary that did not reach its reader (a full disk) is a failure too.
+    if (std::fflush(stdout) != 0 || std::ferror(stdout)) {
+        return xilight::app::fail(xilight::app::exit_cannot_write, "cannot write to standard output");
+    }
+    return code;
 }

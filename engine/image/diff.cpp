@@ -8,6 +8,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace xilight::image {
 namespace {
@@ -118,6 +119,13 @@ void measure(const OIIO::ImageBuf& golden, const OIIO::ImageBuf& actual, DiffRes
             const std::size_t i = p * channels + c;
             const float g = golden_values[i], a = actual_values[i];
             result.difference[i] = same_nonfinite(g, a) ? 0.0f : g - a;  // NaN or infinite where they differ
+            if (nonfinite_differs(g, a) && m.nonfinite_pixels == 0 && !nonfinite) {
+                // OIIO's compare skips non-finite values; the first one is the worst pixel.
+                m.max_error = std::numeric_limits<double>::infinity();
+                m.max_x = int(p % std::size_t(golden.spec().width));
+                m.max_y = int(p / std::size_t(golden.spec().width));
+                m.max_channel = result.compared_channels[std::size_t(c)];
+            }
             nonfinite = nonfinite || nonfinite_differs(g, a);
         }
         if (nonfinite) ++m.nonfinite_pixels;

@@ -143,12 +143,18 @@ bool refuse_writing(std::string* err, const std::string&, const std::vector<unsi
     return false;
 }
 
+// tinygltf quotes whole values in its messages, a data URI of megabytes too.
+constexpr std::size_t max_message_length = 300;
+
 // One line per message, so each becomes one warning or one part of the error.
 std::vector<std::string> lines_of(const std::string& text) {
     std::vector<std::string> lines;
     std::istringstream in(text);
     for (std::string line; std::getline(in, line);) {
         while (!line.empty() && (line.back() == '\r' || line.back() == ' ')) line.pop_back();
+        if (line.size() > max_message_length) {
+            line = line.substr(0, max_message_length) + "... (" + std::to_string(line.size()) + " characters)";
+        }
         if (!line.empty()) lines.push_back(line);
     }
     return lines;

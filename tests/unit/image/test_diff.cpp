@@ -266,6 +266,7 @@ TEST_F(DiffTest, ANanThatDiffersFailsWhateverTheTolerances) {
     EXPECT_EQ(r.metrics.nonfinite_pixels, 1u);
     EXPECT_EQ(r.metrics.max_x, 4);
     EXPECT_EQ(r.metrics.max_y, 0);
+    EXPECT_TRUE(std::isinf(r.metrics.max_error)) << "docs/diff.md: the max error is then infinite";
     EXPECT_EQ(compare_images(actual, actual, DiffTolerances{}).verdict, DiffVerdict::pass);  // NaN matches NaN
 }
 
