@@ -29,6 +29,11 @@ struct RepairTally {
         if (n > 0 && count == 0) first = where;
         count += n;
     }
+
+    // One warning for all of them: before + count + after + where the first was.
+    void warn(const gltf::LoadContext& context, const std::string& before, const std::string& after) const {
+        if (count > 0) context.warn(before + std::to_string(count) + after + " (first: " + first + ")");
+    }
 };
 
 class SceneAssembler {
@@ -207,34 +212,14 @@ private:
     }
 
     void report_repairs() {
-        if (missing_normals_.count > 0) {
-            context_.warn("computed flat normals for " + std::to_string(missing_normals_.count) +
-                          " primitives without NORMAL (first: " + missing_normals_.first + ")");
-        }
-        if (recomputed_normals_.count > 0) {
-            context_.warn("recomputed " + std::to_string(recomputed_normals_.count) +
-                          " zero-length or NaN normals from the geometry (first: " + recomputed_normals_.first + ")");
-        }
-        if (degenerate_.count > 0) {
-            context_.warn("dropped " + std::to_string(degenerate_.count) +
-                          " degenerate triangles (zero area or coincident corners; first: " + degenerate_.first + ")");
-        }
-        if (not_triangles_.count > 0) {
-            context_.warn("skipped " + std::to_string(not_triangles_.count) +
-                          " primitives that are not triangle lists (first: " + not_triangles_.first + ")");
-        }
-        if (morph_targets_.count > 0) {
-            context_.warn("morph targets are ignored: " + std::to_string(morph_targets_.count) +
-                          " primitives are drawn in their base shape (first: " + morph_targets_.first + ")");
-        }
-        if (vertex_colors_.count > 0) {
-            context_.warn("vertex colours (COLOR_0) are ignored: " + std::to_string(vertex_colors_.count) +
-                          " primitives use their material's colour only (first: " + vertex_colors_.first + ")");
-        }
-        if (skinned_nodes_.count > 0) {
-            context_.warn("skins are ignored: " + std::to_string(skinned_nodes_.count) +
-                          " nodes are placed by their node transforms only (first: " + skinned_nodes_.first + ")");
-        }
+        missing_normals_.warn(context_, "computed flat normals for ", " primitives without NORMAL");
+        recomputed_normals_.warn(context_, "recomputed ", " zero-length or NaN normals from the geometry");
+        degenerate_.warn(context_, "dropped ", " degenerate triangles, of zero area or with coincident corners");
+        not_triangles_.warn(context_, "skipped ", " primitives that are not triangle lists");
+        morph_targets_.warn(context_, "morph targets are ignored: ", " primitives are drawn in their base shape");
+        vertex_colors_.warn(context_, "vertex colours (COLOR_0) are ignored: ",
+                            " primitives use their material's colour only");
+        skinned_nodes_.warn(context_, "skins are ignored: ", " nodes are placed by their node transforms only");
     }
 
     void place_camera(std::optional<Camera> camera) {
