@@ -26,6 +26,9 @@ import struct
 import sys
 from pathlib import Path
 
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from gltf_scene_writer import cross, dot, normalize, sub  # noqa: E402
+
 REPO_ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_OUTPUT = REPO_ROOT / "scenes" / "cornell_box.gltf"
 
@@ -80,24 +83,6 @@ SURFACES = [
 
 # A triangle's normal must lie within about 25 degrees of the required direction.
 MIN_ALIGNMENT = 0.9
-
-
-def sub(a, b):
-    return tuple(x - y for x, y in zip(a, b))
-
-
-def dot(a, b):
-    return sum(x * y for x, y in zip(a, b))
-
-
-def cross(a, b):
-    return (a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0])
-
-
-def normalize(v):
-    length = math.sqrt(dot(v, v))
-    assert length > 0.0, f"zero-length vector {v}"
-    return tuple(x / length for x in v)
 
 
 def mean(points):

@@ -4,6 +4,7 @@
 #include "app/failure.hpp"
 #include "app/option_checks.hpp"
 #include "app/path_checks.hpp"
+#include "image/atomic_file.hpp"
 #include "image/image_io.hpp"
 
 #include <nlohmann/json.hpp>
@@ -185,7 +186,7 @@ int run_diff(const DiffOptions& o) {
     }
     for (const std::filesystem::path& output : {o.difference, o.heatmap, o.json}) {
         if (output.empty()) continue;
-        if (const auto error = unwritable_output(output)) return fail(diff_file_error, *error);
+        if (const auto error = image::unwritable_target(output)) return fail(diff_file_error, *error);
     }
     image::DiffTolerances tolerances = o.tolerances;
     tolerances.warn = o.warn.value_or(tolerances.fail);

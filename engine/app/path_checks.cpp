@@ -30,17 +30,4 @@ std::optional<std::string> same_file_twice(const std::vector<NamedPath>& paths) 
     return std::nullopt;
 }
 
-std::optional<std::string> unwritable_output(const std::filesystem::path& output) {
-    const std::filesystem::path folder = output.has_parent_path() ? output.parent_path() : ".";
-    std::error_code ec;
-    if (!std::filesystem::is_directory(folder, ec)) {
-        return output.string() + ": the folder " + folder.string() + " does not exist";
-    }
-    const auto status = std::filesystem::status(output, ec);
-    if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-        return output.string() + ": exists and is not a regular file";
-    }
-    return std::nullopt;
-}
-
 }  // namespace xilight::app

@@ -1,6 +1,6 @@
-// Checks of the files a command reads and writes, made before any work, so
-// that a run which could not write all of its outputs replaces none of them
-// and no output overwrites an input or another output.
+// Checked before any work: no output may overwrite an input or another
+// output. (Whether each output can be written at all is
+// image::unwritable_target.)
 #pragma once
 
 #include <filesystem>
@@ -18,9 +18,5 @@ struct NamedPath {
 // The message when two of `paths` (empty ones aside) name the same file,
 // through symbolic links and hard links too.
 std::optional<std::string> same_file_twice(const std::vector<NamedPath>& paths);
-
-// The message when an output cannot be written: its folder is missing, or it
-// exists and is not a regular file (a folder, a FIFO, a device).
-std::optional<std::string> unwritable_output(const std::filesystem::path& output);
 
 }  // namespace xilight::app

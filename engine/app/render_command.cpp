@@ -6,6 +6,7 @@
 #include "app/path_checks.hpp"
 #include "app/stats.hpp"
 #include "gpu/context.hpp"
+#include "image/atomic_file.hpp"
 #include "image/image_io.hpp"
 #include "render/frame_uniforms.hpp"
 #include "render/renderer.hpp"
@@ -33,7 +34,7 @@ std::optional<glm::uvec2> parse_size(const std::string& text) {
 std::optional<std::string> unwritable_outputs(const RenderOptions& o) {
     for (const std::filesystem::path& output : {o.output, o.stats, o.dot}) {
         if (output.empty()) continue;
-        if (auto error = unwritable_output(output)) return error;
+        if (auto error = image::unwritable_target(output)) return error;
     }
     return std::nullopt;
 }

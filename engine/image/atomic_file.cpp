@@ -7,6 +7,7 @@
 
 #include <atomic>
 #include <cstring>
+#include <mutex>
 #include <system_error>
 
 namespace xilight::image {
@@ -51,9 +52,8 @@ int remember(const std::filesystem::path& path) {
     install_signal_handlers();
     const std::string text = path.string();
     if (text.size() >= sizeof(PendingTemporary::path)) return -1;
-    static std::atomic<bool> claiming{false};  // one writer of the table at a time
-    while (claiming.exchange(true)) {
-    }
+    static std::mutex claiming;  // one writer of the table at a time; the handler only reads it
+    const std::lock_guard lock(claiming);
     int slot = -1;
     for (int i = 0; i < int(std::size(pending)) && slot < 0; ++i) {
         if (pending[i].used.load()) continue;
@@ -61,7 +61,6 @@ int remember(const std::filesystem::path& path) {
         pending[i].used.store(true);
         slot = i;
     }
-    claiming.store(false);
     return slot;
 }
 
@@ -71,19 +70,24 @@ void forget(int slot) {
 
 }  // namespace
 
-AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
-    std::filesystem::path folder = target_.parent_path();
-    if (folder.empty()) folder = ".";
+std::optional<std::string> unwritable_target(const std::filesystem::path& target) {
+    const std::filesystem::path folder = target.has_parent_path() ? target.parent_path() : ".";
     std::error_code ec;
     if (!std::filesystem::is_directory(folder, ec)) {
-        throw ImageError(target_.string() + ": the folder " + folder.string() + " does not exist");
+        return target.string() + ": the folder " + folder.string() + " does not exist";
     }
     // Renaming over a folder fails late, and over a FIFO or a device (say
     // /dev/stdout) would replace the node itself.
-    const auto status = std::filesystem::status(target_, ec);
+    const auto status = std::filesystem::status(target, ec);
     if (std::filesystem::exists(status) && !std::filesystem::is_regular_file(status)) {
-        throw ImageError(target_.string() + ": exists and is not a regular file");
+        return target.string() + ": exists and is not a regular file";
     }
+    return std::nullopt;
+}
+
+AtomicFile::AtomicFile(std::filesystem::path target) : target_(std::move(target)) {
+    if (const auto error = unwritable_target(target_)) throw ImageError(*error);
+    const std::filesystem::path folder = target_.has_parent_path() ? target_.parent_path() : ".";
     // Keep the extension: image writers pick the format from it.
     temporary_ = folder / ("." + target_.stem().string() + ".tmp" + std::to_string(::getpid()) +
                            target_.extension().string());

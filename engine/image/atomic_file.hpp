@@ -5,8 +5,15 @@
 #pragma once
 
 #include <filesystem>
+#include <optional>
+#include <string>
 
 namespace xilight::image {
+
+// Why `target` cannot be written atomically (its folder is missing, or it
+// exists and is not a regular file), or nullopt. AtomicFile throws it; a
+// command checks it before doing any work.
+std::optional<std::string> unwritable_target(const std::filesystem::path& target);
 
 class AtomicFile {
 public:

@@ -12,11 +12,6 @@
 
 namespace xilight::scene::gltf {
 
-// The largest coordinate, light intensity and emissive strength a scene may
-// hold. The renderer computes in single precision: squared distances, areas
-// and radiance times area must stay below float's 3.4e38 (1e39 rendered NaN).
-constexpr double max_scene_value = 1e18;
-
 // Throws SceneError("<file>: <problem>"), the one format of every loader error.
 [[noreturn]] void throw_scene_error(const std::filesystem::path& file, std::string_view problem);
 

@@ -159,9 +159,12 @@ private:
                           ", not a multiple of 3 for a triangle list");
         }
 
-        check_world_range(local.positions, world, where);
         PrimitiveRepairs repairs;
         Primitive primitive = make_world_primitive(local, world, material, repairs);
+        if (repairs.vertex_out_of_range) {
+            context_.fail("POSITION of " + where + ": vertex " + std::to_string(*repairs.vertex_out_of_range) +
+                          " lies beyond 1e18 scene units once placed by its nodes (single precision cannot shade it)");
+        }
         degenerate_.add(repairs.degenerate_triangles, where);
         recomputed_normals_.add(repairs.recomputed_normals, where);
         if (primitive.indices.empty()) return;
@@ -169,20 +172,6 @@ private:
         const Material& surface = scene_.materials[material];
         if (surface.is_emissive()) area_lights_.push_back(make_area_light(primitive, surface, where));
         scene_.primitives.push_back(std::move(primitive));
-    }
-
-    // Finite local positions may still leave float's range once the node
-    // transforms scale them (a translation of 1e39 made them infinite and the
-    // triangles vanished as "degenerate").
-    void check_world_range(const std::vector<glm::vec3>& positions, const glm::mat4& world, const std::string& where) {
-        for (std::size_t v = 0; v < positions.size(); ++v) {
-            const glm::dvec3 p = glm::dmat4(world) * glm::dvec4(positions[v], 1.0);
-            if (!(glm::max(glm::abs(p.x), glm::max(glm::abs(p.y), glm::abs(p.z))) <= gltf::max_scene_value)) {
-                context_.fail("POSITION of " + where + ": vertex " + std::to_string(v) +
-                              " lies beyond 1e18 scene units once placed by its nodes (single precision cannot "
-                              "shade it)");
-            }
-        }
     }
 
     std::uint32_t material_index(int index, const std::string& where) {

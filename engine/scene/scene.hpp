@@ -99,4 +99,10 @@ Scene load_gltf_from_memory(std::span<const unsigned char> bytes, const std::fil
 // mesh many times must fail rather than exhaust memory.
 inline constexpr std::size_t max_scene_vertices = std::size_t(1) << 25;
 
+// The largest world-space coordinate, light intensity and emissive strength a
+// scene may hold. The renderer computes in single precision: squared
+// distances, areas and radiance times area must stay below float's 3.4e38
+// (1e39 rendered NaN).
+inline constexpr double max_scene_value = 1e18;
+
 }  // namespace xilight::scene

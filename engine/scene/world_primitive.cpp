@@ -121,7 +121,13 @@ Primitive make_world_primitive(const LocalTriangles& local, const glm::mat4& wor
                                PrimitiveRepairs& repairs) {
     const glm::mat3 linear(world);
     std::vector<glm::vec3> positions(local.positions.size());
-    for (std::size_t v = 0; v < positions.size(); ++v) positions[v] = glm::vec3(world * glm::vec4(local.positions[v], 1.0f));
+    for (std::size_t v = 0; v < positions.size(); ++v) {
+        positions[v] = glm::vec3(world * glm::vec4(local.positions[v], 1.0f));
+        const glm::vec3 size = glm::abs(positions[v]);
+        if (!repairs.vertex_out_of_range && !(std::max({size.x, size.y, size.z}) <= float(max_scene_value))) {
+            repairs.vertex_out_of_range = v;
+        }
+    }
 
     const std::vector<Triangle> triangles =
         kept_triangles(positions, local.indices, glm::determinant(linear) < 0.0f, repairs.degenerate_triangles);

@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 namespace xilight::scene {
@@ -19,10 +20,14 @@ struct LocalTriangles {
     std::vector<std::uint32_t> indices;  // three per triangle
 };
 
-// What make_world_primitive fixed, for the loader's warnings.
+// What make_world_primitive fixed, for the loader's warnings, and what it
+// cannot fix, for the loader's error.
 struct PrimitiveRepairs {
     std::size_t degenerate_triangles = 0;  // dropped: zero area or coincident corners
     std::size_t recomputed_normals = 0;    // zero-length or NaN normals replaced
+    // The first vertex its node transforms place beyond max_scene_value
+    // (finite in the file, infinite in float once a translation of 1e39 applies).
+    std::optional<std::size_t> vertex_out_of_range;
 };
 
 // Normals missing from the file become flat per-triangle normals (vertices are

@@ -147,4 +147,10 @@ std::filesystem::path fresh_test_directory() {
     return directory;
 }
 
+GltfBuilder triangle_scene() {
+    GltfBuilder builder;
+    builder.add_node({{"name", "triangle"}, {"mesh", builder.add_triangle_mesh()}});
+    return builder;
+}
+
 }  // namespace xilight::scene::test

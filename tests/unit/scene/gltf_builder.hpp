@@ -46,6 +46,10 @@ private:
     std::vector<unsigned char> binary_;
 };
 
+// One node named "triangle" holding add_triangle_mesh(): the file the error
+// tests break in one place.
+GltfBuilder triangle_scene();
+
 std::string base64(const std::vector<unsigned char>& bytes);
 
 // An empty directory for the running test, under the system temp directory.

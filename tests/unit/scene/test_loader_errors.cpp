@@ -12,13 +12,7 @@ namespace {
 
 using test::expect_scene_error;
 using test::GltfBuilder;
-
-// One triangle on one node: the file every test below breaks in one place.
-GltfBuilder triangle_scene() {
-    GltfBuilder builder;
-    builder.add_node({{"name", "triangle"}, {"mesh", builder.add_triangle_mesh()}});
-    return builder;
-}
+using test::triangle_scene;
 
 std::filesystem::path written(const GltfBuilder& builder) {
     return builder.write_gltf(test::fresh_test_directory() / "broken.gltf");

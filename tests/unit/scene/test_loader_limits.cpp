@@ -16,12 +16,7 @@ namespace {
 
 using test::expect_scene_error;
 using test::GltfBuilder;
-
-GltfBuilder triangle_scene() {
-    GltfBuilder builder;
-    builder.add_node({{"name", "triangle"}, {"mesh", builder.add_triangle_mesh()}});
-    return builder;
-}
+using test::triangle_scene;
 
 std::vector<unsigned char> bytes_of(const std::filesystem::path& file) {
     std::ifstream in(file, std::ios::binary);
