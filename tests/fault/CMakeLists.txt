@@ -6,7 +6,7 @@ add_library(xilight_fault_layer MODULE fault_layer.cpp)
 target_link_libraries(xilight_fault_layer PRIVATE Vulkan::Headers)
 set_target_properties(xilight_fault_layer PROPERTIES CXX_VISIBILITY_PRESET hidden)
 
-# The loader finds the layer by this manifest, in the folder VK_LAYER_PATH names.
+# The loader finds the layer by this manifest, in the folder VK_ADD_LAYER_PATH adds.
 file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/layers/xilight_fault_layer.json CONTENT [[
 {
   "file_format_version": "1.1.2",

@@ -12,7 +12,9 @@ set -u
 xilight=$1
 src=$2
 source "$src/tests/cli/lib.sh"
-export VK_LAYER_PATH=$3
+# Added to the loader's search path, so the validation layers stay found:
+# every render runs with --validate, and any message is an extra error line.
+export VK_ADD_LAYER_PATH=$3
 box=$src/scenes/cornell_box.gltf
 small=(--size 32x32 --shadow-map 64 --samples 8)
 mkdir "$work/images"
@@ -30,7 +32,8 @@ faulty() {
   local what="$fault after $after"
   cp "$work/existing" "$work/images/keep.png"
   expect "$want" "$what" -- env VK_INSTANCE_LAYERS=VK_LAYER_XILIGHT_fault_injection XILIGHT_FAULT="$fault" \
-    XILIGHT_FAULT_AFTER="$after" timeout 60 "$xilight" render "$box" "${small[@]}" --repeat 3 -o "$work/images/keep.png"
+    XILIGHT_FAULT_AFTER="$after" timeout 60 "$xilight" render "$box" "${small[@]}" --repeat 3 --validate \
+    -o "$work/images/keep.png"
   [ "$want" -eq 0 ] && return
   check "$what: one error line" [ "$(error_lines | grep -c .)" -eq 1 ]
   for text in "$@"; do has "$work/err" "$text" "$what"; done
@@ -41,7 +44,7 @@ faulty() {
 
 # The layer is on the path and harmless when asked for no fault.
 expect 0 "the layer with no fault" -- env VK_INSTANCE_LAYERS=VK_LAYER_XILIGHT_fault_injection \
-  "$xilight" render "$box" "${small[@]}" -o "$work/images/clean.png"
+  "$xilight" render "$box" "${small[@]}" --validate -o "$work/images/clean.png"
 
 echo "device lost"
 faulty 70 device-lost 0 "Vulkan error: " "submitting the frame failed: VK_ERROR_DEVICE_LOST" "the device was lost"
@@ -53,7 +56,8 @@ sites=0
 for after in $(seq 0 63); do
   cp "$work/existing" "$work/images/keep.png"
   env VK_INSTANCE_LAYERS=VK_LAYER_XILIGHT_fault_injection XILIGHT_FAULT=out-of-device-memory XILIGHT_FAULT_AFTER="$after" \
-    timeout 60 "$xilight" render "$box" "${small[@]}" -o "$work/images/keep.png" >"$work/out.log" 2>"$work/err"
+    timeout 60 "$xilight" render "$box" "${small[@]}" --validate -o "$work/images/keep.png" >"$work/out.log" \
+    2>"$work/err"
   code=$?
   [ "$code" -eq 0 ] && break
   what="allocation $after"
@@ -75,8 +79,9 @@ echo "the viewer: device lost while frames are in flight"
 if command -v xvfb-run >/dev/null && xvfb-run -a true >/dev/null 2>&1; then
   expect 70 "view: device-lost after 2" -- env VK_INSTANCE_LAYERS=VK_LAYER_XILIGHT_fault_injection \
     XILIGHT_FAULT=device-lost XILIGHT_FAULT_AFTER=2 timeout 60 xvfb-run -a "$xilight" view "$box" --size 64x64 \
-    --shadow-map 64 --frames 5 --no-hot-reload
+    --shadow-map 64 --frames 5 --no-hot-reload --validate
   has "$work/err" "submitting the frame failed: VK_ERROR_DEVICE_LOST" "view: device lost"
+  check "view: no validation message" [ "$(grep -c "^vulkan validation:" "$work/err")" -eq 0 ]
 else
   echo "  not run: Xvfb cannot start a display (Debian: xvfb xauth)"
 fi
