@@ -61,6 +61,7 @@ TEST_F(LightPlacement, PointLightInsideAClosedBoxIsShadowedWithinItsFrustum) {
 // renderer notes the point light's vertices outside its frustum; the spot
 // light, whose cone the map covers, gets no such note.
 TEST_F(LightPlacement, APointLightSaysWhatItsMapCannotShadow) {
+    const std::size_t messages_before = device()->validation_messages();
     const auto unshadowed_note = [&](scene::LightType type) {
         scene::Scene scene = load_scene("scenes/hard/light_in_box.gltf");
         scene.lights.front().type = type;
@@ -78,6 +79,7 @@ TEST_F(LightPlacement, APointLightSaysWhatItsMapCannotShadow) {
     std::printf("[light_in_box as a point light] note: %s\n", point.empty() ? "(none)" : point.c_str());
     EXPECT_NE(point, "");
     EXPECT_EQ(unshadowed_note(scene::LightType::spot), "");
+    EXPECT_EQ(device()->validation_messages(), messages_before) << "the validation layers reported messages";
 }
 
 // The light sits on the box's top face: every ray from it downwards runs
