@@ -24,4 +24,6 @@ file(GENERATE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/layers/xilight_fault_layer.json
 add_test(NAME vulkan_faults
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_vulkan_faults.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR}
                  ${CMAKE_CURRENT_BINARY_DIR}/layers)
-set_tests_properties(vulkan_faults PROPERTIES LABELS "cli;gpu" TIMEOUT 600)
+# RESOURCE_LOCK: two xvfb-run -a at once can race for a display and fail in
+# their own clean-up (exit 5), so the Xvfb tests take turns.
+set_tests_properties(vulkan_faults PROPERTIES LABELS "cli;gpu" TIMEOUT 600 RESOURCE_LOCK xvfb)

@@ -77,9 +77,14 @@ faulty 69 feature-not-present 0 "creating the Vulkan device failed: VK_ERROR_FEA
 
 echo "the viewer: device lost while frames are in flight"
 if command -v xvfb-run >/dev/null && xvfb-run -a true >/dev/null 2>&1; then
-  expect 70 "view: device-lost after 2" -- env VK_INSTANCE_LAYERS=VK_LAYER_XILIGHT_fault_injection \
-    XILIGHT_FAULT=device-lost XILIGHT_FAULT_AFTER=2 timeout 60 xvfb-run -a "$xilight" view "$box" --size 64x64 \
-    --shadow-map 64 --frames 5 --no-hot-reload --validate
+  # xilight's own exit code goes to a file: xvfb-run's clean-up can fail on
+  # its own (exit 5) after the command has finished.
+  rm -f "$work/view_code"
+  VIEW_CODE=$work/view_code VK_INSTANCE_LAYERS=VK_LAYER_XILIGHT_fault_injection XILIGHT_FAULT=device-lost \
+    XILIGHT_FAULT_AFTER=2 timeout 60 xvfb-run -a bash -c '"$@"; echo $? >"$VIEW_CODE"' view "$xilight" view "$box" \
+    --size 64x64 --shadow-map 64 --frames 5 --no-hot-reload --validate >"$work/out" 2>"$work/err"
+  check "view: device-lost after 2 exits 70 (got $(cat "$work/view_code" 2>/dev/null))" \
+    [ "$(cat "$work/view_code" 2>/dev/null)" = 70 ]
   has "$work/err" "submitting the frame failed: VK_ERROR_DEVICE_LOST" "view: device lost"
   check "view: no validation message" [ "$(grep -c "^vulkan validation:" "$work/err")" -eq 0 ]
 else

@@ -6,7 +6,7 @@ target_compile_definitions(test_view PRIVATE XILIGHT_SOURCE_DIR="${PROJECT_SOURC
 add_test(NAME view_session
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_view_session.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
 # 77: no display server can be started, or no Vulkan device.
-set_tests_properties(view_session PROPERTIES LABELS "view;gpu" SKIP_RETURN_CODE 77 TIMEOUT 600)
+set_tests_properties(view_session PROPERTIES LABELS "view;gpu" SKIP_RETURN_CODE 77 TIMEOUT 600 RESOURCE_LOCK xvfb)
 
 # The camera and light options of `render`, and `view`'s command-line errors.
 add_test(NAME view_options
