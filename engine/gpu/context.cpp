@@ -241,7 +241,12 @@ void Context::create_device(const ContextOptions& options) {
 }
 
 graph::DeviceContext Context::graph_device() const {
-    return {instance_, physical_, device_, queue_family_, debug_utils_};
+    return {.instance = instance_,
+            .physical_device = physical_,
+            .device = device_,
+            .queue_family = queue_family_,
+            .debug_utils = debug_utils_,
+            .get_instance_proc_addr = vkGetInstanceProcAddr};
 }
 
 void Context::submit_and_wait(const std::function<void(VkCommandBuffer)>& record, std::uint32_t submissions,

@@ -15,7 +15,7 @@ using graph::Usage;
 graph::ImageHandle find_image(const graph::Graph& graph, const std::string& name) {
     const auto& resources = graph.resources();
     for (std::uint32_t i = 0; i < resources.size(); ++i)
-        if (resources[i].is_image && resources[i].name() == name) return {i, 0};
+        if (resources[i].is_image && resources[i].name() == name) return {i, 0, graph.id()};
     throw std::logic_error("the frame graph has no image '" + name + "'");
 }
 

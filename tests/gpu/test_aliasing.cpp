@@ -87,7 +87,7 @@ Chain build_chain(const gpu::Context& context, ChainPipelines& p, const gpu::Buf
     });
 
     chain.executable = std::make_unique<ExecutableGraph>(context.graph_device(), std::move(g),
-                                                         CompileOptions{.alias_memory = alias});
+                                                         ExecutableOptions{.alias_memory = alias});
     const ExecutableGraph& e = *chain.executable;
     p.descriptors.storage_image(p.fill_set, 0, e.view(a));
     for (std::size_t i = 0; i < 3; ++i) {

@@ -22,22 +22,57 @@ VkDeviceSize CompiledPlan::transient_bytes() const {
 }
 
 CompiledPlan compile(const Graph& graph, const CompileOptions& options) {
+    if (!options.memory) {
+        throw GraphError({"CompileOptions::memory is not set: compile() needs a memory oracle to plan the graph's "
+                          "memory (ExecutableGraph passes the device's; tests pass a formula)"});
+    }
     // 1. Reject declarations that make no sense, with every reason at once.
     if (auto problems = validate(graph); !problems.empty()) throw GraphError(std::move(problems));
     CompiledPlan plan;
-    // 2. Drop passes whose results nobody needs.
+    // 2. Drop passes whose results nobody needs; a frame with nothing left is a mistake.
     const std::vector<bool> kept = cull(graph, plan.culled);
-    // 3. Order what is left: declaration order wherever the dependencies allow.
+    if (plan.culled.size() == graph.passes().size()) {
+        std::vector<std::string> problems = {
+            graph.passes().empty() ? "the graph has no passes"
+                                   : "every pass is culled, so nothing would be recorded: mark a pass with "
+                                     "set_side_effects(), or import or export what it writes"};
+        for (const CulledPass& c : plan.culled) problems.push_back("culled '" + graph.passes()[c.pass].name + "': " + c.reason);
+        throw GraphError(std::move(problems));
+    }
+    // 3. Order what is left: declaration order, which every dependency respects.
     for (std::uint32_t pass : order_passes(graph, kept)) plan.passes.push_back({pass, {}});
     std::vector<std::uint32_t> order;
     for (const ScheduledPass& p : plan.passes) order.push_back(p.pass);
-    // 4. Lifetimes and the usage flags transients are created with.
+    // 4. Lifetimes and the usage flags the graph's resources are created with,
+    //    then whether the device's formats allow those uses.
     plan.resources = plan_lifetimes(graph, order);
+    if (auto problems = check_formats(graph, plan.resources, options.formats); !problems.empty()) {
+        throw GraphError(std::move(problems));
+    }
     // 5. Memory blocks, shared where lifetimes do not overlap.
     plan.blocks = assign_memory(graph, plan.resources, options);
     // 6. Barriers, batched per pass.
     plan_barriers(graph, plan);
     return plan;
+}
+
+std::string undeclared_use(const Graph& graph, const PassDecl& pass, std::uint32_t graph_id, std::uint32_t resource,
+                           std::uint32_t version, bool is_image) {
+    const std::string what = resource < graph.resources().size() && graph_id == graph.id()
+                                 ? std::string(is_image ? "image '" : "buffer '") + graph.resources()[resource].name() + "'"
+                                 : std::string(is_image ? "image" : "buffer") + " #" + std::to_string(resource);
+    if (graph_id != graph.id()) {
+        return "pass '" + pass.name + "' records with a handle from another graph (" + what + ")";
+    }
+    bool declared = false;
+    for (const Use& use : pass.uses) {
+        if (use.resource != resource || use.is_image != is_image) continue;
+        declared = true;
+        if (use.version == version || use.produces == version) return {};
+    }
+    if (!declared) return "pass '" + pass.name + "' records with " + what + ", which it did not declare";
+    return "pass '" + pass.name + "' records with version " + std::to_string(version) + " of " + what +
+           ", which it neither reads nor writes";
 }
 
 }  // namespace xilight::graph

@@ -3,12 +3,22 @@
 #include "xilight/graph/plan.hpp"
 
 namespace xilight::graph {
+namespace {
+
+// Results that outlive the execution: the last version of an import, an
+// export, or a persistent resource (the next execution starts from it).
+bool is_output(const ResourceDecl& r) {
+    return r.imported() || r.exported || r.lifetime == Lifetime::persistent;
+}
+
+}  // namespace
 
 // A pass is kept when it has side effects, or makes the last version of an
-// imported or exported resource, or makes something a kept pass reads.
+// output, or makes something a kept pass needs.
 std::vector<bool> cull(const Graph& graph, std::vector<CulledPass>& culled) {
     const auto& passes = graph.passes();
     const auto& resources = graph.resources();
+    const detail::Dependencies deps = detail::dependencies(graph);
     std::vector<bool> kept(passes.size(), false);
     std::vector<std::uint32_t> work;
     auto keep = [&](std::uint32_t p) {
@@ -17,21 +27,17 @@ std::vector<bool> cull(const Graph& graph, std::vector<CulledPass>& culled) {
             work.push_back(p);
         }
     };
-    const auto made_by = detail::producers(graph);
     for (std::uint32_t p = 0; p < passes.size(); ++p) {
         if (passes[p].side_effects) keep(p);
     }
     for (std::uint32_t r = 0; r < resources.size(); ++r) {
-        if ((resources[r].imported || resources[r].exported) && resources[r].versions > 1) {
-            keep(made_by[r][resources[r].versions - 1]);
-        }
+        if (is_output(resources[r]) && resources[r].versions > 1) keep(deps.producers[r][resources[r].versions - 1]);
     }
-    const auto edges = detail::dependency_edges(graph);
     while (!work.empty()) {
         const std::uint32_t p = work.back();
         work.pop_back();
-        for (const detail::Edge& e : edges)
-            if (e.to == p && e.data) keep(e.from);
+        for (std::uint32_t e : deps.incoming[p])
+            if (deps.edges[e].data) keep(deps.edges[e].from);
     }
 
     for (std::uint32_t p = 0; p < passes.size(); ++p) {
@@ -46,8 +52,8 @@ std::vector<bool> cull(const Graph& graph, std::vector<CulledPass>& culled) {
             {p, outputs.empty()
                     ? "it writes nothing and is not marked as having side effects"
                     : "no kept pass reads what it writes (" + outputs +
-                          "), none of it is the final contents of an imported or exported resource, and it "
-                          "is not marked as having side effects"});
+                          "), none of it is the final contents of an imported, exported or persistent resource, "
+                          "and it is not marked as having side effects"});
     }
     return kept;
 }

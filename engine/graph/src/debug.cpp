@@ -29,19 +29,56 @@ const char* kind_name(PassKind kind) {
     return "?";
 }
 
+std::string range_text(const ResourceDecl& res, const VkImageSubresourceRange& r) {
+    if (r.baseMipLevel == 0 && r.levelCount == res.image.mip_levels && r.baseArrayLayer == 0 &&
+        r.layerCount == layer_count(res.image)) {
+        return "";
+    }
+    auto span = [](const char* what, std::uint32_t base, std::uint32_t count) {
+        return std::string(what) + (count == 1 ? " " + std::to_string(base)
+                                               : "s " + std::to_string(base) + "-" + std::to_string(base + count - 1));
+    };
+    std::string text = " [";
+    if (r.baseMipLevel != 0 || r.levelCount != res.image.mip_levels) text += span("mip", r.baseMipLevel, r.levelCount);
+    if (r.baseArrayLayer != 0 || r.layerCount != layer_count(res.image)) {
+        text += (text.size() > 2 ? ", " : "") + span("layer", r.baseArrayLayer, r.layerCount);
+    }
+    return text + "]";
+}
+
 std::string barrier_line(const Graph& graph, std::uint32_t resource, const ResourceState& src,
-                         const ResourceState& dst, bool is_image) {
+                         const ResourceState& dst, bool is_image, bool tracked, const VkImageSubresourceRange* range) {
     const ResourceDecl& res = graph.resources()[resource];
     std::string line = std::string(is_image ? "image '" : "buffer '") + res.name() + "'";
-    if (is_image) line += " " + layout_name(src.layout) + " -> " + layout_name(dst.layout);
-    line += " | src " + stage_names(src.stages) + " " + access_names(src.access);
+    if (range) line += range_text(res, *range);
+    if (tracked) {
+        if (is_image) line += " tracked -> " + layout_name(dst.layout);
+        line += " | src tracked";
+    } else {
+        if (is_image) line += " " + layout_name(src.layout) + " -> " + layout_name(dst.layout);
+        line += " | src " + stage_names(src.stages) + " " + access_names(src.access);
+    }
     line += " | dst " + stage_names(dst.stages) + " " + access_names(dst.access);
     return line;
 }
 
 void write_batch(std::ostringstream& out, const Graph& graph, const BarrierBatch& batch) {
-    for (const ImageBarrier& b : batch.images) out << "  " << barrier_line(graph, b.resource, b.src, b.dst, true) << "\n";
-    for (const BufferBarrier& b : batch.buffers) out << "  " << barrier_line(graph, b.resource, b.src, b.dst, false) << "\n";
+    for (const ImageBarrier& b : batch.images) {
+        out << "  " << barrier_line(graph, b.resource, b.src, b.dst, true, b.src_tracked, &b.range) << "\n";
+    }
+    for (const BufferBarrier& b : batch.buffers) {
+        out << "  " << barrier_line(graph, b.resource, b.src, b.dst, false, b.src_tracked, nullptr) << "\n";
+    }
+}
+
+const char* lifetime_label(const ResourceDecl& res) {
+    switch (res.lifetime) {
+    case Lifetime::imported: return "\\n(imported)";
+    case Lifetime::persistent: return "\\n(persistent)";
+    case Lifetime::history: return "\\n(previous execution)";
+    case Lifetime::transient: return "";
+    }
+    return "";
 }
 
 std::string escape(const std::string& text) {
@@ -68,7 +105,8 @@ std::string stage_names(VkPipelineStageFlags2 stages) {
 
 std::string access_names(VkAccessFlags2 access) {
     return flag_names<VkAccessFlags2>(
-        access, {{VK_ACCESS_2_INDEX_READ_BIT, "INDEX_READ"},
+        access, {{VK_ACCESS_2_INDIRECT_COMMAND_READ_BIT, "INDIRECT_COMMAND_READ"},
+                 {VK_ACCESS_2_INDEX_READ_BIT, "INDEX_READ"},
                  {VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT, "VERTEX_ATTRIBUTE_READ"},
                  {VK_ACCESS_2_UNIFORM_READ_BIT, "UNIFORM_READ"},
                  {VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, "SHADER_SAMPLED_READ"},
@@ -97,6 +135,26 @@ std::string layout_name(VkImageLayout layout) {
     case VK_IMAGE_LAYOUT_COLOR_ATTACHMENT_OPTIMAL: return "COLOR_ATTACHMENT_OPTIMAL";
     case VK_IMAGE_LAYOUT_DEPTH_STENCIL_ATTACHMENT_OPTIMAL: return "DEPTH_STENCIL_ATTACHMENT_OPTIMAL";
     default: return "layout " + std::to_string(static_cast<int>(layout));
+    }
+}
+
+std::string format_name(VkFormat format) {
+    switch (format) {
+    case VK_FORMAT_R8_UNORM: return "R8_UNORM";
+    case VK_FORMAT_R8G8B8A8_UNORM: return "R8G8B8A8_UNORM";
+    case VK_FORMAT_R8G8B8A8_SRGB: return "R8G8B8A8_SRGB";
+    case VK_FORMAT_B8G8R8A8_UNORM: return "B8G8R8A8_UNORM";
+    case VK_FORMAT_B8G8R8A8_SRGB: return "B8G8R8A8_SRGB";
+    case VK_FORMAT_R16G16B16A16_SFLOAT: return "R16G16B16A16_SFLOAT";
+    case VK_FORMAT_R32_SFLOAT: return "R32_SFLOAT";
+    case VK_FORMAT_R32G32_SFLOAT: return "R32G32_SFLOAT";
+    case VK_FORMAT_R32G32B32A32_SFLOAT: return "R32G32B32A32_SFLOAT";
+    case VK_FORMAT_R32_UINT: return "R32_UINT";
+    case VK_FORMAT_D16_UNORM: return "D16_UNORM";
+    case VK_FORMAT_D32_SFLOAT: return "D32_SFLOAT";
+    case VK_FORMAT_D24_UNORM_S8_UINT: return "D24_UNORM_S8_UINT";
+    case VK_FORMAT_BC1_RGB_UNORM_BLOCK: return "BC1_RGB_UNORM_BLOCK";
+    default: return "VkFormat " + std::to_string(static_cast<int>(format));
     }
 }
 
@@ -139,20 +197,22 @@ std::string to_dot(const Graph& graph, const CompiledPlan& plan) {
     }
     for (std::uint32_t r = 0; r < graph.resources().size(); ++r) {
         const ResourceDecl& res = graph.resources()[r];
-        if (res.imported) shown.insert({r, 0});
+        if (res.has_initial_contents()) shown.insert({r, 0});
         for (std::uint32_t v = 0; v < res.versions; ++v) {
             if (!shown.count({r, v})) continue;
             out << "  r" << r << "v" << v << " [shape=ellipse, label=\"" << escape(res.name()) << " v" << v
-                << (res.imported ? "\\n(imported)" : "") << (res.exported ? "\\n(exported)" : "") << "\"];\n";
+                << lifetime_label(res) << (res.exported ? "\\n(exported)" : "") << "\"];\n";
         }
     }
     for (std::uint32_t p = 0; p < graph.passes().size(); ++p) {
         BarrierBatch none;
         const BarrierBatch& batch = position[p] < 0 ? none : plan.passes[position[p]].before;
         for (const Use& use : graph.passes()[p].uses) {
-            std::string label(usage_info(use.usage).name);
+            std::string label(use.info().name);
             for (const ImageBarrier& b : batch.images) {
-                if (b.resource == use.resource) label += "\\n" + layout_name(b.src.layout) + " -> " + layout_name(b.dst.layout);
+                if (b.resource != use.resource) continue;
+                label += "\\n" + (b.src_tracked ? std::string("tracked") : layout_name(b.src.layout)) + " -> " +
+                         layout_name(b.dst.layout);
             }
             if (!use.reads_previous() && use.produces != invalid_index) {
                 out << "  p" << p << " -> r" << use.resource << "v" << use.produces << " [label=\"" << label << "\"];\n";

@@ -2,49 +2,49 @@
 
 namespace xilight::graph::detail {
 
-std::vector<std::vector<std::uint32_t>> producers(const Graph& graph) {
-    std::vector<std::vector<std::uint32_t>> result(graph.resources().size());
-    for (std::size_t r = 0; r < result.size(); ++r) result[r].assign(graph.resources()[r].versions, invalid_index);
-    for (std::uint32_t p = 0; p < graph.passes().size(); ++p) {
-        for (const Use& use : graph.passes()[p].uses) {
-            if (use.produces != invalid_index && use.resource < result.size()) {
-                result[use.resource][use.produces] = p;
-            }
-        }
-    }
-    return result;
+bool names_a_resource(const Graph& graph, const Use& use) {
+    return use.resource < graph.resources().size() && graph.resources()[use.resource].is_image == use.is_image;
 }
 
-std::vector<Edge> dependency_edges(const Graph& graph) {
-    const auto made_by = producers(graph);
+Dependencies dependencies(const Graph& graph) {
     const auto& passes = graph.passes();
+    const auto& resources = graph.resources();
+    Dependencies d;
+    d.producers.resize(resources.size());
+    for (std::size_t r = 0; r < resources.size(); ++r) d.producers[r].assign(resources[r].versions, invalid_index);
     // readers[resource][version]: passes that read that version without writing it.
-    std::vector<std::vector<std::vector<std::uint32_t>>> readers(made_by.size());
-    for (std::size_t r = 0; r < made_by.size(); ++r) readers[r].resize(made_by[r].size());
+    std::vector<std::vector<std::vector<std::uint32_t>>> readers(resources.size());
+    for (std::size_t r = 0; r < resources.size(); ++r) readers[r].resize(resources[r].versions);
+    auto known = [&](const Use& use) {
+        return names_a_resource(graph, use) && use.version < resources[use.resource].versions;
+    };
     for (std::uint32_t p = 0; p < passes.size(); ++p) {
         for (const Use& use : passes[p].uses) {
-            if (use.produces == invalid_index && use.resource < made_by.size() &&
-                use.version < made_by[use.resource].size()) {
-                readers[use.resource][use.version].push_back(p);
-            }
+            if (!known(use)) continue;
+            if (use.produces != invalid_index) d.producers[use.resource][use.produces] = p;
+            else readers[use.resource][use.version].push_back(p);
         }
     }
-    std::vector<Edge> edges;
+    d.incoming.resize(passes.size());
+    auto add = [&](Edge e) {
+        d.incoming[e.to].push_back(static_cast<std::uint32_t>(d.edges.size()));
+        d.edges.push_back(e);
+    };
     for (std::uint32_t p = 0; p < passes.size(); ++p) {
         for (const Use& use : passes[p].uses) {
-            if (use.resource >= made_by.size() || use.version >= made_by[use.resource].size()) continue;
-            const std::uint32_t producer = made_by[use.resource][use.version];
+            if (!known(use)) continue;
+            const std::uint32_t producer = d.producers[use.resource][use.version];
             if (producer != invalid_index && producer != p) {
-                edges.push_back({producer, p, use.resource, use.reads_previous()});
+                add({producer, p, use.resource, use.keeps_previous(resources[use.resource])});
             }
             if (use.produces == invalid_index) continue;
             // Write-after-read: whoever reads the version this use overwrites runs first.
             for (std::uint32_t reader : readers[use.resource][use.version]) {
-                if (reader != p) edges.push_back({reader, p, use.resource, false});
+                if (reader != p) add({reader, p, use.resource, false});
             }
         }
     }
-    return edges;
+    return d;
 }
 
 std::string describe(const Graph& graph, std::uint32_t resource) {

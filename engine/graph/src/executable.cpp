@@ -1,14 +1,92 @@
 #include "xilight/graph/executable.hpp"
 
+#include "descriptors.hpp"
+#include "physical.hpp"
+#include "subresources.hpp"
+#include "timestamps.hpp"
+
 #include <algorithm>
+#include <stdexcept>
 #include <string>
 
 namespace xilight::graph {
 namespace {
 
-void check(VkResult result, const char* what) {
-    if (result != VK_SUCCESS) throw VulkanError(what, result);
+constexpr VkAccessFlags2 write_access_bits =
+    VK_ACCESS_2_SHADER_WRITE_BIT | VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT | VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT |
+    VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT | VK_ACCESS_2_HOST_WRITE_BIT |
+    VK_ACCESS_2_MEMORY_WRITE_BIT;
+
+// Asks the device what a resource will need, before creating it (Vulkan 1.3).
+MemoryOracle device_oracle(const VulkanFunctions& vk, VkDevice device) {
+    return [&vk, device](const ResourceDecl& res, VkImageUsageFlags image_usage, VkBufferUsageFlags buffer_usage) {
+        VkMemoryRequirements2 out{.sType = VK_STRUCTURE_TYPE_MEMORY_REQUIREMENTS_2};
+        if (res.is_image) {
+            const VkImageCreateInfo info = detail::image_create_info(res.image, image_usage);
+            const VkDeviceImageMemoryRequirements query{.sType = VK_STRUCTURE_TYPE_DEVICE_IMAGE_MEMORY_REQUIREMENTS,
+                                                        .pCreateInfo = &info};
+            vk.vkGetDeviceImageMemoryRequirements(device, &query, &out);
+        } else {
+            const VkBufferCreateInfo info = detail::buffer_create_info(res.buffer, buffer_usage);
+            const VkDeviceBufferMemoryRequirements query{
+                .sType = VK_STRUCTURE_TYPE_DEVICE_BUFFER_MEMORY_REQUIREMENTS, .pCreateInfo = &info};
+            vk.vkGetDeviceBufferMemoryRequirements(device, &query, &out);
+        }
+        return MemoryRequirements{out.memoryRequirements.size, out.memoryRequirements.alignment,
+                                  out.memoryRequirements.memoryTypeBits};
+    };
 }
+
+FormatOracle device_formats(const VulkanFunctions& vk, VkPhysicalDevice physical) {
+    return [&vk, physical](VkFormat format) {
+        VkFormatProperties3 three{.sType = VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_3};
+        VkFormatProperties2 two{.sType = VK_STRUCTURE_TYPE_FORMAT_PROPERTIES_2, .pNext = &three};
+        vk.vkGetPhysicalDeviceFormatProperties2(physical, format, &two);
+        return three.optimalTilingFeatures;
+    };
+}
+
+// A tracked source state may need no barrier at all: a read after reads in the same layout.
+bool needs_barrier(const ResourceState& src, const ResourceState& dst, bool is_image) {
+    if (is_image && src.layout != dst.layout) return true;
+    if (src.access & write_access_bits) return true;
+    return (dst.access & write_access_bits) && src.stages != VK_PIPELINE_STAGE_2_NONE;
+}
+
+VkImageMemoryBarrier2 image_barrier(VkImage image, const ResourceState& src, const ResourceState& dst,
+                                    const VkImageSubresourceRange& range) {
+    return {.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+            .srcStageMask = src.stages,
+            .srcAccessMask = src.access & write_access_bits,
+            .dstStageMask = dst.stages,
+            .dstAccessMask = dst.access,
+            .oldLayout = src.layout,
+            .newLayout = dst.layout,
+            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+            .image = image,
+            .subresourceRange = range};
+}
+
+VkBufferMemoryBarrier2 buffer_barrier(VkBuffer buffer, const ResourceState& src, const ResourceState& dst) {
+    return {.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
+            .srcStageMask = src.stages,
+            .srcAccessMask = src.access & write_access_bits,
+            .dstStageMask = dst.stages,
+            .dstAccessMask = dst.access,
+            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+            .buffer = buffer,
+            .offset = 0,
+            .size = VK_WHOLE_SIZE};
+}
+
+const ResourceState cleared_image{VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                  VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL};
+const ResourceState cleared_buffer{VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                   VK_IMAGE_LAYOUT_UNDEFINED};
+
+}  // namespace
 
 std::string result_name(VkResult result) {
     switch (result) {
@@ -17,240 +95,145 @@ std::string result_name(VkResult result) {
     case VK_ERROR_DEVICE_LOST: return "VK_ERROR_DEVICE_LOST";
     case VK_ERROR_FORMAT_NOT_SUPPORTED: return "VK_ERROR_FORMAT_NOT_SUPPORTED";
     case VK_ERROR_FEATURE_NOT_PRESENT: return "VK_ERROR_FEATURE_NOT_PRESENT";
+    case VK_ERROR_INITIALIZATION_FAILED: return "VK_ERROR_INITIALIZATION_FAILED";
+    case VK_ERROR_MEMORY_MAP_FAILED: return "VK_ERROR_MEMORY_MAP_FAILED";
     case VK_NOT_READY: return "VK_NOT_READY";
     default: return "VkResult " + std::to_string(static_cast<int>(result));
     }
 }
 
-VkImageCreateInfo image_info(const ImageDesc& desc, VkImageUsageFlags usage) {
-    return {.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
-            .imageType = VK_IMAGE_TYPE_2D,
-            .format = desc.format,
-            .extent = {desc.extent.width, desc.extent.height, 1},
-            .mipLevels = desc.mip_levels,
-            .arrayLayers = desc.array_layers,
-            .samples = desc.samples,
-            .tiling = VK_IMAGE_TILING_OPTIMAL,
-            .usage = usage,
-            .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
-            .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED};
-}
-
-VkBufferCreateInfo buffer_info(const BufferDesc& desc, VkBufferUsageFlags usage) {
-    return {.sType = VK_STRUCTURE_TYPE_BUFFER_CREATE_INFO,
-            .size = desc.size,
-            .usage = usage,
-            .sharingMode = VK_SHARING_MODE_EXCLUSIVE};
-}
-
-// Usages that need (and allow) an image view; transfers work on the image itself.
-constexpr VkImageUsageFlags view_usages = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_STORAGE_BIT |
-                                          VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
-                                          VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
-
-// Asks the device what a transient will need, before creating it (Vulkan 1.3).
-MemoryOracle device_oracle(VkDevice device) {
-    return [device](const ResourceDecl& res, VkImageUsageFlags image_usage, VkBufferUsageFlags buffer_usage) {
-        VkMemoryRequirements2 out{.sType = VK_STRUCTURE_TYPE_MEMORY_REQUIREMENTS_2};
-        if (res.is_image) {
-            const VkImageCreateInfo info = image_info(res.image, image_usage);
-            const VkDeviceImageMemoryRequirements query{.sType = VK_STRUCTURE_TYPE_DEVICE_IMAGE_MEMORY_REQUIREMENTS,
-                                                        .pCreateInfo = &info};
-            vkGetDeviceImageMemoryRequirements(device, &query, &out);
-        } else {
-            const VkBufferCreateInfo info = buffer_info(res.buffer, buffer_usage);
-            const VkDeviceBufferMemoryRequirements query{
-                .sType = VK_STRUCTURE_TYPE_DEVICE_BUFFER_MEMORY_REQUIREMENTS, .pCreateInfo = &info};
-            vkGetDeviceBufferMemoryRequirements(device, &query, &out);
-        }
-        return MemoryRequirements{out.memoryRequirements.size, out.memoryRequirements.alignment,
-                                  out.memoryRequirements.memoryTypeBits};
-    };
-}
-
-std::uint32_t pick_memory_type(VkPhysicalDevice physical, std::uint32_t allowed) {
-    VkPhysicalDeviceMemoryProperties props;
-    vkGetPhysicalDeviceMemoryProperties(physical, &props);
-    for (std::uint32_t i = 0; i < props.memoryTypeCount; ++i) {
-        if ((allowed & (1u << i)) && (props.memoryTypes[i].propertyFlags & VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)) return i;
-    }
-    for (std::uint32_t i = 0; i < props.memoryTypeCount; ++i)
-        if (allowed & (1u << i)) return i;
-    throw VulkanError("choosing a memory type for render-graph transients", VK_ERROR_OUT_OF_DEVICE_MEMORY);
-}
-
-}  // namespace
-
 VulkanError::VulkanError(const std::string& what_was_done, VkResult result)
     : std::runtime_error(what_was_done + " failed: " + result_name(result)), result_(result) {}
 
-ExecutableGraph::ExecutableGraph(const DeviceContext& device, Graph graph, CompileOptions options)
-    : device_(device), graph_(std::move(graph)) {
-    options.memory = device_oracle(device.device);
-    plan_ = compile(graph_, options);
+ExecutableGraph::ExecutableGraph(const DeviceContext& device, Graph graph, ExecutableOptions options)
+    : device_(device),
+      vk_(VulkanFunctions::load(device.get_instance_proc_addr, device.instance, device.device, device.debug_utils)),
+      options_(options),
+      graph_(std::move(graph)) {
+    if (options_.frames_in_flight == 0) throw std::invalid_argument("ExecutableOptions::frames_in_flight must be >= 1");
+    plan_ = compile(graph_, {.alias_memory = options_.alias_memory,
+                             .memory = device_oracle(vk_, device_.device),
+                             .formats = device_formats(vk_, device_.physical_device)});
     signature_ = graph_.signature();
-    try {
-        create_transients();
-        std::uint32_t family_count = 0;
-        vkGetPhysicalDeviceQueueFamilyProperties(device.physical_device, &family_count, nullptr);
-        std::vector<VkQueueFamilyProperties> families(family_count);
-        vkGetPhysicalDeviceQueueFamilyProperties(device.physical_device, &family_count, families.data());
-        VkPhysicalDeviceProperties props;
-        vkGetPhysicalDeviceProperties(device.physical_device, &props);
-        timestamp_period_ns_ = props.limits.timestampPeriod;
-        if (device.queue_family < family_count && families[device.queue_family].timestampValidBits > 0 &&
-            !plan_.passes.empty()) {
-            const VkQueryPoolCreateInfo info{.sType = VK_STRUCTURE_TYPE_QUERY_POOL_CREATE_INFO,
-                                             .queryType = VK_QUERY_TYPE_TIMESTAMP,
-                                             .queryCount = static_cast<std::uint32_t>(2 * plan_.passes.size())};
-            check(vkCreateQueryPool(device.device, &info, nullptr, &timestamps_), "creating the query pool of the pass timings");
+    if (!device_.allocator) {
+        own_allocator_ = make_device_allocator(vk_, device_.physical_device, device_.device, device_.allocation_callbacks);
+    }
+    MemoryAllocator& allocator = device_.allocator ? *device_.allocator : *own_allocator_;
+    physical_ = std::make_unique<detail::Physical>(vk_, device_, allocator, graph_, plan_, options_.frames_in_flight);
+    allocated_bytes_ = physical_->allocated_bytes();
+    descriptors_ = std::make_unique<detail::Descriptors>(vk_, device_, graph_, plan_, options_.frames_in_flight);
+    if (options_.timestamps) {
+        timestamps_ = std::make_unique<detail::Timestamps>(vk_, device_, static_cast<std::uint32_t>(plan_.passes.size()),
+                                                           options_.frames_in_flight);
+    }
+}
+
+ExecutableGraph::~ExecutableGraph() = default;
+
+// Persistent copies that hold nothing yet start as zeros, so that a pass
+// may read and update them from the first frame on.
+void ExecutableGraph::clear_new_persistent(VkCommandBuffer cmd) {
+    const auto fresh = physical_->unused_persistent_copies();
+    if (fresh.empty()) return;
+    std::vector<VkImageMemoryBarrier2> to_transfer;
+    for (const auto& [r, copy] : fresh) {
+        if (!graph_.resources()[r].is_image) continue;
+        to_transfer.push_back(image_barrier(copy->image, {}, cleared_image, resolve(graph_.resources()[r].image, {})));
+    }
+    const VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
+                                      .imageMemoryBarrierCount = static_cast<std::uint32_t>(to_transfer.size()),
+                                      .pImageMemoryBarriers = to_transfer.data()};
+    if (!to_transfer.empty()) vk_.vkCmdPipelineBarrier2(cmd, &dependency);
+    for (const auto& [r, copy] : fresh) {
+        const ResourceDecl& res = graph_.resources()[r];
+        if (!res.is_image) {
+            vk_.vkCmdFillBuffer(cmd, copy->buffer, 0, VK_WHOLE_SIZE, 0);
+            copy->state.subresources.assign(1, cleared_buffer);
+            continue;
         }
-    } catch (...) {
-        destroy();
-        throw;
-    }
-    if (device.debug_utils) {
-        begin_label_ = reinterpret_cast<PFN_vkCmdBeginDebugUtilsLabelEXT>(
-            vkGetInstanceProcAddr(device.instance, "vkCmdBeginDebugUtilsLabelEXT"));
-        end_label_ = reinterpret_cast<PFN_vkCmdEndDebugUtilsLabelEXT>(
-            vkGetInstanceProcAddr(device.instance, "vkCmdEndDebugUtilsLabelEXT"));
-    }
-}
-
-ExecutableGraph::~ExecutableGraph() { destroy(); }
-
-void ExecutableGraph::create_transients() {
-    const auto& decls = graph_.resources();
-    images_.assign(decls.size(), VK_NULL_HANDLE);
-    views_.assign(decls.size(), VK_NULL_HANDLE);
-    buffers_.assign(decls.size(), VK_NULL_HANDLE);
-    owned_.assign(decls.size(), false);
-    for (std::uint32_t r = 0; r < decls.size(); ++r) {
-        if (!decls[r].imported) continue;
-        images_[r] = decls[r].external_image;
-        views_[r] = decls[r].external_view;
-        buffers_[r] = decls[r].external_buffer;
-    }
-    for (const MemoryBlock& block : plan_.blocks) {
-        const VkMemoryAllocateInfo info{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
-                                        .allocationSize = block.size,
-                                        .memoryTypeIndex = pick_memory_type(device_.physical_device,
-                                                                            block.memory_type_bits)};
-        std::string names;
-        for (std::uint32_t r : block.resources) names += (names.empty() ? "'" : ", '") + decls[r].name() + "'";
-        const std::string allocating =
-            "allocating " + std::to_string(block.size) + " bytes of device memory for the transients " + names;
-        VkDeviceMemory memory = VK_NULL_HANDLE;
-        check(vkAllocateMemory(device_.device, &info, nullptr, &memory), allocating.c_str());
-        memory_.push_back(memory);
-        allocated_bytes_ += block.size;
-        for (std::uint32_t r : block.resources) {
-            const ResourceDecl& res = decls[r];
-            const ResourcePlan& plan = plan_.resources[r];
-            owned_[r] = true;
-            const std::string what = "creating transient '" + res.name() + "'";
-            if (!res.is_image) {
-                const VkBufferCreateInfo binfo = buffer_info(res.buffer, plan.buffer_usage);
-                check(vkCreateBuffer(device_.device, &binfo, nullptr, &buffers_[r]), what.c_str());
-                check(vkBindBufferMemory(device_.device, buffers_[r], memory, 0), what.c_str());
-                continue;
-            }
-            const VkImageCreateInfo iinfo = image_info(res.image, plan.image_usage);
-            check(vkCreateImage(device_.device, &iinfo, nullptr, &images_[r]), what.c_str());
-            check(vkBindImageMemory(device_.device, images_[r], memory, 0), what.c_str());
-            // An image only transfers touch cannot have a view (VUID-VkImageViewCreateInfo-image-04441).
-            if ((plan.image_usage & view_usages) == 0) continue;
-            // Views of depth images see the depth aspect only, which is what sampling wants.
-            const VkImageAspectFlags aspect =
-                is_depth_format(res.image.format) ? VK_IMAGE_ASPECT_DEPTH_BIT : VK_IMAGE_ASPECT_COLOR_BIT;
-            const VkImageViewCreateInfo vinfo{
-                .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
-                .image = images_[r],
-                .viewType = res.image.array_layers > 1 ? VK_IMAGE_VIEW_TYPE_2D_ARRAY : VK_IMAGE_VIEW_TYPE_2D,
-                .format = res.image.format,
-                .subresourceRange = {aspect, 0, res.image.mip_levels, 0, res.image.array_layers}};
-            check(vkCreateImageView(device_.device, &vinfo, nullptr, &views_[r]), what.c_str());
+        const VkImageSubresourceRange range = resolve(res.image, {});
+        if (is_depth_format(res.image.format)) {
+            const VkClearDepthStencilValue zero{0.0f, 0};
+            vk_.vkCmdClearDepthStencilImage(cmd, copy->image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
+        } else {
+            const VkClearColorValue zero{};
+            vk_.vkCmdClearColorImage(cmd, copy->image, VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero, 1, &range);
         }
+        copy->state.subresources.assign(detail::cell_count(res), cleared_image);
     }
 }
 
-void ExecutableGraph::destroy() {
-    for (std::size_t r = 0; r < owned_.size(); ++r) {
-        if (!owned_[r]) continue;
-        if (views_[r]) vkDestroyImageView(device_.device, views_[r], nullptr);
-        if (images_[r]) vkDestroyImage(device_.device, images_[r], nullptr);
-        if (buffers_[r]) vkDestroyBuffer(device_.device, buffers_[r], nullptr);
-    }
-    owned_.clear();
-    for (VkDeviceMemory memory : memory_) vkFreeMemory(device_.device, memory, nullptr);
-    memory_.clear();
-    if (timestamps_) vkDestroyQueryPool(device_.device, timestamps_, nullptr);
-    timestamps_ = VK_NULL_HANDLE;
-}
-
-void ExecutableGraph::rebind(ImageHandle image, VkImage vk_image, VkImageView view) {
-    if (!graph_.resources().at(image.index).imported) throw std::invalid_argument("rebind: image is not imported");
-    images_[image.index] = vk_image;
-    views_[image.index] = view;
-}
-
-void ExecutableGraph::rebind(BufferHandle buffer, VkBuffer vk_buffer) {
-    if (!graph_.resources().at(buffer.index).imported) throw std::invalid_argument("rebind: buffer is not imported");
-    buffers_[buffer.index] = vk_buffer;
-}
-
-void ExecutableGraph::issue(VkCommandBuffer cmd, const BarrierBatch& batch) const {
+void ExecutableGraph::issue(VkCommandBuffer cmd, const BarrierBatch& batch, std::uint32_t slot) {
     if (batch.empty()) return;
     std::vector<VkImageMemoryBarrier2> images;
     for (const ImageBarrier& b : batch.images) {
-        const ImageDesc& desc = graph_.resources()[b.resource].image;
-        images.push_back({.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
-                          .srcStageMask = b.src.stages,
-                          .srcAccessMask = b.src.access,
-                          .dstStageMask = b.dst.stages,
-                          .dstAccessMask = b.dst.access,
-                          .oldLayout = b.src.layout,
-                          .newLayout = b.dst.layout,
-                          .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                          .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                          .image = images_[b.resource],
-                          .subresourceRange = {aspect_of(desc.format), 0, desc.mip_levels, 0, desc.array_layers}});
+        const VkImage image = physical_->copy(b.resource, slot, frames_).image;
+        if (!b.src_tracked) {
+            images.push_back(image_barrier(image, b.src, b.dst, b.range));
+            continue;
+        }
+        // The source is what the previous frame (or another graph) left, per subresource.
+        const TrackedState& state = *physical_->tracked(b.resource, slot, frames_);
+        const std::uint32_t layers = layer_count(graph_.resources()[b.resource].image);
+        auto src_of = [&](std::uint32_t level, std::uint32_t layer) { return state.subresources[level * layers + layer]; };
+        bool uniform = true;
+        const ResourceState first = src_of(b.range.baseMipLevel, b.range.baseArrayLayer);
+        for (std::uint32_t level = b.range.baseMipLevel; level < b.range.baseMipLevel + b.range.levelCount; ++level)
+            for (std::uint32_t layer = b.range.baseArrayLayer; layer < b.range.baseArrayLayer + b.range.layerCount; ++layer)
+                uniform = uniform && src_of(level, layer) == first;
+        if (uniform) {
+            if (needs_barrier(first, b.dst, true)) images.push_back(image_barrier(image, first, b.dst, b.range));
+            continue;
+        }
+        for (std::uint32_t level = b.range.baseMipLevel; level < b.range.baseMipLevel + b.range.levelCount; ++level) {
+            for (std::uint32_t layer = b.range.baseArrayLayer; layer < b.range.baseArrayLayer + b.range.layerCount; ++layer) {
+                const ResourceState src = src_of(level, layer);
+                if (!needs_barrier(src, b.dst, true)) continue;
+                images.push_back(image_barrier(image, src, b.dst, {b.range.aspectMask, level, 1, layer, 1}));
+            }
+        }
     }
     std::vector<VkBufferMemoryBarrier2> buffers;
     for (const BufferBarrier& b : batch.buffers) {
-        buffers.push_back({.sType = VK_STRUCTURE_TYPE_BUFFER_MEMORY_BARRIER_2,
-                           .srcStageMask = b.src.stages,
-                           .srcAccessMask = b.src.access,
-                           .dstStageMask = b.dst.stages,
-                           .dstAccessMask = b.dst.access,
-                           .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                           .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                           .buffer = buffers_[b.resource],
-                           .offset = 0,
-                           .size = VK_WHOLE_SIZE});
+        const VkBuffer buffer = physical_->copy(b.resource, slot, frames_).buffer;
+        const ResourceState src = b.src_tracked ? physical_->tracked(b.resource, slot, frames_)->subresources[0] : b.src;
+        if (b.src_tracked && !needs_barrier(src, b.dst, false)) continue;
+        buffers.push_back(buffer_barrier(buffer, src, b.dst));
     }
+    if (images.empty() && buffers.empty()) return;
     const VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
                                       .bufferMemoryBarrierCount = static_cast<std::uint32_t>(buffers.size()),
                                       .pBufferMemoryBarriers = buffers.data(),
                                       .imageMemoryBarrierCount = static_cast<std::uint32_t>(images.size()),
                                       .pImageMemoryBarriers = images.data()};
-    vkCmdPipelineBarrier2(cmd, &dependency);
+    vk_.vkCmdPipelineBarrier2(cmd, &dependency);
 }
 
-void ExecutableGraph::begin_rendering(VkCommandBuffer cmd, const PassDecl& pass, VkExtent2D& extent) const {
+void ExecutableGraph::begin_rendering(VkCommandBuffer cmd, const PassDecl& pass, std::uint32_t slot,
+                                      VkExtent2D& extent) {
     std::vector<VkRenderingAttachmentInfo> colors;
     VkRenderingAttachmentInfo depth{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO};
     bool has_depth = false;
+    std::uint32_t layers = 1;
     for (const Use& use : pass.uses) {
-        const UsageInfo& info = usage_info(use.usage);
-        if (!info.attachment) continue;
-        extent = graph_.resources()[use.resource].image.extent;
-        const VkRenderingAttachmentInfo attachment{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
-                                                   .imageView = views_[use.resource],
-                                                   .imageLayout = info.layout,
-                                                   .loadOp = use.ops.load,
-                                                   .storeOp = use.ops.store,
-                                                   .clearValue = use.ops.clear};
+        const UsageInfo& info = use.info();
+        if (!info.attachment || use.usage == Usage::resolve_attachment) continue;
+        const ResourceDecl& res = graph_.resources()[use.resource];
+        const VkImageSubresourceRange range = resolve(res.image, use.range);
+        extent = detail::mip_extent(res.image, range.baseMipLevel);
+        layers = range.layerCount;
+        VkRenderingAttachmentInfo attachment{.sType = VK_STRUCTURE_TYPE_RENDERING_ATTACHMENT_INFO,
+                                             .imageView = physical_->view(use.resource, use.range, slot, frames_),
+                                             .imageLayout = info.layout,
+                                             .loadOp = use.ops.load,
+                                             .storeOp = use.ops.store,
+                                             .clearValue = use.ops.clear};
+        for (const Use& resolve_use : pass.uses) {
+            if (resolve_use.usage != Usage::resolve_attachment || resolve_use.resolve_source != use.resource) continue;
+            attachment.resolveMode = resolve_use.resolve_mode;
+            attachment.resolveImageView = physical_->view(resolve_use.resource, resolve_use.range, slot, frames_);
+            attachment.resolveImageLayout = resolve_use.info().layout;
+        }
         if (use.usage == Usage::color_attachment) {
             colors.push_back(attachment);
         } else {
@@ -260,53 +243,176 @@ void ExecutableGraph::begin_rendering(VkCommandBuffer cmd, const PassDecl& pass,
     }
     const VkRenderingInfo rendering{.sType = VK_STRUCTURE_TYPE_RENDERING_INFO,
                                     .renderArea = {{0, 0}, extent},
-                                    .layerCount = 1,
+                                    .layerCount = layers,
                                     .colorAttachmentCount = static_cast<std::uint32_t>(colors.size()),
                                     .pColorAttachments = colors.data(),
                                     .pDepthAttachment = has_depth ? &depth : nullptr};
-    vkCmdBeginRendering(cmd, &rendering);
+    vk_.vkCmdBeginRendering(cmd, &rendering);
 }
 
 void ExecutableGraph::record(VkCommandBuffer cmd) {
-    if (timestamps_) vkCmdResetQueryPool(cmd, timestamps_, 0, static_cast<std::uint32_t>(2 * plan_.passes.size()));
+    const std::uint32_t slot = next_slot();
+    const bool timed = timestamps_ && timestamps_->enabled();
+    if (timed) {
+        // The frame last recorded in this set has finished (the engine waited
+        // for it before reusing the set), so its results are ready.
+        if (frames_ >= options_.frames_in_flight) {
+            if (auto ms = timestamps_->read(slot, false)) {
+                FrameTimings t{frames_ - options_.frames_in_flight, {}};
+                for (std::size_t i = 0; i < plan_.passes.size(); ++i) {
+                    t.passes.push_back({graph_.passes()[plan_.passes[i].pass].name, (*ms)[i]});
+                }
+                latest_timings_ = std::move(t);
+            }
+        }
+        timestamps_->reset(cmd, slot);
+    }
+    clear_new_persistent(cmd);
     for (std::uint32_t i = 0; i < plan_.passes.size(); ++i) {
         const ScheduledPass& scheduled = plan_.passes[i];
         const PassDecl& pass = graph_.passes()[scheduled.pass];
-        if (begin_label_) {
+        if (vk_.vkCmdBeginDebugUtilsLabelEXT) {
             const VkDebugUtilsLabelEXT label{.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT,
                                              .pLabelName = pass.name.c_str()};
-            begin_label_(cmd, &label);
+            vk_.vkCmdBeginDebugUtilsLabelEXT(cmd, &label);
         }
-        if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, timestamps_, 2 * i);
-        issue(cmd, scheduled.before);
+        if (timed) timestamps_->write(cmd, slot, 2 * i, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
+        issue(cmd, scheduled.before, slot);
         PassContext context;
         context.cmd = cmd;
-        context.pass = &pass;
-        context.images = &images_;
-        context.views = &views_;
-        context.buffers = &buffers_;
-        if (pass.kind == PassKind::graphics) begin_rendering(cmd, pass, context.render_extent);
+        context.frame = frames_;
+        context.slot = slot;
+        context.executable_ = this;
+        context.pass_ = &pass;
+        context.set_ = descriptors_->prepare(scheduled.pass, slot, frames_, *physical_);
+        context.checked_ = options_.checked_access;
+        if (pass.kind == PassKind::graphics) begin_rendering(cmd, pass, slot, context.render_extent);
         if (pass.record) pass.record(context);
-        if (pass.kind == PassKind::graphics) vkCmdEndRendering(cmd);
-        if (timestamps_) vkCmdWriteTimestamp2(cmd, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, timestamps_, 2 * i + 1);
-        if (end_label_) end_label_(cmd);
+        if (pass.kind == PassKind::graphics) vk_.vkCmdEndRendering(cmd);
+        if (timed) timestamps_->write(cmd, slot, 2 * i + 1, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
+        if (vk_.vkCmdEndDebugUtilsLabelEXT) vk_.vkCmdEndDebugUtilsLabelEXT(cmd);
     }
-    issue(cmd, plan_.final_barriers);
+    issue(cmd, plan_.final_barriers, slot);
+    // What the next frame (or another graph) starts from.
+    for (std::uint32_t r = 0; r < plan_.resources.size(); ++r) {
+        const auto& end = plan_.resources[r].end_states;
+        if (end.empty()) continue;
+        TrackedState* state = physical_->tracked(r, slot, frames_);
+        if (!state) continue;
+        for (std::size_t c = 0; c < end.size(); ++c) {
+            if (end[c] != ResourceState{}) state->subresources[c] = end[c];
+        }
+    }
+    ++frames_;
+}
+
+void ExecutableGraph::rebind(ImageHandle image, VkImage vk_image, VkImageView view) {
+    if (image.graph != graph_.id() || image.index >= graph_.resources().size() ||
+        !graph_.resources()[image.index].imported() || !graph_.resources()[image.index].is_image) {
+        throw std::invalid_argument("rebind: not an imported image of this graph");
+    }
+    physical_->rebind(image.index, vk_image, view);
+}
+
+void ExecutableGraph::rebind(BufferHandle buffer, VkBuffer vk_buffer) {
+    if (buffer.graph != graph_.id() || buffer.index >= graph_.resources().size() ||
+        !graph_.resources()[buffer.index].imported() || graph_.resources()[buffer.index].is_image) {
+        throw std::invalid_argument("rebind: not an imported buffer of this graph");
+    }
+    physical_->rebind(buffer.index, vk_buffer);
+}
+
+void* ExecutableGraph::host_memory(BufferHandle buffer) const {
+    if (buffer.graph != graph_.id() || buffer.index >= graph_.resources().size()) {
+        throw std::invalid_argument("host_memory: not a buffer of this graph");
+    }
+    const std::uint32_t slot = frames_ == 0 ? 0 : static_cast<std::uint32_t>((frames_ - 1) % options_.frames_in_flight);
+    return physical_->copy(buffer.index, slot, frames_ == 0 ? 0 : frames_ - 1).mapped;
 }
 
 std::vector<PassTiming> ExecutableGraph::timings() const {
     std::vector<PassTiming> result;
-    if (!timestamps_) return result;
-    std::vector<std::uint64_t> ticks(2 * plan_.passes.size());
-    check(vkGetQueryPoolResults(device_.device, timestamps_, 0, static_cast<std::uint32_t>(ticks.size()),
-                                ticks.size() * sizeof(std::uint64_t), ticks.data(), sizeof(std::uint64_t),
-                                VK_QUERY_RESULT_64_BIT | VK_QUERY_RESULT_WAIT_BIT),
-          "reading the pass timings");
+    if (!timestamps_ || !timestamps_->enabled() || frames_ == 0) return result;
+    const auto slot = static_cast<std::uint32_t>((frames_ - 1) % options_.frames_in_flight);
+    const auto ms = timestamps_->read(slot, true);
     for (std::size_t i = 0; i < plan_.passes.size(); ++i) {
-        const double ns = static_cast<double>(ticks[2 * i + 1] - ticks[2 * i]) * timestamp_period_ns_;
-        result.push_back({graph_.passes()[plan_.passes[i].pass].name, ns * 1e-6});
+        result.push_back({graph_.passes()[plan_.passes[i].pass].name, (*ms)[i]});
     }
     return result;
+}
+
+VkImage ExecutableGraph::image(ImageHandle handle, std::uint32_t slot) const {
+    if (handle.graph != graph_.id() || handle.index >= graph_.resources().size()) {
+        throw std::invalid_argument("image: not an image of this graph");
+    }
+    return physical_->copy(handle.index, slot % options_.frames_in_flight, frames_).image;
+}
+
+VkImageView ExecutableGraph::view(ImageHandle handle, const Subresources& range, std::uint32_t slot) const {
+    if (handle.graph != graph_.id() || handle.index >= graph_.resources().size()) {
+        throw std::invalid_argument("view: not an image of this graph");
+    }
+    return physical_->view(handle.index, range, slot % options_.frames_in_flight, frames_);
+}
+
+VkBuffer ExecutableGraph::buffer(BufferHandle handle, std::uint32_t slot) const {
+    if (handle.graph != graph_.id() || handle.index >= graph_.resources().size()) {
+        throw std::invalid_argument("buffer: not a buffer of this graph");
+    }
+    return physical_->copy(handle.index, slot % options_.frames_in_flight, frames_).buffer;
+}
+
+VkDescriptorSetLayout ExecutableGraph::set_layout(const std::string& pass) const {
+    for (std::uint32_t p = 0; p < graph_.passes().size(); ++p)
+        if (graph_.passes()[p].name == pass) return descriptors_->layout(p);
+    throw std::invalid_argument("set_layout: the graph has no pass '" + pass + "'");
+}
+
+// PassContext ---------------------------------------------------------------
+
+void PassContext::check(std::uint32_t graph_id, std::uint32_t resource, std::uint32_t version, bool is_image) const {
+    const Graph& graph = executable_->graph();
+    const bool known = graph_id == graph.id() && resource < graph.resources().size() &&
+                       graph.resources()[resource].is_image == is_image;
+    if (!checked_ && known) return;
+    const std::string problem = undeclared_use(graph, *pass_, graph_id, resource, version, is_image);
+    if (!problem.empty()) throw GraphError({problem});
+    if (!known) throw GraphError({"pass '" + pass_->name + "' records with a handle to no resource"});
+}
+
+VkImage PassContext::image(ImageHandle handle) const {
+    check(handle.graph, handle.index, handle.version, true);
+    return executable_->physical_->copy(handle.index, slot, frame).image;
+}
+
+VkImageView PassContext::view(ImageHandle handle) const {
+    check(handle.graph, handle.index, handle.version, true);
+    // The one part the pass declared, or the whole image.
+    const Subresources* part = nullptr;
+    for (const Use& use : pass_->uses) {
+        if (use.resource != handle.index || !use.is_image) continue;
+        if (part && !(*part == use.range)) {
+            part = nullptr;
+            break;
+        }
+        part = &use.range;
+    }
+    return executable_->physical_->view(handle.index, part ? *part : Subresources{}, slot, frame);
+}
+
+VkImageView PassContext::view(ImageHandle handle, const Subresources& range) const {
+    check(handle.graph, handle.index, handle.version, true);
+    return executable_->physical_->view(handle.index, range, slot, frame);
+}
+
+VkBuffer PassContext::buffer(BufferHandle handle) const {
+    check(handle.graph, handle.index, handle.version, false);
+    return executable_->physical_->copy(handle.index, slot, frame).buffer;
+}
+
+void* PassContext::host_memory(BufferHandle handle) const {
+    check(handle.graph, handle.index, handle.version, false);
+    return executable_->physical_->copy(handle.index, slot, frame).mapped;
 }
 
 }  // namespace xilight::graph

@@ -1,48 +1,61 @@
-// Compile step 5: give every used transient a memory block, letting those
-// whose lifetimes do not overlap share one (aliasing).
+// Compile step 5: give every resource the graph makes a memory block,
+// letting transients whose lifetimes do not overlap share one (aliasing).
+// Persistent resources, exports and host-written buffers get blocks of their
+// own; a persistent resource's history shares its resource's block (the
+// executor makes two copies of it).
 #include "xilight/graph/plan.hpp"
 
 #include <algorithm>
-#include <numeric>
+#include <map>
 
 namespace xilight::graph {
 namespace {
 
-bool overlaps(const ResourcePlan& a, const ResourcePlan& b) {
-    return a.first_use <= b.last_use && b.first_use <= a.last_use;
+// The lifetimes a block's occupants have, as disjoint intervals ordered by start.
+using Intervals = std::map<std::uint32_t, std::uint32_t>;  // first use -> last use
+
+bool fits(const Intervals& taken, const ResourcePlan& plan) {
+    auto next = taken.lower_bound(plan.first_use);
+    if (next != taken.end() && next->first <= plan.last_use) return false;
+    if (next == taken.begin()) return true;
+    return std::prev(next)->second < plan.first_use;
+}
+
+bool may_alias(const ResourceDecl& r) {
+    return r.lifetime == Lifetime::transient && !r.exported && !(!r.is_image && r.buffer.host == HostAccess::write);
 }
 
 }  // namespace
 
 std::vector<MemoryBlock> assign_memory(const Graph& graph, std::vector<ResourcePlan>& resources,
                                        const CompileOptions& options) {
-    std::vector<MemoryBlock> blocks;
-    if (!options.memory) return blocks;  // a plan without allocation decisions
+    if (!options.memory) {
+        throw GraphError({"CompileOptions::memory is not set: compile() needs a memory oracle to plan the graph's "
+                          "memory (ExecutableGraph passes the device's; tests pass a formula)"});
+    }
     const auto& decls = graph.resources();
-    std::vector<std::uint32_t> transients;
+    std::vector<std::uint32_t> made;
     for (std::uint32_t r = 0; r < decls.size(); ++r) {
-        if (decls[r].imported || !resources[r].used) continue;
+        if (decls[r].imported() || decls[r].lifetime == Lifetime::history || !resources[r].used) continue;
         resources[r].memory = options.memory(decls[r], resources[r].image_usage, resources[r].buffer_usage);
-        transients.push_back(r);
+        made.push_back(r);
     }
     // Largest first, so that smaller resources fit into blocks already sized.
-    std::stable_sort(transients.begin(), transients.end(), [&](std::uint32_t a, std::uint32_t b) {
+    std::stable_sort(made.begin(), made.end(), [&](std::uint32_t a, std::uint32_t b) {
         return resources[a].memory.size > resources[b].memory.size;
     });
-    for (std::uint32_t r : transients) {
+    std::vector<MemoryBlock> blocks;
+    std::vector<Intervals> taken;
+    std::vector<bool> shared;  // blocks open to aliasing
+    for (std::uint32_t r : made) {
         ResourcePlan& plan = resources[r];
         std::uint32_t best = invalid_index;
         VkDeviceSize best_growth = 0;
-        const bool may_share = options.alias_memory && !decls[r].exported;
-        for (std::uint32_t b = 0; may_share && b < blocks.size(); ++b) {
-            const MemoryBlock& block = blocks[b];
-            const ResourceDecl& first = decls[block.resources.front()];
-            if (first.exported || first.is_image != decls[r].is_image) continue;
-            if ((block.memory_type_bits & plan.memory.memory_type_bits) == 0) continue;
-            const bool disjoint = std::none_of(block.resources.begin(), block.resources.end(),
-                                               [&](std::uint32_t o) { return overlaps(resources[o], plan); });
-            if (!disjoint) continue;
-            const VkDeviceSize growth = plan.memory.size > block.size ? plan.memory.size - block.size : 0;
+        const bool alias = options.alias_memory && may_alias(decls[r]);
+        for (std::uint32_t b = 0; alias && b < blocks.size(); ++b) {
+            if (!shared[b] || decls[blocks[b].resources.front()].is_image != decls[r].is_image) continue;
+            if ((blocks[b].memory_type_bits & plan.memory.memory_type_bits) == 0 || !fits(taken[b], plan)) continue;
+            const VkDeviceSize growth = plan.memory.size > blocks[b].size ? plan.memory.size - blocks[b].size : 0;
             if (best == invalid_index || growth < best_growth) {
                 best = b;
                 best_growth = growth;
@@ -50,13 +63,16 @@ std::vector<MemoryBlock> assign_memory(const Graph& graph, std::vector<ResourceP
         }
         if (best == invalid_index) {
             best = static_cast<std::uint32_t>(blocks.size());
-            blocks.push_back({});
+            blocks.push_back({.host_visible = !decls[r].is_image && decls[r].buffer.host == HostAccess::write});
+            taken.emplace_back();
+            shared.push_back(alias);
         }
         MemoryBlock& block = blocks[best];
         block.size = std::max(block.size, plan.memory.size);
         block.alignment = std::max(block.alignment, plan.memory.alignment);
         block.memory_type_bits &= plan.memory.memory_type_bits;
         block.resources.push_back(r);
+        taken[best].emplace(plan.first_use, plan.last_use);
         plan.block = best;
     }
     for (MemoryBlock& block : blocks) {

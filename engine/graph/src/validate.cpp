@@ -1,9 +1,13 @@
 // Compile step 1: find every mistake in the declarations, each reported with
 // the pass and the resource it concerns.
 #include "dependencies.hpp"
+#include "subresources.hpp"
 #include "xilight/graph/plan.hpp"
 
+#include <algorithm>
+#include <bit>
 #include <map>
+#include <optional>
 #include <set>
 #include <utility>
 
@@ -11,6 +15,48 @@ namespace xilight::graph {
 namespace {
 
 using detail::describe;
+
+constexpr VkPipelineStageFlags2 transfer_stages =
+    VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT | VK_PIPELINE_STAGE_2_COPY_BIT | VK_PIPELINE_STAGE_2_BLIT_BIT |
+    VK_PIPELINE_STAGE_2_RESOLVE_BIT | VK_PIPELINE_STAGE_2_CLEAR_BIT;
+constexpr VkPipelineStageFlags2 graphics_stages =
+    VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT |
+    VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT | VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT |
+    VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT |
+    VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT | VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT |
+    VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT;
+constexpr VkPipelineStageFlags2 compute_stages =
+    VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT | transfer_stages;
+
+// Which pipeline stages a pass of a kind runs: a use must stay within them.
+// Graphics passes record inside vkCmdBeginRendering, where no copy may run.
+VkPipelineStageFlags2 stages_of(PassKind kind) {
+    switch (kind) {
+    case PassKind::graphics: return graphics_stages;
+    case PassKind::compute: return compute_stages;
+    case PassKind::transfer: return transfer_stages;
+    }
+    return 0;
+}
+
+constexpr const char* kind_name(PassKind kind) {
+    switch (kind) {
+    case PassKind::graphics: return "graphics";
+    case PassKind::compute: return "compute";
+    case PassKind::transfer: return "transfer";
+    }
+    return "?";
+}
+
+std::string lifetime_name(Lifetime lifetime) {
+    switch (lifetime) {
+    case Lifetime::transient: return "a transient";
+    case Lifetime::persistent: return "persistent";
+    case Lifetime::history: return "a history";
+    case Lifetime::imported: return "imported";
+    }
+    return "?";
+}
 
 void check_names(const Graph& graph, std::vector<std::string>& problems) {
     std::set<std::string> passes;
@@ -25,53 +71,83 @@ void check_names(const Graph& graph, std::vector<std::string>& problems) {
     }
 }
 
+void check_image(const std::string& what, const ImageDesc& d, std::vector<std::string>& problems) {
+    if (d.format == VK_FORMAT_UNDEFINED) problems.push_back(what + " has no format");
+    if (d.extent.width == 0 || d.extent.height == 0 || d.depth == 0) {
+        problems.push_back(what + " has an empty extent");
+        return;
+    }
+    if (d.mip_levels == 0 || d.array_layers == 0) problems.push_back(what + " has 0 mip levels or layers");
+    const std::uint32_t largest = std::max({d.extent.width, d.extent.height, d.type == ImageType::image_3d ? d.depth : 1u});
+    const std::uint32_t max_mips = static_cast<std::uint32_t>(std::bit_width(largest));
+    if (d.mip_levels > max_mips) {
+        problems.push_back(what + " has " + std::to_string(d.mip_levels) + " mip levels; its extent allows at most " +
+                           std::to_string(max_mips));
+    }
+    switch (d.type) {
+    case ImageType::image_2d:
+        if (d.depth != 1) problems.push_back(what + " is 2D but has a depth of " + std::to_string(d.depth));
+        break;
+    case ImageType::cube:
+        if (d.array_layers % 6 != 0) problems.push_back(what + " is a cube map but its layers are not a multiple of 6");
+        if (d.extent.width != d.extent.height) problems.push_back(what + " is a cube map but its extent is not square");
+        if (d.depth != 1) problems.push_back(what + " is a cube map but has a depth of " + std::to_string(d.depth));
+        break;
+    case ImageType::image_3d:
+        if (d.array_layers != 1) problems.push_back(what + " is 3D and cannot have array layers");
+        break;
+    }
+    if (d.samples != VK_SAMPLE_COUNT_1_BIT && (d.mip_levels != 1 || d.type != ImageType::image_2d)) {
+        problems.push_back(what + " is multisampled, so it must be 2D with one mip level");
+    }
+}
+
 void check_descriptions(const Graph& graph, std::vector<std::string>& problems) {
     for (std::uint32_t r = 0; r < graph.resources().size(); ++r) {
         const ResourceDecl& res = graph.resources()[r];
         const std::string what = describe(graph, r);
+        if (res.exported && res.lifetime != Lifetime::transient) {
+            problems.push_back(what + " is " + lifetime_name(res.lifetime) +
+                               " resource; only transients are exported (the others outlive the graph already)");
+        }
         if (!res.is_image) {
             if (res.buffer.size == 0) problems.push_back(what + " has size 0");
+            if (res.buffer.host == HostAccess::write && res.lifetime != Lifetime::transient &&
+                res.lifetime != Lifetime::imported) {
+                problems.push_back(what + " is host_write, so it must be a transient (one copy per frame in flight)");
+            }
             continue;
         }
-        if (res.image.format == VK_FORMAT_UNDEFINED) problems.push_back(what + " has no format");
-        if (res.image.extent.width == 0 || res.image.extent.height == 0) problems.push_back(what + " has an empty extent");
-        if (res.image.mip_levels == 0 || res.image.array_layers == 0) problems.push_back(what + " has 0 mip levels or layers");
+        check_image(what, res.image, problems);
     }
 }
 
-// Which pass kinds may declare a usage.
-bool allowed_in(PassKind kind, Usage usage) {
-    switch (usage) {
-    case Usage::transfer_src:
-    case Usage::transfer_dst: return true;
-    case Usage::sampled_compute:
-    case Usage::storage_read_compute:
-    case Usage::storage_write_compute:
-    case Usage::storage_read_write_compute: return kind == PassKind::compute;
-    case Usage::host_read:
-    case Usage::present: return false;
-    default: return kind == PassKind::graphics;
-    }
+bool valid_range(const ImageDesc& desc, const Subresources& r) {
+    const std::uint32_t layers = layer_count(desc);
+    if (r.base_mip >= desc.mip_levels || r.base_layer >= layers) return false;
+    if (r.mip_count != all_remaining && (r.mip_count == 0 || r.mip_count > desc.mip_levels - r.base_mip)) return false;
+    if (r.layer_count != all_remaining && (r.layer_count == 0 || r.layer_count > layers - r.base_layer)) return false;
+    return true;
 }
 
-constexpr const char* kind_name(PassKind kind) {
-    switch (kind) {
-    case PassKind::graphics: return "graphics";
-    case PassKind::compute: return "compute";
-    case PassKind::transfer: return "transfer";
-    }
-    return "?";
-}
-
+// Problems of a use that depend only on the use and its resource.
 void check_use(const Graph& graph, const PassDecl& pass, const Use& use, std::vector<std::string>& problems) {
     const std::string where = "pass '" + pass.name + "': ";
+    if (use.graph != graph.id()) {
+        problems.push_back(where + "uses a handle from another graph (" + (use.is_image ? "image" : "buffer") +
+                           " #" + std::to_string(use.resource) + "; " +
+                           (use.graph == 0 ? "a default-constructed handle" : "that graph's handles mean other resources") +
+                           ")");
+        return;
+    }
     if (use.resource >= graph.resources().size()) {
         problems.push_back(where + "uses a handle to no resource (index " + std::to_string(use.resource) + ")");
         return;
     }
     const ResourceDecl& res = graph.resources()[use.resource];
     const std::string what = describe(graph, use.resource);
-    const UsageInfo& info = usage_info(use.usage);
+    const UsageInfo& info = use.info();
+    const std::string usage(info.name);
     if (use.is_image != res.is_image) {
         problems.push_back(where + "uses " + what + " through a handle of the wrong type");
         return;
@@ -81,77 +157,158 @@ void check_use(const Graph& graph, const PassDecl& pass, const Use& use, std::ve
                            ", which no pass makes");
     }
     if (use.usage == Usage::host_read || use.usage == Usage::present) {
-        problems.push_back(where + std::string(info.name) + " of " + what + " is only valid as an export");
+        problems.push_back(where + usage + " of " + what + " is only valid as an export");
+        return;
+    }
+    if (use.usage == Usage::custom && info.stages == VK_PIPELINE_STAGE_2_NONE) {
+        problems.push_back(where + "the custom usage '" + usage + "' of " + what + " names no pipeline stage");
         return;
     }
     if ((res.is_image ? info.image_usage : info.buffer_usage) == 0) {
-        problems.push_back(where + std::string(info.name) + " is not a usage for " +
-                           (res.is_image ? "images" : "buffers") + " (" + what + ")");
+        problems.push_back(where + usage + " is not a usage for " + (res.is_image ? "images" : "buffers") + " (" +
+                           what + ")" +
+                           (use.usage == Usage::custom ? ": give its UsageInfo the Vulkan usage flag it needs" : ""));
         return;
     }
-    if (!allowed_in(pass.kind, use.usage)) {
-        problems.push_back(where + std::string(info.name) + " of " + what + " is not allowed in a " +
-                           kind_name(pass.kind) + " pass");
+    if ((info.stages & ~stages_of(pass.kind)) != 0) {
+        problems.push_back(where + usage + " of " + what + " is not allowed in a " + kind_name(pass.kind) + " pass");
     }
-    if (res.is_image) {
-        const bool depth_usage = use.usage == Usage::depth_attachment || use.usage == Usage::depth_read;
-        const bool colour_only = use.usage == Usage::color_attachment || use.usage == Usage::storage_read_compute ||
-                                 use.usage == Usage::storage_write_compute ||
-                                 use.usage == Usage::storage_read_write_compute ||
-                                 use.usage == Usage::storage_read_fragment;
-        if (depth_usage && !is_depth_format(res.image.format)) {
-            problems.push_back(where + std::string(info.name) + " of " + what + " needs a depth format");
+    if (res.lifetime == Lifetime::history && info.writes) {
+        problems.push_back(where + "writes " + what + ", which is read-only: write its persistent resource instead");
+    }
+    if (use.binding != invalid_index &&
+        descriptor_type(info, res.is_image, use.sampler != VK_NULL_HANDLE) == VK_DESCRIPTOR_TYPE_MAX_ENUM) {
+        problems.push_back(where + usage + " of " + what + " is not bound through a descriptor, so it takes no binding");
+    }
+    if (use.version == 0 && use.reads_previous() && !res.has_initial_contents()) {
+        problems.push_back(res.lifetime == Lifetime::persistent
+                               ? where + "reads version 0 of " + what +
+                                     ", which is undefined because the resource has a history: read its history, or "
+                                     "write it first"
+                               : where + "reads " + what + ", which is never written before it nor imported");
+    }
+    if (!res.is_image) return;
+    if (!valid_range(res.image, use.range)) {
+        problems.push_back(where + "uses mip levels or layers of " + what + " that it does not have");
+        return;
+    }
+    const bool depth_usage = use.usage == Usage::depth_attachment || use.usage == Usage::depth_read;
+    const bool colour_only = use.usage == Usage::color_attachment || use.usage == Usage::resolve_attachment ||
+                             (info.image_usage & VK_IMAGE_USAGE_STORAGE_BIT) != 0;
+    if (depth_usage && !is_depth_format(res.image.format)) problems.push_back(where + usage + " of " + what + " needs a depth format");
+    if (colour_only && is_depth_format(res.image.format)) {
+        problems.push_back(where + usage + " of " + what + " cannot use a depth format");
+    }
+    if (info.attachment) {
+        if (res.image.type == ImageType::image_3d) {
+            problems.push_back(where + what + " is 3D and cannot be an attachment (render into a 2D array)");
         }
-        if (colour_only && is_depth_format(res.image.format)) {
-            problems.push_back(where + std::string(info.name) + " of " + what + " cannot use a depth format");
+        if (resolve(res.image, use.range).levelCount != 1) {
+            problems.push_back(where + "attachment " + what + " must name one mip level");
         }
     }
-    if (use.version == 0 && !res.imported && use.reads_previous()) {
-        problems.push_back(where + "reads " + what + ", which is never written before it nor imported");
+    if ((info.image_usage & VK_IMAGE_USAGE_STORAGE_BIT) && res.image.samples != VK_SAMPLE_COUNT_1_BIT) {
+        problems.push_back(where + usage + " of " + what + ": multisampled images are not storage images here");
     }
 }
 
-void check_pass(const Graph& graph, const PassDecl& pass, std::vector<std::string>& problems) {
+// Attachments of one graphics pass: same extent and layer count, matching
+// sample counts, and resolves of this pass's multisampled colour attachments.
+void check_attachments(const Graph& graph, const PassDecl& pass, std::vector<std::string>& problems) {
     const std::string where = "pass '" + pass.name + "': ";
-    std::map<std::uint32_t, VkImageLayout> layouts;
-    std::set<std::uint32_t> written;
-    std::optional<VkExtent2D> extent;
+    std::optional<std::pair<VkExtent2D, std::uint32_t>> size;
+    std::optional<VkSampleCountFlagBits> samples;
     bool has_attachment = false;
     for (const Use& use : pass.uses) {
-        check_use(graph, pass, use, problems);
-        if (use.resource >= graph.resources().size()) continue;
+        if (!use.info().attachment || !detail::names_a_resource(graph, use)) continue;
         const ResourceDecl& res = graph.resources()[use.resource];
-        const UsageInfo& info = usage_info(use.usage);
-        if (use.produces != invalid_index && !written.insert(use.resource).second) {
-            problems.push_back(where + "writes " + describe(graph, use.resource) + " twice");
+        has_attachment = true;
+        const VkImageSubresourceRange range = resolve(res.image, use.range);
+        const VkExtent2D extent = detail::mip_extent(res.image, range.baseMipLevel);
+        if (size && (size->first.width != extent.width || size->first.height != extent.height ||
+                     size->second != range.layerCount)) {
+            problems.push_back(where + "attachment " + describe(graph, use.resource) +
+                               " has a different extent or layer count from the pass's other attachments");
         }
-        if (!res.is_image) continue;
-        auto [it, fresh] = layouts.emplace(use.resource, info.layout);
-        if (!fresh && it->second != info.layout) {
-            problems.push_back(where + "uses " + describe(graph, use.resource) +
-                               " in two ways that need different image layouts");
-        }
-        if (info.attachment) {
-            has_attachment = true;
-            if (extent && (extent->width != res.image.extent.width || extent->height != res.image.extent.height)) {
-                problems.push_back(where + "attachment " + describe(graph, use.resource) +
-                                   " has a different extent from the pass's other attachments");
+        size = {extent, range.layerCount};
+        if (use.usage == Usage::resolve_attachment) {
+            const auto source = std::find_if(pass.uses.begin(), pass.uses.end(), [&](const Use& u) {
+                return u.usage == Usage::color_attachment && u.resource == use.resolve_source;
+            });
+            if (source == pass.uses.end() || !detail::names_a_resource(graph, *source)) {
+                problems.push_back(where + "resolves into " + describe(graph, use.resource) +
+                                   " from an image that is not a colour attachment of the pass");
+                continue;
             }
-            extent = res.image.extent;
+            const ImageDesc& from = graph.resources()[source->resource].image;
+            if (from.samples == VK_SAMPLE_COUNT_1_BIT || res.image.samples != VK_SAMPLE_COUNT_1_BIT ||
+                from.format != res.image.format) {
+                problems.push_back(where + "resolves " + describe(graph, source->resource) + " into " +
+                                   describe(graph, use.resource) +
+                                   ": the source must be multisampled, the target not, and their formats equal");
+            }
+            continue;
         }
+        if (samples && *samples != res.image.samples) {
+            problems.push_back(where + "attachment " + describe(graph, use.resource) +
+                               " has a different sample count from the pass's other attachments");
+        }
+        samples = res.image.samples;
     }
     if (pass.kind == PassKind::graphics && !has_attachment) {
         problems.push_back(where + "a graphics pass needs at least one attachment");
     }
 }
 
-// A version may be used until some pass writes over it; a pass declared after
-// that must use the new handle.
-void check_stale_handles(const Graph& graph, std::vector<std::string>& problems) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> overwritten_by;
+// Within one pass: a subresource used in two ways needs one layout, is
+// written at most once, and a binding number names one use.
+void check_pass(const Graph& graph, const PassDecl& pass, std::vector<std::string>& problems) {
+    const std::string where = "pass '" + pass.name + "': ";
+    std::map<std::pair<std::uint32_t, std::uint32_t>, VkImageLayout> layouts;  // (resource, cell)
+    std::set<std::pair<std::uint32_t, std::uint32_t>> written;
+    std::set<std::uint32_t> layout_conflicts, double_writes, bindings;
+    for (const Use& use : pass.uses) {
+        check_use(graph, pass, use, problems);
+        if (use.binding != invalid_index && !bindings.insert(use.binding).second) {
+            problems.push_back(where + "binding " + std::to_string(use.binding) + " is declared twice");
+        }
+        if (use.graph != graph.id() || !detail::names_a_resource(graph, use)) continue;
+        const ResourceDecl& res = graph.resources()[use.resource];
+        if (res.is_image && !valid_range(res.image, use.range)) continue;
+        const UsageInfo& info = use.info();
+        for (const std::uint32_t cell : detail::cells_of(res, use.range)) {
+            const std::pair key{use.resource, cell};
+            if (use.produces != invalid_index && !written.insert(key).second) double_writes.insert(use.resource);
+            if (!res.is_image) continue;
+            auto [it, fresh] = layouts.emplace(key, info.layout);
+            if (!fresh && it->second != info.layout) layout_conflicts.insert(use.resource);
+        }
+    }
+    for (std::uint32_t r : double_writes) problems.push_back(where + "writes " + describe(graph, r) + " twice");
+    for (std::uint32_t r : layout_conflicts) {
+        problems.push_back(where + "uses " + describe(graph, r) + " in two ways that need different image layouts");
+    }
+    check_attachments(graph, pass, problems);
+}
+
+// A version may be used until some pass writes over it, and only after the
+// pass that makes it: so declaration order is always a valid execution order.
+void check_versions_in_order(const Graph& graph, std::vector<std::string>& problems) {
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> overwritten_by, made_by;
     const auto& passes = graph.passes();
     for (std::uint32_t p = 0; p < passes.size(); ++p) {
         for (const Use& use : passes[p].uses) {
+            if (use.produces != invalid_index) made_by.emplace(std::pair{use.resource, use.produces}, p);
+        }
+    }
+    for (std::uint32_t p = 0; p < passes.size(); ++p) {
+        for (const Use& use : passes[p].uses) {
+            if (use.graph != graph.id()) continue;
+            if (auto made = made_by.find({use.resource, use.version}); made != made_by.end() && made->second > p) {
+                problems.push_back("pass '" + passes[p].name + "': uses version " + std::to_string(use.version) +
+                                   " of " + describe(graph, use.resource) + " before pass '" +
+                                   passes[made->second].name + "', declared after it, makes it");
+            }
             auto it = overwritten_by.find({use.resource, use.version});
             if (it == overwritten_by.end()) continue;
             problems.push_back("pass '" + passes[p].name + "': uses a stale handle to " +
@@ -165,35 +322,6 @@ void check_stale_handles(const Graph& graph, std::vector<std::string>& problems)
     }
 }
 
-void check_cycles(const Graph& graph, std::vector<std::string>& problems) {
-    const auto& passes = graph.passes();
-    const auto edges = detail::dependency_edges(graph);
-    std::vector<std::uint32_t> waiting(passes.size(), 0);
-    for (const detail::Edge& e : edges) ++waiting[e.to];
-    std::vector<std::uint32_t> ready;
-    for (std::uint32_t p = 0; p < passes.size(); ++p)
-        if (waiting[p] == 0) ready.push_back(p);
-    std::vector<bool> done(passes.size(), false);
-    while (!ready.empty()) {
-        const std::uint32_t p = ready.back();
-        ready.pop_back();
-        done[p] = true;
-        for (const detail::Edge& e : edges)
-            if (e.from == p && --waiting[e.to] == 0) ready.push_back(e.to);
-    }
-    std::string cycle;
-    std::set<std::string> through;
-    for (const detail::Edge& e : edges) {
-        if (!done[e.from] && !done[e.to]) through.insert(describe(graph, e.resource));
-    }
-    for (std::uint32_t p = 0; p < passes.size(); ++p)
-        if (!done[p]) cycle += (cycle.empty() ? "'" : ", '") + passes[p].name + "'";
-    if (cycle.empty()) return;
-    std::string via;
-    for (const std::string& r : through) via += (via.empty() ? "" : ", ") + r;
-    problems.push_back("passes " + cycle + " depend on each other in a cycle (through " + via + ")");
-}
-
 }  // namespace
 
 std::vector<std::string> validate(const Graph& graph) {
@@ -201,8 +329,7 @@ std::vector<std::string> validate(const Graph& graph) {
     check_names(graph, problems);
     check_descriptions(graph, problems);
     for (const PassDecl& pass : graph.passes()) check_pass(graph, pass, problems);
-    check_stale_handles(graph, problems);
-    if (problems.empty()) check_cycles(graph, problems);  // edges are only meaningful for valid uses
+    check_versions_in_order(graph, problems);
     return problems;
 }
 

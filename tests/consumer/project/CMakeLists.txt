@@ -6,4 +6,5 @@ project(xilight_consumer LANGUAGES CXX)
 find_package(xilight CONFIG REQUIRED COMPONENTS graph)
 
 add_executable(consumer main.cpp)
-target_link_libraries(consumer PRIVATE xilight::graph)
+# The example calls vkCmdDraw itself, so it links the loader; the graph does not need it.
+target_link_libraries(consumer PRIVATE xilight::graph Vulkan::Vulkan)

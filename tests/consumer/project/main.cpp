@@ -1,6 +1,7 @@
 // The two-pass example of docs/rendergraph.md, compiled GPU-free against the
 // installed package; exits 0 when its barrier plan is the documented one.
 #include <xilight/graph/debug.hpp>
+#include <xilight/graph/pass_context.hpp>
 #include <xilight/graph/plan.hpp>
 
 #include <iostream>

@@ -29,7 +29,7 @@ TEST(Cull, APassWhoseResultsNobodyReadsIsCulledWithItsReason) {
     EXPECT_EQ(f.graph.passes()[plan.culled[0].pass].name, "debug_overlay");
     EXPECT_EQ(plan.culled[0].reason,
               "no kept pass reads what it writes (image 'debug_view' v1), none of it is the final contents of an "
-              "imported or exported resource, and it is not marked as having side effects");
+              "imported, exported or persistent resource, and it is not marked as having side effects");
     EXPECT_FALSE(plan.resources[debug.index].used);
 }
 
@@ -42,9 +42,33 @@ TEST(Cull, CullingPropagatesUpTheChain) {
         pb.read(a, Usage::sampled_compute);
         b = pb.write(b, Usage::storage_write_compute);
     }, nothing);
-    const CompiledPlan plan = compile(g, testing::fake_device());
-    EXPECT_TRUE(plan.passes.empty());
-    EXPECT_EQ(plan.culled.size(), 2u);
+    std::vector<CulledPass> culled;
+    EXPECT_EQ(cull(g, culled), (std::vector<bool>{false, false}));
+    EXPECT_EQ(culled.size(), 2u);
+    // A frame that would record nothing is a mistake, not an empty frame.
+    try {
+        compile(g, testing::fake_device());
+        FAIL() << "compile() accepted a graph whose passes are all culled";
+    } catch (const GraphError& e) {
+        ASSERT_EQ(e.problems().size(), 3u);
+        EXPECT_EQ(e.problems()[0], "every pass is culled, so nothing would be recorded: mark a pass with "
+                                   "set_side_effects(), or import or export what it writes");
+        EXPECT_NE(e.problems()[1].find("culled 'make_a': "), std::string::npos);
+        EXPECT_NE(e.problems()[2].find("culled 'a_to_b': "), std::string::npos);
+    }
+}
+
+TEST(Cull, AGraphWithoutPassesOrWithoutAMemoryOracleIsAnError) {
+    Graph g;
+    EXPECT_THROW(compile(g, testing::fake_device()), GraphError);
+    ImageHandle out = g.import_image({.desc = {"out", VK_FORMAT_R8G8B8A8_UNORM, {8, 8}}});
+    g.add_pass("draw", PassKind::graphics, [&](PassBuilder& b) { out = b.color_attachment(out); }, nothing);
+    try {
+        compile(g, CompileOptions{});
+        FAIL() << "compile() accepted options without a memory oracle";
+    } catch (const GraphError& e) {
+        EXPECT_NE(std::string(e.what()).find("CompileOptions::memory is not set"), std::string::npos);
+    }
 }
 
 TEST(Cull, SideEffectsAndExportsKeepPasses) {
@@ -74,19 +98,19 @@ TEST(Cull, AClearingWriteDoesNotNeedTheWriterBeforeIt) {
     EXPECT_EQ(g.passes()[plan.culled[0].pass].name, "first_draw");
 }
 
-TEST(Order, DependenciesWinOverDeclarationOrder) {
-    // 'consumer' is declared first but reads what 'producer' makes.
+TEST(Order, IndependentPassesKeepTheirDeclarationOrder) {
     Graph g;
     ImageHandle img = g.create_image({"img", VK_FORMAT_R32_SFLOAT, {8, 8}});
     ImageHandle out = g.import_image({.desc = {"out", VK_FORMAT_R32_SFLOAT, {8, 8}}});
-    g.add_pass("consumer", PassKind::transfer, [&](PassBuilder& b) {
-        b.read(ImageHandle{img.index, 1}, Usage::transfer_src);
-        out = b.write(out, Usage::transfer_dst);
-    }, nothing);
     g.add_pass("independent", PassKind::transfer, [&](PassBuilder& b) { b.set_side_effects(); }, nothing);
     g.add_pass("producer", PassKind::transfer, [&](PassBuilder& b) { img = b.write(img, Usage::transfer_dst); }, nothing);
+    g.add_pass("also_independent", PassKind::transfer, [&](PassBuilder& b) { b.set_side_effects(); }, nothing);
+    g.add_pass("consumer", PassKind::transfer, [&](PassBuilder& b) {
+        b.read(img, Usage::transfer_src);
+        out = b.write(out, Usage::transfer_dst);
+    }, nothing);
     const CompiledPlan plan = compile(g, testing::fake_device());
-    EXPECT_EQ(pass_names(g, plan), (std::vector<std::string>{"independent", "producer", "consumer"}));
+    EXPECT_EQ(pass_names(g, plan), (std::vector<std::string>{"independent", "producer", "also_independent", "consumer"}));
 }
 
 TEST(Order, AReaderDeclaredAfterTheWriterIsAStaleUseNotAReordering) {

@@ -98,22 +98,39 @@ TEST(Validate, UnknownVersionAndBadHandles) {
     Graph g;
     ImageHandle img = g.create_image({"img", VK_FORMAT_R32_SFLOAT, {8, 8}});
     g.add_pass("fill", PassKind::transfer, [&](PassBuilder& b) {
-        b.write(ImageHandle{img.index, 7}, Usage::transfer_dst);
-        b.read(ImageHandle{42, 0}, Usage::transfer_src);
+        b.write(ImageHandle{img.index, 7, g.id()}, Usage::transfer_dst);
+        b.read(ImageHandle{42, 0, g.id()}, Usage::transfer_src);
     }, nothing);
     const auto problems = validate(g);
     EXPECT_TRUE(mentions(problems, "pass 'fill'", "version 7 of image 'img', which no pass makes"));
     EXPECT_TRUE(mentions(problems, "pass 'fill'", "handle to no resource (index 42)"));
 }
 
-TEST(Validate, CycleThroughForwardReferences) {
+TEST(Validate, AHandleFromAnotherGraphIsRefusedEvenWhenItsIndexExists) {
+    Graph other;
+    const ImageHandle foreign = other.create_image({"foreign", VK_FORMAT_R32_SFLOAT, {8, 8}});
+    Graph g;
+    ImageHandle img = g.create_image({"img", VK_FORMAT_R32_SFLOAT, {8, 8}});
+    g.add_pass("fill", PassKind::transfer, [&](PassBuilder& b) {
+        img = b.write(img, Usage::transfer_dst);
+        b.read(foreign, Usage::transfer_src);      // index 0 is 'img' here
+        b.read(ImageHandle{}, Usage::transfer_src);  // never made by any graph
+    }, nothing);
+    const auto problems = validate(g);
+    EXPECT_TRUE(mentions(problems, "pass 'fill': uses a handle from another graph (image #0; that graph's handles", ""));
+    EXPECT_TRUE(mentions(problems, "pass 'fill': uses a handle from another graph", "a default-constructed handle"));
+    EXPECT_EQ(g.resources()[img.index].versions, 2u) << "the foreign handle must not have made a version of 'img'";
+}
+
+TEST(Validate, AVersionUsedBeforeThePassThatMakesItIsAnError) {
     // Handles are plain values, so a pass can name a version a later pass
-    // makes. Two such passes that need each other form a cycle.
+    // makes. That would need a reordering (or be a cycle): it is refused, so
+    // that declaration order is always a valid execution order.
     Graph g;
     ImageHandle a = g.create_image({"a", VK_FORMAT_R32_SFLOAT, {8, 8}});
     ImageHandle b = g.create_image({"b", VK_FORMAT_R32_SFLOAT, {8, 8}});
     g.add_pass("first", PassKind::compute, [&](PassBuilder& pb) {
-        pb.read(ImageHandle{b.index, 1}, Usage::sampled_compute);  // made by 'second'
+        pb.read(ImageHandle{b.index, 1, g.id()}, Usage::sampled_compute);  // made by 'second'
         a = pb.write(a, Usage::storage_write_compute);
     }, nothing);
     g.add_pass("second", PassKind::compute, [&](PassBuilder& pb) {
@@ -122,7 +139,7 @@ TEST(Validate, CycleThroughForwardReferences) {
     }, nothing);
     const auto problems = validate(g);
     ASSERT_EQ(problems.size(), 1u);
-    EXPECT_EQ(problems[0], "passes 'first', 'second' depend on each other in a cycle (through image 'a', image 'b')");
+    EXPECT_EQ(problems[0], "pass 'first': uses version 1 of image 'b' before pass 'second', declared after it, makes it");
 }
 
 TEST(Validate, AttachmentsOfDifferentExtents) {

@@ -9,9 +9,8 @@
 
 #include <cstdint>
 #include <functional>
-#include <optional>
+#include <memory>
 #include <string>
-#include <variant>
 #include <vector>
 
 namespace xilight::graph {
@@ -29,18 +28,59 @@ struct AttachmentOps {
     static AttachmentOps keep();  // load the previous contents
 };
 
+// What a use may say besides its usage: which part of an image it touches,
+// and the descriptor binding through which the graph binds it for the pass
+// (ExecutableGraph then writes the pass's descriptor set; see
+// Graph::set_layout_bindings). Sampled images bound with a sampler are
+// combined image samplers.
+struct UseOptions {
+    Subresources range{};
+    std::uint32_t binding = invalid_index;  // invalid: the graph binds nothing for this use
+    VkSampler sampler = VK_NULL_HANDLE;
+};
+
 class PassContext;
 using RecordFn = std::function<void(const PassContext&)>;
+
+// A usage declared by its synchronization state (PassBuilder::access), with
+// the name it is shown under.
+struct CustomUsage {
+    std::string name;
+    UsageInfo info;  // info.name views `name`
+};
+
+// How a resource lives.
+enum class Lifetime {
+    transient,   // made by the graph, alive within one execution; its memory may be shared
+    persistent,  // made by the graph, kept across executions: version 0 is what the last one left
+    history,     // the previous execution's last version of a persistent resource (read-only)
+    imported,    // owned by the engine
+};
+
+struct ResourceDecl;
 
 // One declared use of a resource by a pass.
 struct Use {
     bool is_image = true;
     std::uint32_t resource = invalid_index;
-    std::uint32_t version = 0;  // the version read (for writes: the one overwritten)
+    std::uint32_t version = 0;               // the version read (for writes: the one overwritten)
+    std::uint32_t graph = 0;                 // the identity of the Graph the handle came from
     std::uint32_t produces = invalid_index;  // writes: the version this use makes
     Usage usage = Usage::sampled_fragment;
-    AttachmentOps ops;  // attachments only
-    bool reads_previous() const;  // does the use depend on the old contents?
+    std::shared_ptr<const CustomUsage> custom;  // usage == custom only
+    Subresources range{};                    // images only
+    AttachmentOps ops;                       // attachments only
+    std::uint32_t binding = invalid_index;
+    VkSampler sampler = VK_NULL_HANDLE;
+    std::uint32_t resolve_source = invalid_index;  // resolve_attachment: the multisampled colour attachment
+    VkResolveModeFlagBits resolve_mode = VK_RESOLVE_MODE_AVERAGE_BIT;
+
+    const UsageInfo& info() const { return custom ? custom->info : usage_info(usage); }
+    // Does the use depend on the old contents of what it touches?
+    bool reads_previous() const;
+    // Is the version it makes the old one with only part changed (a write to
+    // some mips or layers, or one that reads)? Then the old one must exist.
+    bool keeps_previous(const ResourceDecl& resource) const;
 };
 
 struct PassDecl {
@@ -55,17 +95,26 @@ struct ResourceDecl {
     bool is_image = true;
     ImageDesc image;
     BufferDesc buffer;
-    bool imported = false;
+    Lifetime lifetime = Lifetime::transient;
     VkImage external_image = VK_NULL_HANDLE;
     VkImageView external_view = VK_NULL_HANDLE;
     VkBuffer external_buffer = VK_NULL_HANDLE;
-    ResourceState initial;  // imported only
+    ResourceState initial;  // imported, untracked only
     ResourceState final;    // imported: as given; exported: state_after(export usage)
+    TrackedState* tracked = nullptr;  // imported and tracked
     bool exported = false;
     Usage export_usage = Usage::transfer_src;  // exported only: who reads it after the graph
     std::uint32_t versions = 1;  // versions made so far (version 0 is the initial contents)
+    std::uint32_t history = invalid_index;     // persistent: its history resource, if one was asked for
+    std::uint32_t history_of = invalid_index;  // history: the persistent resource it is the past of
 
     const std::string& name() const { return is_image ? image.name : buffer.name; }
+    bool imported() const { return lifetime == Lifetime::imported; }
+    bool persistent() const { return lifetime == Lifetime::persistent || lifetime == Lifetime::history; }
+    // Its state at the start of an execution comes from the previous one.
+    bool tracked_across_executions() const { return persistent() || tracked != nullptr; }
+    // Version 0 holds data (it need not be written before it is read).
+    bool has_initial_contents() const;
 };
 
 class Graph;
@@ -73,16 +122,26 @@ class Graph;
 // Handed to a pass's setup function; every use goes through it.
 class PassBuilder {
 public:
-    // Attachments of a graphics pass.
-    ImageHandle color_attachment(ImageHandle image, AttachmentOps ops = {});
-    ImageHandle depth_attachment(ImageHandle image, AttachmentOps ops = AttachmentOps::clear_depth(1.0f));
-    void depth_read(ImageHandle image);  // depth test against it without writing
+    // Attachments of a graphics pass: one mip level, and the layers rendered
+    // (layered rendering when more than one).
+    ImageHandle color_attachment(ImageHandle image, AttachmentOps ops = {}, Subresources range = {});
+    ImageHandle depth_attachment(ImageHandle image, AttachmentOps ops = AttachmentOps::clear_depth(1.0f),
+                                 Subresources range = {});
+    void depth_read(ImageHandle image, Subresources range = {});  // depth test against it without writing
+    // `target` receives the multisample resolve of the colour attachment `multisampled` of this pass.
+    ImageHandle resolve_attachment(ImageHandle target, ImageHandle multisampled,
+                                   VkResolveModeFlagBits mode = VK_RESOLVE_MODE_AVERAGE_BIT);
 
-    // Any other use. A use whose usage writes returns the new version.
-    void read(ImageHandle image, Usage usage);
-    ImageHandle write(ImageHandle image, Usage usage);
-    void read(BufferHandle buffer, Usage usage);
-    BufferHandle write(BufferHandle buffer, Usage usage);
+    // Any other named use. A use whose usage writes returns the new version.
+    void read(ImageHandle image, Usage usage, const UseOptions& options = {});
+    ImageHandle write(ImageHandle image, Usage usage, const UseOptions& options = {});
+    void read(BufferHandle buffer, Usage usage, const UseOptions& options = {});
+    BufferHandle write(BufferHandle buffer, Usage usage, const UseOptions& options = {});
+
+    // A use no named usage describes, as stages, access and layout (and the
+    // Vulkan usage flags it needs). Returns the new version when info.writes.
+    ImageHandle access(ImageHandle image, const UsageInfo& info, const UseOptions& options = {});
+    BufferHandle access(BufferHandle buffer, const UsageInfo& info, const UseOptions& options = {});
 
     void set_side_effects();  // keep the pass even if nothing reads its results
 
@@ -90,21 +149,36 @@ private:
     friend class Graph;
     PassBuilder(Graph& graph, PassDecl& pass) : graph_(graph), pass_(pass) {}
     template <typename Handle>
-    Handle use(Handle handle, bool is_image, Usage usage, AttachmentOps ops);
-    ImageHandle use_image(ImageHandle image, Usage usage, AttachmentOps ops);
-    BufferHandle use_buffer(BufferHandle buffer, Usage usage);
+    Handle use(Handle handle, bool is_image, Usage usage, std::shared_ptr<const CustomUsage> custom,
+               const UseOptions& options, AttachmentOps ops);
     Graph& graph_;
     PassDecl& pass_;
 };
 
 class Graph {
 public:
+    Graph();
+
+    // Transients: the graph makes them; alive within one execution.
     ImageHandle create_image(const ImageDesc& desc);
     BufferHandle create_buffer(const BufferDesc& desc);
+
+    // Persistent resources: the graph makes them and keeps them from one
+    // execution to the next, with their state. Version 0 is what the previous
+    // execution left (zero before the first), so a pass may read and update it.
+    ImageHandle create_persistent_image(const ImageDesc& desc);
+    BufferHandle create_persistent_buffer(const BufferDesc& desc);
+    // The previous execution's last version of a persistent resource, to read
+    // while this execution writes a new one (ping-pong: two physical copies,
+    // swapped every execution; zero in the first). Its version 0 is then not
+    // meaningful: write the persistent resource before reading it.
+    ImageHandle history(ImageHandle persistent);
+    BufferHandle history(BufferHandle persistent);
+
     ImageHandle import_image(const ImportedImage& image);
     BufferHandle import_buffer(const ImportedBuffer& buffer);
 
-    // Keep a resource alive after execution and leave it ready for `usage`
+    // Keep a transient alive after execution and leave it ready for `usage`
     // (e.g. transfer_src for a readback, sampled_fragment for the next frame).
     void export_image(ImageHandle image, Usage usage);
     void export_buffer(BufferHandle buffer, Usage usage);
@@ -116,6 +190,12 @@ public:
 
     const std::vector<ResourceDecl>& resources() const { return resources_; }
     const std::vector<PassDecl>& passes() const { return passes_; }
+    std::uint32_t id() const { return id_; }  // carried by every handle this graph makes
+
+    // The descriptor-set layout of a pass: one binding per use declared with
+    // a binding number, its descriptor type and shader stages from the usage.
+    // Throws std::invalid_argument for an unknown pass.
+    std::vector<VkDescriptorSetLayoutBinding> set_layout_bindings(const std::string& pass) const;
 
     // Everything that decides the compiled plan (descriptions, passes, uses),
     // but not the callbacks or imported handles: when it changes, recompile.
@@ -124,25 +204,10 @@ public:
 private:
     friend class PassBuilder;
     std::uint32_t add_resource(ResourceDecl decl);
+    std::uint32_t history_of(std::uint32_t persistent, bool is_image);
+    std::uint32_t id_;
     std::vector<ResourceDecl> resources_;
     std::vector<PassDecl> passes_;
-};
-
-// What a pass's record callback can see.
-class PassContext {
-public:
-    VkCommandBuffer cmd = VK_NULL_HANDLE;
-    const PassDecl* pass = nullptr;
-    VkExtent2D render_extent{0, 0};  // graphics passes: the attachments' extent
-
-    VkImage image(ImageHandle handle) const;
-    VkImageView view(ImageHandle handle) const;
-    VkBuffer buffer(BufferHandle handle) const;
-
-    // Filled by the executor: physical handles indexed like Graph::resources().
-    const std::vector<VkImage>* images = nullptr;
-    const std::vector<VkImageView>* views = nullptr;
-    const std::vector<VkBuffer>* buffers = nullptr;
 };
 
 }  // namespace xilight::graph
