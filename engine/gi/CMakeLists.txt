@@ -1,0 +1,17 @@
+# xilight::gi: what indirect light needs that does not need a GPU: the probe
+# grid fitted to the scene, the fixed ray directions, a triangle BVH, the
+# one-time capture of what every probe sees (relocation and classification
+# included), and the probes' filtered depth moments. The passes that relight
+# and blend the probes every update are in engine/render (gi_passes.cpp).
+add_library(xilight_gi STATIC
+  bvh.cpp
+  depth_moments.cpp
+  octahedral.cpp
+  probe_capture.cpp
+  probe_grid.cpp
+)
+add_library(xilight::gi ALIAS xilight_gi)
+target_include_directories(xilight_gi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+target_compile_features(xilight_gi PUBLIC cxx_std_20)
+find_package(Threads REQUIRED)
+target_link_libraries(xilight_gi PUBLIC glm::glm PRIVATE Threads::Threads)

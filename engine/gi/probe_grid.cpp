@@ -1,0 +1,51 @@
+#include "gi/probe_grid.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <stdexcept>
+#include <string>
+
+namespace xilight::gi {
+
+glm::uvec3 ProbeGrid::cell(std::uint32_t i) const {
+    return {i % counts.x, (i / counts.x) % counts.y, i / (counts.x * counts.y)};
+}
+
+ProbeGrid fit_probe_grid(glm::vec3 lo, glm::vec3 hi, std::uint32_t budget, std::optional<float> spacing) {
+    const glm::vec3 extent = hi - lo;
+    const float largest = std::max({extent.x, extent.y, extent.z});
+    if (!(largest > 0.0f) || !std::isfinite(largest)) throw std::invalid_argument("the scene's bounds are empty");
+    if (spacing && !(*spacing > 0.0f && std::isfinite(*spacing))) {
+        throw std::invalid_argument("the probe spacing must be a finite number > 0");
+    }
+    if (!spacing && budget < 8) throw std::invalid_argument("the probe budget must be at least 8 (2 per axis)");
+    // Axes thinner than a thousandth of the largest count as flat: two probes span them.
+    const glm::vec3 sized = glm::max(extent, glm::vec3(1e-3f * largest));
+    float cell = 0.0f;
+    if (spacing) {
+        cell = *spacing;
+    } else {
+        // The cell size whose cubes fill the box with `budget` cells, refined so
+        // that the rounded counts stay within the budget.
+        cell = std::cbrt(sized.x * sized.y * sized.z / static_cast<float>(budget));
+        for (int i = 0; i < 64; ++i) {
+            const glm::vec3 n = glm::max(glm::ceil(sized / cell), glm::vec3(2.0f));
+            if (n.x * n.y * n.z <= static_cast<float>(budget)) break;
+            cell *= 1.02f;
+        }
+    }
+    const glm::vec3 n = glm::max(glm::ceil(sized / cell - 1e-4f), glm::vec3(2.0f));
+    const double total = static_cast<double>(n.x) * n.y * n.z;
+    if (total > max_probes) {
+        throw std::invalid_argument("a probe spacing of " + std::to_string(cell) + " gives " +
+                                    std::to_string(static_cast<long long>(total)) + " probes; at most " +
+                                    std::to_string(max_probes) + " are supported");
+    }
+    ProbeGrid grid;
+    grid.counts = glm::uvec3(n);
+    grid.spacing = sized / n;  // each probe at the centre of its cell
+    grid.origin = lo + 0.5f * grid.spacing - 0.5f * (sized - extent);
+    return grid;
+}
+
+}  // namespace xilight::gi

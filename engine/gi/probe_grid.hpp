@@ -1,0 +1,35 @@
+// The probe grid: probes at the centres of box cells that tile the scene's
+// bounds, so that none sits on the bounding walls of a room.
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <optional>
+
+namespace xilight::gi {
+
+struct ProbeGrid {
+    glm::vec3 origin{0.0f};   // the first probe (cell centre)
+    glm::vec3 spacing{1.0f};  // between neighbouring probes, per axis
+    glm::uvec3 counts{1u};    // probes per axis, each at least 2
+
+    std::uint32_t probe_count() const { return counts.x * counts.y * counts.z; }
+    // Probe index of grid coordinates (x fastest), and back.
+    std::uint32_t index(glm::uvec3 cell) const { return cell.x + counts.x * (cell.y + counts.y * cell.z); }
+    glm::uvec3 cell(std::uint32_t index) const;
+    glm::vec3 position(glm::uvec3 cell) const { return origin + glm::vec3(cell) * spacing; }
+    float min_spacing() const { return glm::min(spacing.x, glm::min(spacing.y, spacing.z)); }
+};
+
+// The largest probe count the renderer accepts (its atlases are 2D images).
+inline constexpr std::uint32_t max_probes = 32768;
+
+// Cells as close to cubes as the bounds allow: either `spacing` (scene units)
+// or, without it, about `budget` probes in all. Every axis gets at least 2
+// probes, so flat scenes still interpolate. Throws std::invalid_argument
+// when the result would exceed max_probes or the bounds are empty.
+ProbeGrid fit_probe_grid(glm::vec3 bounds_min, glm::vec3 bounds_max, std::uint32_t budget,
+                         std::optional<float> spacing = std::nullopt);
+
+}  // namespace xilight::gi
