@@ -2,7 +2,7 @@
 # C header (uint32_t array) that the renderer compiles in, so the binary needs
 # no shader files at run time.
 set(XILIGHT_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/include)
-set(_includes frame.glsl irradiance.glsl shadow_test.glsl)
+set(_includes frame.glsl irradiance.glsl shadow_test.glsl octahedral.glsl probe_layout.glsl probes.glsl gi_status.glsl gi_hits.glsl indirect_upsample.glsl)
 list(TRANSFORM _includes PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 
 # xilight_shader(SOURCE symbol [DEFINES ...]): shaders/SOURCE -> include/spirv/symbol.h
@@ -24,9 +24,23 @@ endfunction()
 xilight_shader(shadow.vert shadow_vert)
 xilight_shader(combine.comp combine_comp)
 xilight_shader(forward.vert forward_vert)
-xilight_shader(forward.frag forward_frag_phong DEFINES TECHNIQUE=0)
-xilight_shader(forward.frag forward_frag_hard DEFINES TECHNIQUE=1)
-xilight_shader(forward.frag forward_frag_seed DEFINES TECHNIQUE=2)
+xilight_shader(forward.frag forward_frag_phong DEFINES TECHNIQUE=0 PROBES=0)
+xilight_shader(forward.frag forward_frag_hard DEFINES TECHNIQUE=1 PROBES=0)
+xilight_shader(forward.frag forward_frag_seed DEFINES TECHNIQUE=2 PROBES=0)
+xilight_shader(forward.frag forward_frag_phong_probes DEFINES TECHNIQUE=0 PROBES=1)
+xilight_shader(forward.frag forward_frag_hard_probes DEFINES TECHNIQUE=1 PROBES=1)
+xilight_shader(forward.frag forward_frag_seed_probes DEFINES TECHNIQUE=2 PROBES=1)
+# Indirect light from probes (engine/render/gi_passes.cpp).
+xilight_shader(gi_check.comp gi_check_comp DEFINES EXTRAPOLATE=0)
+xilight_shader(gi_check.comp gi_check_extrapolated_comp DEFINES EXTRAPOLATE=1)
+xilight_shader(gi_direct.comp gi_direct_comp DEFINES SHADOWS=0)
+xilight_shader(gi_direct.comp gi_direct_shadowed_comp DEFINES SHADOWS=1)
+xilight_shader(gi_relight.comp gi_relight_comp)
+xilight_shader(gi_blend.comp gi_blend_comp DEFINES KEEP_CHANGE=0)
+xilight_shader(gi_blend.comp gi_blend_kept_comp DEFINES KEEP_CHANGE=1)
+xilight_shader(gi_extrapolate.comp gi_extrapolate_comp)
+xilight_shader(gi_surface.frag gi_surface_frag)
+xilight_shader(gi_gather.comp gi_gather_comp)
 # The viewer's own passes (engine/view): present onto the swapchain, the panel.
 xilight_shader(fullscreen.vert fullscreen_vert)
 xilight_shader(present.frag present_frag)

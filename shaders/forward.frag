@@ -6,11 +6,17 @@
 //   2 seed:  the thesis's model, eq. 3.15 and 3.16: for a point in shadow,
 //            xi = the fraction of N points on a hemisphere of radius r around
 //            it that the shadow map sees lit; xi scales ambient and diffuse.
+// PROBES 1: the ambient term is the indirect irradiance the probe grid
+// computed from the scene, gathered at a reduced resolution
+// (shaders/indirect_upsample.glsl); 0: the constant frame.ambient.
 #extension GL_GOOGLE_include_directive : require
 #include "frame.glsl"
 #include "irradiance.glsl"
 #if TECHNIQUE != 0
 #include "shadow_test.glsl"
+#endif
+#if PROBES
+#include "indirect_upsample.glsl"
 #endif
 
 layout(constant_id = 0) const bool has_specular = false;  // only scenes with glossy materials pay for it
@@ -54,7 +60,11 @@ void main() {
     vec3 n = normalize(world_normal);
     if (!gl_FrontFacing) n = -n;  // only double-sided materials reach here from behind
     vec3 albedo = material.base_color.rgb;
+#if PROBES
+    vec3 ambient = albedo / PI * indirect_irradiance(p, n, gl_FragCoord.xy);
+#else
     vec3 ambient = albedo / PI * frame.ambient.rgb;   // i_a, eq. 3.13
+#endif
     vec3 diffuse = albedo / PI * direct_irradiance(p, n);  // i_d, eq. 3.10
     vec3 specular = vec3(0.0);
     if (has_specular) {  // normalised Phong lobe about the light's direction, eq. 3.11

@@ -72,10 +72,32 @@ std::optional<glm::vec3> parse_point(const std::string& text) {
 void add_scene_options(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")->required();
     cmd.add_option("--technique", o.technique,
-                   "phong: constant ambient, no shadows; hard: plus a binary shadow-map test; "
+                   "How the direct light is shadowed. phong: not at all; hard: a binary shadow-map test; "
                    "seed: the thesis's hemisphere-sampled shadow factor scaling ambient and diffuse")
         ->check(CLI::IsMember({"phong", "hard", "seed"}))
         ->capture_default_str();
+    cmd.add_option("--indirect", o.indirect,
+                   "The light after the first bounce. probes: computed from the scene by a grid of irradiance "
+                   "probes, multi-bounce; constant: the thesis's constant ambient (--ambient); none: direct light only")
+        ->check(CLI::IsMember({"probes", "constant", "none"}))
+        ->capture_default_str();
+    cmd.add_option("--sky", o.sky,
+                   "Radiance, one value or R,G,B, of the sky that rays leaving the scene see (--indirect probes); "
+                   "default 0");
+    cmd.add_option("--probes", o.probes, "Probes in the grid, about (default 512), 8-32768")
+        ->check(whole_number_in(8, 32768, "from 8 to 32768"));
+    cmd.add_option("--probe-spacing", o.probe_spacing, "Distance between probes in scene units, instead of --probes")
+        ->check(number_in(1e-30, HUGE_VAL, "> 0"));
+    cmd.add_option("--probe-rays", o.settings.probes.rays, "Fixed ray directions per probe, 16-1024")
+        ->check(whole_number_in(16, 1024, "from 16 to 1024"))
+        ->capture_default_str();
+    cmd.add_option("--gi-tolerance", o.settings.probes.tolerance,
+                   "Converged when an update changes no probe texel by more than this fraction")
+        ->check(number_in(1e-6, 0.5, "from 1e-6 to 0.5"))
+        ->capture_default_str();
+    cmd.add_option("--gi-updates", o.gi_updates,
+                   "Most probe updates (bounces) a still frame runs; default: from the scene's reflectances")
+        ->check(whole_number_in(1, 256, "from 1 to 256"));
     cmd.add_option("--samples", o.settings.samples, "N, points on the hemisphere per shadowed pixel (seed), 1-4096")
         ->check(whole_number_in(1, 4096, "from 1 to 4096"))
         ->capture_default_str();
@@ -129,6 +151,15 @@ std::optional<std::string> parse_scene_options(RenderOptions& o) {
         o.settings.ambient = parse_ambient(o.ambient);
         if (!o.settings.ambient) return "--ambient: expected a number or R,G,B, got '" + o.ambient + "'";
     }
+    o.settings.indirect = *render::parse_indirect(o.indirect);
+    if (!o.sky.empty()) {
+        const auto sky = parse_ambient(o.sky);
+        if (!sky) return "--sky: expected a number or R,G,B, got '" + o.sky + "'";
+        o.settings.sky = *sky;
+    }
+    if (o.probes > 0) o.settings.probes.budget = o.probes;
+    if (o.probe_spacing > 0.0f) o.settings.probes.spacing = o.probe_spacing;
+    if (o.gi_updates > 0) o.settings.probes.max_updates = o.gi_updates;
     if (o.camera_position.empty() != o.camera_target.empty()) {
         return "--camera-position and --camera-target go together";
     }

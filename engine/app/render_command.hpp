@@ -17,7 +17,12 @@ struct RenderOptions {
     std::filesystem::path output;
     std::filesystem::path stats;  // empty: none
     std::filesystem::path dot;    // empty: none
-    std::string technique = "seed";
+    std::string technique = "hard";
+    std::string indirect = "probes";
+    std::string sky;        // "R,G,B" or one value; empty: black
+    unsigned probes = 0;    // budget; 0: default
+    float probe_spacing = -1.0f;  // < 0: from the budget
+    unsigned gi_updates = 0;      // 0: from the scene
     std::string size = "800x800";
     std::string ambient;  // empty: derived from the scene
     std::string camera_position, camera_target, camera_up;  // "x,y,z"; empty: the scene's camera

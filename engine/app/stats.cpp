@@ -18,7 +18,9 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
                      {"shadow_map", s.shadow_map},
                      {"width", s.size.x},
                      {"height", s.size.y},
-                     {"ambient", {renderer.ambient().x, renderer.ambient().y, renderer.ambient().z}}};
+                     {"indirect", render::indirect_name(s.indirect)},
+                     {"ambient", {renderer.ambient().x, renderer.ambient().y, renderer.ambient().z}},
+                     {"sky", {s.sky.x, s.sky.y, s.sky.z}}};
     j["device"] = {{"name", context.device_name()}, {"driver", context.driver_info()}};
     j["executions"] = frame.frame_ms.size();
     nlohmann::ordered_json passes = nlohmann::ordered_json::object();
@@ -33,6 +35,25 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
     j["frame_ms_median"] = frames.empty() ? 0.0 : frames[frames.size() / 2];
     j["frame_ms"] = frame.frame_ms;
     j["transient_bytes"] = renderer.frame_graph().device_memory_bytes();
+    if (frame.gi) {
+        const render::GiReport& gi = *frame.gi;
+        double gi_ms = 0.0;
+        for (const auto& p : frame.pass_ms)
+            if (p.pass.rfind("gi_", 0) == 0) gi_ms += p.milliseconds;
+        j["gi"] = {{"probes", gi.probes},
+                   {"probe_counts", {gi.counts.x, gi.counts.y, gi.counts.z}},
+                   {"probe_spacing", {gi.spacing.x, gi.spacing.y, gi.spacing.z}},
+                   {"active_probes", gi.active},
+                   {"relocated_probes", gi.relocated},
+                   {"rays_per_probe", gi.rays},
+                   {"updates", gi.updates},
+                   {"max_updates", gi.max_updates},
+                   {"converged", gi.converged},
+                   {"last_change", gi.last_change},
+                   {"tolerance", s.probes.tolerance},
+                   {"capture_ms", gi.capture_ms},
+                   {"gpu_ms", gi_ms}};
+    }
     j["notes"] = renderer.notes();
     return j.dump(2) + "\n";
 }

@@ -83,6 +83,7 @@ int run_view(ViewOptions& o) {
     }
     options.scene_file = r.scene;
     options.settings = r.settings;
+    options.settings.probes.progressive = true;  // one update per frame, converging over frames
     if (o.frames > 0) options.frames = o.frames;
     options.screenshot = o.screenshot;
     options.prefer_srgb = o.swapchain == "srgb";

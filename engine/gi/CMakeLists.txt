@@ -9,6 +9,7 @@ add_library(xilight_gi STATIC
   octahedral.cpp
   probe_capture.cpp
   probe_grid.cpp
+  probe_weights.cpp
 )
 add_library(xilight::gi ALIAS xilight_gi)
 target_include_directories(xilight_gi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -13,6 +13,11 @@ VkDescriptorSetLayout create_set_layout(VkDevice device, const std::vector<VkDes
     for (VkDescriptorType type : bindings) {
         list.push_back({static_cast<std::uint32_t>(list.size()), type, 1, stages, nullptr});
     }
+    return create_set_layout(device, list, name);
+}
+
+VkDescriptorSetLayout create_set_layout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& list,
+                                        const char* name) {
     const VkDescriptorSetLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
                                                .bindingCount = static_cast<std::uint32_t>(list.size()),
                                                .pBindings = list.data()};

@@ -1,6 +1,6 @@
 // Descriptor-set and pipeline layouts of the simple shape every pipeline
-// here uses: one set whose bindings are numbered 0, 1, 2... and at most one
-// push-constant range.
+// here uses: one set, from the bindings the render graph derived from a
+// pass's declared uses, and at most one push-constant range.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -10,6 +10,10 @@
 
 namespace xilight::gpu {
 
+VkDescriptorSetLayout create_set_layout(VkDevice device, const std::vector<VkDescriptorSetLayoutBinding>& bindings,
+                                        const char* name);
+
+// One set numbered 0..n-1, every binding visible to `stages` (the viewer's own passes).
 VkDescriptorSetLayout create_set_layout(VkDevice device, const std::vector<VkDescriptorType>& bindings,
                                         VkShaderStageFlags stages, const char* name);
 

@@ -2,14 +2,19 @@
 add_library(xilight_render STATIC
   frame_graph.cpp
   frame_uniforms.cpp
+  gi_gather.cpp
+  gi_passes.cpp
   light_view.cpp
   pipelines.cpp
+  probe_state.cpp
+  probe_volume.cpp
   renderer.cpp
   scene_buffers.cpp
   settings.cpp
+  shadow_passes.cpp
 )
 add_library(xilight::render ALIAS xilight_render)
 target_include_directories(xilight_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(xilight_render
-  PUBLIC xilight::gpu xilight::scene xilight::lighting glm::glm
+  PUBLIC xilight::gpu xilight::scene xilight::lighting xilight::gi glm::glm
   PRIVATE xilight_shaders)

@@ -1,5 +1,7 @@
 // The frame as a render graph: what each pass reads and writes, and what it
-// records. The graph decides order, memory and barriers.
+// records. The graph decides order, memory, barriers and descriptor sets.
+#include "render/bindings.hpp"
+#include "render/frame_uniforms.hpp"
 #include "render/renderer.hpp"
 
 namespace xilight::render {
@@ -12,68 +14,102 @@ using graph::Usage;
 
 graph::Graph Renderer::build_frame_graph() {
     graph::Graph g;
-    const VkExtent2D extent{settings_.size.x, settings_.size.y};
-    graph::ImageHandle radiance = g.create_image({"radiance", radiance_format, extent});
-    graph::ImageHandle depth = g.create_image({"camera_depth", depth_format, extent});
-    std::optional<graph::BufferHandle> readback;
-    if (!output_.consume) {
-        readback = g.import_buffer({.desc = {"readback", readback_->size()},
-                                    .buffer = readback_->handle(),
-                                    .final = graph::state_after(Usage::host_read)});
-    }
+    const FrameResources f = frame_resources(g);
     std::optional<graph::ImageHandle> shadow;
-    if (settings_.technique != Technique::phong) shadow = add_shadow_passes(g);
-    add_forward_pass(g, shadow, radiance, depth);
-    if (readback) {
-        add_readback_pass(g, radiance, *readback);
-    } else {
+    std::optional<IndirectLight> indirect;
+    if (settings_.technique != Technique::phong) shadow = add_shadow_passes(g, f);
+    if (probes_) indirect = add_gather_passes(g, f, add_gi_passes(g, f, shadow));
+    const graph::ImageHandle radiance = add_forward_pass(g, f, shadow, indirect);
+    if (output_.consume) {
         output_.consume(g, radiance);
+    } else {
+        add_readback_pass(g, f, radiance);
     }
     return g;
 }
 
-// The thesis's two depth-only maps and their combination (shaders/combine.comp).
-graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g) {
-    const VkExtent2D map{settings_.shadow_map, settings_.shadow_map};
-    front_faces_ = g.create_image({"shadow_front_faces", depth_format, map});
-    back_faces_ = g.create_image({"shadow_back_faces", depth_format, map});
-    combined_ = g.create_image({"shadow_combined", combined_shadow_format, map});
-    // The light's depth is reversed (light_view.hpp): 0 is the far plane, where nothing is.
-    const AttachmentOps clear_far = AttachmentOps::clear_depth(0.0f);
-    g.add_pass("shadow_back_faces_culled", PassKind::graphics,
-               [&](PassBuilder& b) { front_faces_ = b.depth_attachment(front_faces_, clear_far); },
-               [this](const PassContext& pass) { draw_shadow(pass, VK_CULL_MODE_BACK_BIT); });
-    g.add_pass("shadow_front_faces_culled", PassKind::graphics,
-               [&](PassBuilder& b) { back_faces_ = b.depth_attachment(back_faces_, clear_far); },
-               [this](const PassContext& pass) { draw_shadow(pass, VK_CULL_MODE_FRONT_BIT); });
-    g.add_pass("combine", PassKind::compute,
-               [&](PassBuilder& b) {
-                   b.read(front_faces_, Usage::sampled_compute);
-                   b.read(back_faces_, Usage::sampled_compute);
-                   combined_ = b.write(combined_, Usage::storage_write_compute);
-               },
-               [this](const PassContext& pass) {
-                   vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines_.combine.pipeline);
-                   vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, pipelines_.combine.layout, 0, 1,
-                                           &combine_set_, 0, nullptr);
-                   const std::uint32_t groups = (settings_.shadow_map + 7) / 8;
-                   vkCmdDispatch(pass.cmd, groups, groups, 1);
-               });
-    return combined_;
+Renderer::FrameResources Renderer::frame_resources(graph::Graph& g) {
+    FrameResources f;
+    // Written by the host for each frame (frames in flight have a copy each).
+    f.uniforms = uniforms_ = g.create_buffer({"frame_uniforms", sizeof(FrameUniforms), graph::HostAccess::write});
+    f.vertices = g.import_buffer({.desc = {"vertices", buffers_.vertices.size()}, .buffer = buffers_.vertices.handle()});
+    f.indices = g.import_buffer({.desc = {"indices", buffers_.indices.size()}, .buffer = buffers_.indices.handle()});
+    if (hemisphere_) {
+        f.hemisphere = g.import_buffer({.desc = {"hemisphere", hemisphere_->size()}, .buffer = hemisphere_->handle()});
+    }
+    if (readback_) {
+        f.readback = g.import_buffer({.desc = {"readback", readback_->size()},
+                                      .buffer = readback_->handle(),
+                                      .final = graph::state_after(Usage::host_read)});
+    }
+    if (probes_) {
+        f.gi_report = g.import_buffer({.desc = {"gi_report", gi_report_->size()},
+                                       .buffer = gi_report_->handle(),
+                                       .final = graph::state_after(Usage::host_read)});
+        f.probe_data = probes_->import_probes(g);
+        f.probe_hits = probes_->import_hits(g);
+        f.probe_directions = probes_->import_directions(g);
+        f.probe_hit_weights = probes_->import_hit_weights(g);
+        f.probe_depth = probes_->import_depth(g);
+    }
+    return f;
 }
 
-void Renderer::add_forward_pass(graph::Graph& g, std::optional<graph::ImageHandle> shadow,
-                                graph::ImageHandle& radiance, graph::ImageHandle& depth) {
+graph::ImageHandle Renderer::add_forward_pass(graph::Graph& g, const FrameResources& f,
+                                              std::optional<graph::ImageHandle> shadow,
+                                              const std::optional<IndirectLight>& indirect) {
+    const VkExtent2D extent{settings_.size.x, settings_.size.y};
+    graph::ImageHandle radiance = g.create_image({"radiance", radiance_format, extent});
+    graph::ImageHandle depth = g.create_image({"camera_depth", depth_format, extent});
     g.add_pass("forward", PassKind::graphics,
                [&](PassBuilder& b) {
-                   if (shadow) b.read(*shadow, Usage::sampled_fragment);
+                   b.read(f.uniforms, Usage::uniform_read, {.binding = binding::frame});
+                   b.read(f.vertices, Usage::vertex_input);
+                   b.read(f.indices, Usage::vertex_input);
+                   if (shadow) {
+                       b.read(*shadow, Usage::sampled_fragment, {.binding = binding::shadow, .sampler = samplers_.nearest});
+                   }
+                   if (f.hemisphere) b.read(*f.hemisphere, Usage::storage_read_fragment, {.binding = binding::hemisphere});
+                   if (indirect) {
+                       b.read(indirect->gathered, Usage::sampled_fragment,
+                              {.binding = binding::gathered_irradiance, .sampler = samplers_.nearest});
+                       b.read(indirect->plane, Usage::sampled_fragment,
+                              {.binding = binding::gathered_plane, .sampler = samplers_.nearest});
+                   }
                    radiance = b.color_attachment(radiance, AttachmentOps::clear_color(0, 0, 0, 1));
                    depth = b.depth_attachment(depth, AttachmentOps::clear_depth(1.0f));
                },
-               [this](const PassContext& pass) { draw_forward(pass); });
+               [this, f](const PassContext& pass) { draw_geometry(pass, f, pipelines_->forward); });
+    return radiance;
 }
 
-void Renderer::add_readback_pass(graph::Graph& g, graph::ImageHandle radiance, graph::BufferHandle& readback) {
+// The scene as the camera sees it, with `pipeline` (forward.vert's inputs and
+// the forward pass's push constants).
+void Renderer::draw_geometry(const PassContext& pass, const FrameResources& f, const PassPipeline& p) const {
+    const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
+    const VkRect2D scissor{{0, 0}, pass.render_extent};
+    vkCmdSetViewport(pass.cmd, 0, 1, &viewport);
+    vkCmdSetScissor(pass.cmd, 0, 1, &scissor);
+    vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
+    const VkDescriptorSet set = pass.descriptor_set();
+    vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 1, &set, 0, nullptr);
+    const VkDeviceSize offset = 0;
+    const VkBuffer vertices = pass.buffer(f.vertices);
+    vkCmdBindVertexBuffers(pass.cmd, 0, 1, &vertices, &offset);
+    vkCmdBindIndexBuffer(pass.cmd, pass.buffer(f.indices), 0, VK_INDEX_TYPE_UINT32);
+    for (const Draw& draw : buffers_.draws) {
+        vkCmdSetCullMode(pass.cmd, draw.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+        // Emitters often lie in a surface (the Cornell box's light in its
+        // ceiling): pull them forward so they win the depth test.
+        const bool emitter = draw.material.emission != glm::vec4(0.0f);
+        vkCmdSetDepthBias(pass.cmd, emitter ? -4.0f : 0.0f, 0.0f, emitter ? -4.0f : 0.0f);
+        vkCmdPushConstants(pass.cmd, p.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(MaterialConstants), &draw.material);
+        vkCmdDrawIndexed(pass.cmd, draw.index_count, 1, draw.first_index, 0, 0);
+    }
+}
+
+void Renderer::add_readback_pass(graph::Graph& g, const FrameResources& f, graph::ImageHandle radiance) {
+    graph::BufferHandle readback = *f.readback;
     g.add_pass("readback", PassKind::transfer,
                [&](PassBuilder& b) {
                    b.read(radiance, Usage::transfer_src);

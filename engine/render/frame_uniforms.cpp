@@ -1,5 +1,6 @@
 #include "render/frame_uniforms.hpp"
 
+#include "render/probe_volume.hpp"
 #include "scene/camera.hpp"
 
 #include <algorithm>
@@ -40,7 +41,7 @@ CameraPose pose_of(const scene::Camera& camera) {
 }
 
 FrameUniforms make_frame_uniforms(const scene::Scene& scene, const LightView& light_view, const RenderSettings& settings,
-                                  glm::vec3 ambient, float radius) {
+                                  glm::vec3 ambient, float radius, const ProbeVolume* probes) {
     const scene::Light& light = scene.lights.front();
     const float aspect = static_cast<float>(settings.size.x) / static_cast<float>(settings.size.y);
     const scene::Camera camera = camera_for(scene, settings.camera);
@@ -65,6 +66,18 @@ FrameUniforms make_frame_uniforms(const scene::Scene& scene, const LightView& li
         }
         u.counts.x = static_cast<int>(triangles);
         for (std::size_t i = 0; i < light.triangles.size(); ++i) u.emitter[i] = glm::vec4(light.triangles[i], 1.0f);
+    }
+    u.sky = glm::vec4(settings.sky, 0.0f);
+    if (probes) {
+        const gi::ProbeGrid& grid = probes->grid();
+        u.probe_origin = glm::vec4(grid.origin, probes->max_distance());
+        u.probe_spacing = glm::vec4(grid.spacing, probe_bias * grid.min_spacing());
+        u.probe_counts = glm::uvec4(grid.counts, probes->rays());
+        u.probe_atlas = glm::uvec4(probes->irradiance_layout().columns, probes->irradiance_layout().interior,
+                                   probes->depth_layout().interior, grid.probe_count());
+        u.probe_atlas_size = glm::vec4(probes->irradiance_layout().width(), probes->irradiance_layout().height(),
+                                       probes->depth_layout().width(), probes->depth_layout().height());
+        u.gi = glm::vec4(settings.probes.tolerance, static_cast<float>(probes->max_updates()), settings.size.x, settings.size.y);
     }
     return u;
 }

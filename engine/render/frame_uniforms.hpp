@@ -27,8 +27,18 @@ struct FrameUniforms {
     glm::vec4 seed;             // radius, samples, shadow-map size
     glm::ivec4 counts;          // emitter triangles
     glm::vec4 emitter[3 * max_emitter_triangles];
+    // Indirect light from probes (zero without them; frame.glsl says what each holds).
+    glm::vec4 sky;
+    glm::vec4 probe_origin;
+    glm::vec4 probe_spacing;
+    glm::uvec4 probe_counts;
+    glm::uvec4 probe_atlas;
+    glm::vec4 probe_atlas_size;
+    glm::vec4 gi;
 };
-static_assert(sizeof(FrameUniforms) == 3 * 64 + 8 * 16 + 16 + 3 * max_emitter_triangles * 16);
+static_assert(sizeof(FrameUniforms) == 3 * 64 + 8 * 16 + 16 + 3 * max_emitter_triangles * 16 + 7 * 16);
+
+class ProbeVolume;
 
 // The camera the frame is seen through: the scene's, or one at `pose`. A
 // pose keeps the scene camera's near plane and moves the far plane out as far
@@ -39,7 +49,8 @@ CameraPose pose_of(const scene::Camera& camera);
 
 // Everything a frame needs to know, in shader units. `ambient` and `radius`
 // are the resolved values (defaults already applied).
+// `probes` is null without probe-computed indirect light.
 FrameUniforms make_frame_uniforms(const scene::Scene& scene, const LightView& light_view, const RenderSettings& settings,
-                                  glm::vec3 ambient, float radius);
+                                  glm::vec3 ambient, float radius, const ProbeVolume* probes);
 
 }  // namespace xilight::render

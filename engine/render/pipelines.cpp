@@ -6,11 +6,25 @@
 #include "scene/scene.hpp"
 #include "spirv/combine_comp.h"
 #include "spirv/forward_frag_hard.h"
+#include "spirv/forward_frag_hard_probes.h"
 #include "spirv/forward_frag_phong.h"
+#include "spirv/forward_frag_phong_probes.h"
 #include "spirv/forward_frag_seed.h"
+#include "spirv/forward_frag_seed_probes.h"
 #include "spirv/forward_vert.h"
+#include "spirv/gi_blend_comp.h"
+#include "spirv/gi_blend_kept_comp.h"
+#include "spirv/gi_check_comp.h"
+#include "spirv/gi_check_extrapolated_comp.h"
+#include "spirv/gi_direct_comp.h"
+#include "spirv/gi_direct_shadowed_comp.h"
+#include "spirv/gi_extrapolate_comp.h"
+#include "spirv/gi_gather_comp.h"
+#include "spirv/gi_relight_comp.h"
+#include "spirv/gi_surface_frag.h"
 #include "spirv/shadow_vert.h"
 
+#include <string>
 #include <vector>
 
 namespace xilight::render {
@@ -27,11 +41,12 @@ struct GraphicsDesc {
     VkPipelineLayout layout;
     VkShaderModule vertex;
     VkShaderModule fragment;  // null: depth only
-    bool colour;
+    bool colour;              // colour attachments (radiance_format), as many as `colours`
     bool specular;
     VkCullModeFlags cull;  // ignored when cull_is_dynamic
     bool cull_is_dynamic;
     VkCompareOp depth_compare;  // GREATER for the shadow maps: the light's depth is reversed
+    std::uint32_t colours = 1;
 };
 
 VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
@@ -72,20 +87,21 @@ VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
     const VkPipelineDepthStencilStateCreateInfo depth{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
         .depthTestEnable = VK_TRUE, .depthWriteEnable = VK_TRUE, .depthCompareOp = d.depth_compare};
-    const VkPipelineColorBlendAttachmentState blend{.colorWriteMask = 0xF};
+    const std::uint32_t colours = d.colour ? d.colours : 0u;
+    const std::vector<VkPipelineColorBlendAttachmentState> blend(colours, {.colorWriteMask = 0xF});
     const VkPipelineColorBlendStateCreateInfo colour{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
-                                                     .attachmentCount = d.colour ? 1u : 0u,
-                                                     .pAttachments = &blend};
+                                                     .attachmentCount = colours,
+                                                     .pAttachments = blend.data()};
     std::vector<VkDynamicState> dynamic = {VK_DYNAMIC_STATE_VIEWPORT, VK_DYNAMIC_STATE_SCISSOR};
     if (d.cull_is_dynamic) dynamic.push_back(VK_DYNAMIC_STATE_CULL_MODE);
     if (d.colour) dynamic.push_back(VK_DYNAMIC_STATE_DEPTH_BIAS);
     const VkPipelineDynamicStateCreateInfo dynamic_state{.sType = VK_STRUCTURE_TYPE_PIPELINE_DYNAMIC_STATE_CREATE_INFO,
                                                          .dynamicStateCount = static_cast<std::uint32_t>(dynamic.size()),
                                                          .pDynamicStates = dynamic.data()};
-    const VkFormat colour_format = radiance_format;
+    const std::vector<VkFormat> colour_formats(colours, radiance_format);
     const VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
-                                                  .colorAttachmentCount = d.colour ? 1u : 0u,
-                                                  .pColorAttachmentFormats = &colour_format,
+                                                  .colorAttachmentCount = colours,
+                                                  .pColorAttachmentFormats = colour_formats.data(),
                                                   .depthAttachmentFormat = depth_format};
     const VkGraphicsPipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
                                             .pNext = &rendering,
@@ -105,60 +121,122 @@ VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
     return pipeline;
 }
 
+bool has_pass(const graph::Graph& g, const char* name) {
+    for (const graph::PassDecl& p : g.passes())
+        if (p.name == name) return true;
+    return false;
+}
+
+VkPipeline make_compute(VkDevice device, VkPipelineLayout layout, const std::vector<std::uint32_t>& code,
+                        const char* name) {
+    const gpu::ShaderModule module(device, code, name);
+    const VkComputePipelineCreateInfo info{
+        .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
+        .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_COMPUTE_BIT,
+                  .module = module.handle(), .pName = "main"},
+        .layout = layout};
+    VkPipeline pipeline = VK_NULL_HANDLE;
+    const std::string what = std::string("creating the ") + name + " pipeline";
+    check(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline), what.c_str());
+    return pipeline;
+}
+
 }  // namespace
 
 const ShaderCode& ShaderCode::built_in() {
     // The generated arrays live in the global namespace; the members share their names.
     static const ShaderCode code{words(::forward_vert),
-                                 {words(::forward_frag_phong), words(::forward_frag_hard), words(::forward_frag_seed)},
+                                 {{words(::forward_frag_phong), words(::forward_frag_phong_probes)},
+                                  {words(::forward_frag_hard), words(::forward_frag_hard_probes)},
+                                  {words(::forward_frag_seed), words(::forward_frag_seed_probes)}},
                                  words(::shadow_vert),
-                                 words(::combine_comp)};
+                                 words(::combine_comp),
+                                 {words(::gi_direct_comp), words(::gi_direct_shadowed_comp)},
+                                 {words(::gi_check_comp), words(::gi_check_extrapolated_comp)},
+                                 words(::gi_relight_comp),
+                                 {words(::gi_blend_comp), words(::gi_blend_kept_comp)},
+                                 words(::gi_extrapolate_comp),
+                                 words(::gi_surface_frag),
+                                 words(::gi_gather_comp)};
     return code;
 }
 
-Pipelines::Pipelines(const gpu::Context& context, Technique technique, bool has_specular, const ShaderCode& code)
-    : device_(context.device()) {
-    const VkShaderStageFlags graphics = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
-    const VkDescriptorType ubo = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER;
-    const VkDescriptorType sampled = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER;
+Samplers::Samplers(const gpu::Context& context) : device_(context.device()) {
+    auto make = [&](VkFilter filter, const char* what) {
+        const VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
+                                       .magFilter = filter, .minFilter = filter,
+                                       .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
+                                       .addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                       .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                       .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE};
+        VkSampler sampler = VK_NULL_HANDLE;
+        check(vkCreateSampler(device_, &info, nullptr, &sampler), what);
+        return sampler;
+    };
+    nearest = make(VK_FILTER_NEAREST, "creating the nearest sampler");
     try {
-        std::vector<VkDescriptorType> forward_bindings = {ubo};
-        if (technique != Technique::phong) forward_bindings.push_back(sampled);
-        if (technique == Technique::seed) forward_bindings.push_back(VK_DESCRIPTOR_TYPE_STORAGE_BUFFER);
-        forward.set_layout = gpu::create_set_layout(device_, forward_bindings, graphics, "forward");
-        forward.layout = gpu::create_pipeline_layout(device_, forward.set_layout, VK_SHADER_STAGE_FRAGMENT_BIT,
-                                                     sizeof(MaterialConstants), "forward");
+        linear = make(VK_FILTER_LINEAR, "creating the linear sampler");
+    } catch (...) {
+        vkDestroySampler(device_, nearest, nullptr);
+        throw;
+    }
+}
+
+Samplers::~Samplers() {
+    vkDestroySampler(device_, linear, nullptr);
+    vkDestroySampler(device_, nearest, nullptr);
+}
+
+Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, const RenderSettings& settings,
+                     bool has_specular, const ShaderCode& code)
+    : device_(context.device()) {
+    // A pass's set layout is the one the graph derives from its declared uses.
+    auto layouts = [&](PassPipeline& p, const char* pass, VkShaderStageFlags push_stages, std::uint32_t push_bytes) {
+        p.set_layout = gpu::create_set_layout(device_, frame.set_layout_bindings(pass), pass);
+        p.layout = gpu::create_pipeline_layout(device_, p.set_layout, push_stages, push_bytes, pass);
+    };
+    const int technique = static_cast<int>(settings.technique);
+    const bool probes = has_pass(frame, gi_relight_pass);
+    try {
+        layouts(forward, forward_pass, VK_SHADER_STAGE_FRAGMENT_BIT, sizeof(MaterialConstants));
         const gpu::ShaderModule vert(device_, code.forward_vert, "forward.vert");
-        const gpu::ShaderModule frag(device_, code.forward_frag[static_cast<int>(technique)], "forward.frag");
+        const gpu::ShaderModule frag(device_, code.forward_frag[technique][probes ? 1 : 0], "forward.frag");
         forward.pipeline = make_graphics(device_, {forward.layout, vert.handle(), frag.handle(), true, has_specular,
                                                    VK_CULL_MODE_NONE, true, VK_COMPARE_OP_LESS});
-        if (technique == Technique::phong) return;
-
-        shadow.set_layout = gpu::create_set_layout(device_, {ubo}, VK_SHADER_STAGE_VERTEX_BIT, "shadow");
-        shadow.layout = gpu::create_pipeline_layout(device_, shadow.set_layout, 0, 0, "shadow");
-        const gpu::ShaderModule shadow_vert_module(device_, code.shadow_vert, "shadow.vert");
-        shadow.pipeline = make_graphics(device_, {shadow.layout, shadow_vert_module.handle(), VK_NULL_HANDLE, false,
-                                                  false, VK_CULL_MODE_NONE, true, VK_COMPARE_OP_GREATER});
-
-        combine.set_layout = gpu::create_set_layout(device_, {ubo, sampled, sampled, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE},
-                                                    VK_SHADER_STAGE_COMPUTE_BIT, "combine");
-        combine.layout = gpu::create_pipeline_layout(device_, combine.set_layout, 0, 0, "combine");
-        const gpu::ShaderModule comp(device_, code.combine_comp, "combine.comp");
-        const VkComputePipelineCreateInfo info{
-            .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
-            .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_COMPUTE_BIT,
-                      .module = comp.handle(), .pName = "main"},
-            .layout = combine.layout};
-        check(vkCreateComputePipelines(device_, VK_NULL_HANDLE, 1, &info, nullptr, &combine.pipeline),
-              "creating the combine pipeline");
-
-        const VkSamplerCreateInfo sampler{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
-                                          .magFilter = VK_FILTER_NEAREST, .minFilter = VK_FILTER_NEAREST,
-                                          .mipmapMode = VK_SAMPLER_MIPMAP_MODE_NEAREST,
-                                          .addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                          .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                          .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE};
-        check(vkCreateSampler(device_, &sampler, nullptr, &nearest), "creating the shadow sampler");
+        if (has_pass(frame, shadow_pass)) {
+            layouts(shadow, shadow_pass, 0, 0);
+            const gpu::ShaderModule shadow_vert_module(device_, code.shadow_vert, "shadow.vert");
+            shadow.pipeline = make_graphics(device_, {shadow.layout, shadow_vert_module.handle(), VK_NULL_HANDLE, false,
+                                                      false, VK_CULL_MODE_NONE, true, VK_COMPARE_OP_GREATER});
+            layouts(combine, combine_pass, 0, 0);
+            combine.pipeline = make_compute(device_, combine.layout, code.combine_comp, "combine.comp");
+        }
+        if (probes) {
+            layouts(gi_direct, gi_direct_pass, 0, 0);
+            gi_direct.pipeline = make_compute(device_, gi_direct.layout,
+                                              code.gi_direct_comp[has_pass(frame, shadow_pass) ? 1 : 0], "gi_direct.comp");
+            layouts(gi_check, gi_check_pass, 0, 0);
+            // A still frame extrapolates the tail of its updates; the viewer converges over frames.
+            const bool extrapolate = has_pass(frame, gi_extrapolate_pass);
+            gi_check.pipeline = make_compute(device_, gi_check.layout, code.gi_check_comp[extrapolate ? 1 : 0],
+                                             "gi_check.comp");
+            layouts(gi_relight, gi_relight_pass, 0, 0);
+            gi_relight.pipeline = make_compute(device_, gi_relight.layout, code.gi_relight_comp, "gi_relight.comp");
+            layouts(gi_blend, gi_blend_pass, 0, 0);
+            gi_blend.pipeline = make_compute(device_, gi_blend.layout, code.gi_blend_comp[extrapolate ? 1 : 0],
+                                             "gi_blend.comp");
+            if (extrapolate) {
+                layouts(gi_extrapolate, gi_extrapolate_pass, 0, 0);
+                gi_extrapolate.pipeline = make_compute(device_, gi_extrapolate.layout, code.gi_extrapolate_comp,
+                                                       "gi_extrapolate.comp");
+            }
+            layouts(gi_surface, gi_surface_pass, VK_SHADER_STAGE_FRAGMENT_BIT, sizeof(MaterialConstants));
+            const gpu::ShaderModule surface(device_, code.gi_surface_frag, "gi_surface.frag");
+            gi_surface.pipeline = make_graphics(device_, {gi_surface.layout, vert.handle(), surface.handle(), true, false,
+                                                          VK_CULL_MODE_NONE, true, VK_COMPARE_OP_LESS, 2});
+            layouts(gi_gather, gi_gather_pass, 0, 0);
+            gi_gather.pipeline = make_compute(device_, gi_gather.layout, code.gi_gather_comp, "gi_gather.comp");
+        }
     } catch (...) {
         destroy();
         throw;
@@ -175,11 +253,10 @@ void Pipelines::release(PassPipeline& p) {
 Pipelines::~Pipelines() { destroy(); }
 
 void Pipelines::destroy() {
-    release(forward);
-    release(shadow);
-    release(combine);
-    if (nearest) vkDestroySampler(device_, nearest, nullptr);
-    nearest = VK_NULL_HANDLE;
+    for (PassPipeline* p : {&forward, &shadow, &combine, &gi_direct, &gi_check, &gi_relight, &gi_blend, &gi_extrapolate, &gi_surface,
+                            &gi_gather}) {
+        release(*p);
+    }
 }
 
 }  // namespace xilight::render

@@ -1,9 +1,12 @@
-// Descriptor layouts and pipelines of the frame's passes. Only what the
-// technique uses is created: phong has no shadow pipelines at all.
+// Pipelines of the frame's passes, their descriptor-set layouts derived from
+// the uses each pass declares in the frame graph. Only the passes the frame
+// has get a pipeline: phong has no shadow pipelines, a frame without probes
+// no GI pipelines.
 #pragma once
 
 #include "gpu/context.hpp"
 #include "render/settings.hpp"
+#include "xilight/graph/graph.hpp"
 
 #include <vulkan/vulkan.h>
 
@@ -26,25 +29,61 @@ struct PassPipeline {
 // build time; the viewer swaps in code it recompiled from edited sources.
 struct ShaderCode {
     std::vector<std::uint32_t> forward_vert;
-    std::vector<std::uint32_t> forward_frag[3];  // indexed by Technique: TECHNIQUE=0, 1, 2
+    std::vector<std::uint32_t> forward_frag[3][2];  // [Technique: TECHNIQUE=0, 1, 2][PROBES=0, 1]
     std::vector<std::uint32_t> shadow_vert;
     std::vector<std::uint32_t> combine_comp;
+    std::vector<std::uint32_t> gi_direct_comp[2];  // [SHADOWS=0, 1]
+    std::vector<std::uint32_t> gi_check_comp[2];  // [EXTRAPOLATE=0, 1]
+    std::vector<std::uint32_t> gi_relight_comp;
+    std::vector<std::uint32_t> gi_blend_comp[2];  // [KEEP_CHANGE=0, 1]
+    std::vector<std::uint32_t> gi_extrapolate_comp;
+    std::vector<std::uint32_t> gi_surface_frag;
+    std::vector<std::uint32_t> gi_gather_comp;
 
     static const ShaderCode& built_in();
     bool operator==(const ShaderCode&) const = default;
 };
 
+// The samplers the passes declare with their uses (so they exist before the graph).
+class Samplers {
+public:
+    explicit Samplers(const gpu::Context& context);
+    ~Samplers();
+    Samplers(const Samplers&) = delete;
+    Samplers& operator=(const Samplers&) = delete;
+    VkSampler nearest = VK_NULL_HANDLE;  // texelFetch of the shadow textures
+    VkSampler linear = VK_NULL_HANDLE;   // the probes' atlases, clamped (their tiles have borders)
+
+private:
+    VkDevice device_;
+};
+
+// The names of the passes whose declared uses give each pipeline its layout.
+inline constexpr const char* forward_pass = "forward";
+inline constexpr const char* shadow_pass = "shadow_back_faces_culled";  // and shadow_front_faces_culled
+inline constexpr const char* combine_pass = "combine";
+inline constexpr const char* gi_direct_pass = "gi_direct";
+inline constexpr const char* gi_check_pass = "gi_check_1";      // and every later update's
+inline constexpr const char* gi_relight_pass = "gi_relight_1";
+inline constexpr const char* gi_blend_pass = "gi_blend_1";
+inline constexpr const char* gi_extrapolate_pass = "gi_extrapolate";
+inline constexpr const char* gi_surface_pass = "gi_surface";
+inline constexpr const char* gi_gather_pass = "gi_gather";
+
 class Pipelines {
 public:
-    Pipelines(const gpu::Context& context, Technique technique, bool has_specular, const ShaderCode& code);
+    Pipelines(const gpu::Context& context, const graph::Graph& frame, const RenderSettings& settings,
+              bool has_specular, const ShaderCode& code);
     ~Pipelines();
     Pipelines(const Pipelines&) = delete;
     Pipelines& operator=(const Pipelines&) = delete;
 
-    PassPipeline forward;  // set 0: frame uniforms [, combined shadow [, hemisphere]]
-    PassPipeline shadow;   // set 0: frame uniforms; cull mode is dynamic
-    PassPipeline combine;  // set 0: frame uniforms, both depth maps, the combined texture
-    VkSampler nearest = VK_NULL_HANDLE;  // for texelFetch of the shadow textures
+    PassPipeline forward;  // push constants: MaterialConstants
+    PassPipeline shadow;   // cull mode is dynamic
+    PassPipeline combine;
+    PassPipeline gi_direct, gi_check, gi_relight, gi_blend, gi_extrapolate;
+    PassPipeline gi_surface;  // push constants: MaterialConstants (unused, as the forward pass draws)
+    PassPipeline gi_gather;
 
 private:
     void release(PassPipeline& p);

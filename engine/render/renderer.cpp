@@ -3,6 +3,7 @@
 #include "lighting/ambient.hpp"
 #include "lighting/hemisphere.hpp"
 #include "render/frame_uniforms.hpp"
+#include "render/gi_status.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -34,6 +35,14 @@ RenderSettings checked(RenderSettings s, const gpu::Context& context, std::vecto
                                     std::to_string(max_dim) + " on " + context.device_name());
     }
     if (s.shadow_map < 1) throw std::invalid_argument("--shadow-map must be at least 1");
+    if (!(glm::all(glm::greaterThanEqual(s.sky, glm::vec3(0.0f))) &&
+          glm::all(glm::lessThan(s.sky, glm::vec3(std::numeric_limits<float>::infinity()))))) {
+        throw std::invalid_argument("--sky must be finite and >= 0");
+    }
+    if (s.probes.rays < 16 || s.probes.rays > 1024) throw std::invalid_argument("--probe-rays must be between 16 and 1024");
+    if (!(s.probes.tolerance > 0.0f && s.probes.tolerance < 1.0f)) {
+        throw std::invalid_argument("--gi-tolerance must be between 0 and 1");
+    }
     if (s.shadow_map > max_dim) {
         notes.push_back("shadow map " + std::to_string(s.shadow_map) + " exceeds the device limit; using " +
                         std::to_string(max_dim));
@@ -73,6 +82,15 @@ scene::Scene with_light_at(const scene::Scene& scene, glm::vec3 position) {
     return moved;
 }
 
+// The primitives whose emission is the frame's direct light (lights[0], an area light).
+std::vector<bool> direct_light_primitives(const scene::Scene& scene) {
+    std::vector<bool> result(scene.primitives.size(), false);
+    const scene::Light& light = scene.lights.front();
+    if (light.type != scene::LightType::area) return result;
+    for (std::size_t p = 0; p < scene.primitives.size(); ++p) result[p] = is_emitter_of(scene.primitives[p], light, scene);
+    return result;
+}
+
 float default_radius(const scene::Scene& scene) {
     const glm::vec3 e = scene.bounds.extent();
     return 0.05f * std::max({e.x, e.y, e.z});
@@ -89,11 +107,12 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
       scene_(moved_light_scene_ ? *moved_light_scene_ : scene),
       output_(std::move(output)),
       radius_(settings_.radius.value_or(default_radius(scene_))),
-      ambient_(settings_.ambient.value_or(lighting::default_ambient_irradiance(scene_))),
+      ambient_(settings_.indirect == Indirect::constant
+                   ? settings_.ambient.value_or(lighting::default_ambient_irradiance(scene_))
+                   : glm::vec3(0.0f)),
       light_view_(fit_light_view(scene_, scene_.lights.front(), settings_.shadow_map)),
       buffers_(context, scene_),
-      pipelines_(context, settings_.technique, buffers_.has_specular, shaders),
-      uniforms_(context, sizeof(FrameUniforms), VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "frame uniforms") {
+      samplers_(context) {
     if (scene_.lights.size() > 1) {
         notes_.push_back("the scene has " + std::to_string(scene_.lights.size()) + " lights; only the first ('" +
                          scene_.lights.front().name + "') is rendered");
@@ -106,7 +125,10 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
                          " vertices lie behind it or more than 80 degrees off its shadow map's axis, where its "
                          "light casts no shadow (one map per light; docs/method.md)");
     }
-    upload_uniforms();
+    if (settings_.ambient && settings_.indirect != Indirect::constant) {
+        notes_.push_back("--ambient is the constant indirect light; with --indirect " +
+                         std::string(indirect_name(settings_.indirect)) + " it is not used");
+    }
     if (settings_.technique == Technique::seed) {
         std::vector<glm::vec4> directions;
         for (const glm::vec3& d : lighting::hemisphere_points(settings_.samples)) directions.emplace_back(d, 0.0f);
@@ -114,137 +136,73 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
                             "hemisphere samples");
         hemisphere_->upload(std::span<const glm::vec4>(directions));
     }
-    compile_frame();
+    if (settings_.indirect == Indirect::probes) {
+        probes_ = std::make_unique<ProbeVolume>(context, scene_, settings_.probes, direct_light_primitives(scene_));
+        if (settings_.probes.progressive) {
+            const gi::AtlasLayout& atlas = probes_->irradiance_layout();
+            probe_state_ = std::make_unique<ProbeState>(context, VkExtent2D{atlas.width(), atlas.height()},
+                                                        probe_irradiance_format, sizeof(GiStatus));
+        }
+        gi_report_.emplace(context, sizeof(GiStatus), VK_BUFFER_USAGE_TRANSFER_DST_BIT, "probe status report");
+        std::memset(gi_report_->mapped(), 0, sizeof(GiStatus));
+    }
+    compile_frame(shaders);
 }
 
-Renderer::~Renderer() {
-    if (pool_) vkDestroyDescriptorPool(context_.device(), pool_, nullptr);
+Renderer::~Renderer() = default;
+
+void Renderer::write_uniforms() {
+    const FrameUniforms uniforms = make_frame_uniforms(scene_, light_view_, settings_, ambient_, radius_, probes_.get());
+    std::memcpy(graph_->host_memory(uniforms_), &uniforms, sizeof uniforms);
 }
 
-void Renderer::upload_uniforms() {
-    const FrameUniforms uniforms = make_frame_uniforms(scene_, light_view_, settings_, ambient_, radius_);
-    uniforms_.upload(std::span<const FrameUniforms>(&uniforms, 1));
-}
-
-void Renderer::compile_frame() {
-    graph_.reset();  // its transients are freed before the new graph allocates its own
+void Renderer::compile_frame(const ShaderCode& shaders) {
+    graph_.reset();  // its resources are freed before the new graph allocates its own
     if (!output_.consume) {
         readback_.emplace(context_, VkDeviceSize{settings_.size.x} * settings_.size.y * 4 * sizeof(float),
                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, "readback");
     }
-    graph_ = std::make_unique<graph::ExecutableGraph>(context_.graph_device(), build_frame_graph());
-    create_descriptors();
+    graph::Graph g = build_frame_graph();
+    // The pipelines' layouts come from the passes' declared uses, which a new size does not change.
+    if (!pipelines_) pipelines_ = std::make_unique<Pipelines>(context_, g, settings_, buffers_.has_specular, shaders);
+    graph_ = std::make_unique<graph::ExecutableGraph>(context_.graph_device(), std::move(g),
+                                                      graph::ExecutableOptions{.frames_in_flight = output_.frames_in_flight});
+    write_uniforms();  // for a frame recorded once and submitted as often as wanted
 }
 
-void Renderer::set_camera(const std::optional<CameraPose>& camera) {
-    settings_.camera = camera;
-    upload_uniforms();
+void Renderer::record(VkCommandBuffer cmd) {
+    graph_->record(cmd);
+    write_uniforms();  // into the copy the frame just recorded reads
 }
+
+void Renderer::set_camera(const std::optional<CameraPose>& camera) { settings_.camera = camera; }
 
 void Renderer::resize(glm::uvec2 size) {
     RenderSettings resized = settings_;
     resized.size = size;
     std::vector<std::string> ignored;
     settings_ = checked(resized, context_, ignored);
-    upload_uniforms();  // the projection's aspect ratio
-    compile_frame();
+    compile_frame(ShaderCode::built_in());  // the pipelines are kept: only their shaders' code was needed
 }
 
-void Renderer::create_descriptors() {
-    const VkDevice device = context_.device();
-    const VkDescriptorPoolSize sizes[] = {{VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 3},
-                                          {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 3},
-                                          {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1},
-                                          {VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, 1}};
-    const VkDescriptorPoolCreateInfo pool{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                          .maxSets = 3, .poolSizeCount = 4, .pPoolSizes = sizes};
-    if (pool_) {
-        check(vkResetDescriptorPool(device, pool_, 0), "resetting the descriptor pool");
-    } else {
-        check(vkCreateDescriptorPool(device, &pool, nullptr, &pool_), "creating the descriptor pool");
-    }
-    auto allocate = [&](VkDescriptorSetLayout layout) {
-        const VkDescriptorSetAllocateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-                                               .descriptorPool = pool_, .descriptorSetCount = 1,
-                                               .pSetLayouts = &layout};
-        VkDescriptorSet set = VK_NULL_HANDLE;
-        check(vkAllocateDescriptorSets(device, &info, &set), "allocating a descriptor set");
-        return set;
-    };
-    const VkDescriptorBufferInfo ubo{uniforms_.handle(), 0, VK_WHOLE_SIZE};
-    std::vector<VkWriteDescriptorSet> writes;
-    auto write = [&](VkDescriptorSet set, std::uint32_t binding, VkDescriptorType type,
-                     const VkDescriptorImageInfo* image, const VkDescriptorBufferInfo* buffer) {
-        writes.push_back({.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = set, .dstBinding = binding,
-                          .descriptorCount = 1, .descriptorType = type, .pImageInfo = image, .pBufferInfo = buffer});
-    };
-    forward_set_ = allocate(pipelines_.forward.set_layout);
-    write(forward_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &ubo);
-    VkDescriptorImageInfo combined{}, front{}, back{}, storage{};
-    VkDescriptorBufferInfo samples{};
-    if (settings_.technique != Technique::phong) {
-        const VkImageLayout read_only = VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL;  // the graph's layout for reads
-        combined = {pipelines_.nearest, graph_->view(combined_), read_only};
-        front = {pipelines_.nearest, graph_->view(front_faces_), read_only};
-        back = {pipelines_.nearest, graph_->view(back_faces_), read_only};
-        storage = {VK_NULL_HANDLE, graph_->view(combined_), VK_IMAGE_LAYOUT_GENERAL};
-        write(forward_set_, 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &combined, nullptr);
-        shadow_set_ = allocate(pipelines_.shadow.set_layout);
-        write(shadow_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &ubo);
-        combine_set_ = allocate(pipelines_.combine.set_layout);
-        write(combine_set_, 0, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, nullptr, &ubo);
-        write(combine_set_, 1, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &front, nullptr);
-        write(combine_set_, 2, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, &back, nullptr);
-        write(combine_set_, 3, VK_DESCRIPTOR_TYPE_STORAGE_IMAGE, &storage, nullptr);
-    }
-    if (hemisphere_) {
-        samples = {hemisphere_->handle(), 0, VK_WHOLE_SIZE};
-        write(forward_set_, 2, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, nullptr, &samples);
-    }
-    vkUpdateDescriptorSets(device, static_cast<std::uint32_t>(writes.size()), writes.data(), 0, nullptr);
-}
-
-void Renderer::draw_shadow(const graph::PassContext& pass, VkCullModeFlags cull) const {
-    const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
-    const VkRect2D scissor{{0, 0}, pass.render_extent};
-    vkCmdSetViewport(pass.cmd, 0, 1, &viewport);
-    vkCmdSetScissor(pass.cmd, 0, 1, &scissor);
-    vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow.pipeline);
-    vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.shadow.layout, 0, 1, &shadow_set_, 0,
-                            nullptr);
-    const VkDeviceSize offset = 0;
-    const VkBuffer vertices = buffers_.vertices.handle();
-    vkCmdBindVertexBuffers(pass.cmd, 0, 1, &vertices, &offset);
-    vkCmdBindIndexBuffer(pass.cmd, buffers_.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-    for (const Draw& draw : buffers_.draws) {
-        // A double-sided surface has both orientations, so both maps see it.
-        vkCmdSetCullMode(pass.cmd, draw.double_sided ? VkCullModeFlags{VK_CULL_MODE_NONE} : cull);
-        vkCmdDrawIndexed(pass.cmd, draw.index_count, 1, draw.first_index, 0, 0);
-    }
-}
-
-void Renderer::draw_forward(const graph::PassContext& pass) const {
-    const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
-    const VkRect2D scissor{{0, 0}, pass.render_extent};
-    vkCmdSetViewport(pass.cmd, 0, 1, &viewport);
-    vkCmdSetScissor(pass.cmd, 0, 1, &scissor);
-    vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.forward.pipeline);
-    vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_.forward.layout, 0, 1, &forward_set_,
-                            0, nullptr);
-    const VkDeviceSize offset = 0;
-    const VkBuffer vertices = buffers_.vertices.handle();
-    vkCmdBindVertexBuffers(pass.cmd, 0, 1, &vertices, &offset);
-    vkCmdBindIndexBuffer(pass.cmd, buffers_.indices.handle(), 0, VK_INDEX_TYPE_UINT32);
-    for (const Draw& draw : buffers_.draws) {
-        vkCmdSetCullMode(pass.cmd, draw.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
-        // Emitters often lie in a surface (the Cornell box's light in its
-        // ceiling): pull them forward so they win the depth test.
-        const bool emitter = draw.material.emission != glm::vec4(0.0f);
-        vkCmdSetDepthBias(pass.cmd, emitter ? -4.0f : 0.0f, 0.0f, emitter ? -4.0f : 0.0f);
-        vkCmdPushConstants(pass.cmd, pipelines_.forward.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0,
-                           sizeof(MaterialConstants), &draw.material);
-        vkCmdDrawIndexed(pass.cmd, draw.index_count, 1, draw.first_index, 0, 0);
-    }
+std::optional<GiReport> Renderer::gi_report() const {
+    if (!probes_) return std::nullopt;
+    GiStatus status;
+    std::memcpy(&status, gi_report_->mapped(), sizeof status);
+    const gi::ProbeGrid& grid = probes_->grid();
+    float change = 0.0f;
+    std::memcpy(&change, &status.max_change, sizeof change);
+    return GiReport{.probes = grid.probe_count(),
+                    .active = probes_->active(),
+                    .relocated = probes_->relocated(),
+                    .rays = probes_->rays(),
+                    .counts = grid.counts,
+                    .spacing = grid.spacing,
+                    .updates = status.updates,
+                    .max_updates = settings_.probes.progressive ? 0u : probes_->max_updates(),
+                    .converged = status.converged != 0,
+                    .last_change = change,
+                    .capture_ms = probes_->capture_ms()};
 }
 
 FrameResult Renderer::render(std::uint32_t executions) {
@@ -252,7 +210,7 @@ FrameResult Renderer::render(std::uint32_t executions) {
     std::vector<std::vector<double>> per_pass;
     std::vector<std::string> names;
     FrameResult result;
-    context_.submit_and_wait([&](VkCommandBuffer cmd) { graph_->record(cmd); }, std::max(executions, std::uint32_t{1}), [&] {
+    context_.submit_and_wait([&](VkCommandBuffer cmd) { record(cmd); }, std::max(executions, std::uint32_t{1}), [&] {
         const auto timings = graph_->timings();
         per_pass.resize(timings.size());
         names.resize(timings.size());
@@ -272,6 +230,7 @@ FrameResult Renderer::render(std::uint32_t executions) {
     result.size = settings_.size;
     result.rgba.resize(std::size_t{settings_.size.x} * settings_.size.y * 4);
     std::memcpy(result.rgba.data(), readback_->mapped(), result.rgba.size() * sizeof(float));
+    result.gi = gi_report();
     return result;
 }
 

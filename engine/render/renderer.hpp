@@ -1,11 +1,15 @@
 // Renders a scene with one technique through the render graph: shadow
-// passes, combine, forward lighting, then a readback or the caller's passes.
+// passes, combine, the probes' updates, forward lighting, then a readback or
+// the caller's passes. Every buffer and image the frame touches is a resource
+// of the graph (imports for what lives longer than a frame).
 #pragma once
 
 #include "gpu/buffer.hpp"
 #include "gpu/context.hpp"
 #include "render/light_view.hpp"
 #include "render/pipelines.hpp"
+#include "render/probe_state.hpp"
+#include "render/probe_volume.hpp"
 #include "render/scene_buffers.hpp"
 #include "render/settings.hpp"
 #include "scene/scene.hpp"
@@ -19,11 +23,27 @@
 
 namespace xilight::render {
 
+// What the indirect light's probes did in the last frame.
+struct GiReport {
+    std::uint32_t probes = 0;     // in the grid
+    std::uint32_t active = 0;     // switched on (near a surface, not inside geometry)
+    std::uint32_t relocated = 0;  // moved off geometry
+    std::uint32_t rays = 0;       // per probe
+    glm::uvec3 counts{0};         // per axis
+    glm::vec3 spacing{0.0f};
+    std::uint32_t updates = 0;      // run so far (the still frame's, or the viewer's since the start)
+    std::uint32_t max_updates = 0;  // a still frame's limit
+    bool converged = false;
+    float last_change = 0.0f;  // relative change of the last update
+    double capture_ms = 0.0;   // CPU, once
+};
+
 struct FrameResult {
     glm::uvec2 size{0, 0};
     std::vector<float> rgba;                  // linear radiance, rows top to bottom
     std::vector<graph::PassTiming> pass_ms;   // median GPU time of each pass over the executions
     std::vector<double> frame_ms;             // GPU time of each execution, all passes
+    std::optional<GiReport> gi;               // with probes
 };
 
 // Where the frame's radiance goes after the forward pass. Without `consume`,
@@ -34,6 +54,7 @@ struct FrameResult {
 // the graph is built, and its passes' callbacks must outlive the Renderer's graph.
 struct FrameOutput {
     std::function<void(graph::Graph&, graph::ImageHandle radiance)> consume;
+    std::uint32_t frames_in_flight = 1;
 };
 
 class Renderer {
@@ -46,36 +67,54 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    // Executes the compiled frame `executions` times (recorded once). Readback output only.
+    // Executes the frame `executions` times (recorded once: a still frame
+    // converges its probes within itself). Readback output only.
     FrameResult render(std::uint32_t executions = 1);
 
-    // Moves the camera by rewriting the frame's uniforms. No execution of the
-    // frame may be pending on the GPU.
+    // Records the next frame into `cmd` and fills its uniforms (the camera
+    // as set_camera() left it), for a caller that submits it itself.
+    void record(VkCommandBuffer cmd);
+    // Where the camera is for the frames recorded from now on.
     void set_camera(const std::optional<CameraPose>& camera);
     // A new image size: rebuilds and recompiles the graph (new transients).
     // No execution of the frame may be pending on the GPU.
     void resize(glm::uvec2 size);
-    // The recorded frame, for a caller that records and submits it itself
-    // (rebinding imported images, reading timings).
     graph::ExecutableGraph& frame_graph() { return *graph_; }
+    const graph::ExecutableGraph& frame_graph() const { return *graph_; }
+    // The probes' progress as the last finished frame reported it (with probes).
+    std::optional<GiReport> gi_report() const;
 
     const RenderSettings& settings() const { return settings_; }
     float radius() const { return radius_; }
     glm::vec3 ambient() const { return ambient_; }
     const std::vector<std::string>& notes() const { return notes_; }  // what was adjusted, one line each
-    const graph::ExecutableGraph& frame_graph() const { return *graph_; }
 
 private:
+    // The resources every pass may use, imported or made once per graph.
+    struct FrameResources {
+        graph::BufferHandle uniforms, vertices, indices;
+        std::optional<graph::BufferHandle> hemisphere, readback, gi_report;
+        // With probes: what the capture found, read-only.
+        std::optional<graph::BufferHandle> probe_data, probe_hits, probe_directions, probe_hit_weights;
+        std::optional<graph::ImageHandle> probe_depth;
+    };
+    // What the forward pass reads of the indirect light: the probes'
+    // irradiance gathered at reduced resolution, with each sample's plane.
+    struct IndirectLight {
+        graph::ImageHandle gathered, plane;
+    };
     graph::Graph build_frame_graph();
-    graph::ImageHandle add_shadow_passes(graph::Graph& g);
-    void add_forward_pass(graph::Graph& g, std::optional<graph::ImageHandle> shadow, graph::ImageHandle& radiance,
-                          graph::ImageHandle& depth);
-    void add_readback_pass(graph::Graph& g, graph::ImageHandle radiance, graph::BufferHandle& readback);
-    void draw_shadow(const graph::PassContext& pass, VkCullModeFlags cull) const;
-    void draw_forward(const graph::PassContext& pass) const;
-    void create_descriptors();
-    void compile_frame();
-    void upload_uniforms();
+    FrameResources frame_resources(graph::Graph& g);
+    graph::ImageHandle add_shadow_passes(graph::Graph& g, const FrameResources& f);
+    graph::ImageHandle add_gi_passes(graph::Graph& g, const FrameResources& f, std::optional<graph::ImageHandle> shadow);
+    IndirectLight add_gather_passes(graph::Graph& g, const FrameResources& f, graph::ImageHandle probe_irradiance);
+    graph::ImageHandle add_forward_pass(graph::Graph& g, const FrameResources& f, std::optional<graph::ImageHandle> shadow,
+                                        const std::optional<IndirectLight>& indirect);
+    void draw_geometry(const graph::PassContext& pass, const FrameResources& f, const PassPipeline& pipeline) const;
+    void add_readback_pass(graph::Graph& g, const FrameResources& f, graph::ImageHandle radiance);
+    void draw_shadow(const graph::PassContext& pass, const FrameResources& f, VkCullModeFlags cull) const;
+    void compile_frame(const ShaderCode& shaders);
+    void write_uniforms();
 
     const gpu::Context& context_;
     std::vector<std::string> notes_;  // before settings_: checking the settings adds to it
@@ -87,16 +126,14 @@ private:
     glm::vec3 ambient_{0.0f};
     LightView light_view_;
     SceneBuffers buffers_;
-    Pipelines pipelines_;
-    gpu::Buffer uniforms_;
+    Samplers samplers_;
     std::optional<gpu::Buffer> hemisphere_;
+    std::unique_ptr<ProbeVolume> probes_;  // Indirect::probes only
+    std::unique_ptr<ProbeState> probe_state_;  // progressive probes: kept across graph rebuilds
     std::optional<gpu::Buffer> readback_;  // readback output only
-    VkDescriptorPool pool_ = VK_NULL_HANDLE;
-    VkDescriptorSet forward_set_ = VK_NULL_HANDLE;
-    VkDescriptorSet shadow_set_ = VK_NULL_HANDLE;
-    VkDescriptorSet combine_set_ = VK_NULL_HANDLE;
-    // Handles the descriptors need once the graph has made the images.
-    graph::ImageHandle front_faces_, back_faces_, combined_;
+    std::optional<gpu::Buffer> gi_report_;  // with probes: the status the last frame left
+    std::unique_ptr<Pipelines> pipelines_;
+    graph::BufferHandle uniforms_;
     std::unique_ptr<graph::ExecutableGraph> graph_;
 };
 

@@ -17,4 +17,19 @@ std::optional<Technique> parse_technique(std::string_view name) {
     return std::nullopt;
 }
 
+std::string_view indirect_name(Indirect indirect) {
+    switch (indirect) {
+    case Indirect::probes: return "probes";
+    case Indirect::constant: return "constant";
+    case Indirect::none: return "none";
+    }
+    return "?";
+}
+
+std::optional<Indirect> parse_indirect(std::string_view name) {
+    for (Indirect i : {Indirect::probes, Indirect::constant, Indirect::none})
+        if (indirect_name(i) == name) return i;
+    return std::nullopt;
+}
+
 }  // namespace xilight::render

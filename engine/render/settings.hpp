@@ -19,6 +19,30 @@ enum class Technique {
 std::string_view technique_name(Technique technique);
 std::optional<Technique> parse_technique(std::string_view name);
 
+// Where the light that reaches a point after bouncing comes from.
+enum class Indirect {
+    probes,    // computed from the scene: a grid of irradiance probes, relit every update (docs/method.md)
+    constant,  // the thesis's constant ambient irradiance
+    none,      // direct light only
+};
+
+std::string_view indirect_name(Indirect indirect);
+std::optional<Indirect> parse_indirect(std::string_view name);
+
+// The probe grid and its updates (Indirect::probes).
+struct ProbeSettings {
+    std::optional<std::uint32_t> budget;  // probes in all; default: 512
+    std::optional<float> spacing;         // scene units between probes, instead of a budget
+    std::uint32_t rays = 256;             // fixed directions per probe, 16-1024
+    float tolerance = 0.02f;              // converged when the estimated error left in any probe texel is below this, relatively
+    // Updates (one bounce each) a still frame may run before it stops;
+    // default: from the scene's reflectances, enough for the tolerance.
+    std::optional<std::uint32_t> max_updates;
+    // The viewer's mode: one update per frame, the probes kept from frame to
+    // frame, so that the light converges over frames.
+    bool progressive = false;
+};
+
 // Where the camera is and what it looks at, instead of the scene's camera.
 struct CameraPose {
     glm::vec3 position{0.0f};
@@ -28,12 +52,15 @@ struct CameraPose {
 };
 
 struct RenderSettings {
-    Technique technique = Technique::seed;
+    Technique technique = Technique::hard;
     std::uint32_t samples = 36;          // N, points on the hemisphere
     std::optional<float> radius;         // r in scene units; default: 5% of the scene's largest extent
     std::uint32_t shadow_map = 2048;     // texels per side of each shadow map
     glm::uvec2 size{800, 800};           // image width and height
     std::optional<glm::vec3> ambient;    // constant ambient irradiance; default: from the scene
+    Indirect indirect = Indirect::probes;
+    glm::vec3 sky{0.0f};                 // radiance rays that leave the scene see (the indirect light's sky)
+    ProbeSettings probes;
     std::optional<CameraPose> camera;    // default: the scene's camera
     // Moves the shadow-casting light (lights[0]) here; an area light's emitter
     // moves with it, its centroid landing on this point. Default: where the scene puts it.

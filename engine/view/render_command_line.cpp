@@ -41,6 +41,16 @@ std::string render_command_line(const std::filesystem::path& scene, const std::f
     line += " --shadow-map=" + std::to_string(s.shadow_map);
     line += " --size=" + std::to_string(s.size.x) + "x" + std::to_string(s.size.y);
     if (s.ambient) line += " --ambient=" + triple(*s.ambient);
+    line += " --indirect=" + std::string(render::indirect_name(s.indirect));
+    if (s.indirect == render::Indirect::probes) {
+        const render::ProbeSettings defaults;
+        if (s.sky != glm::vec3(0.0f)) line += " --sky=" + triple(s.sky);
+        if (s.probes.budget) line += " --probes=" + std::to_string(*s.probes.budget);
+        if (s.probes.spacing) line += " --probe-spacing=" + exact(*s.probes.spacing);
+        if (s.probes.rays != defaults.rays) line += " --probe-rays=" + std::to_string(s.probes.rays);
+        if (s.probes.tolerance != defaults.tolerance) line += " --gi-tolerance=" + exact(s.probes.tolerance);
+        if (s.probes.max_updates) line += " --gi-updates=" + std::to_string(*s.probes.max_updates);
+    }
     if (s.camera) {
         line += " --camera-position=" + triple(s.camera->position) + " --camera-target=" + triple(s.camera->target) +
                 " --camera-up=" + triple(s.camera->up) + " --fov=" + exact(s.camera->yfov_degrees);

@@ -10,7 +10,9 @@ Screenshot save_screenshot(const gpu::Context& context, const scene::Scene& scen
                            const std::filesystem::path& scene_file, const render::RenderSettings& settings,
                            const render::ShaderCode& shaders, const std::filesystem::path& file) {
     image::format_for(file);  // a bad extension fails before any work
-    render::Renderer renderer(context, scene, settings, {}, shaders);
+    render::RenderSettings still = settings;
+    still.probes.progressive = false;  // a still frame, converged as xilight render converges it
+    render::Renderer renderer(context, scene, still, {}, shaders);
     const render::FrameResult frame = renderer.render();
     Screenshot shot{file, std::filesystem::path(file).replace_extension(".sh")};
     image::OutputFiles outputs;

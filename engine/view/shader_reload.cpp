@@ -39,10 +39,26 @@ ShaderReload ShaderReloader::compile_all() const {
         if (!errors.empty() && errors.back() != '\n') errors += '\n';
     };
     build("forward.vert", {}, code.forward_vert);
-    for (int technique = 0; technique < 3; ++technique)
-        build("forward.frag", {"TECHNIQUE=" + std::to_string(technique)}, code.forward_frag[technique]);
+    // The variants shaders/CMakeLists.txt compiles at build time.
+    for (int technique = 0; technique < 3; ++technique) {
+        for (int probes = 0; probes < 2; ++probes) {
+            build("forward.frag", {"TECHNIQUE=" + std::to_string(technique), "PROBES=" + std::to_string(probes)},
+                  code.forward_frag[technique][probes]);
+        }
+    }
     build("shadow.vert", {}, code.shadow_vert);
     build("combine.comp", {}, code.combine_comp);
+    for (int shadows = 0; shadows < 2; ++shadows) {
+        build("gi_direct.comp", {"SHADOWS=" + std::to_string(shadows)}, code.gi_direct_comp[shadows]);
+    }
+    for (int still = 0; still < 2; ++still) {
+        build("gi_check.comp", {"EXTRAPOLATE=" + std::to_string(still)}, code.gi_check_comp[still]);
+        build("gi_blend.comp", {"KEEP_CHANGE=" + std::to_string(still)}, code.gi_blend_comp[still]);
+    }
+    build("gi_relight.comp", {}, code.gi_relight_comp);
+    build("gi_extrapolate.comp", {}, code.gi_extrapolate_comp);
+    build("gi_surface.frag", {}, code.gi_surface_frag);
+    build("gi_gather.comp", {}, code.gi_gather_comp);
     if (!errors.empty()) return {std::nullopt, errors};
     return {std::move(code), {}};
 }

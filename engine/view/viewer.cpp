@@ -249,7 +249,7 @@ bool Viewer::draw_frame() {
     renderer_->set_camera(camera_.pose());
     present_.target(renderer_->frame_graph(), swapchain_.image(*index), swapchain_.view(*index));
     const PanelRequest request = panel_.build(panel_view());
-    sync_.submit([&](VkCommandBuffer cmd) { renderer_->frame_graph().record(cmd); }, swapchain_.rendered(*index));
+    sync_.submit([&](VkCommandBuffer cmd) { renderer_->record(cmd); }, swapchain_.rendered(*index));
     const bool current = swapchain_.present(*index);
     sync_.wait();
     timings_ = renderer_->frame_graph().timings();

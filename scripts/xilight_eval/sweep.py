@@ -47,7 +47,8 @@ class Point:
 
     def settings(self, ambient: float | None) -> xilight_runner.Settings:
         """The command-line settings; the placeholders for N and map size are ignored where unused."""
-        return xilight_runner.Settings(self.technique, self.samples or 1, self.radius, self.shadow_map or 512, ambient)
+        return xilight_runner.Settings(self.technique, self.samples or 1, self.radius, self.shadow_map or 512,
+                                       indirect="none" if ambient == 0.0 else "constant", ambient=ambient or None)
 
     @property
     def label(self) -> str:

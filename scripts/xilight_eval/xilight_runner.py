@@ -32,15 +32,19 @@ class Settings:
     samples: int = 36
     radius: float | None = None  # None: xilight's default
     shadow_map: int = 2048
-    ambient: float | None = None  # None: xilight's scene-derived default; 0: direct light only
+    indirect: str | None = None  # probes | constant | none; None: xilight's default (probes)
+    ambient: float | None = None  # --indirect constant: None is xilight's scene-derived default
+    extra: tuple[str, ...] = ()   # further options, e.g. ("--probes", "216")
 
     def args(self) -> list[str]:
         args = ["--technique", self.technique, "--samples", str(self.samples), "--shadow-map", str(self.shadow_map)]
         if self.radius is not None:
             args += ["--radius", repr(self.radius)]
+        if self.indirect is not None:
+            args += ["--indirect", self.indirect]
         if self.ambient is not None:
             args += ["--ambient", repr(self.ambient)]
-        return args
+        return args + list(self.extra)
 
 
 @dataclass(frozen=True)

@@ -44,8 +44,11 @@ check "the PNG exists" test -s "$work/box.png"
 check "the stats are valid JSON with per-pass times" python3 -c "
 import json, sys
 s = json.load(open(sys.argv[1]))
-assert set(s['pass_ms']) == {'shadow_back_faces_culled', 'shadow_front_faces_culled', 'combine', 'forward', 'readback'}, s['pass_ms']
-assert s['settings']['technique'] == 'seed' and s['device']['name']
+passes = set(s['pass_ms'])
+assert {'shadow_back_faces_culled', 'shadow_front_faces_culled', 'combine', 'gi_direct', 'gi_relight_1', 'gi_gather',
+        'forward', 'readback'} <= passes, s['pass_ms']
+assert s['settings']['technique'] == 'hard' and s['settings']['indirect'] == 'probes' and s['device']['name']
+assert s['gi']['updates'] >= 1 and s['gi']['probes'] >= 8 and s['gi']['active_probes'] <= s['gi']['probes'], s['gi']
 " "$work/stats.json"
 expect 0 "render EXR" -- "$xilight" render "$box" -o "$work/box.exr" --technique phong "${small[@]}"
 check "the EXR exists" test -s "$work/box.exr"

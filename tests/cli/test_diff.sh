@@ -37,7 +37,7 @@ print('%dx%d' % struct.unpack('>II', data[16:24]))" "$1"
 
 box=$src/scenes/cornell_box.gltf
 render() {  # render OUT SIZE TECHNIQUE
-  "$xilight" render "$box" -o "$1" --size "$2" --technique "$3" --shadow-map 256 2>"$work/render.err" ||
+  "$xilight" render "$box" -o "$1" --size "$2" --technique "$3" --indirect constant --shadow-map 256 2>"$work/render.err" ||
     { echo "FAIL: cannot render $1: $(tail -n 1 "$work/render.err")"; exit 1; }
 }
 render "$work/phong.png" 32x32 phong

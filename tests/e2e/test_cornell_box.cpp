@@ -42,6 +42,7 @@ protected:
         settings.size = image_size;
         settings.shadow_map = 1024;
         settings.radius = 30.0f;  // the thesis's radius for this scene
+        settings.indirect = render::Indirect::constant;  // the thesis's ambient term
         Renderer renderer(*context_, *scene_, settings);
         return images_.emplace(technique, renderer.render()).first->second;
     }

@@ -7,13 +7,20 @@ set(golden_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(driver_file ${golden_dir}/DRIVER)
 
 xilight_add_golden_driver_check(DRIVER_FILE ${driver_file})
+# The thesis's three techniques, with its constant ambient term.
 foreach(technique phong hard seed)
   xilight_add_golden_test(NAME cornell_box_${technique}
                           SCENE ${PROJECT_SOURCE_DIR}/scenes/cornell_box.gltf
                           GOLDEN ${golden_dir}/cornell_box_${technique}.png
                           DRIVER_FILE ${driver_file}
-                          ARGS --technique ${technique} --size 256x256 --shadow-map 1024)
+                          ARGS --technique ${technique} --indirect constant --size 256x256 --shadow-map 1024)
 endforeach()
+# The default: indirect light from the probes.
+xilight_add_golden_test(NAME cornell_box_default
+                        SCENE ${PROJECT_SOURCE_DIR}/scenes/cornell_box.gltf
+                        GOLDEN ${golden_dir}/cornell_box_default.png
+                        DRIVER_FILE ${driver_file}
+                        ARGS --size 256x256 --shadow-map 1024)
 
 # Goldens stay small: the folder must not grow past 2 MiB.
 add_test(NAME golden_budget

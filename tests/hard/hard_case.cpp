@@ -95,7 +95,7 @@ render::RenderSettings HardCase::settings(render::Technique technique) const {
     settings.technique = technique;
     settings.size = image_size;
     settings.shadow_map = shadow_map_;
-    settings.ambient = glm::vec3(0.0f);
+    settings.indirect = render::Indirect::none;  // the shadows alone
     return settings;
 }
 

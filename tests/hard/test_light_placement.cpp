@@ -67,6 +67,7 @@ TEST_F(LightPlacement, APointLightSaysWhatItsMapCannotShadow) {
         scene.lights.front().type = type;
         render::RenderSettings settings;
         settings.technique = render::Technique::hard;
+        settings.indirect = render::Indirect::none;
         settings.size = {8, 8};
         settings.shadow_map = 64;
         const render::Renderer renderer(*device(), scene, settings);

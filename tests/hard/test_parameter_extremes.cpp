@@ -122,6 +122,7 @@ TEST_F(ParameterExtremes, ShadowMapLargerThanTheDeviceIsClamped) {
     const scene::Scene scene = load_scene("scenes/cornell_box.gltf");
     render::RenderSettings settings;
     settings.technique = render::Technique::hard;
+    settings.indirect = render::Indirect::none;
     settings.size = {8, 8};
     settings.shadow_map = limit + 1;
     const render::Renderer renderer(*device(), scene, settings);

@@ -1,7 +1,7 @@
-"""xilight and Mitsuba agree on direct light where the light is fully visible (issue 4).
+"""xilight and Mitsuba agree on direct light where the light is fully visible.
 
 This checks that the converted scene's camera, units and materials line up with xilight's:
-xilight's unshadowed direct light (``--technique phong --ambient 0``, exact polygon
+xilight's unshadowed direct light (``--technique phong --indirect none``, exact polygon
 irradiance) against Mitsuba's direct-only render (``max_depth`` 2, box pixel filter).
 
 The mask rule: a pixel is compared when
@@ -9,8 +9,8 @@ The mask rule: a pixel is compared when
    surface that faces the light and sees all 128 light points, and so does every pixel within
    MARGIN pixels, all of them in the same plane: no penumbra, no emitter, no geometric edge
    (where a pixel-centre sample and a pixel average differ) in the neighbourhood; and
-2. xilight's own shadow map agrees that it is lit (``hard --ambient 0`` equals ``phong
-   --ambient 0`` there).
+2. xilight's own shadow map agrees that it is lit (``hard --indirect none`` equals ``phong
+   --indirect none`` there).
 The check: the per-channel ratio Mitsuba / xilight is within 2% of 1 on at least 99% of those
 pixel channels, and its mean within 1% of 1. Moving Mitsuba's camera by SHIFT makes it fail.
 """
@@ -29,9 +29,9 @@ SHIFT = (20.0, 0.0, 0.0)  # scene units (mm): about 3 pixels at this size
 @pytest.fixture(scope="module")
 def setup(cornell_box, xilight, tmp_path_factory):
     scene = gltf.load(cornell_box)
-    phong = xilight_runner.render(cornell_box, xilight_runner.Settings("phong", ambient=0.0), SIZE, SIZE,
+    phong = xilight_runner.render(cornell_box, xilight_runner.Settings("phong", indirect="none"), SIZE, SIZE,
                                   xilight=xilight).image
-    hard = xilight_runner.render(cornell_box, xilight_runner.Settings("hard", ambient=0.0), SIZE, SIZE,
+    hard = xilight_runner.render(cornell_box, xilight_runner.Settings("hard", indirect="none"), SIZE, SIZE,
                                  xilight=xilight).image
     geometry = visibility.pixel_geometry(scene, mitsuba_scene.load(scene, SIZE, SIZE, references.DIRECT_ONLY),
                                          SIZE, SIZE)

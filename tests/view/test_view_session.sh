@@ -38,7 +38,9 @@ reproduce() {
 }
 
 box=$src/scenes/cornell_box.gltf
-small=(--shadow-map 256 --samples 16)
+# The thesis's constant ambient: the window and a still render then agree from
+# the first frame (the probes' indirect light converges over frames: below).
+small=(--shadow-map 256 --samples 16 --indirect constant)
 cp -r "$src/shaders" "$work/shaders"
 
 {
@@ -60,7 +62,7 @@ cp -r "$src/shaders" "$work/shaders"
   echo "37 capture $work/window.png"
 } >"$work/script.txt"
 
-xvfb-run -a -s "-screen 0 640x480x24" "$xilight" view "$box" "${small[@]}" --size 128x96 --validate \
+xvfb-run -a -s "-screen 0 640x480x24" "$xilight" view "$box" "${small[@]}" --technique seed --size 128x96 --validate \
   --shaders "$work/shaders" --script "$work/script.txt" --frames 38 --screenshot "$work/final.png" >"$work/out" 2>"$work/log"
 code=$?
 check "the session exits 0 (got $code)" test "$code" -eq 0
@@ -96,6 +98,17 @@ check "the UNORM session used a UNORM swapchain" grep -q "UNORM (present.frag en
 check "the window (UNORM, shader encoding) shows the screenshot within 1/255" \
   "$xilight" diff "$work/unorm.png" "$work/unorm_window.png" --fail 0.004
 
-if [ "$failures" -ne 0 ]; then sed 's/^/    /' "$work/log" | tail -40; fi
+# Indirect light from the probes: one update a frame, so the window's image
+# settles over frames onto what a still render converges to.
+printf '0 key H\n30 capture %s\n' "$work/gi_window.png" >"$work/gi.txt"
+xvfb-run -a -s "-screen 0 640x480x24" "$xilight" view "$box" --shadow-map 256 --size 100x80 --validate --no-hot-reload \
+  --script "$work/gi.txt" --frames 31 --screenshot "$work/gi.png" >"$work/out" 2>"$work/gi.log"
+code=$?
+check "the probes' session exits 0 (got $code)" test "$code" -eq 0
+check "the probes' session has no validation messages" test "$(grep -c 'vulkan validation' "$work/gi.log")" -eq 0
+check "after 30 frames the window shows the converged still within 2/255 on 99% of its pixels" \
+  "$xilight" diff "$work/gi.png" "$work/gi_window.png" --fail 0.008 --failpercent 1
+
+if [ "$failures" -ne 0 ]; then sed 's/^/    /' "$work/log" "$work/gi.log" | tail -40; fi
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -81,9 +81,11 @@ VkBufferMemoryBarrier2 buffer_barrier(VkBuffer buffer, const ResourceState& src,
             .size = VK_WHOLE_SIZE};
 }
 
-const ResourceState cleared_image{VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+// The state a first clear leaves. ALL_TRANSFER: the validation layers count
+// vkCmdFillBuffer as a copy, vkCmdClearColorImage as a clear.
+const ResourceState cleared_image{VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                                   VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL};
-const ResourceState cleared_buffer{VK_PIPELINE_STAGE_2_CLEAR_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
+const ResourceState cleared_buffer{VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                                    VK_IMAGE_LAYOUT_UNDEFINED};
 
 }  // namespace

@@ -1,0 +1,54 @@
+#include "gpu/image.hpp"
+
+#include <string>
+
+namespace xilight::gpu {
+
+Image::Image(const Context& context, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage, const char* name)
+    : device_(context.device()), format_(format), extent_(extent) {
+    const std::string what = std::string("creating image '") + name + "' (" + std::to_string(extent.width) + "x" +
+                             std::to_string(extent.height) + ")";
+    const VkImageCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
+                                 .imageType = VK_IMAGE_TYPE_2D,
+                                 .format = format,
+                                 .extent = {extent.width, extent.height, 1},
+                                 .mipLevels = 1,
+                                 .arrayLayers = 1,
+                                 .samples = VK_SAMPLE_COUNT_1_BIT,
+                                 .tiling = VK_IMAGE_TILING_OPTIMAL,
+                                 .usage = usage,
+                                 .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
+                                 .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED};
+    try {
+        check(vkCreateImage(device_, &info, nullptr, &image_), what.c_str());
+        VkMemoryRequirements req;
+        vkGetImageMemoryRequirements(device_, image_, &req);
+        const VkMemoryAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
+                                         .allocationSize = req.size,
+                                         .memoryTypeIndex = context.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)};
+        check(vkAllocateMemory(device_, &alloc, nullptr, &memory_), what.c_str());
+        check(vkBindImageMemory(device_, image_, memory_, 0), what.c_str());
+        const VkImageViewCreateInfo view{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
+                                         .image = image_,
+                                         .viewType = VK_IMAGE_VIEW_TYPE_2D,
+                                         .format = format,
+                                         .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}};
+        check(vkCreateImageView(device_, &view, nullptr, &view_), what.c_str());
+    } catch (...) {
+        release();
+        throw;
+    }
+}
+
+Image::~Image() { release(); }
+
+void Image::release() {
+    if (view_) vkDestroyImageView(device_, view_, nullptr);
+    if (image_) vkDestroyImage(device_, image_, nullptr);
+    if (memory_) vkFreeMemory(device_, memory_, nullptr);
+    view_ = VK_NULL_HANDLE;
+    image_ = VK_NULL_HANDLE;
+    memory_ = VK_NULL_HANDLE;
+}
+
+}  // namespace xilight::gpu

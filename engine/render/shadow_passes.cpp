@@ -1,0 +1,77 @@
+// The thesis's two depth-only shadow maps and their combination (shaders/combine.comp).
+#include "render/bindings.hpp"
+#include "render/renderer.hpp"
+
+namespace xilight::render {
+
+using graph::AttachmentOps;
+using graph::PassBuilder;
+using graph::PassContext;
+using graph::PassKind;
+using graph::Usage;
+
+graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResources& f) {
+    const VkExtent2D map{settings_.shadow_map, settings_.shadow_map};
+    graph::ImageHandle front_faces = g.create_image({"shadow_front_faces", depth_format, map});
+    graph::ImageHandle back_faces = g.create_image({"shadow_back_faces", depth_format, map});
+    graph::ImageHandle combined = g.create_image({"shadow_combined", combined_shadow_format, map});
+    // The light's depth is reversed (light_view.hpp): 0 is the far plane, where nothing is.
+    const AttachmentOps clear_far = AttachmentOps::clear_depth(0.0f);
+    auto geometry = [&](PassBuilder& b) {
+        b.read(f.uniforms, Usage::uniform_read, {.binding = binding::frame});
+        b.read(f.vertices, Usage::vertex_input);
+        b.read(f.indices, Usage::vertex_input);
+    };
+    g.add_pass("shadow_back_faces_culled", PassKind::graphics,
+               [&](PassBuilder& b) {
+                   geometry(b);
+                   front_faces = b.depth_attachment(front_faces, clear_far);
+               },
+               [this, f](const PassContext& pass) { draw_shadow(pass, f, VK_CULL_MODE_BACK_BIT); });
+    g.add_pass("shadow_front_faces_culled", PassKind::graphics,
+               [&](PassBuilder& b) {
+                   geometry(b);
+                   back_faces = b.depth_attachment(back_faces, clear_far);
+               },
+               [this, f](const PassContext& pass) { draw_shadow(pass, f, VK_CULL_MODE_FRONT_BIT); });
+    g.add_pass("combine", PassKind::compute,
+               [&](PassBuilder& b) {
+                   b.read(f.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
+                   b.read(front_faces, Usage::sampled_compute,
+                          {.binding = binding::combine_front_faces, .sampler = samplers_.nearest});
+                   b.read(back_faces, Usage::sampled_compute,
+                          {.binding = binding::combine_back_faces, .sampler = samplers_.nearest});
+                   combined = b.write(combined, Usage::storage_write_compute, {.binding = binding::combine_output});
+               },
+               [this](const PassContext& pass) {
+                   const PassPipeline& p = pipelines_->combine;
+                   vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
+                   const VkDescriptorSet set = pass.descriptor_set();
+                   vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 0, nullptr);
+                   const std::uint32_t groups = (settings_.shadow_map + 7) / 8;
+                   vkCmdDispatch(pass.cmd, groups, groups, 1);
+               });
+    return combined;
+}
+
+void Renderer::draw_shadow(const PassContext& pass, const FrameResources& f, VkCullModeFlags cull) const {
+    const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
+    const VkRect2D scissor{{0, 0}, pass.render_extent};
+    vkCmdSetViewport(pass.cmd, 0, 1, &viewport);
+    vkCmdSetScissor(pass.cmd, 0, 1, &scissor);
+    const PassPipeline& p = pipelines_->shadow;
+    vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
+    const VkDescriptorSet set = pass.descriptor_set();
+    vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 1, &set, 0, nullptr);
+    const VkDeviceSize offset = 0;
+    const VkBuffer vertices = pass.buffer(f.vertices);
+    vkCmdBindVertexBuffers(pass.cmd, 0, 1, &vertices, &offset);
+    vkCmdBindIndexBuffer(pass.cmd, pass.buffer(f.indices), 0, VK_INDEX_TYPE_UINT32);
+    for (const Draw& draw : buffers_.draws) {
+        // A double-sided surface has both orientations, so both maps see it.
+        vkCmdSetCullMode(pass.cmd, draw.double_sided ? VkCullModeFlags{VK_CULL_MODE_NONE} : cull);
+        vkCmdDrawIndexed(pass.cmd, draw.index_count, 1, draw.first_index, 0, 0);
+    }
+}
+
+}  // namespace xilight::render

@@ -1,0 +1,42 @@
+#version 460
+// The light that reaches each probe ray's hit straight from the light
+// (SHADOWS: through the frame's shadow test), plus what the hit emits; the
+// sky for rays that leave the scene. It does not change from one update to
+// the next, so the frame computes it once. One workgroup per probe.
+#extension GL_GOOGLE_include_directive : require
+#include "frame.glsl"
+#include "irradiance.glsl"
+#if SHADOWS
+#include "shadow_test.glsl"
+#endif
+#include "octahedral.glsl"
+#include "probe_layout.glsl"
+#include "gi_hits.glsl"
+
+layout(local_size_x = 64) in;
+layout(set = 0, binding = 11, std430) writeonly buffer Direct { vec4 direct[]; };
+
+void main() {
+    uint probe = gl_WorkGroupID.x;
+    uint rays = frame.probe_counts.w;
+    bool on = probe_data[probe].w != 0.0;
+    for (uint ray = gl_LocalInvocationID.x; ray < rays; ray += gl_WorkGroupSize.x) {
+        uint id = probe * rays + ray;
+        Hit hit = hits[id];
+        vec3 l = vec3(0.0);
+        if (!on) {
+            l = vec3(0.0);  // switched off: never read
+        } else if (hit.position.w < 0.0) {
+            l = frame.sky.rgb;
+        } else if (hit.normal.w != 0.0) {  // the back of a single-sided surface is black
+            vec3 x = hit.position.xyz;
+            vec3 n = hit.normal.xyz;
+            vec3 e = direct_irradiance(x, n);
+#if SHADOWS
+            if (e != vec3(0.0)) e *= surface_visibility(x, n);
+#endif
+            l = hit.emission.rgb + hit.albedo.rgb / PI * e;
+        }
+        direct[id] = vec4(l, 1.0);
+    }
+}

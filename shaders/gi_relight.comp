@@ -1,0 +1,49 @@
+#version 460
+// One update of the probes, part 1: the radiance each probe ray brings back,
+// its hit's direct light (gi_direct.comp) plus what the probes, as the last
+// update left them, send to the hit: so every update adds a bounce. The eight
+// probes around each hit and their weights are fixed (engine/gi/probe_weights.hpp),
+// so an update only fetches their irradiance. One workgroup per probe.
+#extension GL_GOOGLE_include_directive : require
+#include "frame.glsl"
+#include "octahedral.glsl"
+#include "probe_layout.glsl"
+#include "gi_hits.glsl"
+
+const float PI = 3.14159265358979;
+
+layout(local_size_x = 64) in;
+layout(set = 0, binding = 4) uniform sampler2D probe_irradiance;
+layout(set = 0, binding = 7, std430) writeonly buffer Radiance { vec4 radiance[]; };
+layout(set = 0, binding = 11, std430) readonly buffer Direct { vec4 direct[]; };
+struct Weights {
+    uvec4 probes_low, probes_high;
+    vec4 weights_low, weights_high;
+};
+layout(set = 0, binding = 12, std430) readonly buffer HitWeights { Weights hit_weights[]; };
+
+vec3 irradiance_from(uint probe, vec3 n) {
+    return textureLod(probe_irradiance, probe_tile_uv(probe, n, frame.probe_atlas.y, frame.probe_atlas_size.xy), 0.0).rgb;
+}
+
+void main() {
+    uint probe = gl_WorkGroupID.x;
+    uint rays = frame.probe_counts.w;
+    for (uint ray = gl_LocalInvocationID.x; ray < rays; ray += gl_WorkGroupSize.x) {
+        uint id = probe * rays + ray;
+        Weights w = hit_weights[id];
+        vec3 l = direct[id].rgb;
+        float total = dot(w.weights_low, vec4(1.0)) + dot(w.weights_high, vec4(1.0));
+        if (total > 0.0) {  // a hit some probe sees
+            Hit hit = hits[id];
+            vec3 n = hit.normal.xyz;
+            vec3 e = vec3(0.0);
+            for (int i = 0; i < 4; ++i) {
+                if (w.weights_low[i] > 0.0) e += w.weights_low[i] * irradiance_from(w.probes_low[i], n);
+                if (w.weights_high[i] > 0.0) e += w.weights_high[i] * irradiance_from(w.probes_high[i], n);
+            }
+            l += hit.albedo.rgb / PI * e;
+        }
+        radiance[id] = vec4(l, 1.0);
+    }
+}
