@@ -1,4 +1,4 @@
-"""Geometry and glTF writing for scripts/make_hard_scenes.py.
+"""Geometry and glTF writing for scripts/make_hard_scenes.py and scripts/make_gi_scenes.py.
 
 Vectors are tuples; quads are wound counter-clockwise seen from the side they
 face; every document has one embedded buffer and one buffer view per accessor.
@@ -93,8 +93,9 @@ def rotation_towards(direction, up=(0.0, 1.0, 0.0)):
 class SceneWriter:
     """One glTF document with one embedded buffer; one buffer view per accessor."""
 
-    def __init__(self, description):
+    def __init__(self, description, generator="scripts/make_hard_scenes.py"):
         self.description = description
+        self.generator = generator
         self.data = bytearray()
         self.accessors, self.buffer_views = [], []
         self.meshes, self.nodes, self.materials = [], [], []
@@ -168,7 +169,7 @@ class SceneWriter:
 
     def document(self):
         uri = "data:application/octet-stream;base64," + base64.b64encode(bytes(self.data)).decode("ascii")
-        doc = {"asset": {"version": "2.0", "generator": "xilight scripts/make_hard_scenes.py",
+        doc = {"asset": {"version": "2.0", "generator": "xilight " + self.generator,
                          "extras": {"purpose": self.description}},
                "scene": 0, "scenes": [{"nodes": list(range(len(self.nodes)))}], "nodes": self.nodes,
                "meshes": self.meshes, "materials": self.materials, "accessors": self.accessors,

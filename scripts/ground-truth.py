@@ -2,7 +2,7 @@
 """Renders (or finds in the cache) the path-traced references of an xilight glTF scene:
 full global illumination and direct light only, with their measured noise.
 
-Usage: ground-truth.py [SCENE] [--size N] [--spp-global S] [--spp-direct S] [--cache DIR]
+Usage: ground-truth.py [SCENE] [--size N] [--spp-global S] [--spp-direct S] [--sky R,G,B] [--cache DIR]
        [--dump FILE.json]   also write the Mitsuba scene description (meshes as PLY beside it)
 Run it inside the project's virtual environment (scripts/python-env.sh).
 """
@@ -25,10 +25,14 @@ def main() -> int:
     parser.add_argument("--size", type=int, default=sweep.FULL.size)
     parser.add_argument("--spp-global", type=int, default=sweep.FULL.reference_spp["global"])
     parser.add_argument("--spp-direct", type=int, default=sweep.FULL.reference_spp["direct"])
+    parser.add_argument("--sky", default="0,0,0", help="radiance R,G,B of the sky (xilight's --sky)")
     parser.add_argument("--cache", type=Path, default=references.DEFAULT_CACHE)
     parser.add_argument("--dump", type=Path, help="write the Mitsuba scene dictionary as JSON")
     args = parser.parse_args()
     scene = gltf.load(args.scene)
+    sky = tuple(float(c) for c in args.sky.split(","))
+    if len(sky) != 3:
+        parser.error("--sky: expected R,G,B")
     if args.dump:
         description = mitsuba_scene.scene_dict(scene, args.dump.parent / (args.dump.stem + "_meshes"), args.size,
                                                args.size, references.GLOBAL_ILLUMINATION)
@@ -37,7 +41,9 @@ def main() -> int:
         print(f"wrote {args.dump}")
     for name, depth, spp in (("global", references.GLOBAL_ILLUMINATION, args.spp_global),
                              ("direct", references.DIRECT_ONLY, args.spp_direct)):
-        spec = references.ReferenceSpec(args.size, args.size, spp, depth)
+        # Direct light only means the scene's lights: the sky is indirect light to xilight.
+        spec = references.ReferenceSpec(args.size, args.size, spp, depth,
+                                        sky=sky if depth == references.GLOBAL_ILLUMINATION else (0.0, 0.0, 0.0))
         ref = references.reference(scene, spec, args.cache)
         where = args.cache / references.cache_key(scene, spec)
         print(f"{name}: {spp} spp, {ref.seconds:.1f} s{' (cached)' if ref.from_cache else ''}, "

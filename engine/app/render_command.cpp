@@ -82,8 +82,8 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
         ->check(CLI::IsMember({"probes", "constant", "none"}))
         ->capture_default_str();
     cmd.add_option("--sky", o.sky,
-                   "Radiance, one value or R,G,B, of the sky that rays leaving the scene see (--indirect probes); "
-                   "default 0");
+                   "Radiance, one value or R,G,B, of the sky that rays leaving the scene see: the background, and "
+                   "with --indirect probes light from every direction the scene leaves open; default 0");
     cmd.add_option("--probes", o.probes, "Probes in the grid, about (default 512), 8-32768")
         ->check(whole_number_in(8, 32768, "from 8 to 32768"));
     cmd.add_option("--probe-spacing", o.probe_spacing, "Distance between probes in scene units, instead of --probes")

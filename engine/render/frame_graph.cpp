@@ -76,7 +76,9 @@ graph::ImageHandle Renderer::add_forward_pass(graph::Graph& g, const FrameResour
                        b.read(indirect->plane, Usage::sampled_fragment,
                               {.binding = binding::gathered_plane, .sampler = samplers_.nearest});
                    }
-                   radiance = b.color_attachment(radiance, AttachmentOps::clear_color(0, 0, 0, 1));
+                   // Camera rays that leave the scene see the sky, as the probes' rays do.
+                   const glm::vec3 sky = settings_.sky;
+                   radiance = b.color_attachment(radiance, AttachmentOps::clear_color(sky.r, sky.g, sky.b, 1));
                    depth = b.depth_attachment(depth, AttachmentOps::clear_depth(1.0f));
                },
                [this, f](const PassContext& pass) { draw_geometry(pass, f, pipelines_->forward); });

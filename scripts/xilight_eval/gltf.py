@@ -5,7 +5,8 @@ error rather than silently dropped, so that the ground truth can never render
 a different scene than xilight without saying so: triangle lists, float
 positions and normals, node transforms, factor-only metallic-roughness
 materials (read as Lambertian, as in docs/method.md), emission with
-KHR_materials_emissive_strength, and the first perspective camera.
+KHR_materials_emissive_strength, KHR_lights_punctual lights (read
+radiometrically, as xilight reads them), and the first perspective camera.
 """
 
 from __future__ import annotations
@@ -63,11 +64,26 @@ class Camera:
 
 
 @dataclass(frozen=True)
+class Light:
+    """A KHR_lights_punctual light in world space, in xilight's units: point and spot intensity in
+    W/sr, directional irradiance in W/m^2 (docs/method.md)."""
+
+    name: str
+    kind: str  # point | spot | directional
+    position: np.ndarray  # (3,)
+    direction: np.ndarray  # (3,) unit: where the light travels (spot, directional)
+    value: tuple[float, float, float]  # color * intensity
+    inner_cone: float = 0.0  # spot, radians
+    outer_cone: float = math.pi / 4.0
+
+
+@dataclass(frozen=True)
 class Scene:
     path: Path
     digest: str  # sha256 of the file's bytes: what the reference cache is keyed on
     meshes: list[Mesh] = field(default_factory=list)
     camera: Camera | None = None
+    lights: list[Light] = field(default_factory=list)
 
     @property
     def emitters(self) -> list[Mesh]:
@@ -168,6 +184,23 @@ class _Reader:
                       float(cam["perspective"]["yfov"]))
 
 
+    def light(self, index: int, node_name: str, world: np.ndarray) -> Light:
+        lights = self.doc.get("extensions", {}).get("KHR_lights_punctual", {}).get("lights", [])
+        if index >= len(lights):
+            raise GltfError(f"{self.path}: {node_name}: no KHR_lights_punctual light {index}")
+        light = lights[index]
+        kind = light.get("type")
+        if kind not in ("point", "spot", "directional"):
+            raise GltfError(f"{self.path}: {node_name}: light type {kind!r} is not converted")
+        if "range" in light:
+            raise GltfError(f"{self.path}: {node_name}: a light's range is not converted")
+        direction = world[:3, :3] @ np.array([0.0, 0.0, -1.0])
+        value = tuple(float(c) * float(light.get("intensity", 1.0)) for c in light.get("color", [1.0, 1.0, 1.0]))
+        spot = light.get("spot", {})
+        return Light(light.get("name", node_name), kind, world[:3, 3].copy(), direction / np.linalg.norm(direction),
+                     value, float(spot.get("innerConeAngle", 0.0)), float(spot.get("outerConeAngle", math.pi / 4.0)))
+
+
 def _vertex_normals(positions: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     """Area-weighted normals, as a loader repairs a primitive without NORMAL."""
     a, b, c = (positions[triangles[:, i]] for i in range(3))
@@ -188,6 +221,7 @@ def load(path: str | Path) -> Scene:
         raise GltfError(f"{path}: not JSON: {e}") from e
     reader = _Reader(path, doc)
     meshes: list[Mesh] = []
+    lights: list[Light] = []
     camera: Camera | None = None
     scene_index = doc.get("scene", 0)
     stack = [(n, np.eye(4)) for n in reversed(doc["scenes"][scene_index]["nodes"])]
@@ -199,9 +233,12 @@ def load(path: str | Path) -> Scene:
             meshes += reader.mesh(node.get("name", f"node{index}"), node["mesh"], world)
         if "camera" in node and camera is None:
             camera = reader.camera(node["camera"], world)
+        punctual = node.get("extensions", {}).get("KHR_lights_punctual")
+        if punctual is not None:
+            lights.append(reader.light(int(punctual["light"]), node.get("name", f"node{index}"), world))
         stack += [(c, world) for c in reversed(node.get("children", []))]
     if camera is None:
         raise GltfError(f"{path}: no perspective camera; the ground truth needs xilight's camera")
     if not math.isfinite(camera.yfov) or not 0.0 < camera.yfov < math.pi:
         raise GltfError(f"{path}: camera yfov {camera.yfov} is not in (0, pi)")
-    return Scene(path, hashlib.sha256(raw).hexdigest(), meshes, camera)
+    return Scene(path, hashlib.sha256(raw).hexdigest(), meshes, camera, lights)

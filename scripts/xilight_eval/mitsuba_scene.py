@@ -94,11 +94,29 @@ def sensor_dict(mi: ModuleType, camera: gltf.Camera, width: int, height: int) ->
     }
 
 
+def light_dict(mi: ModuleType, light: gltf.Light) -> dict:
+    """A KHR_lights_punctual light as Mitsuba's emitter of the same units. Mitsuba's spot fades
+    linearly in angle between the cones where glTF (and xilight) use a smooth step in cosine:
+    the two agree inside the inner cone and outside the outer one."""
+    value = {"type": "rgb", "value": list(light.value)}
+    if light.kind == "point":
+        return {"type": "point", "position": [float(c) for c in light.position], "intensity": value}
+    if light.kind == "directional":
+        return {"type": "directional", "direction": [float(c) for c in light.direction], "irradiance": value}
+    origin = [float(c) for c in light.position]
+    up = [0.0, 1.0, 0.0] if abs(light.direction[1]) < 0.99 else [1.0, 0.0, 0.0]
+    return {"type": "spot", "intensity": value, "cutoff_angle": math.degrees(light.outer_cone),
+            "beam_width": math.degrees(light.inner_cone),
+            "to_world": mi.ScalarTransform4f().look_at(
+                origin=origin, target=[o + float(d) for o, d in zip(origin, light.direction, strict=True)], up=up)}
+
+
 def scene_dict(scene: gltf.Scene, mesh_dir: Path, width: int, height: int, max_depth: int,
-               camera: gltf.Camera | None = None) -> dict:
+               camera: gltf.Camera | None = None, sky: tuple[float, float, float] = (0.0, 0.0, 0.0)) -> dict:
     """A ``mi.load_dict`` description; the meshes are written as PLY files into ``mesh_dir``.
 
     ``max_depth`` is Mitsuba's path length: 2 is direct light only, -1 full global illumination.
+    ``sky`` is the radiance rays leaving the scene see (xilight's --sky), Mitsuba's ``constant`` emitter.
     """
     mi = import_mitsuba()
     mesh_dir.mkdir(parents=True, exist_ok=True)
@@ -118,14 +136,19 @@ def scene_dict(scene: gltf.Scene, mesh_dir: Path, width: int, height: int, max_d
         if material.emissive:
             shape["emitter"] = {"type": "area", "radiance": {"type": "rgb", "value": list(material.emission)}}
         result[f"shape_{i:03d}"] = shape
+    for i, light in enumerate(scene.lights):
+        result[f"light_{i:03d}"] = light_dict(mi, light)
+    if max(sky) > 0.0:
+        result["sky"] = {"type": "constant", "radiance": {"type": "rgb", "value": list(sky)}}
     return result
 
 
-def load(scene: gltf.Scene, width: int, height: int, max_depth: int, camera: gltf.Camera | None = None):
+def load(scene: gltf.Scene, width: int, height: int, max_depth: int, camera: gltf.Camera | None = None,
+         sky: tuple[float, float, float] = (0.0, 0.0, 0.0)):
     """The loaded ``mi.Scene``; its PLY files are only needed while Mitsuba reads them."""
     mi = import_mitsuba()
     with tempfile.TemporaryDirectory(prefix="xilight-mitsuba-") as tmp:
-        return mi.load_dict(scene_dict(scene, Path(tmp), width, height, max_depth, camera))
+        return mi.load_dict(scene_dict(scene, Path(tmp), width, height, max_depth, camera, sky))
 
 
 def render(mi_scene, spp: int, seed: int) -> tuple[np.ndarray, float]:

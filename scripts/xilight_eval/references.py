@@ -40,6 +40,7 @@ class ReferenceSpec:
     spp: int  # in total; each of the two halves has spp / 2, a square
     max_depth: int
     camera_offset: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    sky: tuple[float, float, float] = (0.0, 0.0, 0.0)  # radiance rays leaving the scene see
 
     @property
     def name(self) -> str:
@@ -66,11 +67,15 @@ def _description(scene: gltf.Scene, spec: ReferenceSpec) -> dict:
     """The Mitsuba scene description, with each mesh file replaced by the hash of its bytes."""
     camera = scene.camera.shifted(spec.camera_offset)
     with tempfile.TemporaryDirectory(prefix="xilight-key-") as tmp:
-        description = mitsuba_scene.scene_dict(scene, Path(tmp), spec.width, spec.height, spec.max_depth, camera)
+        description = mitsuba_scene.scene_dict(scene, Path(tmp), spec.width, spec.height, spec.max_depth, camera,
+                                               spec.sky)
         for shape in description.values():
             if isinstance(shape, dict) and "filename" in shape:
                 shape["filename"] = hashlib.sha256(Path(shape["filename"]).read_bytes()).hexdigest()
     description["sensor"]["to_world"] = [camera.position.tolist(), camera.forward.tolist(), camera.up.tolist()]
+    for key, value in description.items():  # a spot's transform, like the sensor's, as plain numbers
+        if key.startswith("light_") and "to_world" in value:
+            value["to_world"] = np.array(value["to_world"].matrix).tolist()
     return description
 
 
@@ -94,7 +99,7 @@ def reference(scene: gltf.Scene, spec: ReferenceSpec, cache: Path = DEFAULT_CACH
         halves = (mitsuba_scene.read_exr(folder / "half0.exr"), mitsuba_scene.read_exr(folder / "half1.exr"))
     else:
         camera = scene.camera.shifted(spec.camera_offset)
-        mi_scene = mitsuba_scene.load(scene, spec.width, spec.height, spec.max_depth, camera)
+        mi_scene = mitsuba_scene.load(scene, spec.width, spec.height, spec.max_depth, camera, spec.sky)
         renders = [mitsuba_scene.render(mi_scene, spec.spp // 2, seed) for seed in _SEEDS]
         halves = (renders[0][0], renders[1][0])
         for i, half in enumerate(halves):

@@ -1,4 +1,4 @@
-"""Per-pixel geometry and area-light visibility, by ray casting through pixel centres.
+"""Per-pixel geometry and light visibility, by ray casting through pixel centres.
 
 The shadow masks must not come from either renderer's shading: a mask taken
 from the noisy reference would depend on its noise, and one taken from
@@ -6,7 +6,9 @@ xilight's shadow map would excuse its own errors. So each pixel's primary hit
 is traced (at the pixel centre, where a rasteriser samples) and the light is
 tested from it at a stratified set of points. ``visibility`` is the fraction of
 the unshadowed direct irradiance that arrives, integrated over those points
-with the cosine and distance weights; 1 means the whole light is visible.
+with the cosine and distance weights; 1 means the whole light is visible. The
+light is the one xilight shadows: the first emitter, else the first
+KHR_lights_punctual light (a point, seen or not; a direction, for a sun).
 """
 
 from __future__ import annotations
@@ -89,16 +91,28 @@ def pixel_geometry(scene: gltf.Scene, mi_scene, width: int, height: int) -> Pixe
     si = mi_scene.ray_intersect(ray)
     emissive = si.is_valid() & (si.shape.emitter() != mi.EmitterPtr(None))
 
-    points, light_normals, areas = light_points(scene)
     normal = si.sh_frame.n
     total = dr.zeros(mi.Float, width * height)
     visible = dr.zeros(mi.Float, width * height)
+    if not scene.emitters and scene.lights and scene.lights[0].kind == "directional":
+        towards = mi.Vector3f(*(float(-c) for c in scene.lights[0].direction))
+        weight = dr.maximum(dr.dot(normal, towards), 0.0)
+        active = si.is_valid() & (weight > 0.0)
+        occluded = mi_scene.ray_test(si.spawn_ray(towards), active)
+        total = dr.select(active, weight, 0.0)
+        visible = dr.select(active & ~occluded, weight, 0.0)
+        points, light_normals, areas = np.zeros((0, 3)), np.zeros((0, 3)), np.zeros(0)
+    elif not scene.emitters and scene.lights:
+        # A point (or spot) light: one point that shines the same way everywhere it reaches.
+        points, light_normals, areas = scene.lights[0].position[None], np.zeros((1, 3)), np.ones(1)
+    else:
+        points, light_normals, areas = light_points(scene)
     for q, nq, area in zip(points, light_normals, areas, strict=True):
         target = mi.Point3f(*(dr.opaque(mi.Float, float(c)) for c in q))
         d = target - si.p
         dist2 = dr.squared_norm(d)
         d = d * dr.rsqrt(dist2)
-        cos_light = -dr.dot(mi.Vector3f(*(dr.opaque(mi.Float, float(c)) for c in nq)), d)
+        cos_light = -dr.dot(mi.Vector3f(*(dr.opaque(mi.Float, float(c)) for c in nq)), d) if nq.any() else 1.0
         weight = dr.maximum(dr.dot(normal, d), 0.0) * dr.maximum(cos_light, 0.0) / dist2 * dr.opaque(mi.Float, area)
         active = si.is_valid() & ~emissive & (weight > 0.0)
         occluded = mi_scene.ray_test(si.spawn_ray_to(target), active)
