@@ -15,8 +15,9 @@ struct NamedPath {
     std::filesystem::path path;
 };
 
-// The message when two of `paths` (empty ones aside) name the same file,
-// through symbolic links and hard links too.
+// The message when two of `paths` (empty ones aside) name the same file or
+// stream, through symbolic links and hard links too ("-" and /dev/stdout
+// are one).
 std::optional<std::string> same_file_twice(const std::vector<NamedPath>& paths);
 
 }  // namespace xilight::app

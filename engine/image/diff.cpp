@@ -1,10 +1,12 @@
 #include "image/diff.hpp"
 
 #include "image/atomic_file.hpp"
+#include "image/diff_images.hpp"
 #include "image/image_io.hpp"
 
 #include <OpenImageIO/imagebuf.h>
 #include <OpenImageIO/imagebufalgo.h>
+#include <OpenImageIO/imageio.h>
 
 #include <algorithm>
 #include <cmath>
@@ -24,7 +26,7 @@ std::string joined(const std::vector<std::string>& names) {
 }
 
 // Reads the whole file as floats; false (with `error` naming the file) when it cannot.
-bool read_image(std::string_view role, const std::filesystem::path& file, OIIO::ImageBuf& buffer,
+bool read_image(std::string_view role, const std::filesystem::path& file, ImagePart part, OIIO::ImageBuf& buffer,
                 DiffImageInfo& info, std::string& error) {
     // Values as stored: no premultiplying an unassociated alpha (as OIIO does
     // for PNG by default), so an RGBA file's colours compare with an RGB one's.
@@ -37,8 +39,8 @@ bool read_image(std::string_view role, const std::filesystem::path& file, OIIO::
     }
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
-    buffer.reset(file.string(), 0, 0, nullptr, &config);
-    if (!buffer.read(0, 0, /*force=*/true, OIIO::TypeDesc::FLOAT)) {
+    buffer.reset(file.string(), part.subimage, part.miplevel, nullptr, &config);
+    if (!buffer.read(part.subimage, part.miplevel, /*force=*/true, OIIO::TypeDesc::FLOAT)) {
         error = "cannot read the " + std::string(role) + " image " + file.string() + ": " + buffer.geterror();
         return false;
     }
@@ -46,6 +48,7 @@ bool read_image(std::string_view role, const std::filesystem::path& file, OIIO::
     info.width = spec.width;
     info.height = spec.height;
     info.channels = spec.channelnames;
+    info.linear = spec.format.is_floating_point();
     return true;
 }
 
@@ -113,6 +116,8 @@ void measure(const OIIO::ImageBuf& golden, const OIIO::ImageBuf& actual, DiffRes
     golden.get_pixels(golden.roi(), OIIO::TypeDesc::FLOAT, golden_values.data());
     actual.get_pixels(actual.roi(), OIIO::TypeDesc::FLOAT, actual_values.data());
     result.difference.resize(pixels * channels);
+    result.golden_values = golden_values;
+    result.actual_values = actual_values;
     for (std::size_t p = 0; p < pixels; ++p) {
         bool nonfinite = false;
         for (int c = 0; c < channels; ++c) {
@@ -133,15 +138,21 @@ void measure(const OIIO::ImageBuf& golden, const OIIO::ImageBuf& actual, DiffRes
     const std::size_t at_max = (std::size_t(m.max_y) * golden.spec().width + m.max_x) * channels;
     m.golden_at_max.assign(golden_values.begin() + at_max, golden_values.begin() + at_max + channels);
     m.actual_at_max.assign(actual_values.begin() + at_max, actual_values.begin() + at_max + channels);
+    if (t.perceptual && golden.nchannels() >= 3) {
+        // Yee's metric reads the first three channels as linear RGB, as idiff -p gives them to it.
+        OIIO::ImageBufAlgo::CompareResults perceptual;
+        m.perceptual_failures = std::uint64_t(std::max(0, OIIO::ImageBufAlgo::compare_Yee(golden, actual, perceptual)));
+    }
 }
 
-// Writes a float buffer as .exr (float) or .png (8-bit, OIIO clamps and rounds), atomically.
-void write_buffer(const std::filesystem::path& file, OIIO::ImageBuf& buffer) {
-    const Format format = format_for(file);
-    AtomicFile out_file(file);
-    buffer.set_write_format(format == Format::exr ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
-    if (!buffer.write(out_file.temporary().string())) {
-        throw ImageError(file.string() + ": writing failed: " + buffer.geterror());
+// Writes a float buffer as float (EXR, TIFF, HDR) or 8-bit (PNG, JPEG: OIIO
+// clamps and rounds), atomically.
+void write_buffer(const std::filesystem::path& file, OIIO::ImageBuf& buffer, std::optional<Format> chosen) {
+    const Format format = format_for(file, chosen);
+    AtomicFile out_file(file, std::string(extension(format)));
+    buffer.set_write_format(is_float(format) ? OIIO::TypeDesc::FLOAT : OIIO::TypeDesc::UINT8);
+    if (!buffer.write(out_file.temporary().string(), OIIO::TypeUnknown, oiio_name(format))) {
+        throw ImageError(describe(file) + ": writing failed: " + buffer.geterror());
     }
     out_file.commit();
 }
@@ -166,6 +177,10 @@ DiffVerdict judge(const DiffMetrics& m, const DiffTolerances& t) {
     if (!failures_allowed && static_cast<double>(m.failing_pixels) > t.fail_percent / 100.0 * pixels) {
         return DiffVerdict::fail;
     }
+    if (t.perceptual && static_cast<double>(m.perceptual_failures) > t.fail_percent / 100.0 * pixels) {
+        return DiffVerdict::fail;
+    }
+    if (m.max_error > t.hard_warn) return DiffVerdict::warning;
     // Failing pixels are warning pixels too; those excused by allow_failures
     // raise no warning (as in idiff), those excused by fail_percent do.
     const std::uint64_t excused = failures_allowed ? std::min(m.failing_pixels, m.warning_pixels) : 0;
@@ -173,16 +188,32 @@ DiffVerdict judge(const DiffMetrics& m, const DiffTolerances& t) {
     return DiffVerdict::pass;
 }
 
+std::vector<ImagePart> parts_of(const std::filesystem::path& file) {
+    std::vector<ImagePart> parts;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(file, ec)) return parts;
+    auto input = OIIO::ImageInput::open(file.string());
+    if (!input) {
+        OIIO::geterror();  // read_image reports it
+        return parts;
+    }
+    for (int subimage = 0; input->seek_subimage(subimage, 0); ++subimage) {
+        for (int miplevel = 0; input->seek_subimage(subimage, miplevel); ++miplevel) parts.push_back({subimage, miplevel});
+    }
+    return parts;
+}
+
 DiffResult compare_images(const std::filesystem::path& golden_file, const std::filesystem::path& actual_file,
-                          const DiffTolerances& tolerances) {
+                          const DiffTolerances& tolerances, ImagePart part) {
     DiffResult result;
+    result.part = part;
     result.tolerances = tolerances;
     result.tolerances.warn = std::min(tolerances.warn, tolerances.fail);
     result.golden.file = golden_file;
     result.actual.file = actual_file;
     OIIO::ImageBuf golden, actual;
-    if (!read_image("golden", golden_file, golden, result.golden, result.message) ||
-        !read_image("actual", actual_file, actual, result.actual, result.message)) {
+    if (!read_image("golden", golden_file, part, golden, result.golden, result.message) ||
+        !read_image("actual", actual_file, part, actual, result.actual, result.message)) {
         result.verdict = DiffVerdict::unreadable;
         return result;
     }
@@ -224,8 +255,8 @@ DiffResult compare_images(const std::filesystem::path& golden_file, const std::f
     return result;
 }
 
-void write_difference_image(const std::filesystem::path& file, const DiffResult& result, bool absolute,
-                            float scale) {
+void write_difference_image(const std::filesystem::path& file, const DiffResult& result, bool absolute, float scale,
+                            std::optional<Format> format) {
     const int compared = static_cast<int>(result.compared_channels.size());
     const int colours = compared - (result.alpha_compared ? 1 : 0);
     const std::size_t pixels = result.metrics.pixels;
@@ -238,32 +269,43 @@ void write_difference_image(const std::filesystem::path& file, const DiffResult&
         }
     }
     image.set_pixels(image.roi(), OIIO::TypeDesc::FLOAT, values.data());
-    write_buffer(file, image);
+    write_buffer(file, image, format);
 }
 
-void write_heatmap(const std::filesystem::path& file, const DiffResult& result) {
-    if (format_for(file) != Format::png) throw ImageError(file.string() + ": a heatmap is written as .png");
+double heatmap_range(const DiffResult& result) {
+    double largest_finite = 0.0;
+    for (const float d : result.difference) {
+        if (std::isfinite(d)) largest_finite = std::max(largest_finite, double(std::abs(d)));
+    }
+    return std::max(result.tolerances.fail, largest_finite);
+}
+
+OIIO::ImageBuf heatmap_image(const DiffResult& result) {
     const int compared = static_cast<int>(result.compared_channels.size());
     const std::size_t pixels = result.metrics.pixels;
     std::vector<float> errors(pixels, 0.0f);
-    double largest_finite = 0.0;
     for (std::size_t p = 0; p < pixels; ++p) {
         for (int c = 0; c < compared; ++c) {
             const float e = std::abs(result.difference[p * compared + c]);
             errors[p] = std::isnan(e) ? std::numeric_limits<float>::infinity() : std::max(errors[p], e);
         }
-        if (std::isfinite(errors[p])) largest_finite = std::max(largest_finite, double(errors[p]));
     }
     // Errors under the failure threshold stay dark; above it, the worst pixel
     // is the brightest. Non-finite errors (and any error over a range of 0) map to 1.
-    const double range = std::max(result.tolerances.fail, largest_finite);
+    const double range = heatmap_range(result);
     for (float& e : errors) e = e > 0.0f ? static_cast<float>(std::min(1.0, e / range)) : 0.0f;
     OIIO::ImageBuf error_image(OIIO::ImageSpec(result.golden.width, result.golden.height, 1, OIIO::TypeDesc::FLOAT));
     error_image.set_pixels(error_image.roi(), OIIO::TypeDesc::FLOAT, errors.data());
     OIIO::ImageBuf heatmap = OIIO::ImageBufAlgo::color_map(error_image, 0, "inferno");
-    if (heatmap.has_error()) throw ImageError(file.string() + ": " + heatmap.geterror());
+    if (heatmap.has_error()) throw ImageError("the heat map: " + heatmap.geterror());
     heatmap.specmod().attribute("oiio:ColorSpace", "sRGB");
-    write_buffer(file, heatmap);
+    return heatmap;
+}
+
+void write_heatmap(const std::filesystem::path& file, const DiffResult& result) {
+    if (format_for(file) != Format::png) throw ImageError(file.string() + ": a heatmap is written as .png");
+    OIIO::ImageBuf heatmap = heatmap_image(result);
+    write_buffer(file, heatmap, Format::png);
 }
 
 }  // namespace xilight::image

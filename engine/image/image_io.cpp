@@ -17,26 +17,17 @@ float srgb_encode(float linear) {
     return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
 }
 
-Format format_for(const std::filesystem::path& file) {
-    std::string ext = file.extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
-    if (ext == ".png") return Format::png;
-    if (ext == ".exr") return Format::exr;
-    throw ImageError(file.string() + ": unsupported image type '" + ext + "' (use .png or .exr)");
-}
-
 namespace {
 
 // Writes the image to `out_file`'s temporary; errors name the target `file`.
-void write_image_to(const AtomicFile& out_file, const std::filesystem::path& file, glm::uvec2 size,
+void write_image_to(const AtomicFile& out_file, const std::filesystem::path& file, Format format, glm::uvec2 size,
                     const std::vector<float>& rgba) {
-    const Format format = format_for(file);
     const std::string temp = out_file.temporary().string();
-    auto out = OIIO::ImageOutput::create(temp);
-    if (!out) throw ImageError(file.string() + ": " + OIIO::geterror());
+    auto out = OIIO::ImageOutput::create(oiio_name(format));
+    if (!out) throw ImageError(describe(file) + ": " + OIIO::geterror());
     const std::size_t pixels = std::size_t{size.x} * size.y;
     bool ok = false;
-    if (format == Format::exr) {
+    if (is_float(format)) {
         OIIO::ImageSpec spec(static_cast<int>(size.x), static_cast<int>(size.y), 3, OIIO::TypeDesc::FLOAT);
         std::vector<float> rgb(pixels * 3);
         for (std::size_t i = 0; i < pixels; ++i)
@@ -51,14 +42,14 @@ void write_image_to(const AtomicFile& out_file, const std::filesystem::path& fil
         ok = out->open(temp, spec) && out->write_image(OIIO::TypeDesc::UINT8, rgb.data());
     }
     ok = out->close() && ok;
-    if (!ok) throw ImageError(file.string() + ": writing failed: " + out->geterror());
+    if (!ok) throw ImageError(describe(file) + ": writing failed: " + out->geterror());
 }
 
 void write_text_to(const AtomicFile& out_file, const std::filesystem::path& file, const std::string& text) {
     std::ofstream out(out_file.temporary(), std::ios::binary);
     out << text;
     out.flush();
-    if (!out) throw ImageError(file.string() + ": cannot write");
+    if (!out) throw ImageError(describe(file) + ": cannot write");
 }
 
 }  // namespace
@@ -66,9 +57,11 @@ void write_text_to(const AtomicFile& out_file, const std::filesystem::path& file
 OutputFiles::OutputFiles() = default;
 OutputFiles::~OutputFiles() = default;
 
-void OutputFiles::add_image(const std::filesystem::path& file, glm::uvec2 size, const std::vector<float>& rgba) {
-    pending_.push_back(std::make_unique<AtomicFile>(file));
-    write_image_to(*pending_.back(), file, size, rgba);
+void OutputFiles::add_image(const std::filesystem::path& file, glm::uvec2 size, const std::vector<float>& rgba,
+                            std::optional<Format> format) {
+    const Format chosen = format_for(file, format);
+    pending_.push_back(std::make_unique<AtomicFile>(file, std::string(extension(chosen))));
+    write_image_to(*pending_.back(), file, chosen, size, rgba);
 }
 
 void OutputFiles::add_text(const std::filesystem::path& file, const std::string& text) {
@@ -77,7 +70,12 @@ void OutputFiles::add_text(const std::filesystem::path& file, const std::string&
 }
 
 void OutputFiles::commit() {
-    for (const auto& file : pending_) file->commit();
+    for (const auto& file : pending_) {
+        if (file->is_stream()) file->commit();
+    }
+    for (const auto& file : pending_) {
+        if (!file->is_stream()) file->commit();
+    }
     pending_.clear();
 }
 

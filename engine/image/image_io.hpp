@@ -1,12 +1,17 @@
-// Writing rendered images: EXR as linear float, PNG as sRGB-encoded 8-bit.
-// Files are written to a temporary name beside the target and renamed into
-// place, so a failed run never leaves a partial file or destroys an old one.
+// Writing rendered images in any format of image_format.hpp: EXR, TIFF and
+// HDR as linear float, PNG and JPEG as sRGB-encoded 8-bit. Files are written
+// to a temporary name and then moved into place or copied into their stream
+// (output_target.hpp), so a failed run never leaves a partial file or
+// destroys an old one.
 #pragma once
+
+#include "image/image_format.hpp"
 
 #include <glm/glm.hpp>
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -17,10 +22,6 @@ class ImageError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
-
-// The output formats, chosen by the file's extension (.png, .exr).
-enum class Format { png, exr };
-Format format_for(const std::filesystem::path& file);  // throws ImageError for other extensions
 
 class AtomicFile;
 
@@ -35,10 +36,14 @@ public:
     OutputFiles(const OutputFiles&) = delete;
     OutputFiles& operator=(const OutputFiles&) = delete;
 
-    // `rgba`: width*height*4 linear floats, rows top to bottom. Alpha is dropped.
-    void add_image(const std::filesystem::path& file, glm::uvec2 size, const std::vector<float>& rgba);
+    // `rgba`: width*height*4 linear floats, rows top to bottom. Alpha is
+    // dropped. The format is `format`, else format_for(file).
+    void add_image(const std::filesystem::path& file, glm::uvec2 size, const std::vector<float>& rgba,
+                   std::optional<Format> format = std::nullopt);
     void add_text(const std::filesystem::path& file, const std::string& text);
-    void commit();  // throws ImageError when a rename fails
+    // Streams first, then the renames: a stream that cannot be written
+    // leaves every file as it was. Throws ImageError.
+    void commit();
 
 private:
     std::vector<std::unique_ptr<AtomicFile>> pending_;

@@ -130,7 +130,7 @@ fi
 
 # Outputs that cannot be written: nothing may be replaced.
 mkdir "$work/out/folder.png"
-check_run 73 "$work/out/folder.png" "exists and is not a regular file" -- \
+check_run 73 "$work/out/folder.png" "is a folder" -- \
   "$xilight" render "$box" -o "$work/out/folder.png" "${small[@]}"
 rmdir "$work/out/folder.png"
 check_run 73 "$work/no/such/folder/a.png" "does not exist" -- "$xilight" render "$box" -o "$work/no/such/folder/a.png" "${small[@]}"
@@ -139,22 +139,23 @@ check_run 73 "$work/no/stats.json" "does not exist" -- \
 check_run 73 "$work/no/frame.dot" "does not exist" -- \
   "$xilight" render "$box" -o "$work/out/keep.png" --dot "$work/no/frame.dot" "${small[@]}"
 
-# An output that is not a regular file, or that names the scene or another
-# output, is refused before rendering; the image named by -o is kept.
+# An output that is a folder or a loop of links, or that names the scene or
+# another output, is refused before rendering; the image named by -o is kept.
+# (FIFOs and devices are written to: tests/cli/test_outputs.sh.)
 mkdir "$work/out/adir"
-check_run 73 "$work/out/adir" "exists and is not a regular file" -- \
+check_run 73 "$work/out/adir" "is a folder" -- \
   "$xilight" render "$box" -o "$work/out/keep.png" --stats "$work/out/adir" "${small[@]}"
-mkfifo "$work/out/fifo.json"
-check_run 73 "$work/out/fifo.json" "exists and is not a regular file" -- \
-  "$xilight" render "$box" -o "$work/out/keep.png" --stats "$work/out/fifo.json" "${small[@]}"
+ln -s loop_b.json "$work/out/loop_a.json" && ln -s loop_a.json "$work/out/loop_b.json"
+check_run 73 "$work/out/loop_a.json" "too many levels of symbolic links" -- \
+  "$xilight" render "$box" -o "$work/out/keep.png" --stats "$work/out/loop_a.json" "${small[@]}"
 check_run 64 "-o and --stats name the same file" "keep.png" -- \
   "$xilight" render "$box" -o "$work/out/keep.png" --stats "$work/out/../out/keep.png" "${small[@]}"
 cp "$box" "$work/out/scene.gltf"
 check_run 64 "the scene and --dot name the same file" "scene.gltf" -- \
   "$xilight" render "$work/out/scene.gltf" -o "$work/out/keep.png" --dot "$work/out/scene.gltf" "${small[@]}"
-check "the FIFO is still a FIFO" [ -p "$work/out/fifo.json" ]
+check "the links are still links" [ -L "$work/out/loop_a.json" ] && [ -L "$work/out/loop_b.json" ]
 check "the scene is unchanged" cmp -s "$box" "$work/out/scene.gltf"
-rm -r "$work/out/adir" "$work/out/fifo.json" "$work/out/scene.gltf"
+rm -r "$work/out/adir" "$work/out/loop_a.json" "$work/out/loop_b.json" "$work/out/scene.gltf"
 
 # A newline in a file name is escaped, so the error stays one line.
 check_run 66 'no\nsuch.gltf' "no such file" -- "$xilight" render "$work/no"$'\n'"such.gltf" -o "$work/out/keep.png"

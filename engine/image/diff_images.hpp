@@ -1,0 +1,17 @@
+// The pictures of a comparison, for the image library's own files (diff.cpp
+// and diff_report.cpp): this header needs OpenImageIO's, which the library
+// keeps private.
+#pragma once
+
+#include "image/diff.hpp"
+
+#include <OpenImageIO/imagebuf.h>
+
+#include <string>
+
+namespace xilight::image {
+
+// The heat map of write_heatmap(), as 8-bit-ready RGB floats. Throws ImageError.
+OIIO::ImageBuf heatmap_image(const DiffResult& result);
+
+}  // namespace xilight::image
