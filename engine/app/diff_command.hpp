@@ -1,5 +1,6 @@
 // `xilight diff`: compares a golden image with an actual one for CI
-// (docs/diff.md), with the flags and exit codes of OpenImageIO's idiff.
+// (docs/diff.md), with the flags, spellings (idiff_spellings.hpp) and exit
+// codes of OpenImageIO's idiff.
 #pragma once
 
 #include "image/diff.hpp"
@@ -27,10 +28,14 @@ struct DiffOptions {
     std::filesystem::path difference;  // -o; empty: none
     std::filesystem::path heatmap;     // empty: none
     std::filesystem::path json;        // empty: none
+    std::filesystem::path html;        // --html DIR; empty: none
+    std::string format;                // of -o; empty: its extension
     image::DiffTolerances tolerances;
     std::optional<double> warn;  // unset: the --fail value
     bool absolute = false;
     float scale = 1.0f;
+    bool only_if_different = false;  // -od: -o only when some value differs
+    bool all_parts = false;          // -a: every subimage and MIP level
 };
 
 // Adds the subcommand and its options to `app`; `options` receives the values.

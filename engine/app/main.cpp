@@ -1,17 +1,48 @@
 // xilight: the standalone renderer. Subcommands live in their own files.
 #include "app/devices_command.hpp"
 #include "app/diff_command.hpp"
+#include "app/console.hpp"
 #include "app/exit_codes.hpp"
 #include "app/failure.hpp"
+#include "app/idiff_spellings.hpp"
+#include "app/progress.hpp"
 #include "app/render_command.hpp"
 #include "app/view_command.hpp"
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cstdio>
+#include <string>
+#include <vector>
+
+namespace {
+
+// The command line as CLI11 takes it (last word first), with idiff's
+// spellings after "diff".
+std::vector<std::string> arguments(int argc, char** argv) {
+    std::vector<std::string> words(argv + 1, argv + argc);
+    const auto command = std::find_if(words.begin(), words.end(), [](const std::string& w) { return w[0] != '-'; });
+    if (command != words.end() && *command == "diff") {
+        const auto rewritten = xilight::app::with_idiff_spellings({command + 1, words.end()});
+        words.erase(command + 1, words.end());
+        words.insert(words.end(), rewritten.begin(), rewritten.end());
+    }
+    std::reverse(words.begin(), words.end());
+    return words;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     CLI::App app{"xilight: Vulkan renderer of the thesis 'Better ambient light for virtual environments using the GPU'"};
+    app.set_version_flag("--version", "xilight " XILIGHT_VERSION);
+    bool quiet = false, verbose = false, progress = false;
+    app.add_flag("-q,--quiet", quiet, "Print errors only: no device line, warnings, notes or passing verdicts");
+    app.add_flag("-v,--verbose", verbose, "Print details too: the settings as completed, timings, all metrics");
+    app.add_flag("--progress", progress,
+                 "Show what a long run is doing on stderr even when it is not a terminal (a terminal gets it anyway)");
+    app.fallthrough();  // the options above may come after the command too: xilight diff a.png b.png -q
     app.require_subcommand(1);
     xilight::app::RenderOptions render_options;
     CLI::App* render = xilight::app::add_render_command(app, render_options);
@@ -22,8 +53,9 @@ int main(int argc, char** argv) {
     xilight::app::ViewOptions view_options;
     CLI::App* view = xilight::app::add_view_command(app, view_options);
     try {
-        app.parse(argc, argv);
-    } catch (const CLI::CallForHelp& e) {
+        std::vector<std::string> words = arguments(argc, argv);
+        app.parse(words);
+    } catch (const CLI::Success& e) {  // --help, --version
         return app.exit(e);
     } catch (const CLI::ParseError& e) {
         // One line, like every other error (CLI11's own report takes two).
@@ -33,6 +65,11 @@ int main(int argc, char** argv) {
         }
         return xilight::app::fail(xilight::app::exit_usage, message + " (see xilight --help)");
     }
+    if (quiet && verbose) return xilight::app::fail(xilight::app::exit_usage, "-q and -v contradict each other");
+    xilight::app::set_verbosity(quiet     ? xilight::app::Verbosity::quiet
+                                : verbose ? xilight::app::Verbosity::verbose
+                                          : xilight::app::Verbosity::normal);
+    xilight::app::force_progress(progress);
     int code = xilight::app::exit_usage;
     try {
         if (render->parsed()) code = xilight::app::run_render(render_options);

@@ -1,9 +1,13 @@
 #include "app/render_command.hpp"
 
+#include "app/camera_options.hpp"
+#include "app/console.hpp"
 #include "app/exit_codes.hpp"
 #include "app/failure.hpp"
 #include "app/option_checks.hpp"
 #include "app/path_checks.hpp"
+#include "app/progress.hpp"
+#include "app/render_report.hpp"
 #include "app/stats.hpp"
 #include "gpu/context.hpp"
 #include "image/atomic_file.hpp"
@@ -58,15 +62,6 @@ std::optional<glm::vec3> parse_ambient(const std::string& text) {
     return std::nullopt;
 }
 
-std::optional<glm::vec3> parse_point(const std::string& text) {
-    float x = 0, y = 0, z = 0;
-    char extra = 0;
-    if (std::sscanf(text.c_str(), "%f,%f,%f%c", &x, &y, &z, &extra) != 3) return std::nullopt;
-    const glm::vec3 p(x, y, z);
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return std::nullopt;
-    return p;
-}
-
 }  // namespace
 
 void add_scene_options(CLI::App& cmd, RenderOptions& o) {
@@ -91,8 +86,12 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
                    "Constant ambient irradiance, one value or R,G,B; default: derived from the scene's emitted "
                    "power, areas and reflectances");
     cmd.add_option("--camera-position", o.camera_position,
-                   "Camera position X,Y,Z in scene units, with --camera-target; default: the scene's camera");
-    cmd.add_option("--camera-target", o.camera_target, "Point X,Y,Z the camera looks at, with --camera-position");
+                   "Camera position X,Y,Z in scene units; default: the scene's camera");
+    cmd.add_option("--camera-target", o.camera_target,
+                   "Point X,Y,Z the camera looks at; default: the centre of the scene's bounds");
+    cmd.add_flag("--fit", o.fit,
+                 "Frame the scene's bounds: keep the view direction, up and field of view, move the camera so "
+                 "the whole scene fits the image");
     cmd.add_option("--camera-up", o.camera_up, "Camera up direction X,Y,Z; default: the scene camera's");
     cmd.add_option("--fov", o.fov, "Vertical field of view in degrees; default: the scene camera's")
         ->check(number_in(0.01, 179.0, "from 0.01 to 179"));
@@ -109,8 +108,12 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
 CLI::App* add_render_command(CLI::App& app, RenderOptions& o) {
     CLI::App* cmd = app.add_subcommand("render", "Render a glTF scene to an image, offscreen");
     add_scene_options(*cmd, o);
-    cmd->add_option("-o,--output", o.output, "Output image: .png (sRGB, 8-bit) or .exr (linear float radiance)")
+    cmd->add_option("-o,--output", o.output,
+                    "Output image: .png, .jpg (sRGB, 8-bit), .exr, .tif, .hdr (linear float radiance); - for "
+                    "standard output")
         ->required();
+    cmd->add_option("--format", o.format,
+                    "Image format (" + std::string(image::format_names) + "); default: -o's extension, PNG for -");
     cmd->add_option("--stats", o.stats, "Write settings, device and per-pass GPU milliseconds as JSON");
     cmd->add_option("--dot", o.dot, "Write the frame's render graph as Graphviz");
     cmd->add_option("--repeat", o.repeat, "Execute the frame this many times; timings are medians")
@@ -129,38 +132,12 @@ std::optional<std::string> parse_scene_options(RenderOptions& o) {
         o.settings.ambient = parse_ambient(o.ambient);
         if (!o.settings.ambient) return "--ambient: expected a number or R,G,B, got '" + o.ambient + "'";
     }
-    if (o.camera_position.empty() != o.camera_target.empty()) {
-        return "--camera-position and --camera-target go together";
-    }
-    if (!o.camera_position.empty()) {
-        const auto position = parse_point(o.camera_position);
-        const auto target = parse_point(o.camera_target);
-        if (!position) return "--camera-position: expected X,Y,Z, got '" + o.camera_position + "'";
-        if (!target) return "--camera-target: expected X,Y,Z, got '" + o.camera_target + "'";
-        if (*position == *target) return "--camera-target must differ from --camera-position";
-        o.settings.camera = render::CameraPose{.position = *position, .target = *target};
-    }
-    if (!o.camera_up.empty()) {
-        const auto up = parse_point(o.camera_up);
-        if (!up || *up == glm::vec3(0.0f)) return "--camera-up: expected a non-zero X,Y,Z, got '" + o.camera_up + "'";
-    }
+    if (const auto error = camera_option_error(o)) return error;
     if (!o.light_position.empty()) {
         o.settings.light_position = parse_point(o.light_position);
         if (!o.settings.light_position) return "--light-position: expected X,Y,Z, got '" + o.light_position + "'";
     }
     return std::nullopt;
-}
-
-void complete_camera(RenderOptions& o, const scene::Camera& scene_camera) {
-    if (!o.settings.camera && (o.fov > 0.0f || !o.camera_up.empty())) {
-        o.settings.camera = render::pose_of(scene_camera);
-    }
-    if (!o.settings.camera) return;
-    o.settings.camera->up = o.camera_up.empty() ? scene_camera.up : *parse_point(o.camera_up);
-    o.settings.camera->yfov_degrees = o.fov > 0.0f ? o.fov : glm::degrees(scene_camera.yfov);
-    if (glm::length(glm::cross(o.settings.camera->target - o.settings.camera->position, o.settings.camera->up)) == 0.0f) {
-        throw std::invalid_argument("--camera-up must not be parallel to the view direction");
-    }
 }
 
 int load_scene(const RenderOptions& o, scene::Scene& scene) {
@@ -170,14 +147,18 @@ int load_scene(const RenderOptions& o, scene::Scene& scene) {
     } catch (const scene::SceneError& e) {
         return fail(exit_bad_scene, e.what());
     }
-    for (const std::string& w : scene.warnings) std::fprintf(stderr, "xilight: warning: %s\n", w.c_str());
+    for (const std::string& w : scene.warnings) warning(w);
     return exit_ok;
 }
 
 int run_render(RenderOptions& o) {
     if (const auto error = parse_scene_options(o)) return fail(exit_usage, *error);
+    const std::optional<image::Format> format = image::parse_format(o.format);
+    if (!o.format.empty() && !format) {
+        return fail(exit_usage, "--format: expected " + std::string(image::format_names) + ", got '" + o.format + "'");
+    }
     try {
-        image::format_for(o.output);
+        image::format_for(o.output, format);
     } catch (const image::ImageError& e) {
         return fail(exit_usage, e.what());
     }
@@ -185,10 +166,11 @@ int run_render(RenderOptions& o) {
         return fail(exit_usage, *error);
     }
     if (const auto error = unwritable_outputs(o)) return fail(exit_cannot_write, *error);
+    Progress progress("loading " + o.scene.filename().string());
     scene::Scene scene;
     if (const int code = load_scene(o, scene); code != exit_ok) return code;
     try {
-        complete_camera(o, scene.camera);
+        complete_camera(o, scene);
     } catch (const std::invalid_argument& e) {
         return fail(exit_usage, e.what());
     }
@@ -199,14 +181,18 @@ int run_render(RenderOptions& o) {
     } catch (const std::exception& e) {
         return fail(exit_no_device, e.what());
     }
-    std::fprintf(stderr, "xilight: device: %s (%s)\n", context->device_name().c_str(), context->driver_info().c_str());
+    inform("device: " + context->device_name() + " (" + context->driver_info() + ")");
 
     try {
+        progress.step("preparing the renderer");
         render::Renderer renderer(*context, scene, o.settings);
-        for (const std::string& n : renderer.notes()) std::fprintf(stderr, "xilight: note: %s\n", n.c_str());
+        for (const std::string& n : renderer.notes()) note(n);
+        progress.step("rendering " + rendering_summary(renderer, o.repeat));
         const render::FrameResult frame = renderer.render(o.repeat);
+        report_render(renderer, frame);
+        progress.step("writing " + image::describe(o.output));
         image::OutputFiles outputs;  // all of them, or none
-        outputs.add_image(o.output, frame.size, frame.rgba);
+        outputs.add_image(o.output, frame.size, frame.rgba, format);
         if (!o.stats.empty()) outputs.add_text(o.stats, stats_json(o, *context, renderer, frame));
         if (!o.dot.empty()) {
             outputs.add_text(o.dot, graph::to_dot(renderer.frame_graph().graph(), renderer.frame_graph().plan()));
@@ -218,7 +204,7 @@ int run_render(RenderOptions& o) {
     if (o.validate && context->validation_messages() > 0) {
         return fail(exit_validation, std::to_string(context->validation_messages()) + " validation messages");
     }
-    std::fprintf(stderr, "xilight: wrote %s\n", o.output.string().c_str());
+    inform("wrote " + image::describe(o.output));
     return exit_ok;
 }
 

@@ -17,10 +17,12 @@ struct RenderOptions {
     std::filesystem::path output;
     std::filesystem::path stats;  // empty: none
     std::filesystem::path dot;    // empty: none
+    std::string format;           // of the image; empty: the output's extension
     std::string technique = "seed";
     std::string size = "800x800";
     std::string ambient;  // empty: derived from the scene
     std::string camera_position, camera_target, camera_up;  // "x,y,z"; empty: the scene's camera
+    bool fit = false;                                       // --fit: frame the scene's bounds
     float fov = -1.0f;                                      // degrees; < 0: the scene camera's
     std::string light_position;                             // "x,y,z"; empty: the scene's
     render::RenderSettings settings;
@@ -38,10 +40,9 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options);
 void add_scene_options(CLI::App& command, RenderOptions& options);
 
 // Turns the shared options' text into options.settings; the message of a bad
-// value (exit_usage) on failure. The camera options that need the scene
-// (--camera-up, --fov defaults) are completed by complete_camera().
+// value (exit_usage) on failure. The camera options need the scene too:
+// complete_camera() (camera_options.hpp) turns them into settings.camera.
 std::optional<std::string> parse_scene_options(RenderOptions& options);
-void complete_camera(RenderOptions& options, const scene::Camera& scene_camera);
 
 // Loads options.scene, printing its warnings; exit_ok or the exit code of the
 // failure (already reported on stderr).

@@ -1,5 +1,7 @@
 #include "app/view_command.hpp"
 
+#include "app/camera_options.hpp"
+#include "app/console.hpp"
 #include "app/exit_codes.hpp"
 #include "app/failure.hpp"
 #include "gpu/context.hpp"
@@ -77,7 +79,7 @@ int run_view(ViewOptions& o) {
     scene::Scene scene;
     if (const int code = load_scene(r, scene); code != exit_ok) return code;
     try {
-        complete_camera(r, scene.camera);
+        complete_camera(r, scene);
     } catch (const std::invalid_argument& e) {
         return fail(exit_usage, e.what());
     }
@@ -98,7 +100,7 @@ int run_view(ViewOptions& o) {
     } catch (const std::exception& e) {
         return fail(exit_no_device, e.what());
     }
-    std::fprintf(stderr, "xilight: device: %s (%s)\n", context->device_name().c_str(), context->driver_info().c_str());
+    inform("device: " + context->device_name() + " (" + context->driver_info() + ")");
     try {
         view::Viewer viewer(*window, *context, scene, std::move(options));
         viewer.run();

@@ -33,8 +33,8 @@ for option in --frames --screenshot --script --shaders --no-hot-reload --swapcha
   has "$work/out" "$option" "view --help explains $option"
 done
 
-expect 64 "a camera position needs a target" -- "$xilight" render "$box" -o "$work/a.png" --camera-position 1,2,3
-has "$work/err" "--camera-position and --camera-target go together" "the missing target is explained"
+expect 0 "a camera position alone aims at the scene's centre (tests/cli/test_framing.sh)" -- \
+  "$xilight" render "$box" -o "$work/a.png" --camera-position 1,2,3 --size 16x16 --shadow-map 64
 expect 64 "a camera position has three numbers" -- \
   "$xilight" render "$box" -o "$work/a.png" --camera-position 1,2 --camera-target 0,0,0
 expect 64 "the target must differ from the position" -- \

@@ -1,0 +1,67 @@
+#include "app/camera_options.hpp"
+
+#include "render/frame_uniforms.hpp"
+#include "scene/scene_defaults.hpp"
+
+#include <cmath>
+#include <cstdio>
+#include <stdexcept>
+
+namespace xilight::app {
+
+std::optional<glm::vec3> parse_point(const std::string& text) {
+    float x = 0, y = 0, z = 0;
+    char extra = 0;
+    if (std::sscanf(text.c_str(), "%f,%f,%f%c", &x, &y, &z, &extra) != 3) return std::nullopt;
+    const glm::vec3 p(x, y, z);
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return std::nullopt;
+    return p;
+}
+
+std::optional<std::string> camera_option_error(const RenderOptions& o) {
+    if (!o.camera_position.empty() && !parse_point(o.camera_position)) {
+        return "--camera-position: expected X,Y,Z, got '" + o.camera_position + "'";
+    }
+    if (!o.camera_target.empty() && !parse_point(o.camera_target)) {
+        return "--camera-target: expected X,Y,Z, got '" + o.camera_target + "'";
+    }
+    if (!o.camera_up.empty()) {
+        const auto up = parse_point(o.camera_up);
+        if (!up || *up == glm::vec3(0.0f)) return "--camera-up: expected a non-zero X,Y,Z, got '" + o.camera_up + "'";
+    }
+    return std::nullopt;
+}
+
+void complete_camera(RenderOptions& o, const scene::Scene& scene) {
+    const scene::Camera& scene_camera = scene.camera;
+    const bool placed = !o.camera_position.empty() || !o.camera_target.empty();
+    if (placed) {
+        const glm::vec3 position = o.camera_position.empty() ? scene_camera.position : *parse_point(o.camera_position);
+        const glm::vec3 target = o.camera_target.empty() ? scene.bounds.center() : *parse_point(o.camera_target);
+        if (position == target) {
+            throw std::invalid_argument(
+                o.camera_target.empty()     ? "--camera-position is the centre of the scene's bounds; give --camera-target too"
+                : o.camera_position.empty() ? "--camera-target is the scene camera's position; give --camera-position too"
+                                            : "--camera-target must differ from --camera-position");
+        }
+        o.settings.camera = render::CameraPose{.position = position, .target = target};
+    } else if (o.fit || o.fov > 0.0f || !o.camera_up.empty()) {
+        o.settings.camera = render::pose_of(scene_camera);
+    }
+    if (!o.settings.camera) return;
+    render::CameraPose& pose = *o.settings.camera;
+    pose.up = o.camera_up.empty() ? scene_camera.up : *parse_point(o.camera_up);
+    pose.yfov_degrees = o.fov > 0.0f ? o.fov : glm::degrees(scene_camera.yfov);
+    if (glm::length(glm::cross(pose.target - pose.position, pose.up)) == 0.0f) {
+        throw std::invalid_argument("--camera-up must not be parallel to the view direction");
+    }
+    if (o.fit) {
+        const glm::vec2 size(o.settings.size);
+        const scene::Camera framed = scene::framing_camera(scene.bounds, pose.target - pose.position, pose.up,
+                                                           glm::radians(pose.yfov_degrees), size.x / size.y);
+        pose.position = framed.position;
+        pose.target = scene.bounds.center();
+    }
+}
+
+}  // namespace xilight::app
