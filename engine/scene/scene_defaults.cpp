@@ -11,17 +11,29 @@ float bounding_radius(const Bounds& bounds) { return 0.5f * glm::length(bounds.e
 
 }  // namespace
 
-Camera default_camera(const Bounds& bounds) {
+glm::vec3 default_view_side() {
+    const float up = glm::radians(30.0f), around = glm::radians(45.0f);
+    return {std::cos(up) * std::sin(around), std::sin(up), std::cos(up) * std::cos(around)};
+}
+
+Camera framing_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, float yfov, float aspect) {
     Camera camera;
-    camera.yfov = glm::radians(45.0f);
-    const float radius = bounding_radius(bounds);
-    const float distance = radius / std::sin(0.5f * camera.yfov);
-    camera.position = bounds.center() + glm::vec3(0.0f, 0.0f, distance);
-    camera.forward = glm::vec3(0.0f, 0.0f, -1.0f);
-    camera.up = glm::vec3(0.0f, 1.0f, 0.0f);
+    camera.yfov = yfov;
+    camera.forward = glm::normalize(forward);
+    camera.up = glm::normalize(glm::cross(glm::cross(camera.forward, up), camera.forward));
+    // The narrower of the two fields of view must hold the sphere.
+    const float xfov = 2.0f * std::atan(std::tan(0.5f * yfov) * aspect);
+    const float radius = std::max(bounding_radius(bounds), 1e-6f);
+    const float distance = radius / std::sin(0.5f * std::min(yfov, xfov));
+    camera.position = bounds.center() - distance * camera.forward;
     // The sphere lies between distance - radius and distance + radius; leave margins both ways.
     camera.znear = 0.5f * (distance - radius);
     camera.zfar = distance + 2.0f * radius;
+    return camera;
+}
+
+Camera default_camera(const Bounds& bounds) {
+    Camera camera = framing_camera(bounds, -default_view_side(), glm::vec3(0.0f, 1.0f, 0.0f), glm::radians(45.0f), 1.0f);
     camera.is_default = true;
     return camera;
 }

@@ -1,14 +1,25 @@
-// What the loader uses when a file has no camera or no light, and the far
-// plane of a camera that has none.
+// What the loader uses when a file has no camera or no light, the far plane
+// of a camera that has none, and framing: a camera placed so that the
+// scene's bounds fill the view.
 #pragma once
 
 #include "scene/scene.hpp"
 
 namespace xilight::scene {
 
-// Looks along -Z at the bounds' centre from the +Z side with a 45 degree
-// vertical field of view, far enough back for the bounding sphere to fit the
-// view (vertically, and horizontally for aspect ratios of 1 or more).
+// Where the default camera looks from: above and to the side of the scene
+// (30 degrees up, 45 degrees around from +Z towards +X), the three-quarter
+// view glTF viewers start with. Unit length, from the scene towards the camera.
+glm::vec3 default_view_side();
+
+// A camera looking along `forward` (unit) with `up` (not parallel to it)
+// and a vertical field of view `yfov` (radians), at the distance where the
+// bounding sphere of `bounds` fits the view of an image `aspect` = width /
+// height, aimed at the bounds' centre. Its planes bracket the sphere.
+Camera framing_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, float yfov, float aspect);
+
+// The three-quarter view of default_view_side() with a 45 degree vertical
+// field of view, framing the bounds for aspect ratios of 1 or more.
 // is_default is set.
 Camera default_camera(const Bounds& bounds);
 

@@ -1,6 +1,7 @@
 // View/projection conventions, and the Cornell box camera of the thesis's
 // Table 4.1 checked against the analytic pinhole projection.
 #include "scene/camera.hpp"
+#include "scene/scene_defaults.hpp"
 #include "scene_test_support.hpp"
 
 #include <gtest/gtest.h>
@@ -134,6 +135,34 @@ void expect_walls_project_to(const Scene& scene, const std::string& material, bo
 TEST_F(CornellBoxCamera, RedWallIsOnTheLeftAndGreenWallOnTheRight) {
     expect_walls_project_to(scene(), "red", true);
     expect_walls_project_to(scene(), "green", false);
+}
+
+// --fit: whatever the direction, field of view and aspect, every corner of
+// the bounds lands inside the image and in front of the near plane.
+TEST(Framing, TheWholeBoundsFitFromAnyDirectionFieldOfViewAndAspect) {
+    const Bounds bounds{{-3.0f, 0.0f, -1.0f}, {5.0f, 4.0f, 2.0f}};
+    for (const glm::vec3 forward : {glm::vec3(0, 0, -1), glm::vec3(1, -0.3f, 0.2f), glm::vec3(-0.1f, -1, 0.05f)}) {
+        for (const float fov : {18.0f, 45.0f, 120.0f}) {
+            for (const float aspect : {0.25f, 1.0f, 3.0f}) {
+                const Camera camera = framing_camera(bounds, forward, {0, 1, 0}, glm::radians(fov), aspect);
+                EXPECT_NEAR(glm::dot(camera.forward, glm::normalize(forward)), 1.0f, 1e-5f);
+                const glm::mat4 clip_from_world = projection_matrix(camera, aspect) * view_matrix(camera);
+                float widest = 0.0f;
+                for (int c = 0; c < 8; ++c) {
+                    const glm::vec3 corner((c & 1) ? bounds.max.x : bounds.min.x, (c & 2) ? bounds.max.y : bounds.min.y,
+                                           (c & 4) ? bounds.max.z : bounds.min.z);
+                    const glm::vec4 clip = clip_from_world * glm::vec4(corner, 1.0f);
+                    const glm::vec3 ndc = glm::vec3(clip) / clip.w;
+                    EXPECT_LE(std::abs(ndc.x), 1.0f) << fov << " " << aspect << " " << c;
+                    EXPECT_LE(std::abs(ndc.y), 1.0f) << fov << " " << aspect << " " << c;
+                    EXPECT_GT(ndc.z, 0.0f) << c;
+                    EXPECT_LT(ndc.z, 1.0f) << c;
+                    widest = std::max({widest, std::abs(ndc.x), std::abs(ndc.y)});
+                }
+                EXPECT_GT(widest, 0.25f) << fov << " " << aspect << ": the scene should fill a fair part of the view, not a speck";
+            }
+        }
+    }
 }
 
 }  // namespace

@@ -155,19 +155,21 @@ TEST(LoaderCameras, OrthographicCamerasAreIgnoredWithAWarning) {
     EXPECT_TRUE(test::has_warning(scene, "is orthographic; ignored")) << test::all_warnings(scene);
 }
 
-TEST(LoaderCameras, NoCameraGivesADefaultFramingTheBoundsWithAWarning) {
+TEST(LoaderCameras, NoCameraGivesAThreeQuarterViewFramingTheBoundsWithAWarning) {
     GltfBuilder builder;
     const int positions = builder.add_vec3({{-3, 0, -1}, {5, 0, -1}, {0, 4, 2}});
     builder.add_node({{"mesh", builder.add_mesh(positions)}});
     const Scene scene = load(builder);
     const Camera& camera = scene.camera;
     EXPECT_TRUE(camera.is_default);
-    expect_near(camera.forward, {0, 0, -1});
-    expect_near(camera.up, {0, 1, 0});
+    // From above and to the side, as glTF viewers start: 30 degrees up, 45 degrees around from +Z to +X.
+    const glm::vec3 side = glm::normalize(camera.position - scene.bounds.center());
+    EXPECT_NEAR(glm::degrees(std::asin(side.y)), 30.0f, 1e-3f);
+    EXPECT_NEAR(glm::degrees(std::atan2(side.x, side.z)), 45.0f, 1e-3f);
+    expect_near(camera.forward, -side);
+    EXPECT_NEAR(glm::dot(camera.up, camera.forward), 0.0f, 1e-6f);
+    EXPECT_GT(camera.up.y, 0.0f);
     EXPECT_NEAR(glm::degrees(camera.yfov), 45.0f, 1e-4f);
-    EXPECT_GT(camera.position.z, scene.bounds.max.z);
-    expect_near(glm::vec3(camera.position.x, camera.position.y, 0.0f),
-                glm::vec3(scene.bounds.center().x, scene.bounds.center().y, 0.0f));
     EXPECT_TRUE(test::has_warning(scene, "no camera; using a default camera framing the scene"))
         << test::all_warnings(scene);
 
