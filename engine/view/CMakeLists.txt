@@ -12,6 +12,7 @@ add_library(xilight_view STATIC
   frame_sync.cpp
   glsl_compiler.cpp
   panel.cpp
+  panel_contents.cpp
   panel_renderer.cpp
   present_pass.cpp
   render_command_line.cpp
@@ -20,6 +21,7 @@ add_library(xilight_view STATIC
   script.cpp
   shader_reload.cpp
   swapchain.cpp
+  technique_knobs.cpp
   viewer.cpp
   window.cpp
   window_capture.cpp

@@ -29,11 +29,18 @@ std::string shell_quote(std::string_view text) {
     return quoted + "'";
 }
 
-std::string render_command_line(const std::filesystem::path& scene, const std::filesystem::path& output,
-                                const render::RenderSettings& s) {
+std::filesystem::path running_binary() {
+    std::error_code ec;
+    const std::filesystem::path self = std::filesystem::read_symlink("/proc/self/exe", ec);
+    return ec ? std::filesystem::path("xilight") : self;
+}
+
+std::string render_command_line(const std::filesystem::path& binary, const std::filesystem::path& scene,
+                                const std::filesystem::path& output, const render::RenderSettings& s) {
     // Paths absolute, so the line works from any folder; values after '=', so
     // that a negative number is not taken for an option.
-    std::string line = "xilight render " + shell_quote(std::filesystem::absolute(scene).string()) + " -o " +
+    std::string line = shell_quote(binary.string()) + " render " +
+                       shell_quote(std::filesystem::absolute(scene).string()) + " -o " +
                        shell_quote(std::filesystem::absolute(output).string());
     line += " --technique=" + std::string(render::technique_name(s.technique));
     line += " --samples=" + std::to_string(s.samples);

@@ -11,8 +11,13 @@
 
 namespace xilight::view {
 
-std::string render_command_line(const std::filesystem::path& scene, const std::filesystem::path& output,
-                                const render::RenderSettings& settings);
+// `binary` starts the line, so the script runs without xilight on PATH.
+std::string render_command_line(const std::filesystem::path& binary, const std::filesystem::path& scene,
+                                const std::filesystem::path& output, const render::RenderSettings& settings);
+
+// The absolute path of the program running now (/proc/self/exe), or "xilight"
+// where it cannot be read.
+std::filesystem::path running_binary();
 
 // The shortest text that reads back as exactly `value` ("%.9g" at most).
 std::string exact(float value);

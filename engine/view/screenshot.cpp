@@ -15,7 +15,7 @@ Screenshot save_screenshot(const gpu::Context& context, const scene::Scene& scen
     Screenshot shot{file, std::filesystem::path(file).replace_extension(".sh")};
     image::OutputFiles outputs;
     outputs.add_image(shot.image, frame.size, frame.rgba);
-    outputs.add_text(shot.command_file, render_command_line(scene_file, file, settings) + "\n");
+    outputs.add_text(shot.command_file, render_command_line(running_binary(), scene_file, file, settings) + "\n");
     outputs.commit();
     return shot;
 }

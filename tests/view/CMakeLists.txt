@@ -12,3 +12,7 @@ set_tests_properties(view_session PROPERTIES LABELS "view;gpu" SKIP_RETURN_CODE 
 add_test(NAME view_options
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_view_options.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(view_options PROPERTIES LABELS "view;cli")
+
+# The panel's layout, headless: Dear ImGui without a window system.
+pkg_check_modules(imgui_for_tests REQUIRED IMPORTED_TARGET imgui)
+xilight_add_unit_test(test_panel SOURCES test_panel.cpp LIBS xilight::view PkgConfig::imgui_for_tests glfw)

@@ -28,13 +28,15 @@ check() {  # check DESCRIPTION COMMAND...
 }
 log_has() { grep -qF -- "$1" "$work/log"; }
 log_count() { grep -cF -- "$1" "$work/log"; }
-# reproduce SHOT: runs SHOT.sh, the render command line the viewer saved, into SHOT.again.png.
+# reproduce SHOT: runs SHOT.sh, the render command line the viewer saved,
+# into SHOT.again.png. The line names the binary that ran the viewer by its
+# absolute path, so it runs without xilight on PATH.
 reproduce() {
   local line
   line=$(cat "$1.sh")
-  line=${line#xilight }
+  [[ $line == "$(realpath "$xilight") render "* ]] || { echo "FAIL: $1.sh does not start with the binary: $line"; return 1; }
   line=${line/-o $1.png/-o $1.again.png}
-  eval "\"$xilight\" $line" >"$work/render.log" 2>&1 && cmp -s "$1.png" "$1.again.png"
+  env PATH=/usr/bin:/bin bash -c "$line" >"$work/render.log" 2>&1 && cmp -s "$1.png" "$1.again.png"
 }
 
 box=$src/scenes/cornell_box.gltf

@@ -155,16 +155,23 @@ TEST(RenderCommandLine, QuotesForTheShellAndNamesEveryChangedSetting) {
     EXPECT_EQ(shell_quote("my box's.gltf"), "'my box'\\''s.gltf'");
     render::RenderSettings s;
     s.size = {320, 200};
-    const std::string plain = render_command_line("/s.gltf", "/o.png", s);
-    EXPECT_EQ(plain, "xilight render /s.gltf -o /o.png --technique=seed --samples=36 --shadow-map=2048 --size=320x200");
+    const std::string plain = render_command_line("/opt/x light/bin/xilight", "/s.gltf", "/o.png", s);
+    EXPECT_EQ(plain, "'/opt/x light/bin/xilight' render /s.gltf -o /o.png --technique=seed --samples=36 "
+                     "--shadow-map=2048 --size=320x200");
     s.camera = render::CameraPose{{1.0f, -2.0f, 3.0f}, {0.0f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}, 40.0f};
     s.light_position = glm::vec3(-1.5f, 2.0f, 0.25f);
     s.radius = 28.5f;
-    const std::string moved = render_command_line("/s.gltf", "/o.png", s);
+    const std::string moved = render_command_line("/bin/xilight", "/s.gltf", "/o.png", s);
     EXPECT_NE(moved.find(" --radius=28.5 "), std::string::npos) << moved;
     EXPECT_NE(moved.find(" --camera-position=1,-2,3 --camera-target=0,0.5,0 --camera-up=0,1,0 --fov=40"),
               std::string::npos) << moved;
     EXPECT_NE(moved.find(" --light-position=-1.5,2,0.25"), std::string::npos) << moved;
+}
+
+TEST(RenderCommandLine, NamesTheRunningBinaryByItsAbsolutePath) {
+    const std::filesystem::path binary = running_binary();
+    EXPECT_TRUE(binary.is_absolute()) << binary;
+    EXPECT_TRUE(std::filesystem::equivalent(binary, "/proc/self/exe")) << binary;
 }
 
 TEST(WindowCapture, DecodedCodesEncodeBackToThemselves) {

@@ -1,0 +1,119 @@
+#include "view/panel_contents.hpp"
+
+#include "view/controls.hpp"
+#include "view/technique_knobs.hpp"
+
+#include <imgui.h>
+
+#include <algorithm>
+#include <cfloat>
+
+namespace xilight::view {
+
+float panel_scale(glm::vec2 size) { return std::clamp(std::min(size.x / 1000.0f, size.y / 750.0f), 0.6f, 2.0f); }
+
+PanelRequest PanelContents::draw(const PanelView& view) {
+    PanelRequest request;
+    const ImVec2 window = ImGui::GetIO().DisplaySize;
+    const float scale = panel_scale({window.x, window.y});
+    const float margin = 8.0f * scale;
+    ImGui::SetNextWindowPos({margin, margin}, ImGuiCond_FirstUseEver);
+    // Never wider than panel_max_width of the window nor taller than it: the
+    // rest scrolls, and the scene stays in view.
+    ImGui::SetNextWindowSizeConstraints({0.0f, 0.0f},
+                                        {panel_max_width * window.x, std::max(window.y - 2.0f * margin, 1.0f)});
+    ImGui::SetNextWindowBgAlpha(0.75f);
+    ImGui::Begin("xilight view", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+    ImGui::SetWindowFontScale(scale);
+    double total = 0.0;
+    for (const auto& t : view.timings) total += t.milliseconds;
+    ImGui::Text("%.1f fps, GPU %.2f ms, %ux%u", view.fps, total, view.settings.size.x, view.settings.size.y);
+    for (const auto& t : view.timings) ImGui::Text("  %-24s %7.3f ms", t.pass.c_str(), t.milliseconds);
+    ImGui::Separator();
+    settings_widgets(view, request);
+    ImGui::Separator();
+    ImGui::Text("light  %.4g, %.4g, %.4g", view.light_position.x, view.light_position.y, view.light_position.z);
+    if (view.settings.camera) {
+        const glm::vec3 p = view.settings.camera->position, t = view.settings.camera->target;
+        ImGui::Text("camera %.4g, %.4g, %.4g", p.x, p.y, p.z);
+        ImGui::Text("target %.4g, %.4g, %.4g", t.x, t.y, t.z);
+    } else {
+        ImGui::TextUnformatted("camera the scene's");
+    }
+    ImGui::TextWrapped("window %s", view.swapchain.c_str());
+    ImGui::TextWrapped("shaders %s", view.shaders.c_str());
+    if (!view.shader_errors.empty()) {
+        ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
+        ImGui::TextWrapped("%s", view.shader_errors.c_str());
+        ImGui::PopStyleColor();
+    }
+    request.screenshot = ImGui::Button("Screenshot (P)");
+    if (ImGui::CollapsingHeader("Keys")) {
+        ImGui::TextUnformatted("left drag: orbit   wheel: zoom");
+        for (const KeyBinding& b : key_bindings()) {
+            ImGui::Text("%-13.*s %.*s", int(b.name.size()), b.name.data(), int(b.what.size()), b.what.data());
+        }
+    }
+    const ImVec2 position = ImGui::GetWindowPos(), size = ImGui::GetWindowSize();
+    bounds_ = {position.x, position.y, size.x, size.y};
+    ImGui::End();
+    return request;
+}
+
+void PanelContents::settings_widgets(const PanelView& view, PanelRequest& request) {
+    render::RenderSettings s = view.settings;
+    int technique = static_cast<int>(s.technique);
+    bool changed = false;
+    bool first = true;
+    for (const TechniqueKnobs& row : technique_knobs()) {
+        if (!first) ImGui::SameLine();
+        first = false;
+        if (ImGui::RadioButton(render::technique_name(row.technique).data(), &technique, static_cast<int>(row.technique))) {
+            s.technique = row.technique;
+            changed = true;
+        }
+    }
+    for (const Knob knob : knobs_of(view.settings.technique)) changed = knob_widget(knob, view, s) || changed;
+    if (changed) request.settings = s;
+}
+
+// One knob's widget; true when its edit is to be applied.
+bool PanelContents::knob_widget(Knob knob, const PanelView& view, render::RenderSettings& s) {
+    ImGui::PushItemWidth(ImGui::GetFontSize() * 12.0f);  // sliders as wide as the text around them, not the window
+    bool changed = false;
+    switch (knob) {
+    case Knob::samples:
+        if (!editing_samples_) samples_ = int(s.samples);
+        ImGui::SliderInt("N", &samples_, 1, 4096, "%d", ImGuiSliderFlags_Logarithmic);
+        editing_samples_ = ImGui::IsItemActive();
+        if ((changed = ImGui::IsItemDeactivatedAfterEdit())) s.samples = std::uint32_t(std::clamp(samples_, 1, 4096));
+        break;
+    case Knob::radius:
+        if (!editing_radius_) radius_ = view.radius;
+        ImGui::DragFloat("r", &radius_, std::max(view.radius, 1e-3f) * 0.01f, 0.0f, FLT_MAX, "%.4g");
+        editing_radius_ = ImGui::IsItemActive();
+        if ((changed = ImGui::IsItemDeactivatedAfterEdit())) s.radius = std::max(radius_, 0.0f);
+        break;
+    case Knob::shadow_map:
+        if (ImGui::BeginCombo("shadow map", std::to_string(s.shadow_map).c_str())) {
+            for (std::uint32_t size = 64; size <= view.max_shadow_map; size *= 2) {
+                if (ImGui::Selectable(std::to_string(size).c_str(), size == s.shadow_map)) {
+                    s.shadow_map = size;
+                    changed = true;
+                }
+            }
+            ImGui::EndCombo();
+        }
+        break;
+    case Knob::ambient:
+        if (!editing_ambient_) ambient_ = view.ambient;
+        ImGui::DragFloat3("ambient", &ambient_.x, 0.01f, 0.0f, FLT_MAX, "%.3g");
+        editing_ambient_ = ImGui::IsItemActive();
+        if ((changed = ImGui::IsItemDeactivatedAfterEdit())) s.ambient = glm::max(ambient_, glm::vec3(0.0f));
+        break;
+    }
+    ImGui::PopItemWidth();
+    return changed;
+}
+
+}  // namespace xilight::view
