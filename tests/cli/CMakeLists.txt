@@ -5,3 +5,20 @@ set_tests_properties(cli PROPERTIES LABELS cli)
 # xilight diff: exit codes, the summary line, the JSON, heatmap and difference files.
 add_test(NAME cli_diff COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_diff.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_diff PROPERTIES LABELS cli)
+
+# Outputs through links, "-", FIFOs and devices; every image format.
+add_test(NAME cli_outputs COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_outputs.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_outputs PROPERTIES LABELS cli)
+
+# The command lines of idiff's documentation, against xilight diff and idiff.
+add_test(NAME cli_idiff COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_idiff.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_idiff PROPERTIES LABELS cli)
+
+# --version, -q, -v, the progress line, diff --html, and cmake --install.
+add_test(NAME cli_console COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_console.sh $<TARGET_FILE:xilight>
+                                  ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR})
+set_tests_properties(cli_console PROPERTIES LABELS cli TIMEOUT 300)
+
+# The default three-quarter view, --fit, --camera-position alone.
+add_test(NAME cli_framing COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_framing.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_framing PROPERTIES LABELS cli)

@@ -1,0 +1,47 @@
+#!/usr/bin/env bash
+# Framing: a file without a camera is seen from a three-quarter view (three
+# faces of a cube, not one); --fit frames the whole scene whatever camera the
+# file has; --camera-position alone aims at the centre of the bounds.
+# Usage: test_framing.sh XILIGHT_BINARY SOURCE_DIR
+set -u
+xilight=$1
+src=$2
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+
+scenes() { python3 "$(dirname "$0")/framing_scenes.py" "$@"; }
+scenes write "$work"
+light=(--technique phong --shadow-map 256 --ambient 0.5 --light-position 4,6,5)
+lit=("${light[@]}" --size 64x64)
+
+expect 0 "a cube without a camera" -- "$xilight" render "$work/cube.gltf" -o "$work/default.png" "${lit[@]}"
+check "the default camera shows the red, green and blue faces (from above and to the side)" \
+  test "$(scenes faces "$work/default.png")" = "red green blue"
+expect 0 "the camera looking straight down -z" -- "$xilight" render "$work/cube.gltf" -o "$work/front.png" \
+  "${lit[@]}" --camera-position 0,0,5
+check "straight down -z shows only the blue face" test "$(scenes faces "$work/front.png")" = "blue"
+
+expect 0 "the cropping camera" -- "$xilight" render "$work/cropped.gltf" -o "$work/cropped.png" "${lit[@]}"
+read -r border all <<<"$(scenes border "$work/cropped.png")"
+check "the file's 18-degree camera crops the cube ($border lit border pixels)" test "$border" -gt 0
+expect 0 "the cropping camera with --fit" -- "$xilight" render "$work/cropped.gltf" -o "$work/fit.png" "${lit[@]}" --fit
+read -r border all <<<"$(scenes border "$work/fit.png")"
+check "with --fit the cube is whole: no lit border pixel" test "$border" -eq 0
+check "with --fit the cube fills a fair part of the image ($all of 4096 pixels)" test "$all" -gt 400
+expect 0 "--fit keeps the file camera's view direction" -- "$xilight" render "$work/cropped.gltf" -o "$work/fit.png" \
+  "${lit[@]}" --fit -v
+has "$work/err" "camera: 0, 0, " "--fit moves the camera along the file's view axis"
+expect 0 "--fit in a wide image" -- "$xilight" render "$work/cropped.gltf" -o "$work/wide.png" "${light[@]}" --fit --size 128x32
+read -r border all <<<"$(scenes border "$work/wide.png")"
+check "with --fit a wide image holds the whole cube too" test "$border" -eq 0
+
+expect 0 "--camera-position alone" -- "$xilight" render "$work/cube.gltf" -o "$work/aimed.png" "${lit[@]}" \
+  --camera-position 4,3,5
+expect 0 "--camera-position with the bounds' centre as the target" -- "$xilight" render "$work/cube.gltf" \
+  -o "$work/targeted.png" "${lit[@]}" --camera-position 4,3,5 --camera-target 0,0,0
+check "--camera-position alone aims at the centre of the bounds" cmp -s "$work/aimed.png" "$work/targeted.png"
+expect 64 "--camera-position at the centre, alone" -- "$xilight" render "$work/cube.gltf" -o "$work/x.png" \
+  "${lit[@]}" --camera-position 0,0,0
+has "$work/err" "--camera-position is the centre of the scene's bounds; give --camera-target too" "the error says why"
+
+finish
