@@ -11,6 +11,7 @@ packages=(
   libglm-dev libtinygltf-dev nlohmann-json3-dev libopenimageio-dev libcli11-dev libgtest-dev
   libglfw3-dev glslang-dev libimgui-dev xvfb xauth
   python3-venv libllvm19
+  openimageio-tools  # idiff: tests/cli/test_idiff.sh runs the same command lines through it
 )
 case "${1:-}" in
   "") ;;

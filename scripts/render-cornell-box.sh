@@ -7,4 +7,6 @@ cd "$(dirname "$0")/.."
 output=${1:-cornell_box.png}
 shift || true
 bash scripts/build.sh release
-build/release/engine/app/xilight render scenes/cornell_box.gltf -o "$output" "$@"
+binary=$PWD/build/release/engine/app/xilight
+"$binary" render scenes/cornell_box.gltf -o "$output" "$@"
+echo "xilight is $binary; to put it on PATH: cmake --install build/release --prefix ~/.local (then ~/.local/bin/xilight)"
