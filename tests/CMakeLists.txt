@@ -12,6 +12,7 @@ endfunction()
 
 add_subdirectory(unit/graph)
 add_subdirectory(consumer)
+add_subdirectory(docs)
 if(XILIGHT_BUILD_RENDERER)
   add_subdirectory(gpu)
   add_subdirectory(unit/scene)
