@@ -22,7 +22,7 @@ shift 7
 [ "${1:-}" = "--" ] && shift
 out=$root/$name
 mkdir -p "$out" "$root/fragments"
-rm -f "$out"/actual.png "$out"/golden.png "$out"/difference.png "$out"/heatmap.png "$out"/diff.json
+rm -f "$out"/actual.png "$out"/golden.png "$out"/difference.png "$out"/heatmap.png "$out"/diff.json "$out"/report.html
 bless="XILIGHT_BLESS=1 ctest --test-dir $(dirname "$root") -R '^golden[.]$name\$'"
 
 # Rebuilds report.html from the fragments of the tests that fail now.
@@ -64,7 +64,7 @@ fail() {
   } >"$root/fragments/$name.html"
   write_report
   echo "FAIL golden.$name: $1"
-  echo "  artifacts: $out/ (actual.png golden.png difference.png heatmap.png diff.json)"
+  echo "  artifacts: $out/ (actual.png golden.png difference.png heatmap.png diff.json report.html)"
   echo "  report:    $root/report.html"
   echo "  re-bless:  $bless"
   exit 1
@@ -100,7 +100,7 @@ fi
 
 # shellcheck disable=SC2086 # the tolerance is a list of options
 "$xilight" diff "$golden" "$out/actual.png" $tolerance --json "$out/diff.json" --heatmap "$out/heatmap.png" \
-  -o "$out/difference.png" --abs --scale 16 >"$out/diff.log" 2>&1
+  -o "$out/difference.png" --abs --scale 16 --html "$out" >"$out/diff.log" 2>&1
 verdict=$?
 summary=$(head -n 1 "$out/diff.log")
 case $verdict in
