@@ -1,0 +1,58 @@
+#include "app/render_report.hpp"
+
+#include "app/console.hpp"
+
+#include <cstdio>
+
+namespace xilight::app {
+namespace {
+
+std::string format(const char* pattern, auto... values) {
+    char text[256];
+    std::snprintf(text, sizeof text, pattern, values...);
+    return text;
+}
+
+std::string triple(glm::vec3 v) { return format("%g, %g, %g", double(v.x), double(v.y), double(v.z)); }
+
+}  // namespace
+
+std::string rendering_summary(const render::Renderer& renderer, unsigned repeat) {
+    const render::RenderSettings& s = renderer.settings();
+    std::string text = std::to_string(s.size.x) + "x" + std::to_string(s.size.y) + ", " +
+                       std::string(render::technique_name(s.technique));
+    if (s.technique == render::Technique::seed) text += ", N = " + std::to_string(s.samples);
+    text += ", " + std::string(render::indirect_name(s.indirect));
+    if (repeat > 1) text += ", x" + std::to_string(repeat);
+    return text;
+}
+
+void report_render(const render::Renderer& renderer, const render::FrameResult& frame) {
+    if (verbosity() != Verbosity::verbose) return;
+    const render::RenderSettings& s = renderer.settings();
+    std::string indirect;
+    if (s.indirect == render::Indirect::constant) indirect = ", ambient " + triple(renderer.ambient());
+    if (s.sky != glm::vec3(0.0f)) indirect += ", sky " + triple(s.sky);
+    detail("settings: " + rendering_summary(renderer, unsigned(frame.frame_ms.size())) +
+           format(", r = %g, shadow map %u", double(renderer.radius()), s.shadow_map) + indirect);
+    if (frame.gi) {
+        const render::GiReport& gi = *frame.gi;
+        detail(format("probes: %ux%ux%u (%u on, %u moved off geometry), %u rays each, %u updates%s, capture %.0f ms",
+                      gi.counts.x, gi.counts.y, gi.counts.z, gi.active, gi.relocated, gi.rays, gi.updates,
+                      gi.converged ? " (converged)" : " (the limit)", gi.capture_ms));
+    }
+    if (s.camera) {
+        detail("camera: " + triple(s.camera->position) + " -> " + triple(s.camera->target) + ", up " +
+               triple(s.camera->up) + format(", fov %g", double(s.camera->yfov_degrees)));
+    } else {
+        detail("camera: the scene's");
+    }
+    double total = 0.0;
+    for (const auto& p : frame.pass_ms) {
+        detail(format("GPU %-26s %9.3f ms", p.pass.c_str(), p.milliseconds));
+        total += p.milliseconds;
+    }
+    detail(format("GPU %-26s %9.3f ms", "total", total));
+}
+
+}  // namespace xilight::app
