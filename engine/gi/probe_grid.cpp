@@ -19,8 +19,10 @@ ProbeGrid fit_probe_grid(glm::vec3 lo, glm::vec3 hi, std::uint32_t budget, std::
         throw std::invalid_argument("the probe spacing must be a finite number > 0");
     }
     if (!spacing && budget < 8) throw std::invalid_argument("the probe budget must be at least 8 (2 per axis)");
-    // Axes thinner than a thousandth of the largest count as flat: two probes span them.
-    const glm::vec3 sized = glm::max(extent, glm::vec3(1e-3f * largest));
+    // The grid must hold probes beside surfaces, not only in them: a flat
+    // scene (a ground slab) gets a tenth of its largest extent across,
+    // centred on it, so that probes stand above and below the ground.
+    const glm::vec3 sized = glm::max(extent, glm::vec3(0.1f * largest));
     float cell = 0.0f;
     if (spacing) {
         cell = *spacing;

@@ -26,8 +26,9 @@ struct ProbeGrid {
 inline constexpr std::uint32_t max_probes = 32768;
 
 // Cells as close to cubes as the bounds allow: either `spacing` (scene units)
-// or, without it, about `budget` probes in all. Every axis gets at least 2
-// probes, so flat scenes still interpolate. Throws std::invalid_argument
+// or, without it, about `budget` probes in all. Every axis spans at least a
+// tenth of the largest and gets at least 2 probes, so that flat scenes still
+// have probes beside their surfaces. Throws std::invalid_argument
 // when the result would exceed max_probes or the bounds are empty.
 ProbeGrid fit_probe_grid(glm::vec3 bounds_min, glm::vec3 bounds_max, std::uint32_t budget,
                          std::optional<float> spacing = std::nullopt);

@@ -10,6 +10,7 @@ add_executable(test_hard
   test_degenerate.cpp
   test_depth_range.cpp
   test_grazing.cpp
+  test_indirect_light.cpp
   test_light_placement.cpp
   test_occluders.cpp
   test_parameter_extremes.cpp

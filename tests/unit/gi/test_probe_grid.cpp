@@ -22,11 +22,13 @@ TEST(ProbeGrid, CellsStayNearlyCubicOnLongScenes) {
     EXPECT_NEAR(g.spacing.x / g.spacing.y, 1.0f, 0.35f);
 }
 
-TEST(ProbeGrid, FlatScenesStillGetTwoProbesAcross) {
+TEST(ProbeGrid, FlatScenesGetProbesAboveAndBelowThePlane) {
     const ProbeGrid g = fit_probe_grid({-5, 0, -5}, {5, 0, 5}, 200);
-    EXPECT_EQ(g.counts.y, 2u);
-    EXPECT_GT(g.spacing.y, 0.0f);
-    EXPECT_NEAR(g.origin.y + 0.5f * g.spacing.y, 0.0f, 1e-6f);  // straddling the plane
+    EXPECT_GE(g.counts.y, 2u);
+    const float lowest = g.origin.y, highest = g.position(g.counts - 1u).y;
+    EXPECT_LT(lowest, -0.2f);  // a tenth of the 10-unit ground across, centred on it
+    EXPECT_GT(highest, 0.2f);
+    EXPECT_NEAR(lowest + highest, 0.0f, 1e-5f);
 }
 
 TEST(ProbeGrid, AnExplicitSpacingAndItsLimits) {
