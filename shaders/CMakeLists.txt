@@ -41,6 +41,8 @@ xilight_shader(gi_blend.comp gi_blend_kept_comp DEFINES KEEP_CHANGE=1)
 xilight_shader(gi_extrapolate.comp gi_extrapolate_comp)
 xilight_shader(gi_surface.frag gi_surface_frag)
 xilight_shader(gi_gather.comp gi_gather_comp)
+xilight_shader(probe_view.vert probe_view_vert)
+xilight_shader(probe_view.frag probe_view_frag)
 # The viewer's own passes (engine/view): present onto the swapchain, the panel.
 xilight_shader(fullscreen.vert fullscreen_vert)
 xilight_shader(present.frag present_frag)

@@ -90,6 +90,8 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
                    "Converged when an update changes no probe texel by more than this fraction")
         ->check(number_in(1e-6, 0.5, "from 1e-6 to 0.5"))
         ->capture_default_str();
+    cmd.add_flag("--show-probes", o.settings.show_probes,
+                 "Draw the probes over the image, each a small sphere lit by its own irradiance (dark red: off)");
     cmd.add_option("--gi-updates", o.gi_updates,
                    "Most probe updates (bounces) a still frame runs; default: from the scene's reflectances")
         ->check(whole_number_in(1, 256, "from 1 to 256"));

@@ -4,6 +4,7 @@
 #include "app/console.hpp"
 #include "app/exit_codes.hpp"
 #include "app/failure.hpp"
+#include "app/option_checks.hpp"
 #include "gpu/context.hpp"
 #include "image/image_io.hpp"
 #include "view/viewer.hpp"
@@ -36,6 +37,10 @@ CLI::App* add_view_command(CLI::App& app, ViewOptions& o) {
     cmd->add_option("--shaders", o.shaders,
                     "The shaders/ folder to watch and hot-reload; default: the source tree's, when it exists");
     cmd->add_flag("--no-hot-reload", o.no_hot_reload, "Do not watch any shaders folder");
+    cmd->add_option("--frames-in-flight", o.frames_in_flight,
+                    "Frames the GPU may work on while the next is recorded, 1-3")
+        ->check(whole_number_in(1, 3, "from 1 to 3"))
+        ->capture_default_str();
     cmd->add_option("--swapchain", o.swapchain,
                     "srgb: an *_SRGB swapchain encodes (default, when the window has one); unorm: the present "
                     "shader encodes")
@@ -89,6 +94,7 @@ int run_view(ViewOptions& o) {
     if (o.frames > 0) options.frames = o.frames;
     options.screenshot = o.screenshot;
     options.prefer_srgb = o.swapchain == "srgb";
+    options.frames_in_flight = o.frames_in_flight;
 
     std::optional<view::Window> window;
     std::optional<gpu::Context> context;

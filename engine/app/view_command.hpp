@@ -18,6 +18,7 @@ struct ViewOptions {
     std::filesystem::path shaders;       // empty: the source tree's shaders/ when it exists
     bool no_hot_reload = false;
     std::string swapchain = "srgb";
+    unsigned frames_in_flight = 2;
 };
 
 CLI::App* add_view_command(CLI::App& app, ViewOptions& options);

@@ -15,11 +15,16 @@ using graph::Usage;
 graph::Graph Renderer::build_frame_graph() {
     graph::Graph g;
     const FrameResources f = frame_resources(g);
-    std::optional<graph::ImageHandle> shadow;
+    std::optional<graph::ImageHandle> shadow, probe_irradiance;
     std::optional<IndirectLight> indirect;
     if (settings_.technique != Technique::phong) shadow = add_shadow_passes(g, f);
-    if (probes_) indirect = add_gather_passes(g, f, add_gi_passes(g, f, shadow));
-    const graph::ImageHandle radiance = add_forward_pass(g, f, shadow, indirect);
+    if (probes_) {
+        probe_irradiance = add_gi_passes(g, f, shadow);
+        indirect = add_gather_passes(g, f, *probe_irradiance);
+    }
+    const Shaded shaded = add_forward_pass(g, f, shadow, indirect);
+    graph::ImageHandle radiance = shaded.radiance;
+    if (settings_.show_probes && probe_irradiance) radiance = add_probe_view_pass(g, f, *probe_irradiance, shaded);
     if (output_.consume) {
         output_.consume(g, radiance);
     } else {
@@ -55,9 +60,9 @@ Renderer::FrameResources Renderer::frame_resources(graph::Graph& g) {
     return f;
 }
 
-graph::ImageHandle Renderer::add_forward_pass(graph::Graph& g, const FrameResources& f,
-                                              std::optional<graph::ImageHandle> shadow,
-                                              const std::optional<IndirectLight>& indirect) {
+Renderer::Shaded Renderer::add_forward_pass(graph::Graph& g, const FrameResources& f,
+                                            std::optional<graph::ImageHandle> shadow,
+                                            const std::optional<IndirectLight>& indirect) {
     const VkExtent2D extent{settings_.size.x, settings_.size.y};
     graph::ImageHandle radiance = g.create_image({"radiance", radiance_format, extent});
     graph::ImageHandle depth = g.create_image({"camera_depth", depth_format, extent});
@@ -82,6 +87,34 @@ graph::ImageHandle Renderer::add_forward_pass(graph::Graph& g, const FrameResour
                    depth = b.depth_attachment(depth, AttachmentOps::clear_depth(1.0f));
                },
                [this, f](const PassContext& pass) { draw_geometry(pass, f, pipelines_->forward); });
+    return {radiance, depth};
+}
+
+graph::ImageHandle Renderer::add_probe_view_pass(graph::Graph& g, const FrameResources& f,
+                                                 graph::ImageHandle probe_irradiance, const Shaded& shaded) {
+    graph::ImageHandle radiance = shaded.radiance;
+    const std::uint32_t probes = probes_->grid().probe_count();
+    g.add_pass(probe_view_pass, PassKind::graphics,
+               [&](PassBuilder& b) {
+                   b.read(f.uniforms, Usage::uniform_read, {.binding = binding::frame});
+                   b.read(*f.probe_data, Usage::storage_read_vertex, {.binding = binding::probe_data});
+                   b.read(probe_irradiance, Usage::sampled_fragment,
+                          {.binding = binding::probe_irradiance, .sampler = samplers_.linear});
+                   radiance = b.color_attachment(radiance, AttachmentOps::keep());
+                   b.depth_read(shaded.depth);
+               },
+               [this, probes](const PassContext& pass) {
+                   const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
+                   const VkRect2D scissor{{0, 0}, pass.render_extent};
+                   vkCmdSetViewport(pass.cmd, 0, 1, &viewport);
+                   vkCmdSetScissor(pass.cmd, 0, 1, &scissor);
+                   vkCmdSetDepthBias(pass.cmd, 0.0f, 0.0f, 0.0f);
+                   const PassPipeline& p = pipelines_->probe_view;
+                   vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
+                   const VkDescriptorSet set = pass.descriptor_set();
+                   vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 1, &set, 0, nullptr);
+                   vkCmdDraw(pass.cmd, 6, probes, 0, 0);
+               });
     return radiance;
 }
 

@@ -22,6 +22,8 @@
 #include "spirv/gi_gather_comp.h"
 #include "spirv/gi_relight_comp.h"
 #include "spirv/gi_surface_frag.h"
+#include "spirv/probe_view_frag.h"
+#include "spirv/probe_view_vert.h"
 #include "spirv/shadow_vert.h"
 
 #include <string>
@@ -47,6 +49,8 @@ struct GraphicsDesc {
     bool cull_is_dynamic;
     VkCompareOp depth_compare;  // GREATER for the shadow maps: the light's depth is reversed
     std::uint32_t colours = 1;
+    bool scene_vertices = true;  // the scene's vertex buffer; else the shader makes its vertices
+    bool depth_write = true;
 };
 
 VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
@@ -67,8 +71,9 @@ VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
         {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)}};
     const VkPipelineVertexInputStateCreateInfo vertex_input{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
-        .vertexBindingDescriptionCount = 1, .pVertexBindingDescriptions = &binding,
-        .vertexAttributeDescriptionCount = d.fragment ? 2u : 1u, .pVertexAttributeDescriptions = attributes};
+        .vertexBindingDescriptionCount = d.scene_vertices ? 1u : 0u, .pVertexBindingDescriptions = &binding,
+        .vertexAttributeDescriptionCount = d.scene_vertices ? (d.fragment ? 2u : 1u) : 0u,
+        .pVertexAttributeDescriptions = attributes};
     const VkPipelineInputAssemblyStateCreateInfo assembly{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
         .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
@@ -86,7 +91,8 @@ VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
         .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
     const VkPipelineDepthStencilStateCreateInfo depth{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
-        .depthTestEnable = VK_TRUE, .depthWriteEnable = VK_TRUE, .depthCompareOp = d.depth_compare};
+        .depthTestEnable = VK_TRUE, .depthWriteEnable = d.depth_write ? VK_TRUE : VK_FALSE,
+        .depthCompareOp = d.depth_compare};
     const std::uint32_t colours = d.colour ? d.colours : 0u;
     const std::vector<VkPipelineColorBlendAttachmentState> blend(colours, {.colorWriteMask = 0xF});
     const VkPipelineColorBlendStateCreateInfo colour{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
@@ -157,7 +163,9 @@ const ShaderCode& ShaderCode::built_in() {
                                  {words(::gi_blend_comp), words(::gi_blend_kept_comp)},
                                  words(::gi_extrapolate_comp),
                                  words(::gi_surface_frag),
-                                 words(::gi_gather_comp)};
+                                 words(::gi_gather_comp),
+                                 words(::probe_view_vert),
+                                 words(::probe_view_frag)};
     return code;
 }
 
@@ -236,6 +244,14 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
                                                           VK_CULL_MODE_NONE, true, VK_COMPARE_OP_LESS, 2});
             layouts(gi_gather, gi_gather_pass, 0, 0);
             gi_gather.pipeline = make_compute(device_, gi_gather.layout, code.gi_gather_comp, "gi_gather.comp");
+            if (has_pass(frame, probe_view_pass)) {
+                layouts(probe_view, probe_view_pass, 0, 0);
+                const gpu::ShaderModule view_vert(device_, code.probe_view_vert, "probe_view.vert");
+                const gpu::ShaderModule view_frag(device_, code.probe_view_frag, "probe_view.frag");
+                probe_view.pipeline = make_graphics(device_, {probe_view.layout, view_vert.handle(), view_frag.handle(), true,
+                                                              false, VK_CULL_MODE_NONE, false, VK_COMPARE_OP_LESS, 1,
+                                                              false, false});
+            }
         }
     } catch (...) {
         destroy();
@@ -254,7 +270,7 @@ Pipelines::~Pipelines() { destroy(); }
 
 void Pipelines::destroy() {
     for (PassPipeline* p : {&forward, &shadow, &combine, &gi_direct, &gi_check, &gi_relight, &gi_blend, &gi_extrapolate, &gi_surface,
-                            &gi_gather}) {
+                            &gi_gather, &probe_view}) {
         release(*p);
     }
 }

@@ -39,6 +39,7 @@ struct ShaderCode {
     std::vector<std::uint32_t> gi_extrapolate_comp;
     std::vector<std::uint32_t> gi_surface_frag;
     std::vector<std::uint32_t> gi_gather_comp;
+    std::vector<std::uint32_t> probe_view_vert, probe_view_frag;
 
     static const ShaderCode& built_in();
     bool operator==(const ShaderCode&) const = default;
@@ -69,6 +70,7 @@ inline constexpr const char* gi_blend_pass = "gi_blend_1";
 inline constexpr const char* gi_extrapolate_pass = "gi_extrapolate";
 inline constexpr const char* gi_surface_pass = "gi_surface";
 inline constexpr const char* gi_gather_pass = "gi_gather";
+inline constexpr const char* probe_view_pass = "probe_view";
 
 class Pipelines {
 public:
@@ -84,6 +86,7 @@ public:
     PassPipeline gi_direct, gi_check, gi_relight, gi_blend, gi_extrapolate;
     PassPipeline gi_surface;  // push constants: MaterialConstants (unused, as the forward pass draws)
     PassPipeline gi_gather;
+    PassPipeline probe_view;  // no vertex buffer; depth tested, not written
 
 private:
     void release(PassPipeline& p);

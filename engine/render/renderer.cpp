@@ -185,6 +185,13 @@ void Renderer::resize(glm::uvec2 size) {
     compile_frame(ShaderCode::built_in());  // the pipelines are kept: only their shaders' code was needed
 }
 
+void Renderer::set_show_probes(bool show) {
+    if (settings_.show_probes == show) return;
+    settings_.show_probes = show;
+    pipelines_.reset();  // the probe view's pipeline comes and goes with its pass
+    compile_frame(ShaderCode::built_in());
+}
+
 std::optional<GiReport> Renderer::gi_report() const {
     if (!probes_) return std::nullopt;
     GiStatus status;

@@ -79,6 +79,9 @@ public:
     // A new image size: rebuilds and recompiles the graph (new transients).
     // No execution of the frame may be pending on the GPU.
     void resize(glm::uvec2 size);
+    // Draw the probes or not: recompiles the graph (and its pipelines), keeping
+    // what the probes have converged to. No execution may be pending.
+    void set_show_probes(bool show);
     graph::ExecutableGraph& frame_graph() { return *graph_; }
     const graph::ExecutableGraph& frame_graph() const { return *graph_; }
     // The probes' progress as the last finished frame reported it (with probes).
@@ -108,8 +111,14 @@ private:
     graph::ImageHandle add_shadow_passes(graph::Graph& g, const FrameResources& f);
     graph::ImageHandle add_gi_passes(graph::Graph& g, const FrameResources& f, std::optional<graph::ImageHandle> shadow);
     IndirectLight add_gather_passes(graph::Graph& g, const FrameResources& f, graph::ImageHandle probe_irradiance);
-    graph::ImageHandle add_forward_pass(graph::Graph& g, const FrameResources& f, std::optional<graph::ImageHandle> shadow,
-                                        const std::optional<IndirectLight>& indirect);
+    // The forward pass's results: the radiance and the camera's depth.
+    struct Shaded {
+        graph::ImageHandle radiance, depth;
+    };
+    Shaded add_forward_pass(graph::Graph& g, const FrameResources& f, std::optional<graph::ImageHandle> shadow,
+                            const std::optional<IndirectLight>& indirect);
+    graph::ImageHandle add_probe_view_pass(graph::Graph& g, const FrameResources& f, graph::ImageHandle probe_irradiance,
+                                           const Shaded& shaded);
     void draw_geometry(const graph::PassContext& pass, const FrameResources& f, const PassPipeline& pipeline) const;
     void add_readback_pass(graph::Graph& g, const FrameResources& f, graph::ImageHandle radiance);
     void draw_shadow(const graph::PassContext& pass, const FrameResources& f, VkCullModeFlags cull) const;

@@ -41,6 +41,7 @@ struct ProbeSettings {
     // The viewer's mode: one update per frame, the probes kept from frame to
     // frame, so that the light converges over frames.
     bool progressive = false;
+    friend bool operator==(const ProbeSettings&, const ProbeSettings&) = default;
 };
 
 // Where the camera is and what it looks at, instead of the scene's camera.
@@ -49,6 +50,7 @@ struct CameraPose {
     glm::vec3 target{0.0f, 0.0f, -1.0f};
     glm::vec3 up{0.0f, 1.0f, 0.0f};  // need not be orthogonal to the view direction
     float yfov_degrees = 45.0f;      // vertical field of view
+    friend bool operator==(const CameraPose&, const CameraPose&) = default;
 };
 
 struct RenderSettings {
@@ -61,10 +63,12 @@ struct RenderSettings {
     Indirect indirect = Indirect::probes;
     glm::vec3 sky{0.0f};                 // radiance rays that leave the scene see (the indirect light's sky)
     ProbeSettings probes;
+    bool show_probes = false;            // draw the probes over the image, as spheres they light
     std::optional<CameraPose> camera;    // default: the scene's camera
     // Moves the shadow-casting light (lights[0]) here; an area light's emitter
     // moves with it, its centroid landing on this point. Default: where the scene puts it.
     std::optional<glm::vec3> light_position;
+    friend bool operator==(const RenderSettings&, const RenderSettings&) = default;
 };
 
 }  // namespace xilight::render

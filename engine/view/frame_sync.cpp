@@ -1,25 +1,31 @@
 #include "view/frame_sync.hpp"
 
+#include <stdexcept>
+
 namespace xilight::view {
 
 using gpu::check;
 
-FrameSync::FrameSync(const gpu::Context& context) : context_(context) {
+FrameSync::FrameSync(const gpu::Context& context, std::uint32_t frames_in_flight)
+    : context_(context), slots_(frames_in_flight) {
+    if (frames_in_flight == 0) throw std::invalid_argument("frames in flight must be at least 1");
     const VkDevice device = context.device();
     const VkCommandPoolCreateInfo pool{.sType = VK_STRUCTURE_TYPE_COMMAND_POOL_CREATE_INFO,
                                        .flags = VK_COMMAND_POOL_CREATE_RESET_COMMAND_BUFFER_BIT,
                                        .queueFamilyIndex = context.queue_family()};
-    check(vkCreateCommandPool(device, &pool, nullptr, &pool_), "creating the viewer's command pool");
-    const VkCommandBufferAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
-                                            .commandPool = pool_,
-                                            .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
-                                            .commandBufferCount = 1};
-    const VkFenceCreateInfo fence{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
-    const VkSemaphoreCreateInfo semaphore{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
     try {
-        check(vkAllocateCommandBuffers(device, &alloc, &cmd_), "allocating the viewer's command buffer");
-        check(vkCreateFence(device, &fence, nullptr, &fence_), "creating the frame fence");
-        check(vkCreateSemaphore(device, &semaphore, nullptr, &acquired_), "creating the acquire semaphore");
+        check(vkCreateCommandPool(device, &pool, nullptr, &pool_), "creating the viewer's command pool");
+        for (Slot& slot : slots_) {
+            const VkCommandBufferAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_ALLOCATE_INFO,
+                                                    .commandPool = pool_,
+                                                    .level = VK_COMMAND_BUFFER_LEVEL_PRIMARY,
+                                                    .commandBufferCount = 1};
+            const VkFenceCreateInfo fence{.sType = VK_STRUCTURE_TYPE_FENCE_CREATE_INFO};
+            const VkSemaphoreCreateInfo semaphore{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_CREATE_INFO};
+            check(vkAllocateCommandBuffers(device, &alloc, &slot.cmd), "allocating the viewer's command buffers");
+            check(vkCreateFence(device, &fence, nullptr, &slot.fence), "creating a frame fence");
+            check(vkCreateSemaphore(device, &semaphore, nullptr, &slot.acquired), "creating an acquire semaphore");
+        }
     } catch (...) {
         release();
         throw;
@@ -31,28 +37,43 @@ FrameSync::~FrameSync() { release(); }
 void FrameSync::release() {
     const VkDevice device = context_.device();
     vkDeviceWaitIdle(device);
-    if (acquired_) vkDestroySemaphore(device, acquired_, nullptr);
-    if (fence_) vkDestroyFence(device, fence_, nullptr);
-    if (pool_) vkDestroyCommandPool(device, pool_, nullptr);  // frees the command buffer
-    acquired_ = VK_NULL_HANDLE;
-    fence_ = VK_NULL_HANDLE;
+    for (Slot& slot : slots_) {
+        if (slot.acquired) vkDestroySemaphore(device, slot.acquired, nullptr);
+        if (slot.fence) vkDestroyFence(device, slot.fence, nullptr);
+        slot = {};
+    }
+    if (pool_) vkDestroyCommandPool(device, pool_, nullptr);  // frees the command buffers
     pool_ = VK_NULL_HANDLE;
 }
 
-void FrameSync::submit(const std::function<void(VkCommandBuffer)>& record, VkSemaphore rendered) {
-    check(vkResetCommandBuffer(cmd_, 0), "resetting the frame's command buffer");
+void FrameSync::wait(Slot& slot) {
+    if (!slot.pending) return;
+    check(vkWaitForFences(context_.device(), 1, &slot.fence, VK_TRUE, UINT64_MAX), "waiting for a frame");
+    check(vkResetFences(context_.device(), 1, &slot.fence), "resetting a frame fence");
+    slot.pending = false;
+}
+
+std::uint32_t FrameSync::begin_frame() {
+    const auto slot = static_cast<std::uint32_t>(frames_++ % slots_.size());
+    wait(slots_[slot]);
+    return slot;
+}
+
+void FrameSync::submit(std::uint32_t index, const std::function<void(VkCommandBuffer)>& record, VkSemaphore rendered) {
+    Slot& slot = slots_.at(index);
+    check(vkResetCommandBuffer(slot.cmd, 0), "resetting the frame's command buffer");
     const VkCommandBufferBeginInfo begin{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_BEGIN_INFO,
                                          .flags = VK_COMMAND_BUFFER_USAGE_ONE_TIME_SUBMIT_BIT};
-    check(vkBeginCommandBuffer(cmd_, &begin), "beginning the frame's command buffer");
-    record(cmd_);
-    check(vkEndCommandBuffer(cmd_), "recording the frame");
+    check(vkBeginCommandBuffer(slot.cmd, &begin), "beginning the frame's command buffer");
+    record(slot.cmd);
+    check(vkEndCommandBuffer(slot.cmd), "recording the frame");
     const VkSemaphoreSubmitInfo wait{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
-                                     .semaphore = acquired_,
+                                     .semaphore = slot.acquired,
                                      .stageMask = VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT};
     const VkSemaphoreSubmitInfo signal{.sType = VK_STRUCTURE_TYPE_SEMAPHORE_SUBMIT_INFO,
                                        .semaphore = rendered,
                                        .stageMask = VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT};
-    const VkCommandBufferSubmitInfo cmd{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, .commandBuffer = cmd_};
+    const VkCommandBufferSubmitInfo cmd{.sType = VK_STRUCTURE_TYPE_COMMAND_BUFFER_SUBMIT_INFO, .commandBuffer = slot.cmd};
     const VkSubmitInfo2 submit{.sType = VK_STRUCTURE_TYPE_SUBMIT_INFO_2,
                                .waitSemaphoreInfoCount = 1,
                                .pWaitSemaphoreInfos = &wait,
@@ -60,15 +81,12 @@ void FrameSync::submit(const std::function<void(VkCommandBuffer)>& record, VkSem
                                .pCommandBufferInfos = &cmd,
                                .signalSemaphoreInfoCount = 1,
                                .pSignalSemaphoreInfos = &signal};
-    check(vkQueueSubmit2(context_.queue(), 1, &submit, fence_), "submitting the frame");
-    pending_ = true;
+    check(vkQueueSubmit2(context_.queue(), 1, &submit, slot.fence), "submitting the frame");
+    slot.pending = true;
 }
 
-void FrameSync::wait() {
-    if (!pending_) return;
-    check(vkWaitForFences(context_.device(), 1, &fence_, VK_TRUE, UINT64_MAX), "waiting for the frame");
-    check(vkResetFences(context_.device(), 1, &fence_), "resetting the frame fence");
-    pending_ = false;
+void FrameSync::wait_all() {
+    for (Slot& slot : slots_) wait(slot);
 }
 
 }  // namespace xilight::view

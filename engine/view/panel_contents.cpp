@@ -28,20 +28,23 @@ PanelRequest PanelContents::draw(const PanelView& view) {
     double total = 0.0;
     for (const auto& t : view.timings) total += t.milliseconds;
     ImGui::Text("%.1f fps, GPU %.2f ms, %ux%u", view.fps, total, view.settings.size.x, view.settings.size.y);
-    for (const auto& t : view.timings) ImGui::Text("  %-24s %7.3f ms", t.pass.c_str(), t.milliseconds);
+    if (ImGui::CollapsingHeader("Passes")) {  // the probes' updates make the list long
+        for (const auto& t : view.timings) ImGui::Text("  %-24s %7.3f ms", t.pass.c_str(), t.milliseconds);
+    }
     ImGui::Separator();
     settings_widgets(view, request);
-    ImGui::Separator();
-    ImGui::Text("light  %.4g, %.4g, %.4g", view.light_position.x, view.light_position.y, view.light_position.z);
-    if (view.settings.camera) {
-        const glm::vec3 p = view.settings.camera->position, t = view.settings.camera->target;
-        ImGui::Text("camera %.4g, %.4g, %.4g", p.x, p.y, p.z);
-        ImGui::Text("target %.4g, %.4g, %.4g", t.x, t.y, t.z);
-    } else {
-        ImGui::TextUnformatted("camera the scene's");
+    if (ImGui::CollapsingHeader("Light, camera, window")) {
+        ImGui::Text("light  %.4g, %.4g, %.4g", view.light_position.x, view.light_position.y, view.light_position.z);
+        if (view.settings.camera) {
+            const glm::vec3 p = view.settings.camera->position, t = view.settings.camera->target;
+            ImGui::Text("camera %.4g, %.4g, %.4g", p.x, p.y, p.z);
+            ImGui::Text("target %.4g, %.4g, %.4g", t.x, t.y, t.z);
+        } else {
+            ImGui::TextUnformatted("camera the scene's");
+        }
+        ImGui::TextWrapped("window %s", view.swapchain.c_str());
+        ImGui::TextWrapped("shaders %s", view.shaders.c_str());
     }
-    ImGui::TextWrapped("window %s", view.swapchain.c_str());
-    ImGui::TextWrapped("shaders %s", view.shaders.c_str());
     if (!view.shader_errors.empty()) {
         ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.4f, 1.0f));
         ImGui::TextWrapped("%s", view.shader_errors.c_str());
@@ -74,6 +77,22 @@ void PanelContents::settings_widgets(const PanelView& view, PanelRequest& reques
         }
     }
     for (const Knob knob : knobs_of(view.settings.technique)) changed = knob_widget(knob, view, s) || changed;
+    int indirect = static_cast<int>(s.indirect);
+    ImGui::TextUnformatted("indirect");
+    for (const IndirectKnobs& row : indirect_knobs()) {
+        ImGui::SameLine();
+        if (ImGui::RadioButton(render::indirect_name(row.indirect).data(), &indirect, static_cast<int>(row.indirect))) {
+            s.indirect = row.indirect;
+            changed = true;
+        }
+    }
+    for (const Knob knob : knobs_of(view.settings.indirect)) changed = knob_widget(knob, view, s) || changed;
+    if (view.gi) {
+        const render::GiReport& gi = *view.gi;
+        ImGui::Text("probes %ux%ux%u, %u on, %u rays", gi.counts.x, gi.counts.y, gi.counts.z, gi.active, gi.rays);
+        ImGui::Text("%u updates, %s (last change %.2g%%)", gi.updates, gi.converged ? "converged" : "converging",
+                    100.0 * double(gi.last_change));
+    }
     if (changed) request.settings = s;
 }
 
@@ -110,6 +129,41 @@ bool PanelContents::knob_widget(Knob knob, const PanelView& view, render::Render
         ImGui::DragFloat3("ambient", &ambient_.x, 0.01f, 0.0f, FLT_MAX, "%.3g");
         editing_ambient_ = ImGui::IsItemActive();
         if ((changed = ImGui::IsItemDeactivatedAfterEdit())) s.ambient = glm::max(ambient_, glm::vec3(0.0f));
+        break;
+    case Knob::probes:
+        if (!editing_probes_) probes_ = int(view.gi ? view.gi->probes : s.probes.budget.value_or(512));
+        ImGui::SliderInt("probes", &probes_, 8, 32768, "%d", ImGuiSliderFlags_Logarithmic);
+        editing_probes_ = ImGui::IsItemActive();
+        if ((changed = ImGui::IsItemDeactivatedAfterEdit())) {
+            s.probes.budget = std::uint32_t(std::clamp(probes_, 8, 32768));
+            s.probes.spacing.reset();
+        }
+        break;
+    case Knob::probe_rays:
+        if (ImGui::BeginCombo("rays", std::to_string(s.probes.rays).c_str())) {
+            for (std::uint32_t rays = 64; rays <= 1024; rays *= 2) {
+                if (ImGui::Selectable(std::to_string(rays).c_str(), rays == s.probes.rays)) {
+                    s.probes.rays = rays;
+                    changed = true;
+                }
+            }
+            ImGui::EndCombo();
+        }
+        break;
+    case Knob::tolerance:
+        if (!editing_tolerance_) tolerance_ = s.probes.tolerance;
+        ImGui::DragFloat("tolerance", &tolerance_, 0.001f, 1e-6f, 0.5f, "%.3g", ImGuiSliderFlags_Logarithmic);
+        editing_tolerance_ = ImGui::IsItemActive();
+        if ((changed = ImGui::IsItemDeactivatedAfterEdit())) s.probes.tolerance = std::clamp(tolerance_, 1e-6f, 0.5f);
+        break;
+    case Knob::sky:
+        if (!editing_sky_) sky_ = s.sky;
+        ImGui::DragFloat3("sky", &sky_.x, 0.01f, 0.0f, FLT_MAX, "%.3g");
+        editing_sky_ = ImGui::IsItemActive();
+        if ((changed = ImGui::IsItemDeactivatedAfterEdit())) s.sky = glm::max(sky_, glm::vec3(0.0f));
+        break;
+    case Knob::show_probes:
+        changed = ImGui::Checkbox("show probes", &s.show_probes);
         break;
     }
     ImGui::PopItemWidth();

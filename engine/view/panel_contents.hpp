@@ -5,6 +5,7 @@
 // (technique_knobs.hpp).
 #pragma once
 
+#include "render/renderer.hpp"
 #include "render/settings.hpp"
 #include "view/technique_knobs.hpp"
 #include "xilight/graph/executable.hpp"
@@ -29,6 +30,7 @@ struct PanelView {
     std::string swapchain;      // its format and who encodes sRGB
     std::string shaders;        // where the running shaders came from
     std::string shader_errors;  // the last failed reload's messages; empty when it succeeded
+    std::optional<render::GiReport> gi;  // with probes: what their updates have done
 };
 
 // What the user asked for in it this frame.
@@ -60,7 +62,11 @@ private:
     int samples_ = 0;
     float radius_ = 0.0f;
     glm::vec3 ambient_{0.0f};
-    bool editing_samples_ = false, editing_radius_ = false, editing_ambient_ = false;
+    int probes_ = 0;
+    float tolerance_ = 0.0f;
+    glm::vec3 sky_{0.0f};
+    bool editing_samples_ = false, editing_radius_ = false, editing_ambient_ = false, editing_probes_ = false,
+         editing_tolerance_ = false, editing_sky_ = false;
 };
 
 }  // namespace xilight::view

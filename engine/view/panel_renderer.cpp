@@ -8,6 +8,7 @@
 #include <imgui.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <cstring>
 #include <vector>
 
@@ -45,6 +46,7 @@ PanelRenderer::PanelRenderer(const gpu::Context& context, VkFormat target_format
         atlas_->upload(std::span<const std::uint32_t>(words));
         ImGui::GetIO().Fonts->SetTexID(reinterpret_cast<ImTextureID>(atlas_->handle()));
 
+        // The layout of the set the graph makes from add()'s storage_read_fragment use of the atlas.
         set_layout_ = gpu::create_set_layout(device, {VK_DESCRIPTOR_TYPE_STORAGE_BUFFER}, VK_SHADER_STAGE_FRAGMENT_BIT, "panel");
         layout_ = gpu::create_pipeline_layout(device, set_layout_, VK_SHADER_STAGE_VERTEX_BIT, sizeof(Transform), "panel");
         pipeline_ = make_screen_pipeline(
@@ -58,19 +60,6 @@ PanelRenderer::PanelRenderer(const gpu::Context& context, VkFormat target_format
                                     {1, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(ImDrawVert, uv)},
                                     {2, 0, VK_FORMAT_R8G8B8A8_UNORM, offsetof(ImDrawVert, col)}},
                      .alpha_blend = true});
-        const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, 1};
-        const VkDescriptorPoolCreateInfo pool{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                              .maxSets = 1, .poolSizeCount = 1, .pPoolSizes = &size};
-        check(vkCreateDescriptorPool(device, &pool, nullptr, &pool_), "creating the panel descriptor pool");
-        const VkDescriptorSetAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-                                                .descriptorPool = pool_, .descriptorSetCount = 1,
-                                                .pSetLayouts = &set_layout_};
-        check(vkAllocateDescriptorSets(device, &alloc, &set_), "allocating the panel descriptor set");
-        const VkDescriptorBufferInfo buffer{atlas_->handle(), 0, VK_WHOLE_SIZE};
-        const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = set_,
-                                         .dstBinding = 0, .descriptorCount = 1,
-                                         .descriptorType = VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, .pBufferInfo = &buffer};
-        vkUpdateDescriptorSets(device, 1, &write, 0, nullptr);
     } catch (...) {
         release();
         throw;
@@ -81,38 +70,49 @@ PanelRenderer::~PanelRenderer() { release(); }
 
 void PanelRenderer::release() {
     const VkDevice device = context_.device();
-    if (pool_) vkDestroyDescriptorPool(device, pool_, nullptr);
     if (pipeline_) vkDestroyPipeline(device, pipeline_, nullptr);
     if (layout_) vkDestroyPipelineLayout(device, layout_, nullptr);
     if (set_layout_) vkDestroyDescriptorSetLayout(device, set_layout_, nullptr);
-    pool_ = VK_NULL_HANDLE;
     pipeline_ = VK_NULL_HANDLE;
     layout_ = VK_NULL_HANDLE;
     set_layout_ = VK_NULL_HANDLE;
 }
 
 graph::ImageHandle PanelRenderer::add(graph::Graph& g, graph::ImageHandle target) {
+    using graph::HostAccess;
+    using graph::Usage;
+    const graph::BufferHandle vertices =
+        g.create_buffer({"panel_vertices", max_vertices * sizeof(ImDrawVert), HostAccess::write});
+    const graph::BufferHandle indices = g.create_buffer({"panel_indices", max_indices * sizeof(ImDrawIdx), HostAccess::write});
+    const graph::BufferHandle atlas = g.import_buffer({.desc = {"panel_font", atlas_->size()}, .buffer = atlas_->handle()});
     g.add_pass("panel", graph::PassKind::graphics,
-               [&](graph::PassBuilder& b) { target = b.color_attachment(target, graph::AttachmentOps::keep()); },
-               [this](const graph::PassContext& pass) { draw(pass); });
+               [&](graph::PassBuilder& b) {
+                   b.read(vertices, Usage::vertex_input);
+                   b.read(indices, Usage::vertex_input);
+                   b.read(atlas, Usage::storage_read_fragment, {.binding = 0});
+                   target = b.color_attachment(target, graph::AttachmentOps::keep());
+               },
+               [this, vertices, indices](const graph::PassContext& pass) { draw(pass, vertices, indices); });
     return target;
 }
 
-void PanelRenderer::draw(const graph::PassContext& pass) {
+void PanelRenderer::draw(const graph::PassContext& pass, graph::BufferHandle vertex_buffer,
+                         graph::BufferHandle index_buffer) {
     const ImDrawData* data = ImGui::GetDrawData();
     if (!data || data->TotalVtxCount == 0) return;
-    // The previous frame has finished (the viewer waits for it), so the buffers are free to refill.
-    const VkDeviceSize vertex_bytes = VkDeviceSize(data->TotalVtxCount) * sizeof(ImDrawVert);
-    const VkDeviceSize index_bytes = VkDeviceSize(data->TotalIdxCount) * sizeof(ImDrawIdx);
-    if (!vertices_ || vertices_->size() < vertex_bytes)
-        vertices_.emplace(context_, 2 * vertex_bytes, VK_BUFFER_USAGE_VERTEX_BUFFER_BIT, "panel vertices");
-    if (!indices_ || indices_->size() < index_bytes)
-        indices_.emplace(context_, 2 * index_bytes, VK_BUFFER_USAGE_INDEX_BUFFER_BIT, "panel indices");
-    VkDeviceSize vertex_at = 0, index_at = 0;
+    if (std::size_t(data->TotalVtxCount) > max_vertices || std::size_t(data->TotalIdxCount) > max_indices) {
+        if (!told_of_overflow_) std::fprintf(stderr, "xilight view: note: the panel is too large to draw\n");
+        told_of_overflow_ = true;
+        return;
+    }
+    // This frame's copies: the frame that last used them has finished.
+    auto* vertex_bytes = static_cast<char*>(pass.host_memory(vertex_buffer));
+    auto* index_bytes = static_cast<char*>(pass.host_memory(index_buffer));
+    std::size_t vertex_at = 0, index_at = 0;
     for (int i = 0; i < data->CmdListsCount; ++i) {
         const ImDrawList* list = data->CmdLists[i];
-        vertices_->upload(std::span<const ImDrawVert>(list->VtxBuffer.Data, list->VtxBuffer.Size), vertex_at);
-        indices_->upload(std::span<const ImDrawIdx>(list->IdxBuffer.Data, list->IdxBuffer.Size), index_at);
+        std::memcpy(vertex_bytes + vertex_at, list->VtxBuffer.Data, list->VtxBuffer.Size * sizeof(ImDrawVert));
+        std::memcpy(index_bytes + index_at, list->IdxBuffer.Data, list->IdxBuffer.Size * sizeof(ImDrawIdx));
         vertex_at += list->VtxBuffer.Size * sizeof(ImDrawVert);
         index_at += list->IdxBuffer.Size * sizeof(ImDrawIdx);
     }
@@ -121,11 +121,12 @@ void PanelRenderer::draw(const graph::PassContext& pass) {
     const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
     vkCmdSetViewport(cmd, 0, 1, &viewport);
     vkCmdBindPipeline(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
-    const VkBuffer vertex_buffer = vertices_->handle();
+    const VkDescriptorSet set = pass.descriptor_set();
+    vkCmdBindDescriptorSets(cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
+    const VkBuffer vertices = pass.buffer(vertex_buffer);
     const VkDeviceSize zero = 0;
-    vkCmdBindVertexBuffers(cmd, 0, 1, &vertex_buffer, &zero);
-    vkCmdBindIndexBuffer(cmd, indices_->handle(), 0, sizeof(ImDrawIdx) == 2 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32);
+    vkCmdBindVertexBuffers(cmd, 0, 1, &vertices, &zero);
+    vkCmdBindIndexBuffer(cmd, pass.buffer(index_buffer), 0, sizeof(ImDrawIdx) == 2 ? VK_INDEX_TYPE_UINT16 : VK_INDEX_TYPE_UINT32);
     const Transform transform{{2.0f / data->DisplaySize.x, 2.0f / data->DisplaySize.y},
                               {-1.0f - data->DisplayPos.x * 2.0f / data->DisplaySize.x,
                                -1.0f - data->DisplayPos.y * 2.0f / data->DisplaySize.y}};

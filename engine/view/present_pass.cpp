@@ -12,16 +12,10 @@ namespace xilight::view {
 using gpu::check;
 using graph::Usage;
 
-graph::ImageHandle find_image(const graph::Graph& graph, const std::string& name) {
-    const auto& resources = graph.resources();
-    for (std::uint32_t i = 0; i < resources.size(); ++i)
-        if (resources[i].is_image && resources[i].name() == name) return {i, 0, graph.id()};
-    throw std::logic_error("the frame graph has no image '" + name + "'");
-}
-
 PresentPass::PresentPass(const gpu::Context& context, VkFormat swapchain_format, bool encode)
     : device_(context.device()), format_(swapchain_format) {
     try {
+        // The layout of the set the graph makes from add()'s sampled_fragment use with a sampler.
         set_layout_ = gpu::create_set_layout(device_, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, VK_SHADER_STAGE_FRAGMENT_BIT, "present");
         layout_ = gpu::create_pipeline_layout(device_, set_layout_, 0, 0, "present");
         pipeline_ = make_screen_pipeline(device_, {.layout = layout_,
@@ -32,14 +26,6 @@ PresentPass::PresentPass(const gpu::Context& context, VkFormat swapchain_format,
         const VkSamplerCreateInfo sampler{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
                                           .magFilter = VK_FILTER_NEAREST, .minFilter = VK_FILTER_NEAREST};
         check(vkCreateSampler(device_, &sampler, nullptr, &sampler_), "creating the present sampler");
-        const VkDescriptorPoolSize size{VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, 1};
-        const VkDescriptorPoolCreateInfo pool{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
-                                              .maxSets = 1, .poolSizeCount = 1, .pPoolSizes = &size};
-        check(vkCreateDescriptorPool(device_, &pool, nullptr, &pool_), "creating the present descriptor pool");
-        const VkDescriptorSetAllocateInfo alloc{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_ALLOCATE_INFO,
-                                                .descriptorPool = pool_, .descriptorSetCount = 1,
-                                                .pSetLayouts = &set_layout_};
-        check(vkAllocateDescriptorSets(device_, &alloc, &set_), "allocating the present descriptor set");
     } catch (...) {
         release();
         throw;
@@ -49,12 +35,10 @@ PresentPass::PresentPass(const gpu::Context& context, VkFormat swapchain_format,
 PresentPass::~PresentPass() { release(); }
 
 void PresentPass::release() {
-    if (pool_) vkDestroyDescriptorPool(device_, pool_, nullptr);
     if (sampler_) vkDestroySampler(device_, sampler_, nullptr);
     if (pipeline_) vkDestroyPipeline(device_, pipeline_, nullptr);
     if (layout_) vkDestroyPipelineLayout(device_, layout_, nullptr);
     if (set_layout_) vkDestroyDescriptorSetLayout(device_, set_layout_, nullptr);
-    pool_ = VK_NULL_HANDLE;
     sampler_ = VK_NULL_HANDLE;
     pipeline_ = VK_NULL_HANDLE;
     layout_ = VK_NULL_HANDLE;
@@ -69,24 +53,16 @@ graph::ImageHandle PresentPass::add(graph::Graph& g, graph::ImageHandle radiance
         .final = graph::state_after(Usage::present)});
     g.add_pass("present", graph::PassKind::graphics,
                [&](graph::PassBuilder& b) {
-                   b.read(radiance, Usage::sampled_fragment);
+                   b.read(radiance, Usage::sampled_fragment, {.binding = 0, .sampler = sampler_});
                    target = b.color_attachment(target, {.load = VK_ATTACHMENT_LOAD_OP_DONT_CARE});
                },
                [this](const graph::PassContext& pass) { draw(pass); });
+    swapchain_ = target;
     return target;
 }
 
-void PresentPass::bind(graph::ExecutableGraph& frame) {
-    const VkDescriptorImageInfo image{sampler_, frame.view(find_image(frame.graph(), "radiance")),
-                                      VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL};  // the graph's layout for sampling
-    const VkWriteDescriptorSet write{.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = set_,
-                                     .dstBinding = 0, .descriptorCount = 1,
-                                     .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, .pImageInfo = &image};
-    vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
-}
-
 void PresentPass::target(graph::ExecutableGraph& frame, VkImage image, VkImageView view) const {
-    frame.rebind(find_image(frame.graph(), "swapchain"), image, view);
+    frame.rebind(swapchain_, image, view);
 }
 
 void PresentPass::draw(const graph::PassContext& pass) const {
@@ -95,7 +71,8 @@ void PresentPass::draw(const graph::PassContext& pass) const {
     vkCmdSetViewport(pass.cmd, 0, 1, &viewport);
     vkCmdSetScissor(pass.cmd, 0, 1, &scissor);
     vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
-    vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set_, 0, nullptr);
+    const VkDescriptorSet set = pass.descriptor_set();
+    vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
     vkCmdDraw(pass.cmd, 3, 1, 0, 0);
 }
 

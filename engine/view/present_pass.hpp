@@ -19,11 +19,10 @@ public:
     PresentPass& operator=(const PresentPass&) = delete;
 
     // Imports the swapchain image ("swapchain", `extent`) and adds the
-    // "present" pass reading `radiance`; returns the image's handle after it.
+    // "present" pass reading `radiance` (through the descriptor set the graph
+    // writes from that use); returns the image's handle after it.
     graph::ImageHandle add(graph::Graph& graph, graph::ImageHandle radiance, VkExtent2D extent);
-    // Once `frame` is compiled: points the pass's descriptor at its radiance image.
-    void bind(graph::ExecutableGraph& frame);
-    // The swapchain image the next execution of `frame` writes.
+    // The swapchain image the next execution of `frame` (the graph add() was last given) writes.
     void target(graph::ExecutableGraph& frame, VkImage image, VkImageView view) const;
 
     VkFormat format() const { return format_; }
@@ -38,12 +37,7 @@ private:
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkPipeline pipeline_ = VK_NULL_HANDLE;
     VkSampler sampler_ = VK_NULL_HANDLE;
-    VkDescriptorPool pool_ = VK_NULL_HANDLE;
-    VkDescriptorSet set_ = VK_NULL_HANDLE;
+    graph::ImageHandle swapchain_;  // in the graph add() was last given
 };
-
-// The handle of the image named `name` in `graph` (the renderer's "radiance",
-// the viewer's "swapchain"); throws std::logic_error when there is none.
-graph::ImageHandle find_image(const graph::Graph& graph, const std::string& name);
 
 }  // namespace xilight::view

@@ -59,6 +59,8 @@ ShaderReload ShaderReloader::compile_all() const {
     build("gi_extrapolate.comp", {}, code.gi_extrapolate_comp);
     build("gi_surface.frag", {}, code.gi_surface_frag);
     build("gi_gather.comp", {}, code.gi_gather_comp);
+    build("probe_view.vert", {}, code.probe_view_vert);
+    build("probe_view.frag", {}, code.probe_view_frag);
     if (!errors.empty()) return {std::nullopt, errors};
     return {std::move(code), {}};
 }

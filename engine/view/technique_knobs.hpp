@@ -1,6 +1,7 @@
-// Which settings each technique reads, as the viewer's panel offers them.
-// The table is data: a new technique gets a row listing its knobs, and a new
-// kind of knob a Knob value and its widget in panel_contents.cpp.
+// Which settings each technique and each kind of indirect light reads, as
+// the viewer's panel offers them. The tables are data: a new technique gets a
+// row listing its knobs, and a new kind of knob a Knob value and its widget
+// in panel_contents.cpp.
 #pragma once
 
 #include "render/settings.hpp"
@@ -15,6 +16,11 @@ enum class Knob {
     radius,      // r, the hemisphere's radius
     shadow_map,  // texels per side of each shadow map
     ambient,     // the constant ambient irradiance
+    probes,      // about how many probes
+    probe_rays,  // rays per probe
+    tolerance,   // when the probes' updates stop
+    sky,         // the sky's radiance
+    show_probes, // draw the probes
 };
 
 struct TechniqueKnobs {
@@ -27,5 +33,14 @@ const std::vector<TechniqueKnobs>& technique_knobs();
 
 // The knobs of one technique (none for a technique missing from the table).
 const std::vector<Knob>& knobs_of(render::Technique technique);
+
+struct IndirectKnobs {
+    render::Indirect indirect;
+    std::vector<Knob> knobs;
+};
+
+// Every kind of indirect light, in the order the panel lists them, and its knobs.
+const std::vector<IndirectKnobs>& indirect_knobs();
+const std::vector<Knob>& knobs_of(render::Indirect indirect);
 
 }  // namespace xilight::view

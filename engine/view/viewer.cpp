@@ -48,7 +48,7 @@ Viewer::Viewer(Window& window, const gpu::Context& context, const scene::Scene& 
       options_(std::move(options)),
       surface_(window, context),
       swapchain_(context, surface_.handle(), window.framebuffer_size(), options_.prefer_srgb),
-      sync_(context),
+      sync_(context, options_.frames_in_flight),
       panel_(window.handle()),
       panel_renderer_(context, swapchain_.format(), swapchain_.is_srgb()),
       present_(context, swapchain_.format(), !swapchain_.is_srgb()),
@@ -64,13 +64,14 @@ Viewer::Viewer(Window& window, const gpu::Context& context, const scene::Scene& 
         (reloader_ ? ", watching " + options_.shaders.string() : std::string()));
 }
 
-Viewer::~Viewer() { sync_.wait(); }
+Viewer::~Viewer() { sync_.wait_all(); }
 
 void Viewer::log(const std::string& message) const {
     std::fprintf(stderr, "xilight view: frame %llu: %s\n", static_cast<unsigned long long>(frame_), message.c_str());
 }
 
 void Viewer::run() {
+    const auto start = std::chrono::steady_clock::now();
     if (!options_.script.empty() && options_.frames && options_.script.back().frame >= *options_.frames) {
         log("note: the script has events after the last frame (" + std::to_string(*options_.frames - 1) + ")");
     }
@@ -81,9 +82,13 @@ void Viewer::run() {
         reload_shaders();
         if (draw_frame()) ++frame_;
     }
-    sync_.wait();
+    sync_.wait_all();
     if (!options_.screenshot.empty()) take_screenshot(options_.screenshot);
-    log("done, " + std::to_string(frame_) + " frames");
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    char timing[96];
+    std::snprintf(timing, sizeof timing, " in %.2f s (%.1f ms a frame, %u in flight)", seconds,
+                  frame_ ? 1000.0 * seconds / double(frame_) : 0.0, sync_.frames_in_flight());
+    log("done, " + std::to_string(frame_) + " frames" + timing);
 }
 
 void Viewer::rebuild(const render::RenderSettings& settings, const render::ShaderCode& code) {
@@ -91,17 +96,26 @@ void Viewer::rebuild(const render::RenderSettings& settings, const render::Shade
         const glm::uvec2 size = swapchain_.size();
         const graph::ImageHandle shown = panel_renderer_.add(g, present_.add(g, radiance, {size.x, size.y}));
         if (capture_) capture_->add(g, shown);
-    }};
+    }, options_.frames_in_flight};
+    sync_.wait_all();  // the frames in flight use the old renderer's resources
     auto next = std::make_unique<render::Renderer>(context_, scene_, settings, output, code);
     for (const std::string& note : next->notes()) log("note: " + note);
-    renderer_ = std::move(next);  // the old one's last frame has finished: draw_frame waits for each
-    present_.bind(renderer_->frame_graph());
+    renderer_ = std::move(next);
 }
 
 void Viewer::change_settings(render::RenderSettings settings) {
     settings.size = swapchain_.size();
     settings.camera = camera_.pose();
     settings.light_position = light_;
+    render::RenderSettings shown = renderer_->settings();
+    shown.show_probes = settings.show_probes;
+    shown.camera = settings.camera;
+    if (shown == settings) {  // only the probes' view: the probes keep what they converged to
+        sync_.wait_all();
+        renderer_->set_show_probes(settings.show_probes);
+        log(std::string(settings.show_probes ? "showing" : "hiding") + " the probes");
+        return;
+    }
     try {
         rebuild(settings, code_);
         log(describe(*renderer_));
@@ -221,8 +235,8 @@ void Viewer::start_capture(const std::filesystem::path& file) {
 
 // The same size, with or without the capture pass.
 void Viewer::recompile_frame() {
+    sync_.wait_all();  // the frames in flight use the graph's resources
     renderer_->resize(swapchain_.size());
-    present_.bind(renderer_->frame_graph());
 }
 
 void Viewer::resize_to(glm::uvec2 size) {
@@ -241,7 +255,8 @@ bool Viewer::draw_frame() {
         return false;
     }
     if (size != swapchain_.size()) resize_to(size);
-    const std::optional<std::uint32_t> index = swapchain_.acquire(sync_.acquired());
+    const std::uint32_t slot = sync_.begin_frame();  // the frame that last used this slot has finished
+    const std::optional<std::uint32_t> index = swapchain_.acquire(sync_.acquired(slot));
     if (!index) {
         resize_to(window_.framebuffer_size());
         return false;
@@ -249,11 +264,11 @@ bool Viewer::draw_frame() {
     renderer_->set_camera(camera_.pose());
     present_.target(renderer_->frame_graph(), swapchain_.image(*index), swapchain_.view(*index));
     const PanelRequest request = panel_.build(panel_view());
-    sync_.submit([&](VkCommandBuffer cmd) { renderer_->record(cmd); }, swapchain_.rendered(*index));
+    sync_.submit(slot, [&](VkCommandBuffer cmd) { renderer_->record(cmd); }, swapchain_.rendered(*index));
     const bool current = swapchain_.present(*index);
-    sync_.wait();
-    timings_ = renderer_->frame_graph().timings();
+    if (const auto latest = renderer_->frame_graph().latest_timings()) timings_ = latest->passes;
     if (capture_) {
+        sync_.wait_all();  // the capture's copy is in the frame just submitted
         capture_->write(capture_file_);
         log("captured the window into " + capture_file_.string());
         capture_.reset();
@@ -297,6 +312,7 @@ PanelView Viewer::panel_view() const {
     v.swapchain = format_name(swapchain_.format()) + (swapchain_.is_srgb() ? ", hardware sRGB" : ", shader sRGB");
     v.shaders = code_ == render::ShaderCode::built_in() ? "built in" : "reloaded from " + reloader_->folder().string();
     v.shader_errors = shader_errors_;
+    v.gi = renderer_->gi_report();
     return v;
 }
 

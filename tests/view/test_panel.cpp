@@ -94,18 +94,22 @@ TEST(Panel, ALargerWindowGetsALargerPanel) {
 }
 
 TEST(Panel, EachTechniqueListsOnlyTheKnobsItReads) {
-    const auto has = [](render::Technique t, Knob k) {
+    const auto has = [](auto t, Knob k) {
         const auto& knobs = knobs_of(t);
         return std::find(knobs.begin(), knobs.end(), k) != knobs.end();
     };
     EXPECT_FALSE(has(render::Technique::phong, Knob::samples));
     EXPECT_FALSE(has(render::Technique::phong, Knob::radius));
     EXPECT_FALSE(has(render::Technique::phong, Knob::shadow_map));
-    EXPECT_TRUE(has(render::Technique::phong, Knob::ambient));
     EXPECT_FALSE(has(render::Technique::hard, Knob::samples));
     EXPECT_TRUE(has(render::Technique::hard, Knob::shadow_map));
-    for (const Knob k : {Knob::samples, Knob::radius, Knob::shadow_map, Knob::ambient}) {
-        EXPECT_TRUE(has(render::Technique::seed, k));
+    for (const Knob k : {Knob::samples, Knob::radius, Knob::shadow_map}) EXPECT_TRUE(has(render::Technique::seed, k));
+    // The ambient term is the constant indirect light's knob; the probes have their own.
+    EXPECT_TRUE(has(render::Indirect::constant, Knob::ambient));
+    EXPECT_FALSE(has(render::Indirect::probes, Knob::ambient));
+    for (const Knob k : {Knob::probes, Knob::probe_rays, Knob::tolerance, Knob::sky, Knob::show_probes}) {
+        EXPECT_TRUE(has(render::Indirect::probes, k));
+        EXPECT_FALSE(has(render::Indirect::none, k));
     }
     // Every technique has its row, so the panel offers each one.
     for (const render::Technique t : {render::Technique::phong, render::Technique::hard, render::Technique::seed}) {
