@@ -51,9 +51,9 @@ constexpr const char* kind_name(PassKind kind) {
 std::string lifetime_name(Lifetime lifetime) {
     switch (lifetime) {
     case Lifetime::transient: return "a transient";
-    case Lifetime::persistent: return "persistent";
+    case Lifetime::persistent: return "a persistent";
     case Lifetime::history: return "a history";
-    case Lifetime::imported: return "imported";
+    case Lifetime::imported: return "an imported";
     }
     return "?";
 }

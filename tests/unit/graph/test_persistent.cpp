@@ -205,5 +205,23 @@ TEST(Tracked, AnImportWithATrackedStateStartsFromItAndReportsWhereItEnds) {
     EXPECT_TRUE(state.subresources.empty()) << "compiling does not touch the engine's state";
 }
 
+TEST(Lifetimes, OnlyTransientsAreExported) {
+    Graph g;
+    ImageHandle kept = g.create_persistent_image({"kept", rgba32f, {8, 8}});
+    ImageHandle engine = g.import_image({.desc = {"engine", rgba32f, {8, 8}}});
+    g.add_pass("write", PassKind::compute, [&](PassBuilder& b) {
+        kept = b.write(kept, Usage::storage_write_compute);
+        engine = b.write(engine, Usage::storage_write_compute);
+    }, nothing);
+    g.export_image(kept, Usage::transfer_src);
+    g.export_image(engine, Usage::transfer_src);
+    EXPECT_EQ(validate(g),
+              (std::vector<std::string>{
+                  "image 'kept' is a persistent resource; only transients are exported (the others outlive the graph "
+                  "already)",
+                  "image 'engine' is an imported resource; only transients are exported (the others outlive the "
+                  "graph already)"}));
+}
+
 }  // namespace
 }  // namespace xilight::graph
