@@ -91,15 +91,27 @@ std::string escape(const std::string& text) {
 
 std::string stage_names(VkPipelineStageFlags2 stages) {
     return flag_names<VkPipelineStageFlags2>(
-        stages, {{VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT, "VERTEX_INPUT"},
+        // Every stage a named or custom usage can name, so that no plan shows a bare number.
+        stages, {{VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT, "TOP_OF_PIPE"},
+                 {VK_PIPELINE_STAGE_2_DRAW_INDIRECT_BIT, "DRAW_INDIRECT"},
+                 {VK_PIPELINE_STAGE_2_VERTEX_INPUT_BIT, "VERTEX_INPUT"},
+                 {VK_PIPELINE_STAGE_2_INDEX_INPUT_BIT, "INDEX_INPUT"},
+                 {VK_PIPELINE_STAGE_2_VERTEX_ATTRIBUTE_INPUT_BIT, "VERTEX_ATTRIBUTE_INPUT"},
                  {VK_PIPELINE_STAGE_2_VERTEX_SHADER_BIT, "VERTEX_SHADER"},
+                 {VK_PIPELINE_STAGE_2_PRE_RASTERIZATION_SHADERS_BIT, "PRE_RASTERIZATION_SHADERS"},
                  {VK_PIPELINE_STAGE_2_EARLY_FRAGMENT_TESTS_BIT, "EARLY_FRAGMENT_TESTS"},
                  {VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT, "FRAGMENT_SHADER"},
                  {VK_PIPELINE_STAGE_2_LATE_FRAGMENT_TESTS_BIT, "LATE_FRAGMENT_TESTS"},
                  {VK_PIPELINE_STAGE_2_COLOR_ATTACHMENT_OUTPUT_BIT, "COLOR_ATTACHMENT_OUTPUT"},
                  {VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, "COMPUTE_SHADER"},
                  {VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, "ALL_TRANSFER"},
+                 {VK_PIPELINE_STAGE_2_COPY_BIT, "COPY"},
+                 {VK_PIPELINE_STAGE_2_BLIT_BIT, "BLIT"},
+                 {VK_PIPELINE_STAGE_2_RESOLVE_BIT, "RESOLVE"},
+                 {VK_PIPELINE_STAGE_2_CLEAR_BIT, "CLEAR"},
+                 {VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT, "BOTTOM_OF_PIPE"},
                  {VK_PIPELINE_STAGE_2_HOST_BIT, "HOST"},
+                 {VK_PIPELINE_STAGE_2_ALL_GRAPHICS_BIT, "ALL_GRAPHICS"},
                  {VK_PIPELINE_STAGE_2_ALL_COMMANDS_BIT, "ALL_COMMANDS"}});
 }
 
@@ -109,9 +121,12 @@ std::string access_names(VkAccessFlags2 access) {
                  {VK_ACCESS_2_INDEX_READ_BIT, "INDEX_READ"},
                  {VK_ACCESS_2_VERTEX_ATTRIBUTE_READ_BIT, "VERTEX_ATTRIBUTE_READ"},
                  {VK_ACCESS_2_UNIFORM_READ_BIT, "UNIFORM_READ"},
+                 {VK_ACCESS_2_INPUT_ATTACHMENT_READ_BIT, "INPUT_ATTACHMENT_READ"},
                  {VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, "SHADER_SAMPLED_READ"},
                  {VK_ACCESS_2_SHADER_STORAGE_READ_BIT, "SHADER_STORAGE_READ"},
                  {VK_ACCESS_2_SHADER_STORAGE_WRITE_BIT, "SHADER_STORAGE_WRITE"},
+                 {VK_ACCESS_2_SHADER_READ_BIT, "SHADER_READ"},
+                 {VK_ACCESS_2_SHADER_WRITE_BIT, "SHADER_WRITE"},
                  {VK_ACCESS_2_COLOR_ATTACHMENT_READ_BIT, "COLOR_ATTACHMENT_READ"},
                  {VK_ACCESS_2_COLOR_ATTACHMENT_WRITE_BIT, "COLOR_ATTACHMENT_WRITE"},
                  {VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_READ_BIT, "DEPTH_STENCIL_ATTACHMENT_READ"},
@@ -119,7 +134,9 @@ std::string access_names(VkAccessFlags2 access) {
                  {VK_ACCESS_2_TRANSFER_READ_BIT, "TRANSFER_READ"},
                  {VK_ACCESS_2_TRANSFER_WRITE_BIT, "TRANSFER_WRITE"},
                  {VK_ACCESS_2_HOST_READ_BIT, "HOST_READ"},
-                 {VK_ACCESS_2_HOST_WRITE_BIT, "HOST_WRITE"}});
+                 {VK_ACCESS_2_HOST_WRITE_BIT, "HOST_WRITE"},
+                 {VK_ACCESS_2_MEMORY_READ_BIT, "MEMORY_READ"},
+                 {VK_ACCESS_2_MEMORY_WRITE_BIT, "MEMORY_WRITE"}});
 }
 
 std::string layout_name(VkImageLayout layout) {

@@ -82,6 +82,9 @@ TEST(Usages, TheTableIsConsistent) {
                                       VK_ACCESS_2_DEPTH_STENCIL_ATTACHMENT_WRITE_BIT | VK_ACCESS_2_TRANSFER_WRITE_BIT;
         EXPECT_EQ(info.writes, (info.access & writes) != 0) << name << ": a usage writes exactly when its access does";
         EXPECT_EQ(state_after(usage), (ResourceState{info.stages, info.access, info.layout})) << name;
+        // Plans name every stage and access (an unnamed bit would print as a number).
+        EXPECT_EQ(stage_names(info.stages).find_first_of("0123456789"), std::string::npos) << name;
+        EXPECT_EQ(access_names(info.access).find_first_of("0123456789"), std::string::npos) << name;
     }
 }
 
@@ -131,6 +134,9 @@ TEST(Usages, UniformIndirectAndVertexReadsWaitAtTheirOwnStages) {
     EXPECT_EQ(barrier_before_reader(Usage::uniform_read_compute, PassKind::compute),
               "pass 'reader' (compute)\n"
               "  buffer 'buf' | src COMPUTE_SHADER SHADER_STORAGE_WRITE | dst COMPUTE_SHADER UNIFORM_READ\n");
+    EXPECT_EQ(barrier_before_reader(Usage::indirect_read, PassKind::compute),
+              "pass 'reader' (compute)\n"
+              "  buffer 'buf' | src COMPUTE_SHADER SHADER_STORAGE_WRITE | dst DRAW_INDIRECT INDIRECT_COMMAND_READ\n");
     const std::string vertex = barrier_before_reader(Usage::vertex_input, PassKind::graphics);
     EXPECT_NE(vertex.find("  buffer 'buf' | src COMPUTE_SHADER SHADER_STORAGE_WRITE"
                           " | dst VERTEX_INPUT INDEX_READ|VERTEX_ATTRIBUTE_READ\n"),
