@@ -64,6 +64,11 @@ std::string undeclared_use(const Graph& graph, const PassDecl& pass, std::uint32
     if (graph_id != graph.id()) {
         return "pass '" + pass.name + "' records with a handle from another graph (" + what + ")";
     }
+    // A handle made by hand with another type's index: name what it points at, not "buffer 'an image'".
+    if (resource < graph.resources().size() && graph.resources()[resource].is_image != is_image) {
+        return "pass '" + pass.name + "' records with " + (is_image ? "an image" : "a buffer") + " handle to " +
+               (is_image ? "buffer '" : "image '") + graph.resources()[resource].name() + "'";
+    }
     bool declared = false;
     for (const Use& use : pass.uses) {
         if (use.resource != resource || use.is_image != is_image) continue;

@@ -69,6 +69,13 @@ TEST(CheckedAccess, AHandleFromAnotherGraphIsRefusedEvenWhenItsIndexExists) {
     EXPECT_EQ(check(r, 0, 0, 0, false), "pass 'p' records with a handle from another graph (buffer #0)");
 }
 
+TEST(CheckedAccess, AHandleOfTheWrongTypeNamesWhatItPointsAt) {
+    const Recorded r = recorded();
+    // A buffer handle made by hand with an image's index: not 'buffer 'img''.
+    EXPECT_EQ(check(r, r.graph.id(), r.img_v0.index, 0, false),
+              "pass 'p' records with a buffer handle to image 'img'");
+}
+
 TEST(EmptyFrames, AGraphWithoutPassesIsAnError) {
     Graph g;
     try {
