@@ -2,4 +2,5 @@ xilight_add_unit_test(test_graph
   SOURCES test_validate.cpp test_cull_order.cpp test_memory.cpp test_barriers.cpp test_debug.cpp
           test_persistent.cpp test_subresources.cpp test_image_types.cpp
           test_usages.cpp test_descriptors.cpp test_checked_access.cpp
+          test_formats.cpp test_host_write.cpp
   LIBS xilight::graph)
