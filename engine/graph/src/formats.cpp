@@ -30,7 +30,8 @@ const char* usage_word(VkImageUsageFlags usage) {
     }
 }
 
-// "storage_write_compute in pass 'combine'" for the uses that need `usage`.
+// "storage_write_compute in pass 'combine'" for the uses that need `usage`,
+// and the description's extra usage when it asks for it.
 std::string who_needs(const Graph& graph, std::uint32_t resource, VkImageUsageFlags usage) {
     std::string who;
     for (const PassDecl& pass : graph.passes()) {
@@ -39,6 +40,8 @@ std::string who_needs(const Graph& graph, std::uint32_t resource, VkImageUsageFl
             who += (who.empty() ? "" : ", ") + std::string(use.info().name) + " in pass '" + pass.name + "'";
         }
     }
+    if (graph.resources()[resource].image.extra_usage & usage) who += (who.empty() ? "" : ", ") + std::string("ImageDesc::extra_usage");
+    // Otherwise the graph asked for it (a persistent image's first clear).
     return who.empty() ? "the graph itself" : who;
 }
 

@@ -66,6 +66,18 @@ TEST(Formats, WhatTheGraphItselfNeedsIsCheckedToo) {
                                                            "as a transfer destination (the graph itself)"});
 }
 
+TEST(Formats, ExtraUsageIsCheckedAndNamed) {
+    Graph g;
+    ImageHandle img = g.create_image({.name = "img", .format = VK_FORMAT_R8G8B8A8_SRGB, .extent = {8, 8},
+                                      .extra_usage = VK_IMAGE_USAGE_STORAGE_BIT});
+    g.add_pass("sample", PassKind::compute, [&](PassBuilder& b) {
+        img = b.write(img, Usage::transfer_dst);
+        b.set_side_effects();
+    }, nothing);
+    EXPECT_EQ(format_problems(g), std::vector<std::string>{"image 'img' (R8G8B8A8_SRGB): the device cannot use this "
+                                                           "format as a storage image (ImageDesc::extra_usage)"});
+}
+
 TEST(Formats, ImportsAndUnusedImagesAreNotChecked) {
     // The engine made its imports; an image no kept pass uses is never created.
     Graph g;
