@@ -45,5 +45,39 @@ TEST(Debug, SignatureChangesWithAnImportsInitialState) {
               with({VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT, VK_ACCESS_2_SHADER_STORAGE_READ_BIT, VK_IMAGE_LAYOUT_GENERAL}));
 }
 
+TEST(Debug, DotLabelsPersistentAndHistoryResourcesAndTrackedTransitions) {
+    Graph g;
+    ImageHandle lit = g.create_persistent_image({"lit", VK_FORMAT_R32_SFLOAT, {8, 8}});
+    const ImageHandle previous = g.history(lit);
+    g.add_pass("shade", PassKind::compute, [&](PassBuilder& b) {
+        b.read(previous, Usage::sampled_compute);
+        lit = b.write(lit, Usage::storage_write_compute);
+    }, testing::nothing);
+    const std::string dot = to_dot(g, compile(g, testing::fake_device()));
+    EXPECT_NE(dot.find("label=\"lit v1\\n(persistent)\""), std::string::npos) << dot;
+    EXPECT_NE(dot.find("label=\"lit (history) v0\\n(previous execution)\""), std::string::npos) << dot;
+    EXPECT_NE(dot.find("tracked -> READ_ONLY_OPTIMAL"), std::string::npos) << dot;
+}
+
+TEST(Debug, SignatureChangesWithImageTypesLifetimesAndRanges) {
+    auto with = [](ImageType type, std::uint32_t layers, Subresources range, bool persistent) {
+        Graph g;
+        const ImageDesc desc{.name = "img", .format = VK_FORMAT_R32_SFLOAT, .extent = {8, 8}, .array_layers = layers,
+                             .type = type};
+        ImageHandle img = persistent ? g.create_persistent_image(desc) : g.create_image(desc);
+        g.add_pass("p", PassKind::compute, [&](PassBuilder& b) {
+            img = b.write(img, Usage::storage_write_compute, {.range = range});
+            b.set_side_effects();
+        }, testing::nothing);
+        return g.signature();
+    };
+    const std::string base = with(ImageType::image_2d, 6, {}, false);
+    EXPECT_EQ(with(ImageType::image_2d, 6, {}, false), base);
+    EXPECT_NE(with(ImageType::cube, 6, {}, false), base);
+    EXPECT_NE(with(ImageType::image_2d, 12, {}, false), base);
+    EXPECT_NE(with(ImageType::image_2d, 6, Subresources::layer(2), false), base);
+    EXPECT_NE(with(ImageType::image_2d, 6, {}, true), base);
+}
+
 }  // namespace
 }  // namespace xilight::graph
