@@ -5,7 +5,8 @@
 # Test shaders, compiled to SPIR-V C headers: shaders/NAME.STAGE becomes
 # test_spirv/NAME.STAGE.h defining `const uint32_t NAME_STAGE[]`.
 set(gpu_test_shaders
-  add_coords.comp combine.comp fill.comp forward.frag fullscreen.vert image_to_buffer.comp step.comp)
+  add_coords.comp add_coords_3d.comp combine.comp constant.frag cube_faces.comp fill.comp fill_layer.comp
+  forward.frag fullscreen.vert image_to_buffer.comp step.comp uniform_to_buffer.comp)
 set(gpu_test_shader_headers)
 foreach(shader IN LISTS gpu_test_shaders)
   string(REPLACE "." "_" symbol ${shader})
@@ -23,6 +24,7 @@ endforeach()
 
 xilight_add_unit_test(test_graph_gpu
   SOURCES support.cpp test_clear_compute.cpp test_imported_image.cpp test_aliasing.cpp test_shadow_frame.cpp
+          test_persistent.cpp
           ${gpu_test_shader_headers}
   LIBS xilight::gpu)
 target_include_directories(test_graph_gpu PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

@@ -15,16 +15,19 @@ namespace {
 
 constexpr VkShaderStageFlags graphics_stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
+// Set 0 is `graph_layout` when given (not owned), else made from `bindings`.
 void layouts(VkDevice device, Pipeline& p, const std::vector<VkDescriptorType>& bindings, VkShaderStageFlags stages,
-             VkShaderStageFlags push_stages) {
-    std::vector<VkDescriptorSetLayoutBinding> list;
-    for (std::uint32_t i = 0; i < bindings.size(); ++i) list.push_back({i, bindings[i], 1, stages, nullptr});
-    const VkDescriptorSetLayoutCreateInfo set_info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                                   .bindingCount = static_cast<std::uint32_t>(list.size()),
-                                                   .pBindings = list.data()};
-    VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
-    gpu::check(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout), "creating a set layout");
-    p.set_layout = {device, set_layout};
+             VkShaderStageFlags push_stages, VkDescriptorSetLayout graph_layout = VK_NULL_HANDLE) {
+    VkDescriptorSetLayout set_layout = graph_layout;
+    if (!set_layout) {
+        std::vector<VkDescriptorSetLayoutBinding> list;
+        for (std::uint32_t i = 0; i < bindings.size(); ++i) list.push_back({i, bindings[i], 1, stages, nullptr});
+        const VkDescriptorSetLayoutCreateInfo set_info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                                       .bindingCount = static_cast<std::uint32_t>(list.size()),
+                                                       .pBindings = list.data()};
+        gpu::check(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout), "creating a set layout");
+        p.set_layout = {device, set_layout};
+    }
     const VkPushConstantRange push{push_stages, 0, sizeof(Params)};
     const VkPipelineLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
                                           .setLayoutCount = 1,
@@ -54,11 +57,13 @@ void GraphGpuTest::TearDown() {
     EXPECT_EQ(context_->validation_messages(), 0u) << "the validation layers reported problems (printed above)";
 }
 
-Pipeline compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv,
-                          const std::vector<VkDescriptorType>& bindings) {
+namespace {
+
+Pipeline make_compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv,
+                               const std::vector<VkDescriptorType>& bindings, VkDescriptorSetLayout graph_layout) {
     Pipeline p;
     p.bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
-    layouts(device, p, bindings, VK_SHADER_STAGE_COMPUTE_BIT, VK_SHADER_STAGE_COMPUTE_BIT);
+    layouts(device, p, bindings, VK_SHADER_STAGE_COMPUTE_BIT, VK_SHADER_STAGE_COMPUTE_BIT, graph_layout);
     const gpu::ShaderModule shader(device, spirv, "test compute shader");
     const VkComputePipelineCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
@@ -74,10 +79,21 @@ Pipeline compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv,
     return p;
 }
 
+}  // namespace
+
+Pipeline compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv,
+                          const std::vector<VkDescriptorType>& bindings) {
+    return make_compute_pipeline(device, spirv, bindings, VK_NULL_HANDLE);
+}
+
+Pipeline compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv, VkDescriptorSetLayout graph_layout) {
+    return make_compute_pipeline(device, spirv, {}, graph_layout);
+}
+
 Pipeline graphics_pipeline(VkDevice device, const GraphicsPipelineDesc& desc) {
     Pipeline p;
     p.bind_point = VK_PIPELINE_BIND_POINT_GRAPHICS;
-    layouts(device, p, desc.bindings, VK_SHADER_STAGE_FRAGMENT_BIT, graphics_stages);
+    layouts(device, p, desc.bindings, VK_SHADER_STAGE_FRAGMENT_BIT, graphics_stages, desc.graph_layout);
     const gpu::ShaderModule vertex(device, fullscreen_vert, "fullscreen.vert");
     std::vector<VkPipelineShaderStageCreateInfo> stages = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
@@ -107,7 +123,7 @@ Pipeline graphics_pipeline(VkDevice device, const GraphicsPipelineDesc& desc) {
         .lineWidth = 1.0f};
     const VkPipelineMultisampleStateCreateInfo multisample{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
-        .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
+        .rasterizationSamples = desc.samples};
     const bool has_depth = desc.depth_format != VK_FORMAT_UNDEFINED;
     const VkPipelineDepthStencilStateCreateInfo depth{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
@@ -305,15 +321,28 @@ void ReusableCommands::submit_and_wait() {
     gpu::check(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX), "waiting for a fence");
 }
 
+Owned<VkSampler, vkDestroySampler> nearest_sampler(VkDevice device) {
+    const VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
+                                   .magFilter = VK_FILTER_NEAREST,
+                                   .minFilter = VK_FILTER_NEAREST,
+                                   .addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                   .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                   .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE};
+    VkSampler sampler = VK_NULL_HANDLE;
+    gpu::check(vkCreateSampler(device, &info, nullptr, &sampler), "creating a sampler");
+    return {device, sampler};
+}
+
 void dispatch_over(VkCommandBuffer cmd, VkExtent2D extent) {
     vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
 }
 
 void draw_fullscreen(VkCommandBuffer cmd) { vkCmdDraw(cmd, 3, 1, 0, 0); }
 
-void copy_image_to_buffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer) {
-    const VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
-                                   .imageExtent = {extent.width, extent.height, 1}};
+void copy_image_to_buffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer,
+                          std::uint32_t layers, std::uint32_t depth) {
+    const VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, layers},
+                                   .imageExtent = {extent.width, extent.height, depth}};
     vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
 }
 

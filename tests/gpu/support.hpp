@@ -70,6 +70,9 @@ struct Pipeline {
 // the Params block of the shaders (a vec4 and a float).
 Pipeline compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv,
                           const std::vector<VkDescriptorType>& bindings);
+// The same with set 0 a layout the graph made for the pass
+// (ExecutableGraph::set_layout), which the pipeline does not own.
+Pipeline compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv, VkDescriptorSetLayout graph_layout);
 
 // The fullscreen triangle of fullscreen.vert, with `fragment` shading into
 // the colour formats; no fragment shader and no colour formats: depth only.
@@ -79,6 +82,8 @@ struct GraphicsPipelineDesc {
     std::vector<VkFormat> color_formats;
     VkFormat depth_format = VK_FORMAT_UNDEFINED;
     std::vector<VkDescriptorType> bindings;  // fragment stage
+    VkDescriptorSetLayout graph_layout = VK_NULL_HANDLE;  // instead of `bindings`: the graph's, not owned
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
 };
 Pipeline graphics_pipeline(VkDevice device, const GraphicsPipelineDesc& desc);
 
@@ -137,11 +142,16 @@ private:
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with the pool
 };
 
+// A nearest-filtering, clamping sampler, for descriptors the graph writes.
+Owned<VkSampler, vkDestroySampler> nearest_sampler(VkDevice device);
+
 void dispatch_over(VkCommandBuffer cmd, VkExtent2D extent);  // 8x8 workgroups covering `extent`
 void draw_fullscreen(VkCommandBuffer cmd);
 
-// Copies a whole colour image, in TRANSFER_SRC_OPTIMAL, into `buffer`.
-void copy_image_to_buffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer);
+// Copies mip 0 of a colour image, in TRANSFER_SRC_OPTIMAL, into `buffer`,
+// tightly packed: `layers` layers (or `depth` slices of a 3D image), layer by layer.
+void copy_image_to_buffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer,
+                          std::uint32_t layers = 1, std::uint32_t depth = 1);
 // Makes transfer writes to `buffer` visible to the host (after a test's own copy).
 void transfer_to_host_barrier(VkCommandBuffer cmd, VkBuffer buffer);
 
