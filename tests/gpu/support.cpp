@@ -333,6 +333,43 @@ Owned<VkSampler, vkDestroySampler> nearest_sampler(VkDevice device) {
     return {device, sampler};
 }
 
+void clear_outside_the_graph(const gpu::Context& context, const Image& image, float value) {
+    context.submit_and_wait([&](VkCommandBuffer cmd) {
+        const VkImageMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+                                            .srcStageMask = VK_PIPELINE_STAGE_2_NONE,
+                                            .dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                                            .dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                            .oldLayout = VK_IMAGE_LAYOUT_UNDEFINED,
+                                            .newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                            .image = image.image(),
+                                            .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}};
+        const VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
+                                          .imageMemoryBarrierCount = 1,
+                                          .pImageMemoryBarriers = &barrier};
+        vkCmdPipelineBarrier2(cmd, &dependency);
+        const VkClearColorValue colour{{value, value, value, value}};
+        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vkCmdClearColorImage(cmd, image.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &colour, 1, &range);
+    });
+}
+
+void expect_coordinates_added(const std::vector<float>& texels, VkExtent2D extent, float initial, float times) {
+    std::uint32_t wrong = 0;
+    for (std::uint32_t y = 0; y < extent.height; ++y) {
+        for (std::uint32_t x = 0; x < extent.width; ++x) {
+            const float* t = &texels[4 * (x + y * extent.width)];
+            wrong += t[0] == initial + times * static_cast<float>(x) && t[1] == initial + times * static_cast<float>(y) &&
+                             t[2] == initial && t[3] == initial + times
+                         ? 0
+                         : 1;
+        }
+    }
+    EXPECT_EQ(wrong, 0u) << "texels differ from " << initial << " + " << times << " * (x, y, 0, 1); texel 1 is ("
+                         << texels[4] << ", " << texels[5] << ", " << texels[6] << ", " << texels[7] << ")";
+}
+
 void dispatch_over(VkCommandBuffer cmd, VkExtent2D extent) {
     vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
 }

@@ -128,6 +128,14 @@ private:
     Owned<VkImageView, vkDestroyImageView> view_;
 };
 
+// Outside any graph: UNDEFINED -> TRANSFER_DST_OPTIMAL, then a clear to
+// `value`, which leaves the image in state_after(Usage::transfer_dst).
+void clear_outside_the_graph(const gpu::Context& context, const Image& image, float value);
+
+// RGBA32F texels after add_coords.comp ran `times` times on an image that held `initial`:
+// initial + times * (x, y, 0, 1).
+void expect_coordinates_added(const std::vector<float>& texels, VkExtent2D extent, float initial, float times = 1.0f);
+
 // A command buffer recorded once and submitted as often as wanted.
 class ReusableCommands {
 public:

@@ -6,6 +6,7 @@
 #include "xilight/graph/graph.hpp"
 
 #include <cstdint>
+#include <vector>
 
 #include "test_spirv/add_coords.comp.h"
 
@@ -18,30 +19,6 @@ constexpr VkExtent2D extent{16, 16};
 constexpr VkFormat format = VK_FORMAT_R32G32B32A32_SFLOAT;
 constexpr VkDeviceSize bytes = extent.width * extent.height * 4 * sizeof(float);
 
-// Outside the graph: UNDEFINED -> TRANSFER_DST_OPTIMAL, then a clear, which
-// leaves the image in state_after(Usage::transfer_dst).
-void clear_outside_the_graph(const gpu::Context& context, const Image& image, float value) {
-    context.submit_and_wait([&](VkCommandBuffer cmd) {
-        const VkImageMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
-                                            .srcStageMask = VK_PIPELINE_STAGE_2_NONE,
-                                            .dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
-                                            .dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
-                                            .oldLayout = VK_IMAGE_LAYOUT_UNDEFINED,
-                                            .newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
-                                            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
-                                            .image = image.image(),
-                                            .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}};
-        const VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
-                                          .imageMemoryBarrierCount = 1,
-                                          .pImageMemoryBarriers = &barrier};
-        vkCmdPipelineBarrier2(cmd, &dependency);
-        const VkClearColorValue colour{{value, value, value, value}};
-        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-        vkCmdClearColorImage(cmd, image.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &colour, 1, &range);
-    });
-}
-
 // Outside the graph again: the image is in TRANSFER_SRC_OPTIMAL with the
 // graph's writes visible to transfers, so the copy needs no barrier first.
 std::vector<float> read_outside_the_graph(const gpu::Context& context, const Image& image) {
@@ -53,24 +30,25 @@ std::vector<float> read_outside_the_graph(const gpu::Context& context, const Ima
     return floats(host);
 }
 
-// image[x, y] must be initial + (x, y, 0, 1).
-void expect_coordinates_added(const std::vector<float>& texels, float initial) {
-    for (std::uint32_t y = 0; y < extent.height; ++y) {
-        for (std::uint32_t x = 0; x < extent.width; ++x) {
-            const float* t = &texels[4 * (x + y * extent.width)];
-            EXPECT_EQ(t[0], initial + static_cast<float>(x)) << "at " << x << "," << y;
-            EXPECT_EQ(t[1], initial + static_cast<float>(y)) << "at " << x << "," << y;
-            EXPECT_EQ(t[2], initial) << "at " << x << "," << y;
-            EXPECT_EQ(t[3], initial + 1.0f) << "at " << x << "," << y;
-        }
-    }
+// Cleared outside the graph before, read outside it after.
+ImportedImage engine_import_of(const Image& image) {
+    // Filled member by member: GCC 12 warns falsely about the std::string of
+    // a designated-initializer temporary.
+    ImportedImage engine_import;
+    engine_import.desc = {"engine_image", format, extent};
+    engine_import.image = image.image();
+    engine_import.view = image.view();
+    engine_import.initial = state_after(Usage::transfer_dst);  // what clear_outside_the_graph left
+    engine_import.final = state_after(Usage::transfer_src);    // what read_outside_the_graph needs
+    return engine_import;
 }
 
+constexpr VkImageUsageFlags engine_usage =
+    VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
+
 TEST_F(GraphGpuTest, ImportedImageGoesFromItsInitialToItsFinalState) {
-    const VkImageUsageFlags usage =
-        VK_IMAGE_USAGE_STORAGE_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT;
-    const Image first(context(), format, extent, usage);
-    const Image second(context(), format, extent, usage);
+    const Image first(context(), format, extent, engine_usage);
+    const Image second(context(), format, extent, engine_usage);
     clear_outside_the_graph(context(), first, 10.0f);
     clear_outside_the_graph(context(), second, 100.0f);
 
@@ -82,16 +60,8 @@ TEST_F(GraphGpuTest, ImportedImageGoesFromItsInitialToItsFinalState) {
     descriptors.storage_image(second_set, 0, second.view());
     VkDescriptorSet bound = first_set;
 
-    // Filled member by member: GCC 12 warns falsely about the std::string of
-    // a designated-initializer temporary.
-    ImportedImage engine_import;
-    engine_import.desc = {"engine_image", format, extent};
-    engine_import.image = first.image();
-    engine_import.view = first.view();
-    engine_import.initial = state_after(Usage::transfer_dst);  // what clear_outside_the_graph left
-    engine_import.final = state_after(Usage::transfer_src);    // what read_outside_the_graph needs
     Graph g;
-    ImageHandle engine = g.import_image(engine_import);
+    ImageHandle engine = g.import_image(engine_import_of(first));
     g.add_pass("add_coords", PassKind::compute, [&](PassBuilder& b) {
         engine = b.write(engine, Usage::storage_read_write_compute);
     }, [&](const PassContext& pass) {
@@ -108,14 +78,45 @@ TEST_F(GraphGpuTest, ImportedImageGoesFromItsInitialToItsFinalState) {
               " | dst ALL_TRANSFER TRANSFER_READ\n");
 
     context().submit_and_wait([&](VkCommandBuffer cmd) { executable.record(cmd); });
-    expect_coordinates_added(read_outside_the_graph(context(), first), 10.0f);
+    expect_coordinates_added(read_outside_the_graph(context(), first), extent, 10.0f);
 
     // The same compiled graph on another engine image in the same state.
     executable.rebind(engine, second.image(), second.view());
     bound = second_set;
     context().submit_and_wait([&](VkCommandBuffer cmd) { executable.record(cmd); });
-    expect_coordinates_added(read_outside_the_graph(context(), second), 100.0f);
-    expect_coordinates_added(read_outside_the_graph(context(), first), 10.0f);  // untouched the second time
+    expect_coordinates_added(read_outside_the_graph(context(), second), extent, 100.0f);
+    expect_coordinates_added(read_outside_the_graph(context(), first), extent, 10.0f);  // untouched the second time
+}
+
+// The graph's own descriptor sets follow a rebind: the pass binds
+// pass.descriptor_set() and never needs to know which image is behind it.
+TEST_F(GraphGpuTest, RebindingAnImportRewritesTheGraphsDescriptorSet) {
+    const Image first(context(), format, extent, engine_usage);
+    const Image second(context(), format, extent, engine_usage);
+    clear_outside_the_graph(context(), first, 10.0f);
+    clear_outside_the_graph(context(), second, 100.0f);
+    const Pipeline* add = nullptr;
+    Graph g;
+    ImageHandle engine = g.import_image(engine_import_of(first));
+    std::vector<VkDescriptorSet> sets;
+    g.add_pass("add_coords", PassKind::compute, [&](PassBuilder& b) {
+        engine = b.write(engine, Usage::storage_read_write_compute, {.binding = 0});
+    }, [&](const PassContext& pass) {
+        sets.push_back(pass.descriptor_set());
+        bind(pass.cmd, *add, pass.descriptor_set());
+        dispatch_over(pass.cmd, extent);
+    });
+    ExecutableGraph executable(graph_device(), std::move(g));
+    const Pipeline pipeline = compute_pipeline(device(), add_coords_comp, executable.set_layout("add_coords"));
+    add = &pipeline;
+
+    context().submit_and_wait([&](VkCommandBuffer cmd) { executable.record(cmd); });
+    executable.rebind(engine, second.image(), second.view());
+    context().submit_and_wait([&](VkCommandBuffer cmd) { executable.record(cmd); });
+    expect_coordinates_added(read_outside_the_graph(context(), first), extent, 10.0f);
+    expect_coordinates_added(read_outside_the_graph(context(), second), extent, 100.0f);
+    ASSERT_EQ(sets.size(), 2u);
+    EXPECT_EQ(sets[0], sets[1]) << "one frame in flight: one set, rewritten";
 }
 
 }  // namespace

@@ -24,19 +24,6 @@ using namespace xilight::graph;
 constexpr VkExtent2D extent{16, 8};
 constexpr std::uint32_t texels = extent.width * extent.height;
 
-// After `frames` frames of add_coords.comp on a zeroed image: frames * (x, y, 0, 1).
-void expect_accumulated(const std::vector<float>& values, std::uint32_t frames) {
-    std::uint32_t wrong = 0;
-    for (std::uint32_t i = 0; i < texels; ++i) {
-        const float x = static_cast<float>(i % extent.width), y = static_cast<float>(i / extent.width);
-        const float n = static_cast<float>(frames);
-        const float* t = &values[4 * i];
-        wrong += t[0] == n * x && t[1] == n * y && t[2] == 0.0f && t[3] == n ? 0 : 1;
-    }
-    EXPECT_EQ(wrong, 0u) << "after " << frames << " frames; texel 1 is (" << values[4] << ", " << values[5] << ", "
-                         << values[6] << ", " << values[7] << ")";
-}
-
 TEST_F(GraphGpuTest, APersistentImageIsUpdatedFromItsOwnPreviousVersionEveryFrame) {
     gpu::Buffer host = readback_buffer(context(), texels * 4 * sizeof(float), "readback");
     Graph g;
@@ -61,7 +48,8 @@ TEST_F(GraphGpuTest, APersistentImageIsUpdatedFromItsOwnPreviousVersionEveryFram
               std::string::npos);
     for (std::uint32_t frame = 1; frame <= 4; ++frame) {
         context().submit_and_wait([&](VkCommandBuffer cmd) { executable.record(cmd); });
-        expect_accumulated(floats(host), frame);
+        // The graph cleared it to zeros before the first frame.
+        expect_coordinates_added(floats(host), extent, 0.0f, static_cast<float>(frame));
     }
 }
 
