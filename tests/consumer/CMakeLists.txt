@@ -16,6 +16,28 @@ add_test(NAME package_consumer
           -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
 set_tests_properties(package_consumer PROPERTIES LABELS package TIMEOUT 600)
 
+# Programs that make their own instance and device (the loader through
+# dlopen, no Vulkan symbol linked) and run graphs on it under validation:
+# issue 12's frame program and the device examples of docs/rendergraph.md.
+add_test(NAME package_device_consumer
+  COMMAND ${CMAKE_COMMAND}
+          -DBUILD_DIR=${CMAKE_BINARY_DIR}
+          -DCOMPONENT=graph
+          -DPROJECT_DIR=${CMAKE_CURRENT_SOURCE_DIR}/device_project
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_device_consumer
+          "-DGENERATOR=${CMAKE_GENERATOR}"
+          -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+          -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+          "-DCXX_FLAGS=${CMAKE_CXX_FLAGS}"
+          -DCONFIG=$<CONFIG>
+          -DRUN=frames,compute_example,persistent_example
+          -DNO_VULKAN_SYMBOLS=ON
+          -DNM=${CMAKE_NM}
+          -DCONSUMER_DEFINES=-DXILIGHT_TEST_SHADERS=${PROJECT_SOURCE_DIR}/tests/gpu/shaders
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
+set_tests_properties(package_device_consumer PROPERTIES LABELS "package;gpu" TIMEOUT 600
+                     SKIP_REGULAR_EXPRESSION "xilight-consumer-skipped")
+
 # The tools component: a project that only installs the xilight binary and
 # uses xilight_add_golden_test() in its own CTest suite.
 if(TARGET xilight)

@@ -2,6 +2,11 @@
 # BUILD_DIR into a scratch prefix, then configure, build and run the consumer
 # project against it (RUN_CTEST: run its tests instead). Any failing step
 # stops the test with that step's output.
+#   RUN=a,b,c              the programs to run (default: consumer)
+#   NO_VULKAN_SYMBOLS=ON   first check with NM (nm -u) that none of them has an
+#                          undefined vk* symbol: they load Vulkan themselves
+# A program that exits with 77 found no device: the script prints
+# "xilight-consumer-skipped" (the test's SKIP_REGULAR_EXPRESSION).
 foreach(var BUILD_DIR COMPONENT PROJECT_DIR WORK_DIR GENERATOR CXX_COMPILER)
   if(NOT DEFINED ${var} OR "${${var}}" STREQUAL "")
     message(FATAL_ERROR "run_consumer.cmake needs -D${var}=...")
@@ -48,7 +53,29 @@ if(RUN_CTEST)
   return()
 endif()
 
-# Single-config generators put the binary in the build folder, multi-config ones in a folder per config.
-find_program(consumer NAMES consumer PATHS ${build} ${build}/${CONFIG} NO_DEFAULT_PATH REQUIRED)
-step("running the consumer" ${consumer})
-message("${step_output}")
+if("${RUN}" STREQUAL "")
+  set(RUN consumer)
+endif()
+string(REPLACE "," ";" programs "${RUN}")
+foreach(program IN LISTS programs)
+  # Single-config generators put the binary in the build folder, multi-config ones in a folder per config.
+  find_program(exe_${program} NAMES ${program} PATHS ${build} ${build}/${CONFIG} NO_DEFAULT_PATH REQUIRED)
+  set(exe ${exe_${program}})
+  if(NO_VULKAN_SYMBOLS)
+    step("listing the undefined symbols of ${program}" ${NM} -u ${exe})
+    string(REGEX MATCHALL "[Uw] vk[A-Za-z0-9_@.]*" vulkan_symbols "${step_output}")
+    if(vulkan_symbols)
+      message(FATAL_ERROR "${program} needs Vulkan symbols at link time: ${vulkan_symbols}")
+    endif()
+    message(STATUS "${program}: no undefined vk* symbol (nm -u)")
+  endif()
+  execute_process(COMMAND ${exe} RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
+  message("${output}")
+  if(result EQUAL 77)
+    message("xilight-consumer-skipped: ${program} found no Vulkan device to run on")
+  elseif(NOT result EQUAL 0)
+    message(FATAL_ERROR "running ${program} failed (${result})")
+  else()
+    message(STATUS "running ${program}: ok")
+  endif()
+endforeach()
