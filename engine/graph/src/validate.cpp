@@ -6,9 +6,10 @@
 
 #include <algorithm>
 #include <bit>
-#include <map>
 #include <optional>
-#include <set>
+#include <string_view>
+#include <tuple>
+#include <functional>
 #include <utility>
 
 namespace xilight::graph {
@@ -58,63 +59,84 @@ std::string lifetime_name(Lifetime lifetime) {
     return "?";
 }
 
-void check_names(const Graph& graph, std::vector<std::string>& problems) {
-    std::set<std::string> passes;
-    for (const PassDecl& p : graph.passes()) {
-        if (p.name.empty()) problems.push_back("a pass has an empty name");
-        else if (!passes.insert(p.name).second) problems.push_back("two passes are named '" + p.name + "'");
-    }
-    std::set<std::string> resources;
-    for (const ResourceDecl& r : graph.resources()) {
-        if (r.name().empty()) problems.push_back("a resource has an empty name");
-        else if (!resources.insert(r.name()).second) problems.push_back("two resources are named '" + r.name() + "'");
+// Calls `duplicate(name)` for every name seen before it, in order. Open
+// addressing over views into the graph's own strings: no allocation per
+// name, linear in the names. Empty names are not looked at.
+template <typename Names, typename Duplicate>
+void find_duplicates(std::size_t count, const Names& name_of, const Duplicate& duplicate) {
+    std::vector<std::string_view> table(std::bit_ceil(2 * count + 1));
+    const std::size_t mask = table.size() - 1;
+    for (std::size_t i = 0; i < count; ++i) {
+        const std::string_view name = name_of(i);
+        if (name.empty()) continue;
+        std::size_t h = std::hash<std::string_view>{}(name) & mask;
+        while (!table[h].empty() && table[h] != name) h = (h + 1) & mask;
+        if (table[h].empty()) table[h] = name;
+        else duplicate(name);
     }
 }
 
-void check_image(const std::string& what, const ImageDesc& d, std::vector<std::string>& problems) {
-    if (d.format == VK_FORMAT_UNDEFINED) problems.push_back(what + " has no format");
+void check_names(const Graph& graph, std::vector<std::string>& problems) {
+    const auto& passes = graph.passes();
+    for (const PassDecl& p : passes)
+        if (p.name.empty()) problems.push_back("a pass has an empty name");
+    find_duplicates(passes.size(), [&](std::size_t i) { return std::string_view(passes[i].name); },
+                    [&](std::string_view name) { problems.push_back("two passes are named '" + std::string(name) + "'"); });
+    const auto& resources = graph.resources();
+    for (const ResourceDecl& r : resources)
+        if (r.name().empty()) problems.push_back("a resource has an empty name");
+    find_duplicates(resources.size(), [&](std::size_t i) { return std::string_view(resources[i].name()); },
+                    [&](std::string_view name) {
+                        problems.push_back("two resources are named '" + std::string(name) + "'");
+                    });
+}
+
+// `what` makes the resource's description, only when there is a problem to report.
+template <typename What>
+void check_image(const What& what, const ImageDesc& d, std::vector<std::string>& problems) {
+    if (d.format == VK_FORMAT_UNDEFINED) problems.push_back(what() + " has no format");
     if (d.extent.width == 0 || d.extent.height == 0 || d.depth == 0) {
-        problems.push_back(what + " has an empty extent");
+        problems.push_back(what() + " has an empty extent");
         return;
     }
-    if (d.mip_levels == 0 || d.array_layers == 0) problems.push_back(what + " has 0 mip levels or layers");
+    if (d.mip_levels == 0 || d.array_layers == 0) problems.push_back(what() + " has 0 mip levels or layers");
     const std::uint32_t largest = std::max({d.extent.width, d.extent.height, d.type == ImageType::image_3d ? d.depth : 1u});
     const std::uint32_t max_mips = static_cast<std::uint32_t>(std::bit_width(largest));
     if (d.mip_levels > max_mips) {
-        problems.push_back(what + " has " + std::to_string(d.mip_levels) + " mip levels; its extent allows at most " +
+        problems.push_back(what() + " has " + std::to_string(d.mip_levels) + " mip levels; its extent allows at most " +
                            std::to_string(max_mips));
     }
     switch (d.type) {
     case ImageType::image_2d:
-        if (d.depth != 1) problems.push_back(what + " is 2D but has a depth of " + std::to_string(d.depth));
+        if (d.depth != 1) problems.push_back(what() + " is 2D but has a depth of " + std::to_string(d.depth));
         break;
     case ImageType::cube:
-        if (d.array_layers % 6 != 0) problems.push_back(what + " is a cube map but its layers are not a multiple of 6");
-        if (d.extent.width != d.extent.height) problems.push_back(what + " is a cube map but its extent is not square");
-        if (d.depth != 1) problems.push_back(what + " is a cube map but has a depth of " + std::to_string(d.depth));
+        if (d.array_layers % 6 != 0) problems.push_back(what() + " is a cube map but its layers are not a multiple of 6");
+        if (d.extent.width != d.extent.height) problems.push_back(what() + " is a cube map but its extent is not square");
+        if (d.depth != 1) problems.push_back(what() + " is a cube map but has a depth of " + std::to_string(d.depth));
         break;
     case ImageType::image_3d:
-        if (d.array_layers != 1) problems.push_back(what + " is 3D and cannot have array layers");
+        if (d.array_layers != 1) problems.push_back(what() + " is 3D and cannot have array layers");
         break;
     }
     if (d.samples != VK_SAMPLE_COUNT_1_BIT && (d.mip_levels != 1 || d.type != ImageType::image_2d)) {
-        problems.push_back(what + " is multisampled, so it must be 2D with one mip level");
+        problems.push_back(what() + " is multisampled, so it must be 2D with one mip level");
     }
 }
 
 void check_descriptions(const Graph& graph, std::vector<std::string>& problems) {
     for (std::uint32_t r = 0; r < graph.resources().size(); ++r) {
         const ResourceDecl& res = graph.resources()[r];
-        const std::string what = describe(graph, r);
+        auto what = [&] { return describe(graph, r); };
         if (res.exported && res.lifetime != Lifetime::transient) {
-            problems.push_back(what + " is " + lifetime_name(res.lifetime) +
+            problems.push_back(what() + " is " + lifetime_name(res.lifetime) +
                                " resource; only transients are exported (the others outlive the graph already)");
         }
         if (!res.is_image) {
-            if (res.buffer.size == 0) problems.push_back(what + " has size 0");
+            if (res.buffer.size == 0) problems.push_back(what() + " has size 0");
             if (res.buffer.host == HostAccess::write && res.lifetime != Lifetime::transient &&
                 res.lifetime != Lifetime::imported) {
-                problems.push_back(what + " is host_write, so it must be a transient (one copy per frame in flight)");
+                problems.push_back(what() + " is host_write, so it must be a transient (one copy per frame in flight)");
             }
             continue;
         }
@@ -132,83 +154,84 @@ bool valid_range(const ImageDesc& desc, const Subresources& r) {
 
 // Problems of a use that depend only on the use and its resource.
 void check_use(const Graph& graph, const PassDecl& pass, const Use& use, std::vector<std::string>& problems) {
-    const std::string where = "pass '" + pass.name + "': ";
+    // Messages are made only for problems: most uses have none.
+    auto where = [&] { return "pass '" + pass.name + "': "; };
     if (use.graph != graph.id()) {
-        problems.push_back(where + "uses a handle from another graph (" + (use.is_image ? "image" : "buffer") +
+        problems.push_back(where() + "uses a handle from another graph (" + (use.is_image ? "image" : "buffer") +
                            " #" + std::to_string(use.resource) + "; " +
                            (use.graph == 0 ? "a default-constructed handle" : "that graph's handles mean other resources") +
                            ")");
         return;
     }
     if (use.resource >= graph.resources().size()) {
-        problems.push_back(where + "uses a handle to no resource (index " + std::to_string(use.resource) + ")");
+        problems.push_back(where() + "uses a handle to no resource (index " + std::to_string(use.resource) + ")");
         return;
     }
     const ResourceDecl& res = graph.resources()[use.resource];
-    const std::string what = describe(graph, use.resource);
+    auto what = [&] { return describe(graph, use.resource); };
     const UsageInfo& info = use.info();
-    const std::string usage(info.name);
+    auto usage = [&] { return std::string(info.name); };
     if (use.is_image != res.is_image) {
-        problems.push_back(where + "uses " + what + " through a handle of the wrong type");
+        problems.push_back(where() + "uses " + what() + " through a handle of the wrong type");
         return;
     }
     if (use.version >= res.versions) {
-        problems.push_back(where + "uses version " + std::to_string(use.version) + " of " + what +
+        problems.push_back(where() + "uses version " + std::to_string(use.version) + " of " + what() +
                            ", which no pass makes");
     }
     if (use.usage == Usage::host_read || use.usage == Usage::present) {
-        problems.push_back(where + usage + " of " + what + " is only valid as an export");
+        problems.push_back(where() + usage() + " of " + what() + " is only valid as an export");
         return;
     }
     if (use.usage == Usage::custom && info.stages == VK_PIPELINE_STAGE_2_NONE) {
-        problems.push_back(where + "the custom usage '" + usage + "' of " + what + " names no pipeline stage");
+        problems.push_back(where() + "the custom usage '" + usage() + "' of " + what() + " names no pipeline stage");
         return;
     }
     if ((res.is_image ? info.image_usage : info.buffer_usage) == 0) {
-        problems.push_back(where + usage + " is not a usage for " + (res.is_image ? "images" : "buffers") + " (" +
-                           what + ")" +
+        problems.push_back(where() + usage() + " is not a usage for " + (res.is_image ? "images" : "buffers") + " (" +
+                           what() + ")" +
                            (use.usage == Usage::custom ? ": give its UsageInfo the Vulkan usage flag it needs" : ""));
         return;
     }
     if ((info.stages & ~stages_of(pass.kind)) != 0) {
-        problems.push_back(where + usage + " of " + what + " is not allowed in a " + kind_name(pass.kind) + " pass");
+        problems.push_back(where() + usage() + " of " + what() + " is not allowed in a " + kind_name(pass.kind) + " pass");
     }
     if (res.lifetime == Lifetime::history && info.writes) {
-        problems.push_back(where + "writes " + what + ", which is read-only: write its persistent resource instead");
+        problems.push_back(where() + "writes " + what() + ", which is read-only: write its persistent resource instead");
     }
     if (use.binding != invalid_index &&
         descriptor_type(info, res.is_image, use.sampler != VK_NULL_HANDLE) == VK_DESCRIPTOR_TYPE_MAX_ENUM) {
-        problems.push_back(where + usage + " of " + what + " is not bound through a descriptor, so it takes no binding");
+        problems.push_back(where() + usage() + " of " + what() + " is not bound through a descriptor, so it takes no binding");
     }
     if (use.version == 0 && use.reads_previous() && !res.has_initial_contents()) {
         problems.push_back(res.lifetime == Lifetime::persistent
-                               ? where + "reads version 0 of " + what +
+                               ? where() + "reads version 0 of " + what() +
                                      ", which is undefined because the resource has a history: read its history, or "
                                      "write it first"
-                               : where + "reads " + what + ", which is never written before it nor imported");
+                               : where() + "reads " + what() + ", which is never written before it nor imported");
     }
     if (!res.is_image) return;
     if (!valid_range(res.image, use.range)) {
-        problems.push_back(where + "uses mip levels or layers of " + what + " that it does not have");
+        problems.push_back(where() + "uses mip levels or layers of " + what() + " that it does not have");
         return;
     }
     const bool depth_usage = use.usage == Usage::depth_attachment || use.usage == Usage::depth_read;
     const bool colour_only = use.usage == Usage::color_attachment || use.usage == Usage::resolve_attachment ||
                              (info.image_usage & VK_IMAGE_USAGE_STORAGE_BIT) != 0;
-    if (depth_usage && !is_depth_format(res.image.format)) problems.push_back(where + usage + " of " + what + " needs a depth format");
+    if (depth_usage && !is_depth_format(res.image.format)) problems.push_back(where() + usage() + " of " + what() + " needs a depth format");
     if (colour_only && is_depth_format(res.image.format)) {
-        problems.push_back(where + usage + " of " + what + " cannot use a depth format");
+        problems.push_back(where() + usage() + " of " + what() + " cannot use a depth format");
     }
     if (info.attachment) {
         if (res.image.type == ImageType::image_3d) {
-            problems.push_back(where + what + " is 3D and cannot be an attachment (render into a 2D array)");
+            problems.push_back(where() + what() + " is 3D and cannot be an attachment (render into a 2D array)");
         }
         if (resolve(res.image, use.range).levelCount != 1) {
-            problems.push_back(where + "attachment " + what + " must name one mip level");
+            problems.push_back(where() + "attachment " + what() + " must name one mip level");
         }
     }
     if ((info.image_usage & VK_IMAGE_USAGE_STORAGE_BIT) && res.image.samples != VK_SAMPLE_COUNT_1_BIT) {
-        problems.push_back(where + usage + " of " + what + ": multisampled images are not storage images here");
+        problems.push_back(where() + usage() + " of " + what() + ": multisampled images are not storage images here");
     }
 }
 
@@ -261,63 +284,123 @@ void check_attachments(const Graph& graph, const PassDecl& pass, std::vector<std
 }
 
 // Within one pass: a subresource used in two ways needs one layout, is
-// written at most once, and a binding number names one use.
-void check_pass(const Graph& graph, const PassDecl& pass, std::vector<std::string>& problems) {
-    const std::string where = "pass '" + pass.name + "': ";
-    std::map<std::pair<std::uint32_t, std::uint32_t>, VkImageLayout> layouts;  // (resource, cell)
-    std::set<std::pair<std::uint32_t, std::uint32_t>> written;
-    std::set<std::uint32_t> layout_conflicts, double_writes, bindings;
+// written at most once, and a binding number names one use. The cells the
+// pass touches go into one vector, sorted once: no node container per pass.
+struct CellUse {
+    std::uint32_t resource, cell, order;  // order: declaration order among equal cells, without a stable sort
+    VkImageLayout layout;
+    bool writes;
+    friend bool operator<(const CellUse& a, const CellUse& b) {
+        return std::tie(a.resource, a.cell, a.order) < std::tie(b.resource, b.cell, b.order);
+    }
+};
+
+void check_pass(const Graph& graph, const PassDecl& pass, std::vector<std::string>& problems,
+                std::vector<CellUse>& cells) {
+    auto where = [&] { return "pass '" + pass.name + "': "; };
+    cells.clear();
+    std::vector<std::uint32_t> bindings;
     for (const Use& use : pass.uses) {
         check_use(graph, pass, use, problems);
-        if (use.binding != invalid_index && !bindings.insert(use.binding).second) {
-            problems.push_back(where + "binding " + std::to_string(use.binding) + " is declared twice");
+        if (use.binding != invalid_index) {
+            if (std::find(bindings.begin(), bindings.end(), use.binding) != bindings.end()) {
+                problems.push_back(where() + "binding " + std::to_string(use.binding) + " is declared twice");
+            }
+            bindings.push_back(use.binding);
         }
         if (use.graph != graph.id() || !detail::names_a_resource(graph, use)) continue;
         const ResourceDecl& res = graph.resources()[use.resource];
         if (res.is_image && !valid_range(res.image, use.range)) continue;
-        const UsageInfo& info = use.info();
-        for (const std::uint32_t cell : detail::cells_of(res, use.range)) {
-            const std::pair key{use.resource, cell};
-            if (use.produces != invalid_index && !written.insert(key).second) double_writes.insert(use.resource);
-            if (!res.is_image) continue;
-            auto [it, fresh] = layouts.emplace(key, info.layout);
-            if (!fresh && it->second != info.layout) layout_conflicts.insert(use.resource);
-        }
+        const VkImageLayout layout = res.is_image ? use.info().layout : VK_IMAGE_LAYOUT_UNDEFINED;
+        detail::for_each_cell(res, use.range, [&](std::uint32_t cell) {
+            cells.push_back({use.resource, cell, static_cast<std::uint32_t>(cells.size()), layout,
+                             use.produces != invalid_index});
+        });
     }
-    for (std::uint32_t r : double_writes) problems.push_back(where + "writes " + describe(graph, r) + " twice");
+    std::sort(cells.begin(), cells.end());
+    std::vector<std::uint32_t> double_writes, layout_conflicts;
+    for (std::size_t i = 0; i < cells.size();) {
+        std::size_t end = i + 1;
+        while (end < cells.size() && cells[end].resource == cells[i].resource && cells[end].cell == cells[i].cell) ++end;
+        std::uint32_t writes = 0;
+        bool conflict = false;
+        for (std::size_t k = i; k < end; ++k) {
+            writes += cells[k].writes ? 1 : 0;
+            conflict = conflict || cells[k].layout != cells[i].layout;
+        }
+        if (writes > 1) double_writes.push_back(cells[i].resource);
+        if (conflict) layout_conflicts.push_back(cells[i].resource);
+        i = end;
+    }
+    // One message per resource, in resource order (the cells are sorted).
+    for (auto* list : {&double_writes, &layout_conflicts}) list->erase(std::unique(list->begin(), list->end()), list->end());
+    for (std::uint32_t r : double_writes) problems.push_back(where() + "writes " + describe(graph, r) + " twice");
     for (std::uint32_t r : layout_conflicts) {
-        problems.push_back(where + "uses " + describe(graph, r) + " in two ways that need different image layouts");
+        problems.push_back(where() + "uses " + describe(graph, r) + " in two ways that need different image layouts");
     }
     check_attachments(graph, pass, problems);
 }
 
 // A version may be used until some pass writes over it, and only after the
 // pass that makes it: so declaration order is always a valid execution order.
+// Tables indexed by (resource, version), flattened, and each use's place in
+// them found once: linear in the uses.
 void check_versions_in_order(const Graph& graph, std::vector<std::string>& problems) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> overwritten_by, made_by;
     const auto& passes = graph.passes();
+    const auto& resources = graph.resources();
+    std::vector<std::size_t> first(resources.size() + 1, 0);  // where a resource's versions start
+    for (std::size_t r = 0; r < resources.size(); ++r) first[r + 1] = first[r] + resources[r].versions;
+    const std::size_t none = first.back();  // uses of no resource, or of a version nobody makes (check_use reports them)
+    // Per use, in declaration order: the version it reads or overwrites, and
+    // whether it makes one. The second walk reads this table, not the uses.
+    struct Slot {
+        std::size_t slot;
+        bool produces;
+    };
+    std::vector<Slot> slots;
+    std::size_t uses = 0;
+    for (const PassDecl& pass : passes) uses += pass.uses.size();
+    slots.reserve(uses);
+    std::vector<std::uint32_t> made_by(none + 1, invalid_index), overwritten_by(none + 1, invalid_index);
     for (std::uint32_t p = 0; p < passes.size(); ++p) {
         for (const Use& use : passes[p].uses) {
-            if (use.produces != invalid_index) made_by.emplace(std::pair{use.resource, use.produces}, p);
+            const bool known = use.graph == graph.id() && detail::names_a_resource(graph, use);
+            const bool produces = known && use.produces != invalid_index;
+            slots.push_back({known && use.version < resources[use.resource].versions ? first[use.resource] + use.version
+                                                                                     : none,
+                             produces});
+            if (produces && made_by[first[use.resource] + use.produces] == invalid_index) {
+                made_by[first[use.resource] + use.produces] = p;
+            }
         }
     }
+    // Only a problem sends us back to the use, for its message.
+    auto use_at = [&](std::uint32_t p, std::size_t u, std::size_t pass_first) -> const Use& {
+        return passes[p].uses[u - pass_first];
+    };
+    std::size_t u = 0;
     for (std::uint32_t p = 0; p < passes.size(); ++p) {
-        for (const Use& use : passes[p].uses) {
-            if (use.graph != graph.id()) continue;
-            if (auto made = made_by.find({use.resource, use.version}); made != made_by.end() && made->second > p) {
+        const std::size_t pass_first = u, pass_end = u + passes[p].uses.size();
+        for (; u < pass_end; ++u) {
+            const std::size_t s = slots[u].slot;
+            if (s == none) continue;
+            if (made_by[s] != invalid_index && made_by[s] > p) {
+                const Use& use = use_at(p, u, pass_first);
                 problems.push_back("pass '" + passes[p].name + "': uses version " + std::to_string(use.version) +
                                    " of " + describe(graph, use.resource) + " before pass '" +
-                                   passes[made->second].name + "', declared after it, makes it");
+                                   passes[made_by[s]].name + "', declared after it, makes it");
             }
-            auto it = overwritten_by.find({use.resource, use.version});
-            if (it == overwritten_by.end()) continue;
+            if (overwritten_by[s] == invalid_index) continue;
+            const Use& use = use_at(p, u, pass_first);
             problems.push_back("pass '" + passes[p].name + "': uses a stale handle to " +
                                describe(graph, use.resource) + " (version " + std::to_string(use.version) +
-                               ", already overwritten by pass '" + passes[it->second].name +
+                               ", already overwritten by pass '" + passes[overwritten_by[s]].name +
                                "'); use the handle that write returned");
         }
-        for (const Use& use : passes[p].uses) {
-            if (use.produces != invalid_index) overwritten_by.emplace(std::pair{use.resource, use.version}, p);
+        for (std::size_t k = pass_first; k < pass_end; ++k) {
+            if (slots[k].produces && slots[k].slot != none && overwritten_by[slots[k].slot] == invalid_index) {
+                overwritten_by[slots[k].slot] = p;
+            }
         }
     }
 }
@@ -328,7 +411,8 @@ std::vector<std::string> validate(const Graph& graph) {
     std::vector<std::string> problems;
     check_names(graph, problems);
     check_descriptions(graph, problems);
-    for (const PassDecl& pass : graph.passes()) check_pass(graph, pass, problems);
+    std::vector<CellUse> cells;  // reused from pass to pass
+    for (const PassDecl& pass : graph.passes()) check_pass(graph, pass, problems, cells);
     check_versions_in_order(graph, problems);
     return problems;
 }
