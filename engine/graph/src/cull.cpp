@@ -31,13 +31,13 @@ std::vector<bool> cull(const Graph& graph, std::vector<CulledPass>& culled) {
         if (passes[p].side_effects) keep(p);
     }
     for (std::uint32_t r = 0; r < resources.size(); ++r) {
-        if (is_output(resources[r]) && resources[r].versions > 1) keep(deps.producers[r][resources[r].versions - 1]);
+        if (is_output(resources[r]) && resources[r].versions > 1) keep(deps.producer(r, resources[r].versions - 1));
     }
     while (!work.empty()) {
         const std::uint32_t p = work.back();
         work.pop_back();
-        for (std::uint32_t e : deps.incoming[p])
-            if (deps.edges[e].data) keep(deps.edges[e].from);
+        for (const detail::Edge& e : deps.incoming(p))
+            if (e.data) keep(e.from);
     }
 
     for (std::uint32_t p = 0; p < passes.size(); ++p) {

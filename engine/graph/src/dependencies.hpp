@@ -1,10 +1,12 @@
 // Internal: who produces each resource version, and the ordering edges
-// between passes that follow from the declared uses. Built once per compile.
+// between passes that follow from the declared uses. Built once per compile,
+// in flat tables (no container per resource or per pass), linear in the uses.
 #pragma once
 
 #include "xilight/graph/graph.hpp"
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -18,14 +20,23 @@ struct Edge {
 };
 
 struct Dependencies {
-    // producers[resource][version] = the pass that made that version (invalid
-    // for version 0 and for versions nobody made).
-    std::vector<std::vector<std::uint32_t>> producers;
     // Read-after-write and write-after-write (data when the later use keeps
     // the old contents), and write-after-read.
     std::vector<Edge> edges;
-    // incoming[pass]: indices into `edges` of the edges that end at the pass.
-    std::vector<std::vector<std::uint32_t>> incoming;
+
+    // The pass that made `version` of `resource` (invalid for version 0 and
+    // for versions nobody made).
+    std::uint32_t producer(std::uint32_t resource, std::uint32_t version) const {
+        return producers[first_version[resource] + version];
+    }
+    // The edges that end at `pass` (edges are made pass by pass, so they are contiguous).
+    std::span<const Edge> incoming(std::uint32_t pass) const {
+        return {edges.data() + incoming_first[pass], edges.data() + incoming_first[pass + 1]};
+    }
+
+    std::vector<std::size_t> first_version;  // per resource: where its versions start in `producers`
+    std::vector<std::uint32_t> producers;
+    std::vector<std::size_t> incoming_first;  // per pass (and one past the last): where its edges start
 };
 
 // Uses that name no resource of the graph (or one of the wrong type) are
