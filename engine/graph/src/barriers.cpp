@@ -7,12 +7,15 @@
 // Read after read needs none. Persistent and tracked resources start from a
 // state known only when recording: their first barrier takes its source from
 // the tracked state, and the plan records the state they end in.
+//
+// Everything is kept in flat vectors sorted by (resource, cell), with no
+// container per pass or per resource: compile() stays linear in the uses.
 #include "subresources.hpp"
 #include "xilight/graph/plan.hpp"
 
 #include <algorithm>
-#include <map>
 #include <tuple>
+#include <utility>
 
 namespace xilight::graph {
 namespace {
@@ -49,14 +52,19 @@ struct Request {
     friend bool operator==(const Request&, const Request&) = default;
 };
 
-using Requests = std::map<std::uint32_t, std::map<std::uint32_t, Request>>;  // resource -> cell -> barrier
+// The barriers of one batch, per cell, in (resource, cell) order.
+struct CellRequest {
+    std::uint32_t resource, cell;
+    Request request;
+};
+using Requests = std::vector<CellRequest>;
 
-void apply(const ResourceDecl& res, Track& t, const Access& a, std::map<std::uint32_t, Request>* out,
-           std::uint32_t cell) {
-    const bool layout_change = res.is_image && t.layout != a.layout;
-    const ResourceState dst{a.stages, a.access, res.is_image ? a.layout : VK_IMAGE_LAYOUT_UNDEFINED};
+void apply(bool is_image, Track& t, const Access& a, Requests* out, std::uint32_t resource, std::uint32_t cell) {
+    const bool layout_change = is_image && t.layout != a.layout;
+    const ResourceState dst{a.stages, a.access, is_image ? a.layout : VK_IMAGE_LAYOUT_UNDEFINED};
     auto emit = [&](VkPipelineStageFlags2 src_stages, VkAccessFlags2 src_access, bool tracked) {
-        if (out) (*out)[cell] = {{src_stages ? src_stages : VK_PIPELINE_STAGE_2_NONE, src_access, t.layout}, dst, tracked};
+        if (!out) return;
+        out->push_back({resource, cell, {{src_stages ? src_stages : VK_PIPELINE_STAGE_2_NONE, src_access, t.layout}, dst, tracked}});
     };
     t.touched = true;
     if (t.from_tracked || a.writes || layout_change) {
@@ -81,19 +89,43 @@ void apply(const ResourceDecl& res, Track& t, const Access& a, std::map<std::uin
     t.read_stages |= a.stages;
 }
 
-std::map<std::pair<std::uint32_t, std::uint32_t>, Access> merged_accesses(const Graph& graph, const PassDecl& pass) {
-    std::map<std::pair<std::uint32_t, std::uint32_t>, Access> merged;
+// The uses one pass makes of one cell; `order` keeps declaration order
+// among equal cells without a stable sort (which allocates).
+struct CellAccess {
+    std::uint32_t resource, cell, order;
+    bool is_image;  // of the resource: the runs need nothing else of its declaration
+    Access access;
+};
+
+// The pass's uses merged per cell, in (resource, cell) order, into `merged`
+// (reused from pass to pass). A later use's layout wins; validate() made sure
+// the uses of one cell agree on it.
+void merged_accesses(const Graph& graph, const PassDecl& pass, std::vector<CellAccess>& merged) {
+    merged.clear();
     for (const Use& use : pass.uses) {
         const UsageInfo& info = use.info();
-        for (const std::uint32_t cell : detail::cells_of(graph.resources()[use.resource], use.range)) {
-            Access& a = merged[{use.resource, cell}];
-            a.stages |= info.stages;
-            a.access |= info.access;
-            a.layout = info.layout;
-            a.writes = a.writes || info.writes;
-        }
+        const ResourceDecl& res = graph.resources()[use.resource];
+        detail::for_each_cell(res, use.range, [&](std::uint32_t cell) {
+            const auto order = static_cast<std::uint32_t>(merged.size());
+            merged.push_back({use.resource, cell, order, res.is_image, {info.stages, info.access, info.layout, info.writes}});
+        });
     }
-    return merged;
+    std::sort(merged.begin(), merged.end(), [](const CellAccess& a, const CellAccess& b) {
+        return std::tie(a.resource, a.cell, a.order) < std::tie(b.resource, b.cell, b.order);
+    });
+    std::size_t out = 0;
+    for (std::size_t i = 0; i < merged.size(); ++i) {
+        if (out > 0 && merged[out - 1].resource == merged[i].resource && merged[out - 1].cell == merged[i].cell) {
+            Access& a = merged[out - 1].access;
+            a.stages |= merged[i].access.stages;
+            a.access |= merged[i].access.access;
+            a.layout = merged[i].access.layout;
+            a.writes = a.writes || merged[i].access.writes;
+            continue;
+        }
+        merged[out++] = merged[i];
+    }
+    merged.resize(out);
 }
 
 bool wants_final(const ResourceDecl& res) {
@@ -105,41 +137,59 @@ Access final_access(const ResourceDecl& res) {
     return {res.final.stages, res.final.access, res.final.layout, (res.final.access & write_access_bits) != 0};
 }
 
+// Scratch space of merge_into(), kept from batch to batch.
+struct MergeScratch {
+    std::vector<ImageBarrier> open, done, runs, still_open;
+};
+
 // Neighbouring cells with the same barrier become one range: runs of layers
-// within a level first, then equal runs in consecutive levels.
-void merge_into(const Graph& graph, const Requests& requests, BarrierBatch& batch) {
-    for (const auto& [r, cells] : requests) {
+// within a level first, then equal runs in consecutive levels. `requests`
+// is in (resource, cell) order, so each resource's cells are one slice.
+void merge_into(const Graph& graph, const Requests& requests, BarrierBatch& batch, MergeScratch& scratch) {
+    for (std::size_t begin = 0; begin < requests.size();) {
+        const std::uint32_t r = requests[begin].resource;
+        std::size_t end = begin;
+        while (end < requests.size() && requests[end].resource == r) ++end;
         const ResourceDecl& res = graph.resources()[r];
+        const Request& first = requests[begin].request;
         if (!res.is_image) {
-            const Request& q = cells.begin()->second;
-            batch.buffers.push_back({r, q.src, q.dst, q.tracked});
+            batch.buffers.push_back({r, first.src, first.dst, first.tracked});
+            begin = end;
+            continue;
+        }
+        if (detail::cell_count(res) == 1) {  // most images: nothing to merge
+            batch.images.push_back({r, resolve(res.image, {}), first.src, first.dst, first.tracked});
+            begin = end;
             continue;
         }
         const std::uint32_t layers = layer_count(res.image);
-        std::vector<ImageBarrier> open;  // ranges that may still grow by a level
-        std::vector<ImageBarrier> done;
-        auto same = [](const ImageBarrier& b, const Request& q) {
-            return b.src == q.src && b.dst == q.dst && b.src_tracked == q.tracked;
-        };
-        for (std::uint32_t level = 0; level < res.image.mip_levels; ++level) {
-            std::vector<ImageBarrier> runs;
-            for (std::uint32_t layer = 0; layer < layers; ++layer) {
-                const auto it = cells.find(level * layers + layer);
-                if (it == cells.end()) continue;
-                const Request& q = it->second;
-                if (!runs.empty() && same(runs.back(), q) &&
+        std::vector<ImageBarrier>& open = scratch.open;  // ranges that may still grow by a level
+        std::vector<ImageBarrier>& done = scratch.done;
+        open.clear();
+        done.clear();
+        std::size_t next = begin;  // the next request of this resource, in cell order
+        for (std::uint32_t level = 0; level < res.image.mip_levels && next < end; ++level) {
+            std::vector<ImageBarrier>& runs = scratch.runs;
+            runs.clear();
+            for (; next < end && requests[next].cell < (level + 1) * layers; ++next) {
+                const std::uint32_t layer = requests[next].cell - level * layers;
+                const Request& q = requests[next].request;
+                if (!runs.empty() && runs.back().src == q.src && runs.back().dst == q.dst &&
+                    runs.back().src_tracked == q.tracked &&
                     runs.back().range.baseArrayLayer + runs.back().range.layerCount == layer) {
                     ++runs.back().range.layerCount;
                     continue;
                 }
                 runs.push_back({r, {aspect_of(res.image.format), level, 1, layer, 1}, q.src, q.dst, q.tracked});
             }
-            std::vector<ImageBarrier> still_open;
+            std::vector<ImageBarrier>& still_open = scratch.still_open;
+            still_open.clear();
             for (ImageBarrier& run : runs) {
                 auto grow = std::find_if(open.begin(), open.end(), [&](const ImageBarrier& b) {
                     return b.range.baseArrayLayer == run.range.baseArrayLayer &&
                            b.range.layerCount == run.range.layerCount && b.src == run.src && b.dst == run.dst &&
-                           b.src_tracked == run.src_tracked;
+                           b.src_tracked == run.src_tracked &&
+                           b.range.baseMipLevel + b.range.levelCount == level;
                 });
                 if (grow != open.end()) {
                     ++grow->range.levelCount;
@@ -150,41 +200,72 @@ void merge_into(const Graph& graph, const Requests& requests, BarrierBatch& batc
                 }
             }
             done.insert(done.end(), open.begin(), open.end());
-            open = std::move(still_open);
+            std::swap(open, still_open);
         }
         done.insert(done.end(), open.begin(), open.end());
         std::sort(done.begin(), done.end(), [](const ImageBarrier& a, const ImageBarrier& b) {
             return std::tie(a.range.baseMipLevel, a.range.baseArrayLayer) < std::tie(b.range.baseMipLevel, b.range.baseArrayLayer);
         });
         batch.images.insert(batch.images.end(), done.begin(), done.end());
+        begin = end;
     }
 }
 
-using Tracks = std::vector<std::vector<Track>>;  // resource -> cell
+// What has happened to every cell of every resource: resource r's cells
+// are cells[first[r]] .. cells[first[r + 1] - 1].
+struct Tracks {
+    std::vector<std::size_t> first;
+    std::vector<Track> cells;
+    Track* of(std::uint32_t resource) { return cells.data() + first[resource]; }
+    std::size_t count(std::uint32_t resource) const { return first[resource + 1] - first[resource]; }
+};
+
+// Every scheduled pass's merged accesses, made once for both runs:
+// pass i's are cells[first[i]] .. cells[first[i + 1] - 1].
+struct FrameAccesses {
+    std::vector<std::size_t> first;
+    std::vector<CellAccess> cells;
+};
+
+FrameAccesses frame_accesses(const Graph& graph, const CompiledPlan& plan) {
+    FrameAccesses f;
+    std::vector<CellAccess> pass;
+    std::size_t uses = 0;  // a cell per use, for most uses
+    for (const ScheduledPass& scheduled : plan.passes) uses += graph.passes()[scheduled.pass].uses.size();
+    f.cells.reserve(uses);
+    f.first.reserve(plan.passes.size() + 1);
+    f.first.push_back(0);
+    for (const ScheduledPass& scheduled : plan.passes) {
+        merged_accesses(graph, graph.passes()[scheduled.pass], pass);
+        f.cells.insert(f.cells.end(), pass.begin(), pass.end());
+        f.first.push_back(f.cells.size());
+    }
+    return f;
+}
 
 // Follows every resource through the frame; with `batches` set, records the
-// barriers (one batch per scheduled pass, plus the final one).
-Tracks run(const Graph& graph, const CompiledPlan& plan, Tracks tracks, std::vector<BarrierBatch>* batches,
-           BarrierBatch* final_batch) {
+// barriers (one batch per scheduled pass, plus the final one). `finals`
+// lists the resources that get a final barrier.
+Tracks run(const Graph& graph, const FrameAccesses& frame, Tracks tracks, const std::vector<std::uint32_t>& finals,
+           std::vector<BarrierBatch>* batches, BarrierBatch* final_batch) {
     const auto& decls = graph.resources();
-    for (std::size_t position = 0; position < plan.passes.size(); ++position) {
-        Requests requests;
-        for (const auto& [key, access] : merged_accesses(graph, graph.passes()[plan.passes[position].pass])) {
-            apply(decls[key.first], tracks[key.first][key.second], access,
-                  batches ? &requests[key.first] : nullptr, key.second);
+    Requests requests;
+    MergeScratch scratch;
+    for (std::size_t position = 0; position + 1 < frame.first.size(); ++position) {
+        requests.clear();
+        for (std::size_t i = frame.first[position]; i < frame.first[position + 1]; ++i) {
+            const CellAccess& c = frame.cells[i];
+            apply(c.is_image, tracks.of(c.resource)[c.cell], c.access, batches ? &requests : nullptr, c.resource, c.cell);
         }
-        std::erase_if(requests, [](const auto& entry) { return entry.second.empty(); });
-        if (batches) merge_into(graph, requests, (*batches)[position]);
+        if (batches) merge_into(graph, requests, (*batches)[position], scratch);
     }
-    Requests finals;
-    for (std::uint32_t r = 0; r < decls.size(); ++r) {
-        if (!plan.resources[r].used || !wants_final(decls[r])) continue;
-        for (std::uint32_t cell = 0; cell < tracks[r].size(); ++cell) {
-            apply(decls[r], tracks[r][cell], final_access(decls[r]), final_batch ? &finals[r] : nullptr, cell);
+    requests.clear();
+    for (std::uint32_t r : finals) {
+        for (std::uint32_t cell = 0; cell < tracks.count(r); ++cell) {
+            apply(decls[r].is_image, tracks.of(r)[cell], final_access(decls[r]), final_batch ? &requests : nullptr, r, cell);
         }
     }
-    std::erase_if(finals, [](const auto& entry) { return entry.second.empty(); });
-    if (final_batch) merge_into(graph, finals, *final_batch);
+    if (final_batch) merge_into(graph, requests, *final_batch, scratch);
     return tracks;
 }
 
@@ -210,15 +291,24 @@ ResourceState left_in(const Track& t) {
 
 void plan_barriers(const Graph& graph, CompiledPlan& plan) {
     const auto& decls = graph.resources();
-    Tracks start(decls.size());
+    Tracks start;
+    start.first.assign(decls.size() + 1, 0);
+    for (std::uint32_t r = 0; r < decls.size(); ++r) start.first[r + 1] = start.first[r] + detail::cell_count(decls[r]);
+    start.cells.resize(start.first.back());
+    // One look at each declaration: at 10,000 passes they no longer stay in cache.
+    std::vector<bool> tracked(decls.size());
+    std::vector<std::uint32_t> finals;
     for (std::uint32_t r = 0; r < decls.size(); ++r) {
         Track t;
-        if (decls[r].tracked_across_executions()) t.from_tracked = true;
+        tracked[r] = decls[r].tracked_across_executions();
+        if (tracked[r]) t.from_tracked = true;
         else if (decls[r].imported()) t = imported_start(decls[r].initial);
-        start[r].assign(detail::cell_count(decls[r]), t);
+        std::fill_n(start.of(r), start.count(r), t);
+        if (plan.resources[r].used && wants_final(decls[r])) finals.push_back(r);
     }
     // First follow the frame once to learn the state each resource ends in.
-    const Tracks end = run(graph, plan, start, nullptr, nullptr);
+    const FrameAccesses frame = frame_accesses(graph, plan);
+    Tracks end = run(graph, frame, start, finals, nullptr, nullptr);
 
     // A transient's contents are discarded at its first use (UNDEFINED layout),
     // but the memory's previous user must be done with it: the previous
@@ -227,23 +317,25 @@ void plan_barriers(const Graph& graph, CompiledPlan& plan) {
     for (const MemoryBlock& block : plan.blocks) {
         for (std::size_t i = 0; i < block.resources.size(); ++i) {
             const std::uint32_t previous = block.resources[(i + block.resources.size() - 1) % block.resources.size()];
-            if (decls[previous].tracked_across_executions()) continue;  // alone in its block, tracked
+            if (tracked[previous]) continue;  // alone in its block, tracked
             Track t;
-            for (const Track& cell : end[previous]) {
-                t.write_stages |= cell.write_stages | cell.read_stages;
-                t.write_access |= cell.write_access;
+            for (std::size_t c = 0; c < end.count(previous); ++c) {
+                t.write_stages |= end.of(previous)[c].write_stages | end.of(previous)[c].read_stages;
+                t.write_access |= end.of(previous)[c].write_access;
             }
-            for (Track& cell : start[block.resources[i]]) cell = t;
+            std::fill_n(start.of(block.resources[i]), start.count(block.resources[i]), t);
         }
     }
     std::vector<BarrierBatch> batches(plan.passes.size());
     plan.final_barriers = {};
-    const Tracks final_tracks = run(graph, plan, start, &batches, &plan.final_barriers);
+    Tracks final_tracks = run(graph, frame, start, finals, &batches, &plan.final_barriers);
     for (std::size_t i = 0; i < plan.passes.size(); ++i) plan.passes[i].before = std::move(batches[i]);
     for (std::uint32_t r = 0; r < decls.size(); ++r) {
-        if (!decls[r].tracked_across_executions()) continue;
+        if (!tracked[r]) continue;
         plan.resources[r].end_states.clear();
-        for (const Track& t : final_tracks[r]) plan.resources[r].end_states.push_back(left_in(t));
+        for (std::size_t c = 0; c < final_tracks.count(r); ++c) {
+            plan.resources[r].end_states.push_back(left_in(final_tracks.of(r)[c]));
+        }
     }
 }
 
