@@ -18,9 +18,11 @@ std::vector<ResourcePlan> plan_lifetimes(const Graph& graph, const std::vector<s
         }
     }
     const auto end = static_cast<std::uint32_t>(order.size());
+    std::vector<std::uint32_t> with_history;  // persistent resources that have one
     for (std::uint32_t r = 0; r < plans.size(); ++r) {
         const ResourceDecl& res = decls[r];
         ResourcePlan& plan = plans[r];
+        if (res.lifetime == Lifetime::persistent && res.history != invalid_index) with_history.push_back(r);
         if (!plan.used) continue;
         plan.image_usage |= res.image.extra_usage;
         plan.buffer_usage |= res.buffer.extra_usage;
@@ -39,9 +41,8 @@ std::vector<ResourcePlan> plan_lifetimes(const Graph& graph, const std::vector<s
         }
     }
     // A persistent resource and its history are the same two physical copies.
-    for (std::uint32_t r = 0; r < plans.size(); ++r) {
+    for (std::uint32_t r : with_history) {
         const std::uint32_t h = decls[r].history;
-        if (decls[r].lifetime != Lifetime::persistent || h == invalid_index) continue;
         if (!plans[r].used && !plans[h].used) continue;
         for (ResourcePlan* p : {&plans[r], &plans[h]}) {
             if (!p->used) *p = {.used = true, .first_use = 0, .last_use = end};
