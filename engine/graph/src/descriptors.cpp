@@ -1,5 +1,7 @@
 #include "descriptors.hpp"
 
+#include "bindings.hpp"
+
 #include <map>
 #include <string>
 
@@ -20,7 +22,7 @@ Descriptors::Descriptors(const VulkanFunctions& vk, const DeviceContext& device,
     try {
         for (const ScheduledPass& scheduled : plan.passes) {
             const PassDecl& pass = graph.passes()[scheduled.pass];
-            const auto bindings = graph.set_layout_bindings(pass.name);
+            const auto bindings = layout_bindings(pass);
             if (bindings.empty()) continue;
             for (const auto& b : bindings) counts[b.descriptorType] += slots;
             sets += slots;

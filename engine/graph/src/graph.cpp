@@ -1,5 +1,7 @@
 #include "xilight/graph/graph.hpp"
 
+#include "bindings.hpp"
+
 #include <atomic>
 #include <sstream>
 #include <stdexcept>
@@ -265,20 +267,26 @@ void Graph::add_pass(std::string name, PassKind kind, const std::function<void(P
     setup(builder);
 }
 
-std::vector<VkDescriptorSetLayoutBinding> Graph::set_layout_bindings(const std::string& pass) const {
-    for (const PassDecl& p : passes_) {
-        if (p.name != pass) continue;
-        std::vector<VkDescriptorSetLayoutBinding> bindings;
-        for (const Use& use : p.uses) {
-            if (use.binding == invalid_index) continue;
-            const UsageInfo& info = use.info();
-            bindings.push_back({.binding = use.binding,
-                                .descriptorType = descriptor_type(info, use.is_image, use.sampler != VK_NULL_HANDLE),
-                                .descriptorCount = 1,
-                                .stageFlags = shader_stages(info.stages)});
-        }
-        return bindings;
+namespace detail {
+
+std::vector<VkDescriptorSetLayoutBinding> layout_bindings(const PassDecl& pass) {
+    std::vector<VkDescriptorSetLayoutBinding> bindings;
+    for (const Use& use : pass.uses) {
+        if (use.binding == invalid_index) continue;
+        const UsageInfo& info = use.info();
+        bindings.push_back({.binding = use.binding,
+                            .descriptorType = descriptor_type(info, use.is_image, use.sampler != VK_NULL_HANDLE),
+                            .descriptorCount = 1,
+                            .stageFlags = shader_stages(info.stages)});
     }
+    return bindings;
+}
+
+}  // namespace detail
+
+std::vector<VkDescriptorSetLayoutBinding> Graph::set_layout_bindings(const std::string& pass) const {
+    for (const PassDecl& p : passes_)
+        if (p.name == pass) return detail::layout_bindings(p);
     throw std::invalid_argument("set_layout_bindings: the graph has no pass '" + pass + "'");
 }
 
