@@ -49,9 +49,11 @@ std::vector<MemoryBlock> assign_memory(const Graph& graph, std::vector<ResourceP
         resources[r].memory = options.memory(decls[r], resources[r].image_usage, resources[r].buffer_usage);
         by_size.emplace_back(resources[r].memory.size, r);
     }
-    std::sort(by_size.begin(), by_size.end(), [](const auto& a, const auto& b) {
+    auto larger_first = [](const auto& a, const auto& b) {
         return a.first > b.first || (a.first == b.first && a.second < b.second);
-    });
+    };
+    // Often already in order (resources of one size, declared as they are used): no sort then.
+    if (!std::is_sorted(by_size.begin(), by_size.end(), larger_first)) std::sort(by_size.begin(), by_size.end(), larger_first);
     std::vector<MemoryBlock> blocks;
     std::vector<Intervals> taken;
     // The blocks open to aliasing, of images and of buffers: only these are

@@ -59,37 +59,50 @@ std::string lifetime_name(Lifetime lifetime) {
     return "?";
 }
 
-// Calls `duplicate(name)` for every name seen before it, in order. Open
-// addressing over views into the graph's own strings: no allocation per
-// name, linear in the names. Empty names are not looked at.
-template <typename Names, typename Duplicate>
-void find_duplicates(std::size_t count, const Names& name_of, const Duplicate& duplicate) {
-    std::vector<std::string_view> table(std::bit_ceil(2 * count + 1));
-    const std::size_t mask = table.size() - 1;
-    for (std::size_t i = 0; i < count; ++i) {
-        const std::string_view name = name_of(i);
-        if (name.empty()) continue;
-        std::size_t h = std::hash<std::string_view>{}(name) & mask;
-        while (!table[h].empty() && table[h] != name) h = (h + 1) & mask;
-        if (table[h].empty()) table[h] = name;
-        else duplicate(name);
+// Names seen so far, to find the second use of one. Open addressing over
+// views into the graph's own strings: no allocation per name, linear in the
+// names.
+class SeenNames {
+public:
+    explicit SeenNames(std::size_t count) : table_(std::bit_ceil(2 * count + 1)), mask_(table_.size() - 1) {}
+    // True when `name` (not empty) was seen before; remembers it otherwise.
+    bool seen(std::string_view name) {
+        std::size_t h = std::hash<std::string_view>{}(name) & mask_;
+        while (!table_[h].empty() && table_[h] != name) h = (h + 1) & mask_;
+        if (!table_[h].empty()) return true;
+        table_[h] = name;
+        return false;
+    }
+
+private:
+    std::vector<std::string_view> table_;
+    std::size_t mask_;
+};
+
+void check_pass_names(const Graph& graph, std::vector<std::string>& problems) {
+    SeenNames names(graph.passes().size());
+    for (const PassDecl& p : graph.passes()) {
+        if (p.name.empty()) problems.push_back("a pass has an empty name");
+        else if (names.seen(p.name)) problems.push_back("two passes are named '" + p.name + "'");
     }
 }
 
-void check_names(const Graph& graph, std::vector<std::string>& problems) {
-    const auto& passes = graph.passes();
-    for (const PassDecl& p : passes)
-        if (p.name.empty()) problems.push_back("a pass has an empty name");
-    find_duplicates(passes.size(), [&](std::size_t i) { return std::string_view(passes[i].name); },
-                    [&](std::string_view name) { problems.push_back("two passes are named '" + std::string(name) + "'"); });
-    const auto& resources = graph.resources();
-    for (const ResourceDecl& r : resources)
-        if (r.name().empty()) problems.push_back("a resource has an empty name");
-    find_duplicates(resources.size(), [&](std::size_t i) { return std::string_view(resources[i].name()); },
-                    [&](std::string_view name) {
-                        problems.push_back("two resources are named '" + std::string(name) + "'");
-                    });
-}
+// Where each version of each resource is made and overwritten, filled while
+// the passes are checked so that the declarations are walked once:
+// resource r's versions are at first[r] .. first[r + 1] - 1, and `none` is
+// where uses of no resource or of a version nobody makes go (check_use
+// reports them).
+struct VersionTable {
+    struct Slot {
+        std::size_t slot;
+        bool produces;
+    };
+    std::vector<std::size_t> first{0};
+    std::vector<Slot> slots;  // per use, in declaration order: the version it reads or overwrites
+    std::vector<std::uint32_t> made_by;
+    std::size_t none = 0;
+    void add(const Graph& graph, std::uint32_t pass, const Use& use);
+};
 
 // `what` makes the resource's description, only when there is a problem to report.
 template <typename What>
@@ -124,9 +137,15 @@ void check_image(const What& what, const ImageDesc& d, std::vector<std::string>&
     }
 }
 
-void check_descriptions(const Graph& graph, std::vector<std::string>& problems) {
+// Names and descriptions of the resources, in one walk over them, which
+// also lays out `versions`.
+void check_descriptions(const Graph& graph, std::vector<std::string>& problems, VersionTable& versions) {
+    SeenNames names(graph.resources().size());
     for (std::uint32_t r = 0; r < graph.resources().size(); ++r) {
         const ResourceDecl& res = graph.resources()[r];
+        versions.first.push_back(versions.first.back() + res.versions);
+        if (res.name().empty()) problems.push_back("a resource has an empty name");
+        else if (names.seen(res.name())) problems.push_back("two resources are named '" + res.name() + "'");
         auto what = [&] { return describe(graph, r); };
         if (res.exported && res.lifetime != Lifetime::transient) {
             problems.push_back(what() + " is " + lifetime_name(res.lifetime) +
@@ -295,13 +314,15 @@ struct CellUse {
     }
 };
 
-void check_pass(const Graph& graph, const PassDecl& pass, std::vector<std::string>& problems,
-                std::vector<CellUse>& cells) {
+void check_pass(const Graph& graph, std::uint32_t index, std::vector<std::string>& problems,
+                std::vector<CellUse>& cells, VersionTable& versions) {
+    const PassDecl& pass = graph.passes()[index];
     auto where = [&] { return "pass '" + pass.name + "': "; };
     cells.clear();
     std::vector<std::uint32_t> bindings;
     for (const Use& use : pass.uses) {
         check_use(graph, pass, use, problems);
+        versions.add(graph, index, use);
         if (use.binding != invalid_index) {
             if (std::find(bindings.begin(), bindings.end(), use.binding) != bindings.end()) {
                 problems.push_back(where() + "binding " + std::to_string(use.binding) + " is declared twice");
@@ -341,64 +362,51 @@ void check_pass(const Graph& graph, const PassDecl& pass, std::vector<std::strin
     check_attachments(graph, pass, problems);
 }
 
+void VersionTable::add(const Graph& graph, std::uint32_t pass, const Use& use) {
+    if (made_by.empty()) {  // the first use: the resources are laid out
+        none = first.back();
+        made_by.assign(none + 1, invalid_index);
+    }
+    const bool known = use.graph == graph.id() && detail::names_a_resource(graph, use);
+    const bool produces = known && use.produces != invalid_index;
+    slots.push_back({known && use.version < graph.resources()[use.resource].versions ? first[use.resource] + use.version
+                                                                                     : none,
+                     produces});
+    if (produces && made_by[first[use.resource] + use.produces] == invalid_index) {
+        made_by[first[use.resource] + use.produces] = pass;
+    }
+}
+
 // A version may be used until some pass writes over it, and only after the
 // pass that makes it: so declaration order is always a valid execution order.
-// Tables indexed by (resource, version), flattened, and each use's place in
-// them found once: linear in the uses.
-void check_versions_in_order(const Graph& graph, std::vector<std::string>& problems) {
+// Reads the table check_pass filled, and goes back to a use only for the
+// message of a problem: linear in the uses.
+void check_versions_in_order(const Graph& graph, const VersionTable& versions, std::vector<std::string>& problems) {
     const auto& passes = graph.passes();
-    const auto& resources = graph.resources();
-    std::vector<std::size_t> first(resources.size() + 1, 0);  // where a resource's versions start
-    for (std::size_t r = 0; r < resources.size(); ++r) first[r + 1] = first[r] + resources[r].versions;
-    const std::size_t none = first.back();  // uses of no resource, or of a version nobody makes (check_use reports them)
-    // Per use, in declaration order: the version it reads or overwrites, and
-    // whether it makes one. The second walk reads this table, not the uses.
-    struct Slot {
-        std::size_t slot;
-        bool produces;
-    };
-    std::vector<Slot> slots;
-    std::size_t uses = 0;
-    for (const PassDecl& pass : passes) uses += pass.uses.size();
-    slots.reserve(uses);
-    std::vector<std::uint32_t> made_by(none + 1, invalid_index), overwritten_by(none + 1, invalid_index);
-    for (std::uint32_t p = 0; p < passes.size(); ++p) {
-        for (const Use& use : passes[p].uses) {
-            const bool known = use.graph == graph.id() && detail::names_a_resource(graph, use);
-            const bool produces = known && use.produces != invalid_index;
-            slots.push_back({known && use.version < resources[use.resource].versions ? first[use.resource] + use.version
-                                                                                     : none,
-                             produces});
-            if (produces && made_by[first[use.resource] + use.produces] == invalid_index) {
-                made_by[first[use.resource] + use.produces] = p;
-            }
-        }
-    }
-    // Only a problem sends us back to the use, for its message.
-    auto use_at = [&](std::uint32_t p, std::size_t u, std::size_t pass_first) -> const Use& {
-        return passes[p].uses[u - pass_first];
-    };
+    const auto& slots = versions.slots;
+    const auto& made_by = versions.made_by;
+    std::vector<std::uint32_t> overwritten_by(versions.none + 1, invalid_index);
     std::size_t u = 0;
     for (std::uint32_t p = 0; p < passes.size(); ++p) {
         const std::size_t pass_first = u, pass_end = u + passes[p].uses.size();
         for (; u < pass_end; ++u) {
             const std::size_t s = slots[u].slot;
-            if (s == none) continue;
+            if (s == versions.none) continue;
             if (made_by[s] != invalid_index && made_by[s] > p) {
-                const Use& use = use_at(p, u, pass_first);
+                const Use& use = passes[p].uses[u - pass_first];
                 problems.push_back("pass '" + passes[p].name + "': uses version " + std::to_string(use.version) +
                                    " of " + describe(graph, use.resource) + " before pass '" +
                                    passes[made_by[s]].name + "', declared after it, makes it");
             }
             if (overwritten_by[s] == invalid_index) continue;
-            const Use& use = use_at(p, u, pass_first);
+            const Use& use = passes[p].uses[u - pass_first];
             problems.push_back("pass '" + passes[p].name + "': uses a stale handle to " +
                                describe(graph, use.resource) + " (version " + std::to_string(use.version) +
                                ", already overwritten by pass '" + passes[overwritten_by[s]].name +
                                "'); use the handle that write returned");
         }
         for (std::size_t k = pass_first; k < pass_end; ++k) {
-            if (slots[k].produces && slots[k].slot != none && overwritten_by[slots[k].slot] == invalid_index) {
+            if (slots[k].produces && slots[k].slot != versions.none && overwritten_by[slots[k].slot] == invalid_index) {
                 overwritten_by[slots[k].slot] = p;
             }
         }
@@ -409,11 +417,12 @@ void check_versions_in_order(const Graph& graph, std::vector<std::string>& probl
 
 std::vector<std::string> validate(const Graph& graph) {
     std::vector<std::string> problems;
-    check_names(graph, problems);
-    check_descriptions(graph, problems);
+    check_pass_names(graph, problems);
+    VersionTable versions;
+    check_descriptions(graph, problems, versions);
     std::vector<CellUse> cells;  // reused from pass to pass
-    for (const PassDecl& pass : graph.passes()) check_pass(graph, pass, problems, cells);
-    check_versions_in_order(graph, problems);
+    for (std::uint32_t p = 0; p < graph.passes().size(); ++p) check_pass(graph, p, problems, cells, versions);
+    check_versions_in_order(graph, versions, problems);
     return problems;
 }
 
