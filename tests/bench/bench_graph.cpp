@@ -1,12 +1,19 @@
-// bench_graph: the CPU cost of the render graph, per graph size.
-//   compile()                 GPU-free, with a fake memory oracle
-//   ExecutableGraph::record() into a command buffer on a Vulkan device
-//                             (lavapipe without a GPU), without validation,
-//                             when a device can be created
-// Each number is the median of --repeats runs (after one warm-up), timed
-// with std::chrono::steady_clock. The pass callbacks record nothing, so
-// record() measures the graph's own commands: barriers, dynamic rendering,
-// debug labels and timestamps.
+// bench_graph: the CPU cost of the render graph, per graph size (4, 64,
+// 1,000 and 10,000 passes).
+//   compile()                 GPU-free, with a fake memory oracle: warm (the
+//                             same graph compiled again and again) and cold
+//                             (32 MiB written before each run, so that the
+//                             caches hold other data, as when an engine
+//                             recompiles between frames)
+//   ExecutableGraph           construction (compile, images, views, memory,
+//                             descriptor sets) and record() into a command
+//                             buffer on a Vulkan device (lavapipe without a
+//                             GPU), without validation, when one can be created
+// Each number is the median of --repeats runs (after one warm-up; at most 11
+// for construction), timed with std::chrono::steady_clock. The pass
+// callbacks record nothing, so record() measures the graph's own commands:
+// barriers, debug labels and timestamps. The last lines give the 10,000 /
+// 1,000 ratios, which issue 12 wants at most 12.
 //
 //   bench_graph [--repeats N] [--json FILE]
 #include "gpu/context.hpp"
@@ -123,9 +130,19 @@ private:
 
 struct Result {
     std::uint32_t passes = 0;
-    double compile_ms = 0.0;
-    std::optional<double> record_ms;  // no device: not measured
+    double compile_ms = 0.0;       // warm
+    double cold_compile_ms = 0.0;  // caches evicted before each run
+    std::optional<double> construct_ms;  // no device: not measured
+    std::optional<double> record_ms;
 };
+
+// Reads and writes every cache line of more memory than the caches hold
+// (L2 here is 2 MiB a core), so the next run finds the graph out of cache.
+// (A plain fill may use non-temporal stores, which leave the caches alone.)
+void evict_caches() {
+    static std::vector<unsigned char> scratch(32u << 20);
+    for (std::size_t i = 0; i < scratch.size(); i += 64) scratch[i] = static_cast<unsigned char>(scratch[i] + 1);
+}
 
 std::string json_string(const std::string& text) {
     std::string out = "\"";
@@ -140,7 +157,11 @@ void write_json(const std::string& path, const std::string& device, int repeats,
     for (std::size_t i = 0; i < results.size(); ++i) {
         const Result& r = results[i];
         out << "    {\"passes\": " << r.passes << ", \"compile_ms\": " << r.compile_ms
-            << ", \"compile_us_per_pass\": " << 1000.0 * r.compile_ms / r.passes << ", \"record_ms\": ";
+            << ", \"compile_us_per_pass\": " << 1000.0 * r.compile_ms / r.passes
+            << ", \"cold_compile_ms\": " << r.cold_compile_ms << ", \"construct_ms\": ";
+        if (r.construct_ms) out << *r.construct_ms;
+        else out << "null";
+        out << ", \"record_ms\": ";
         if (r.record_ms) out << *r.record_ms << ", \"record_us_per_pass\": " << 1000.0 * *r.record_ms / r.passes;
         else out << "null, \"record_us_per_pass\": null";
         out << "}" << (i + 1 < results.size() ? "," : "") << "\n";
@@ -178,30 +199,51 @@ int main(int argc, char** argv) {
         }
         std::cout << "bench_graph: median of " << repeats << " runs (steady_clock)\n";
         if (context) std::cout << "device: " << device << "\n";
-        std::printf("%8s %12s %10s %12s %10s\n", "passes", "compile ms", "us/pass", "record ms", "us/pass");
+        std::printf("%8s %12s %9s %12s %14s %12s %9s\n", "passes", "compile ms", "us/pass", "cold ms", "construct ms",
+                    "record ms", "us/pass");
 
         std::vector<Result> results;
-        for (std::uint32_t passes : {4u, 64u, 1024u}) {
+        for (std::uint32_t passes : {4u, 64u, 1000u, 10000u}) {
             const Graph graph = ladder(passes);
             Result r{.passes = passes};
             const CompileOptions options{.alias_memory = true, .memory = fake_memory};
-            r.compile_ms = median_ms(repeats, [&] {
+            auto timed_compile = [&](bool cold) {
+                if (cold) evict_caches();
                 const Clock::time_point start = Clock::now();
                 const CompiledPlan plan = compile(graph, options);
                 const double ms = since_ms(start);
                 if (plan.passes.size() != passes) throw std::logic_error("the ladder lost passes to culling");
                 return ms;
-            });
+            };
+            r.compile_ms = median_ms(repeats, [&] { return timed_compile(false); });
+            r.cold_compile_ms = median_ms(repeats, [&] { return timed_compile(true); });
             if (context) {
+                r.construct_ms = median_ms(std::min(repeats, 11), [&] {
+                    const Clock::time_point start = Clock::now();
+                    ExecutableGraph executable(context->graph_device(), graph);
+                    return since_ms(start);
+                });
                 ExecutableGraph executable(context->graph_device(), graph);
                 Recorder recorder(*context);
                 r.record_ms = median_ms(repeats, [&] { return recorder.time_record(executable); });
             }
-            std::printf("%8u %12.3f %10.2f ", passes, r.compile_ms, 1000.0 * r.compile_ms / passes);
-            if (r.record_ms) std::printf("%12.3f %10.2f\n", *r.record_ms, 1000.0 * *r.record_ms / passes);
-            else std::printf("%12s %10s\n", "-", "-");
+            std::printf("%8u %12.3f %9.2f %12.3f ", passes, r.compile_ms, 1000.0 * r.compile_ms / passes, r.cold_compile_ms);
+            if (r.record_ms) {
+                std::printf("%14.1f %12.3f %9.2f\n", *r.construct_ms, *r.record_ms, 1000.0 * *r.record_ms / passes);
+            } else {
+                std::printf("%14s %12s %9s\n", "-", "-", "-");
+            }
             results.push_back(r);
         }
+        const Result& thousand = results[2];
+        const Result& ten_thousand = results[3];
+        std::printf("10,000 / 1,000 passes: compile %.1fx (cold %.1fx)", ten_thousand.compile_ms / thousand.compile_ms,
+                    ten_thousand.cold_compile_ms / thousand.cold_compile_ms);
+        if (thousand.record_ms) {
+            std::printf(", construct %.1fx, record %.1fx", *ten_thousand.construct_ms / *thousand.construct_ms,
+                        *ten_thousand.record_ms / *thousand.record_ms);
+        }
+        std::printf("\n");
         if (!json_path.empty()) {
             write_json(json_path, device, repeats, results);
             std::cout << "wrote " << json_path << "\n";
