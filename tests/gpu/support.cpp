@@ -248,14 +248,15 @@ void Descriptors::storage_buffer(VkDescriptorSet set, std::uint32_t binding, VkB
     vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
 }
 
-Image::Image(const gpu::Context& context, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage) {
+Image::Image(const gpu::Context& context, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
+             std::uint32_t layers) {
     const VkDevice device = context.device();
     const VkImageCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
                                  .imageType = VK_IMAGE_TYPE_2D,
                                  .format = format,
                                  .extent = {extent.width, extent.height, 1},
                                  .mipLevels = 1,
-                                 .arrayLayers = 1,
+                                 .arrayLayers = layers,
                                  .samples = VK_SAMPLE_COUNT_1_BIT,
                                  .tiling = VK_IMAGE_TILING_OPTIMAL,
                                  .usage = usage,
@@ -276,9 +277,9 @@ Image::Image(const gpu::Context& context, VkFormat format, VkExtent2D extent, Vk
     gpu::check(vkBindImageMemory(device, image, memory, 0), "binding an engine image");
     const VkImageViewCreateInfo view_info{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
                                           .image = image,
-                                          .viewType = VK_IMAGE_VIEW_TYPE_2D,
+                                          .viewType = layers == 1 ? VK_IMAGE_VIEW_TYPE_2D : VK_IMAGE_VIEW_TYPE_2D_ARRAY,
                                           .format = format,
-                                          .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}};
+                                          .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, layers}};
     VkImageView view = VK_NULL_HANDLE;
     gpu::check(vkCreateImageView(device, &view_info, nullptr, &view), "creating an engine image view");
     view_ = {device, view};

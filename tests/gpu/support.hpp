@@ -115,10 +115,12 @@ private:
     Owned<VkSampler, vkDestroySampler> nearest_;
 };
 
-// An image the engine owns (not a graph transient), in device-local memory.
+// An image the engine owns (not a graph transient), in device-local memory,
+// with a view of all its layers.
 class Image {
 public:
-    Image(const gpu::Context& context, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage);
+    Image(const gpu::Context& context, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
+          std::uint32_t layers = 1);
     VkImage image() const { return image_.get(); }
     VkImageView view() const { return view_.get(); }
 

@@ -80,6 +80,16 @@ void Descriptors::destroy() {
     }
 }
 
+void Descriptors::forget(std::uint32_t resource) {
+    for (std::uint32_t p = 0; p < passes_.size(); ++p) {
+        const std::vector<Use>& uses = graph_.passes()[p].uses;
+        for (std::vector<std::uint64_t>& slot : passes_[p].written) {
+            for (std::size_t u = 0; u < uses.size(); ++u)
+                if (uses[u].resource == resource) slot[u] = 0;
+        }
+    }
+}
+
 VkDescriptorSet Descriptors::prepare(std::uint32_t pass, std::uint32_t slot, std::uint64_t frame, Physical& physical) {
     PassSets& ps = passes_[pass];
     if (!ps.layout) return VK_NULL_HANDLE;

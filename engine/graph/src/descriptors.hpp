@@ -20,6 +20,9 @@ public:
     VkDescriptorSetLayout layout(std::uint32_t pass) const { return passes_[pass].layout; }
     // The set of `pass` for frame `frame` in `slot`, its bindings brought up to date.
     VkDescriptorSet prepare(std::uint32_t pass, std::uint32_t slot, std::uint64_t frame, Physical& physical);
+    // The uses of `resource` are written again in every set when next
+    // prepared: after a rebind the same handle value may name another object.
+    void forget(std::uint32_t resource);
 
 private:
     struct PassSets {

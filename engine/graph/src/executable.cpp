@@ -267,6 +267,7 @@ void ExecutableGraph::record(VkCommandBuffer cmd) {
         }
         timestamps_->reset(cmd, slot);
     }
+    physical_->collect(frames_);
     clear_new_persistent(cmd);
     for (std::uint32_t i = 0; i < plan_.passes.size(); ++i) {
         const ScheduledPass& scheduled = plan_.passes[i];
@@ -311,7 +312,8 @@ void ExecutableGraph::rebind(ImageHandle image, VkImage vk_image, VkImageView vi
         !graph_.resources()[image.index].imported() || !graph_.resources()[image.index].is_image) {
         throw std::invalid_argument("rebind: not an imported image of this graph");
     }
-    physical_->rebind(image.index, vk_image, view);
+    physical_->rebind(image.index, vk_image, view, frames_);
+    descriptors_->forget(image.index);
 }
 
 void ExecutableGraph::rebind(BufferHandle buffer, VkBuffer vk_buffer) {
@@ -320,6 +322,7 @@ void ExecutableGraph::rebind(BufferHandle buffer, VkBuffer vk_buffer) {
         throw std::invalid_argument("rebind: not an imported buffer of this graph");
     }
     physical_->rebind(buffer.index, vk_buffer);
+    descriptors_->forget(buffer.index);
 }
 
 void* ExecutableGraph::host_memory(BufferHandle buffer) const {

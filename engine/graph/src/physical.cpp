@@ -83,6 +83,8 @@ void Physical::destroy() {
     const VkAllocationCallbacks* callbacks = device_.allocation_callbacks;
     for (const auto& [key, view] : views_) vk_.vkDestroyImageView(device_.device, view, callbacks);
     views_.clear();
+    for (const Retired& r : retired_) vk_.vkDestroyImageView(device_.device, r.view, callbacks);
+    retired_.clear();
     for (VkImage image : owned_images_) vk_.vkDestroyImage(device_.device, image, callbacks);
     owned_images_.clear();
     for (VkBuffer buffer : owned_buffers_) vk_.vkDestroyBuffer(device_.device, buffer, callbacks);
@@ -239,9 +241,30 @@ std::vector<std::pair<std::uint32_t, Copy*>> Physical::unused_persistent_copies(
     return result;
 }
 
-void Physical::rebind(std::uint32_t resource, VkImage image, VkImageView view) {
-    copies_.at(resource).at(0).image = image;
-    copies_[resource][0].view = view;
+void Physical::rebind(std::uint32_t resource, VkImage image, VkImageView view, std::uint64_t frame) {
+    Copy& copy = copies_.at(resource).at(0);
+    // Every view of the image bound until now, even when the new handle is
+    // the same value: the engine may have destroyed and recreated it.
+    for (auto it = views_.begin(); it != views_.end();) {
+        if (std::get<0>(it->first) != copy.image) {
+            ++it;
+            continue;
+        }
+        retired_.push_back({it->second, frame == 0 ? 0 : frame - 1});
+        it = views_.erase(it);
+    }
+    copy.image = image;
+    copy.view = view;
+}
+
+void Physical::collect(std::uint64_t frame) {
+    // Recording frame `frame` means frame - slots has finished (the
+    // contract of ExecutableGraph::record), and every frame before it.
+    std::erase_if(retired_, [&](const Retired& r) {
+        if (r.last_frame + slots_ > frame) return false;
+        vk_.vkDestroyImageView(device_.device, r.view, device_.allocation_callbacks);
+        return true;
+    });
 }
 
 void Physical::rebind(std::uint32_t resource, VkBuffer buffer) { copies_.at(resource).at(0).buffer = buffer; }

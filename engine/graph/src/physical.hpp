@@ -43,8 +43,15 @@ public:
     // The persistent copies that have never been used, and so hold nothing yet.
     std::vector<std::pair<std::uint32_t, Copy*>> unused_persistent_copies();
 
-    void rebind(std::uint32_t resource, VkImage image, VkImageView view);
+    // Swap the engine's handle behind an import before frame `frame` is
+    // recorded. The views made of the old image are retired, not reused: the
+    // engine may have destroyed it, and a new image can have the same handle
+    // value. They are destroyed by collect() once no frame can use them.
+    void rebind(std::uint32_t resource, VkImage image, VkImageView view, std::uint64_t frame);
     void rebind(std::uint32_t resource, VkBuffer buffer);
+    // Before recording `frame`: destroys the retired views the frames still
+    // on the GPU (the last `slots` - 1) cannot be using.
+    void collect(std::uint64_t frame);
     VkDeviceSize allocated_bytes() const { return allocated_bytes_; }
 
 private:
@@ -68,6 +75,11 @@ private:
     std::vector<VkBuffer> owned_buffers_;
     // Views of parts, and whole views the graph made, by image and range.
     std::map<std::tuple<VkImage, std::uint32_t, std::uint32_t, std::uint32_t, std::uint32_t>, VkImageView> views_;
+    struct Retired {
+        VkImageView view;
+        std::uint64_t last_frame;  // the last frame that may use it
+    };
+    std::vector<Retired> retired_;
     VkDeviceSize allocated_bytes_ = 0;
 };
 
