@@ -12,6 +12,15 @@ void check(VkResult result, const std::string& what) {
     if (result != VK_SUCCESS) throw VulkanError(what, result);
 }
 
+void name(const VulkanFunctions& vk, VkDevice device, VkObjectType type, std::uint64_t handle, const std::string& name) {
+    if (!vk.vkSetDebugUtilsObjectNameEXT) return;
+    const VkDebugUtilsObjectNameInfoEXT info{.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT,
+                                             .objectType = type,
+                                             .objectHandle = handle,
+                                             .pObjectName = name.c_str()};
+    vk.vkSetDebugUtilsObjectNameEXT(device, &info);
+}
+
 }  // namespace
 
 Descriptors::Descriptors(const VulkanFunctions& vk, const DeviceContext& device, const Graph& graph,
@@ -32,6 +41,8 @@ Descriptors::Descriptors(const VulkanFunctions& vk, const DeviceContext& device,
             check(vk_.vkCreateDescriptorSetLayout(device.device, &info, device.allocation_callbacks,
                                                   &passes_[scheduled.pass].layout),
                   "creating the descriptor set layout of pass '" + pass.name + "'");
+            name(vk_, device.device, VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT,
+                 reinterpret_cast<std::uint64_t>(passes_[scheduled.pass].layout), "pass '" + pass.name + "' set layout");
         }
         if (sets == 0) return;
         std::vector<VkDescriptorPoolSize> sizes;
@@ -42,6 +53,8 @@ Descriptors::Descriptors(const VulkanFunctions& vk, const DeviceContext& device,
                                               .pPoolSizes = sizes.data()};
         check(vk_.vkCreateDescriptorPool(device.device, &pool, device.allocation_callbacks, &pool_),
               "creating the render graph's descriptor pool");
+        name(vk_, device.device, VK_OBJECT_TYPE_DESCRIPTOR_POOL, reinterpret_cast<std::uint64_t>(pool_),
+             "xilight graph descriptor pool");
         for (std::uint32_t p = 0; p < passes_.size(); ++p) {
             PassSets& ps = passes_[p];
             if (!ps.layout) continue;
@@ -54,13 +67,9 @@ Descriptors::Descriptors(const VulkanFunctions& vk, const DeviceContext& device,
             check(vk_.vkAllocateDescriptorSets(device.device, &alloc, ps.sets.data()),
                   "allocating the descriptor sets of pass '" + graph.passes()[p].name + "'");
             ps.written.assign(slots, std::vector<std::uint64_t>(graph.passes()[p].uses.size(), 0));
-            for (std::uint32_t s = 0; s < slots && vk_.vkSetDebugUtilsObjectNameEXT; ++s) {
-                const std::string name = "pass '" + graph.passes()[p].name + "' [frame " + std::to_string(s) + "]";
-                const VkDebugUtilsObjectNameInfoEXT info{.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_OBJECT_NAME_INFO_EXT,
-                                                         .objectType = VK_OBJECT_TYPE_DESCRIPTOR_SET,
-                                                         .objectHandle = reinterpret_cast<std::uint64_t>(ps.sets[s]),
-                                                         .pObjectName = name.c_str()};
-                vk_.vkSetDebugUtilsObjectNameEXT(device.device, &info);
+            for (std::uint32_t s = 0; s < slots; ++s) {
+                name(vk_, device.device, VK_OBJECT_TYPE_DESCRIPTOR_SET, reinterpret_cast<std::uint64_t>(ps.sets[s]),
+                     "pass '" + graph.passes()[p].name + "' [frame " + std::to_string(s) + "]");
             }
         }
     } catch (...) {
