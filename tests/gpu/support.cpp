@@ -193,15 +193,7 @@ Descriptors::Descriptors(VkDevice device) : device_(device) {
     VkDescriptorPool pool = VK_NULL_HANDLE;
     gpu::check(vkCreateDescriptorPool(device, &info, nullptr, &pool), "creating a descriptor pool");
     pool_ = {device, pool};
-    const VkSamplerCreateInfo sampler_info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
-                                           .magFilter = VK_FILTER_NEAREST,
-                                           .minFilter = VK_FILTER_NEAREST,
-                                           .addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                           .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                           .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE};
-    VkSampler sampler = VK_NULL_HANDLE;
-    gpu::check(vkCreateSampler(device, &sampler_info, nullptr, &sampler), "creating a sampler");
-    nearest_ = {device, sampler};
+    nearest_ = nearest_sampler(device);
 }
 
 VkDescriptorSet Descriptors::allocate(const Pipeline& pipeline) {
@@ -404,6 +396,28 @@ gpu::Buffer readback_buffer(const gpu::Context& context, VkDeviceSize size, cons
     gpu::Buffer buffer(context, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, name);
     std::memset(buffer.mapped(), 0xff, size);  // NaNs: a value never written cannot pass by luck
     return buffer;
+}
+
+void add_copy_out(graph::Graph& graph, graph::ImageHandle image, graph::BufferHandle& readback, VkExtent2D extent,
+                  std::uint32_t layers, std::uint32_t depth) {
+    const graph::BufferHandle overwritten = readback;  // a version the pass declares, for pass.buffer()
+    graph.add_pass("copy_out", graph::PassKind::transfer, [&](graph::PassBuilder& b) {
+        b.read(image, graph::Usage::transfer_src);
+        readback = b.write(readback, graph::Usage::transfer_dst);
+    }, [=](const graph::PassContext& pass) {
+        copy_image_to_buffer(pass.cmd, pass.image(image), extent, pass.buffer(overwritten), layers, depth);
+    });
+}
+
+void add_copy_out(graph::Graph& graph, graph::BufferHandle buffer, graph::BufferHandle& readback, VkDeviceSize bytes) {
+    const graph::BufferHandle overwritten = readback;
+    graph.add_pass("copy_out", graph::PassKind::transfer, [&](graph::PassBuilder& b) {
+        b.read(buffer, graph::Usage::transfer_src);
+        readback = b.write(readback, graph::Usage::transfer_dst);
+    }, [=](const graph::PassContext& pass) {
+        const VkBufferCopy region{0, 0, bytes};
+        vkCmdCopyBuffer(pass.cmd, pass.buffer(buffer), pass.buffer(overwritten), 1, &region);
+    });
 }
 
 graph::BufferHandle import_readback(graph::Graph& graph, const gpu::Buffer& buffer, const std::string& name,

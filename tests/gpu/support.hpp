@@ -169,6 +169,13 @@ void transfer_to_host_barrier(VkCommandBuffer cmd, VkBuffer buffer);
 gpu::Buffer readback_buffer(const gpu::Context& context, VkDeviceSize size, const char* name);
 std::vector<float> floats(const gpu::Buffer& buffer);
 
+// A transfer pass 'copy_out' that copies mip 0 of `image` (`layers` layers,
+// or `depth` slices), or all of `buffer`, into `readback`, which it overwrites
+// (`readback` becomes the version it makes).
+void add_copy_out(graph::Graph& graph, graph::ImageHandle image, graph::BufferHandle& readback, VkExtent2D extent,
+                  std::uint32_t layers = 1, std::uint32_t depth = 1);
+void add_copy_out(graph::Graph& graph, graph::BufferHandle buffer, graph::BufferHandle& readback, VkDeviceSize bytes);
+
 // Imports `buffer` whole; the graph leaves it ready for the host to read
 // (final host_read). `initial`: its state before each execution.
 graph::BufferHandle import_readback(graph::Graph& graph, const gpu::Buffer& buffer, const std::string& name,

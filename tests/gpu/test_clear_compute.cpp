@@ -41,13 +41,7 @@ TEST_F(GraphGpuTest, ClearThenComputeThenCopyToTheHost) {
         bind(pass.cmd, to_buffer, set);
         dispatch_over(pass.cmd, extent);
     });
-    g.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
-        b.read(values, Usage::transfer_src);
-        readback = b.write(readback, Usage::transfer_dst);
-    }, [&](const PassContext& pass) {
-        const VkBufferCopy region{0, 0, bytes};
-        vkCmdCopyBuffer(pass.cmd, pass.buffer(values), pass.buffer(readback), 1, &region);
-    });
+    add_copy_out(g, values, readback, bytes);
 
     ExecutableGraph executable(graph_device(), std::move(g));
     descriptors.sampled(set, 0, executable.view(colour));
@@ -79,12 +73,7 @@ TEST_F(GraphGpuTest, TransientImageTouchedOnlyByTransfers) {
         const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
         vkCmdClearColorImage(pass.cmd, pass.image(staging), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &colour, 1, &range);
     });
-    g.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
-        b.read(staging, Usage::transfer_src);
-        readback = b.write(readback, Usage::transfer_dst);
-    }, [&](const PassContext& pass) {
-        copy_image_to_buffer(pass.cmd, pass.image(staging), extent, pass.buffer(readback));
-    });
+    add_copy_out(g, staging, readback, extent);
 
     ExecutableGraph executable(graph_device(), std::move(g));
     EXPECT_EQ(executable.view(staging), VK_NULL_HANDLE);

@@ -114,13 +114,7 @@ TEST_F(GraphGpuTest, TwoFramesInFlightEachWithItsOwnHostWrittenUniformsAndTiming
         bind(pass.cmd, *expand, pass.descriptor_set());
         vkCmdDispatch(pass.cmd, 1, 1, 1);
     });
-    g.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
-        b.read(values, Usage::transfer_src);
-        readback = b.write(readback, Usage::transfer_dst);
-    }, [&](const PassContext& pass) {
-        const VkBufferCopy region{0, 0, bytes};
-        vkCmdCopyBuffer(pass.cmd, pass.buffer(values), pass.buffer(readback), 1, &region);
-    });
+    add_copy_out(g, values, readback, bytes);
 
     ExecutableGraph executable(graph_device(), std::move(g), {.frames_in_flight = slots, .timestamps = true});
     const Pipeline pipeline = compute_pipeline(device(), uniform_to_buffer_comp, executable.set_layout("expand"));

@@ -59,13 +59,7 @@ TEST_F(GraphGpuTest, ACubeMapRenderedFaceByFaceIsSampledAsACube) {
         bind(pass.cmd, *sample, pass.descriptor_set());
         vkCmdDispatch(pass.cmd, 1, 1, 1);
     });
-    g.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
-        b.read(values, Usage::transfer_src);
-        readback = b.write(readback, Usage::transfer_dst);
-    }, [&](const PassContext& pass) {
-        const VkBufferCopy region{0, 0, bytes};
-        vkCmdCopyBuffer(pass.cmd, pass.buffer(values), pass.buffer(readback), 1, &region);
-    });
+    add_copy_out(g, values, readback, bytes);
 
     ExecutableGraph executable(graph_device(), std::move(g));
     const Pipeline pipeline = compute_pipeline(device(), cube_faces_comp, executable.set_layout("sample_faces"));
@@ -105,12 +99,7 @@ TEST_F(GraphGpuTest, AnArrayImageIsWrittenLayerByLayerAndCopiedOutWhole) {
     g.add_pass("nobody_reads_this", PassKind::compute,
                [&](PassBuilder& b) { unused = b.write(unused, Usage::storage_write_compute); },
                [](const PassContext&) { ADD_FAILURE() << "a culled pass was recorded"; });
-    g.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
-        b.read(arr, Usage::transfer_src);
-        readback = b.write(readback, Usage::transfer_dst);
-    }, [&](const PassContext& pass) {
-        copy_image_to_buffer(pass.cmd, pass.image(arr), extent, pass.buffer(readback), layers);
-    });
+    add_copy_out(g, arr, readback, extent, layers);
 
     ExecutableGraph executable(graph_device(), std::move(g));
     // Every layer has a view of its own, and none is the view of the whole array.
@@ -156,10 +145,7 @@ TEST_F(GraphGpuTest, AMultisampledColourAttachmentIsResolvedIntoATransient) {
         bind(pass.cmd, draw, VK_NULL_HANDLE, params, pass.render_extent);
         draw_fullscreen(pass.cmd);
     });
-    g.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
-        b.read(resolved, Usage::transfer_src);
-        readback = b.write(readback, Usage::transfer_dst);
-    }, [&](const PassContext& pass) { copy_image_to_buffer(pass.cmd, pass.image(resolved), extent, pass.buffer(readback)); });
+    add_copy_out(g, resolved, readback, extent);
 
     ExecutableGraph executable(graph_device(), std::move(g));
     context().submit_and_wait([&](VkCommandBuffer cmd) { executable.record(cmd); });

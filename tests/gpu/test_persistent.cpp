@@ -36,10 +36,7 @@ TEST_F(GraphGpuTest, APersistentImageIsUpdatedFromItsOwnPreviousVersionEveryFram
         bind(pass.cmd, *add, pass.descriptor_set());
         dispatch_over(pass.cmd, extent);
     });
-    g.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
-        b.read(accum, Usage::transfer_src);
-        readback = b.write(readback, Usage::transfer_dst);
-    }, [&](const PassContext& pass) { copy_image_to_buffer(pass.cmd, pass.image(accum), extent, pass.buffer(readback)); });
+    add_copy_out(g, accum, readback, extent);
 
     ExecutableGraph executable(graph_device(), std::move(g));
     const Pipeline pipeline = compute_pipeline(device(), add_coords_comp, executable.set_layout("accumulate"));
@@ -73,10 +70,7 @@ TEST_F(GraphGpuTest, AHistoryReadsThePreviousFramesCopyWhileThisFrameWritesTheOt
         bind(pass.cmd, *step, pass.descriptor_set());
         dispatch_over(pass.cmd, extent);
     });
-    g.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
-        b.read(state, Usage::transfer_src);
-        readback = b.write(readback, Usage::transfer_dst);
-    }, [&](const PassContext& pass) { copy_image_to_buffer(pass.cmd, pass.image(state), extent, pass.buffer(readback)); });
+    add_copy_out(g, state, readback, extent);
 
     ExecutableGraph executable(graph_device(), std::move(g));
     const Pipeline pipeline = compute_pipeline(device(), step_comp, executable.set_layout("step"));
@@ -115,12 +109,7 @@ TEST_F(GraphGpuTest, A3DPersistentImageAccumulatesAcrossFrames) {
         bind(pass.cmd, *add, pass.descriptor_set());
         vkCmdDispatch(pass.cmd, 1, 1, 1);  // one 4x4x4 workgroup
     });
-    g.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
-        b.read(volume, Usage::transfer_src);
-        readback = b.write(readback, Usage::transfer_dst);
-    }, [&](const PassContext& pass) {
-        copy_image_to_buffer(pass.cmd, pass.image(volume), {side, side}, pass.buffer(readback), 1, side);
-    });
+    add_copy_out(g, volume, readback, {side, side}, 1, side);
 
     ExecutableGraph executable(graph_device(), std::move(g));
     const Pipeline pipeline = compute_pipeline(device(), add_coords_3d_comp, executable.set_layout("accumulate"));

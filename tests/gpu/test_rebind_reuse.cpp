@@ -51,10 +51,7 @@ TEST(RebindReuse, ARecreatedImageWithTheSameHandleGetsViewsAndDescriptorsOfItsOw
         bind(pass.cmd, *fill, pass.descriptor_set(), params);
         dispatch_over(pass.cmd, extent);
     });
-    g.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
-        b.read(layers, Usage::transfer_src);
-        readback = b.write(readback, Usage::transfer_dst);
-    }, [&](const PassContext& pass) { copy_image_to_buffer(pass.cmd, pass.image(layers), extent, pass.buffer(readback), 2); });
+    add_copy_out(g, layers, readback, extent, 2);
     ExecutableGraph executable(context->graph_device(), std::move(g));
     const Pipeline pipeline = compute_pipeline(context->device(), fill_layer_comp, executable.set_layout("fill_layer_1"));
     fill = &pipeline;

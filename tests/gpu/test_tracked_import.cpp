@@ -52,12 +52,7 @@ TEST_F(GraphGpuTest, ATrackedImportIsHandedFromOneGraphToTheOtherWithoutTheEngin
     Graph readout;
     ImageHandle in_readout = readout.import_image(tracked_import(engine, state));
     BufferHandle readback = import_readback(readout, host, "readback", state_after(Usage::host_read));
-    readout.add_pass("copy_out", PassKind::transfer, [&](PassBuilder& b) {
-        b.read(in_readout, Usage::transfer_src);
-        readback = b.write(readback, Usage::transfer_dst);
-    }, [&](const PassContext& pass) {
-        copy_image_to_buffer(pass.cmd, pass.image(in_readout), extent, pass.buffer(readback));
-    });
+    add_copy_out(readout, in_readout, readback, extent);
     ExecutableGraph updater(graph_device(), std::move(update));
     ExecutableGraph reader(graph_device(), std::move(readout));
     const Pipeline pipeline = compute_pipeline(device(), add_coords_comp, updater.set_layout("add_coords"));

@@ -56,6 +56,31 @@ inline Frame shadow_frame() {
     return f;
 }
 
+inline const char* kind_word(PassKind kind) {
+    return kind == PassKind::graphics ? "graphics" : kind == PassKind::compute ? "compute" : "transfer";
+}
+
+// Whether validate() lets a pass of `kind` declare `usage` (of an image when
+// the usage has an image flag, else of a buffer).
+inline bool usage_allowed(Usage usage, PassKind kind) {
+    const UsageInfo& info = usage_info(usage);
+    Graph g;
+    const bool image = info.image_usage != 0;
+    const VkFormat format = usage == Usage::depth_attachment || usage == Usage::depth_read ? VK_FORMAT_D32_SFLOAT
+                                                                                           : VK_FORMAT_R32_SFLOAT;
+    const ImageHandle img = g.import_image({.desc = {"img", format, {8, 8}}});
+    const BufferHandle buf = g.import_buffer({.desc = {"buf", 256}});
+    g.add_pass("p", kind, [&](PassBuilder& b) {
+        if (image) b.write(img, usage);  // write() declares reads as well
+        else b.write(buf, usage);
+    }, nothing);
+    const std::string refusal = "pass 'p': " + std::string(info.name) + " of " + (image ? "image 'img'" : "buffer 'buf'") +
+                                " is not allowed in a " + kind_word(kind) + " pass";
+    for (const std::string& problem : validate(g))
+        if (problem == refusal) return false;
+    return true;
+}
+
 inline std::vector<std::string> pass_names(const Graph& g, const CompiledPlan& plan) {
     std::vector<std::string> names;
     for (const ScheduledPass& p : plan.passes) names.push_back(g.passes()[p.pass].name);

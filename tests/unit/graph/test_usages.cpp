@@ -23,31 +23,6 @@ constexpr Usage named_usages[] = {
     Usage::transfer_src,          Usage::transfer_dst,
 };
 
-const char* kind_word(PassKind kind) {
-    return kind == PassKind::graphics ? "graphics" : kind == PassKind::compute ? "compute" : "transfer";
-}
-
-// Whether validate() lets a pass of `kind` declare `usage` (of an image when
-// the usage has an image flag, else of a buffer).
-bool allowed(Usage usage, PassKind kind) {
-    const UsageInfo& info = usage_info(usage);
-    Graph g;
-    const bool image = info.image_usage != 0;
-    const VkFormat format = usage == Usage::depth_attachment || usage == Usage::depth_read ? VK_FORMAT_D32_SFLOAT
-                                                                                           : VK_FORMAT_R32_SFLOAT;
-    const ImageHandle img = g.import_image({.desc = {"img", format, {8, 8}}});
-    const BufferHandle buf = g.import_buffer({.desc = {"buf", 256}});
-    g.add_pass("p", kind, [&](PassBuilder& b) {
-        if (image) b.write(img, usage);  // write() declares reads as well
-        else b.write(buf, usage);
-    }, nothing);
-    const std::string refusal = "pass 'p': " + std::string(info.name) + " of " + (image ? "image 'img'" : "buffer 'buf'") +
-                                " is not allowed in a " + kind_word(kind) + " pass";
-    for (const std::string& problem : validate(g))
-        if (problem == refusal) return false;
-    return true;
-}
-
 TEST(Usages, EachNamedUsageIsAllowedInThePassKindsItsStagesRunIn) {
     const std::set<Usage> graphics = {
         Usage::color_attachment,       Usage::depth_attachment,           Usage::depth_read,
@@ -63,9 +38,9 @@ TEST(Usages, EachNamedUsageIsAllowedInThePassKindsItsStagesRunIn) {
     const std::set<Usage> transfer = {Usage::transfer_src, Usage::transfer_dst};
     for (Usage usage : named_usages) {
         const std::string name(usage_info(usage).name);
-        EXPECT_EQ(allowed(usage, PassKind::graphics), graphics.count(usage) == 1) << name << " in a graphics pass";
-        EXPECT_EQ(allowed(usage, PassKind::compute), compute.count(usage) == 1) << name << " in a compute pass";
-        EXPECT_EQ(allowed(usage, PassKind::transfer), transfer.count(usage) == 1) << name << " in a transfer pass";
+        EXPECT_EQ(testing::usage_allowed(usage, PassKind::graphics), graphics.count(usage) == 1) << name << " in a graphics pass";
+        EXPECT_EQ(testing::usage_allowed(usage, PassKind::compute), compute.count(usage) == 1) << name << " in a compute pass";
+        EXPECT_EQ(testing::usage_allowed(usage, PassKind::transfer), transfer.count(usage) == 1) << name << " in a transfer pass";
     }
 }
 
