@@ -10,12 +10,16 @@
 //                             buffer on a Vulkan device (lavapipe without a
 //                             GPU), without validation, when one can be created
 // Each number is the median of --repeats runs (after one warm-up; at most 11
-// for construction), timed with std::chrono::steady_clock. The pass
+// for construction), timed with std::chrono::steady_clock; compile() also
+// gives the minimum, the steadier figure on a shared machine. The pass
 // callbacks record nothing, so record() measures the graph's own commands:
 // barriers, debug labels and timestamps. The last lines give the 10,000 /
 // 1,000 ratios, which issue 12 wants at most 12.
 //
 //   bench_graph [--repeats N] [--json FILE]
+//   bench_graph --profile PASSES RUNS   compile the ladder of PASSES passes
+//                                       RUNS times and nothing else (for
+//                                       perf or valgrind --tool=callgrind)
 #include "gpu/context.hpp"
 #include "xilight/graph/executable.hpp"
 #include "xilight/graph/plan.hpp"
@@ -79,13 +83,21 @@ MemoryRequirements fake_memory(const ResourceDecl& r, VkImageUsageFlags, VkBuffe
     return {VkDeviceSize{4} * r.image.extent.width * r.image.extent.height, 4096, ~0u};
 }
 
+// The median and the minimum of `repeats` runs after one warm-up. On a
+// shared machine other work only ever adds time, so the minimum is the
+// steadier figure for comparing sizes; both are reported.
+struct Timing {
+    double median = 0.0;
+    double min = 0.0;
+};
+
 template <typename Run>
-double median_ms(int repeats, Run&& run_once) {
+Timing time_ms(int repeats, Run&& run_once) {
     run_once();  // warm-up: first-touch allocations, caches
     std::vector<double> samples;
     for (int i = 0; i < repeats; ++i) samples.push_back(run_once());
     std::sort(samples.begin(), samples.end());
-    return samples[samples.size() / 2];
+    return {samples[samples.size() / 2], samples.front()};
 }
 
 double since_ms(Clock::time_point start) {
@@ -130,10 +142,10 @@ private:
 
 struct Result {
     std::uint32_t passes = 0;
-    double compile_ms = 0.0;       // warm
-    double cold_compile_ms = 0.0;  // caches evicted before each run
-    std::optional<double> construct_ms;  // no device: not measured
-    std::optional<double> record_ms;
+    Timing compile;       // warm
+    Timing cold_compile;  // caches evicted before each run
+    std::optional<double> construct_ms;  // median; no device: not measured
+    std::optional<double> record_ms;     // median
 };
 
 // Reads and writes every cache line of more memory than the caches hold
@@ -156,9 +168,11 @@ void write_json(const std::string& path, const std::string& device, int repeats,
         << (device.empty() ? "null" : json_string(device)) << ",\n  \"results\": [\n";
     for (std::size_t i = 0; i < results.size(); ++i) {
         const Result& r = results[i];
-        out << "    {\"passes\": " << r.passes << ", \"compile_ms\": " << r.compile_ms
-            << ", \"compile_us_per_pass\": " << 1000.0 * r.compile_ms / r.passes
-            << ", \"cold_compile_ms\": " << r.cold_compile_ms << ", \"construct_ms\": ";
+        out << "    {\"passes\": " << r.passes << ", \"compile_ms\": " << r.compile.median
+            << ", \"compile_min_ms\": " << r.compile.min
+            << ", \"compile_us_per_pass\": " << 1000.0 * r.compile.median / r.passes
+            << ", \"cold_compile_ms\": " << r.cold_compile.median << ", \"cold_compile_min_ms\": " << r.cold_compile.min
+            << ", \"construct_ms\": ";
         if (r.construct_ms) out << *r.construct_ms;
         else out << "null";
         out << ", \"record_ms\": ";
@@ -171,8 +185,17 @@ void write_json(const std::string& path, const std::string& device, int repeats,
 }
 
 int usage(const char* program) {
-    std::cerr << "usage: " << program << " [--repeats N] [--json FILE]\n";
+    std::cerr << "usage: " << program << " [--repeats N] [--json FILE] | --profile PASSES RUNS\n";
     return 2;
+}
+
+int profile(std::uint32_t passes, int runs) {
+    const Graph graph = ladder(passes);
+    const CompileOptions options{.alias_memory = true, .memory = fake_memory};
+    std::size_t scheduled = 0;
+    for (int i = 0; i < runs; ++i) scheduled += compile(graph, options).passes.size();
+    std::cout << "compiled " << runs << " x " << passes << " passes (" << scheduled << " scheduled)\n";
+    return 0;
 }
 
 }  // namespace
@@ -182,6 +205,7 @@ int main(int argc, char** argv) {
     std::string json_path;
     for (int i = 1; i < argc; ++i) {
         const std::string arg = argv[i];
+        if (arg == "--profile" && i + 2 < argc) return profile(static_cast<std::uint32_t>(std::atoi(argv[i + 1])), std::atoi(argv[i + 2]));
         if (arg == "--repeats" && i + 1 < argc) repeats = std::atoi(argv[++i]);
         else if (arg == "--json" && i + 1 < argc) json_path = argv[++i];
         else return usage(argv[0]);
@@ -199,8 +223,8 @@ int main(int argc, char** argv) {
         }
         std::cout << "bench_graph: median of " << repeats << " runs (steady_clock)\n";
         if (context) std::cout << "device: " << device << "\n";
-        std::printf("%8s %12s %9s %12s %14s %12s %9s\n", "passes", "compile ms", "us/pass", "cold ms", "construct ms",
-                    "record ms", "us/pass");
+        std::printf("%8s %11s %9s %8s %11s %9s %13s %10s %8s\n", "passes", "compile ms", "(min)", "us/pass",
+                    "cold ms", "(min)", "construct ms", "record ms", "us/pass");
 
         std::vector<Result> results;
         for (std::uint32_t passes : {4u, 64u, 1000u, 10000u}) {
@@ -215,30 +239,33 @@ int main(int argc, char** argv) {
                 if (plan.passes.size() != passes) throw std::logic_error("the ladder lost passes to culling");
                 return ms;
             };
-            r.compile_ms = median_ms(repeats, [&] { return timed_compile(false); });
-            r.cold_compile_ms = median_ms(repeats, [&] { return timed_compile(true); });
+            r.compile = time_ms(repeats, [&] { return timed_compile(false); });
+            r.cold_compile = time_ms(repeats, [&] { return timed_compile(true); });
             if (context) {
-                r.construct_ms = median_ms(std::min(repeats, 11), [&] {
+                r.construct_ms = time_ms(std::min(repeats, 11), [&] {
                     const Clock::time_point start = Clock::now();
                     ExecutableGraph executable(context->graph_device(), graph);
                     return since_ms(start);
-                });
+                }).median;
                 ExecutableGraph executable(context->graph_device(), graph);
                 Recorder recorder(*context);
-                r.record_ms = median_ms(repeats, [&] { return recorder.time_record(executable); });
+                r.record_ms = time_ms(repeats, [&] { return recorder.time_record(executable); }).median;
             }
-            std::printf("%8u %12.3f %9.2f %12.3f ", passes, r.compile_ms, 1000.0 * r.compile_ms / passes, r.cold_compile_ms);
+            std::printf("%8u %11.3f %9.3f %8.2f %11.3f %9.3f ", passes, r.compile.median, r.compile.min,
+                        1000.0 * r.compile.median / passes, r.cold_compile.median, r.cold_compile.min);
             if (r.record_ms) {
-                std::printf("%14.1f %12.3f %9.2f\n", *r.construct_ms, *r.record_ms, 1000.0 * *r.record_ms / passes);
+                std::printf("%13.1f %10.3f %8.2f\n", *r.construct_ms, *r.record_ms, 1000.0 * *r.record_ms / passes);
             } else {
-                std::printf("%14s %12s %9s\n", "-", "-", "-");
+                std::printf("%13s %10s %8s\n", "-", "-", "-");
             }
             results.push_back(r);
         }
         const Result& thousand = results[2];
         const Result& ten_thousand = results[3];
-        std::printf("10,000 / 1,000 passes: compile %.1fx (cold %.1fx)", ten_thousand.compile_ms / thousand.compile_ms,
-                    ten_thousand.cold_compile_ms / thousand.cold_compile_ms);
+        std::printf("10,000 / 1,000 passes: compile %.1fx (min %.1fx), cold %.1fx (min %.1fx)",
+                    ten_thousand.compile.median / thousand.compile.median, ten_thousand.compile.min / thousand.compile.min,
+                    ten_thousand.cold_compile.median / thousand.cold_compile.median,
+                    ten_thousand.cold_compile.min / thousand.cold_compile.min);
         if (thousand.record_ms) {
             std::printf(", construct %.1fx, record %.1fx", *ten_thousand.construct_ms / *thousand.construct_ms,
                         *ten_thousand.record_ms / *thousand.record_ms);

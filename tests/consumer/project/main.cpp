@@ -9,7 +9,7 @@
 
 using namespace xilight::graph;
 
-// --- the example of docs/rendergraph.md, verbatim ---
+// --- docs/rendergraph.md: a first graph ---
 CompiledPlan build_and_compile(Graph& graph) {
     ImageHandle scene = graph.create_image({"scene", VK_FORMAT_R16G16B16A16_SFLOAT, {1280, 720}});
     ImageHandle swapchain = graph.import_image({
