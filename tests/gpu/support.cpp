@@ -15,16 +15,19 @@ namespace {
 
 constexpr VkShaderStageFlags graphics_stages = VK_SHADER_STAGE_VERTEX_BIT | VK_SHADER_STAGE_FRAGMENT_BIT;
 
+// Set 0 is `graph_layout` when given (not owned), else made from `bindings`.
 void layouts(VkDevice device, Pipeline& p, const std::vector<VkDescriptorType>& bindings, VkShaderStageFlags stages,
-             VkShaderStageFlags push_stages) {
-    std::vector<VkDescriptorSetLayoutBinding> list;
-    for (std::uint32_t i = 0; i < bindings.size(); ++i) list.push_back({i, bindings[i], 1, stages, nullptr});
-    const VkDescriptorSetLayoutCreateInfo set_info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                                   .bindingCount = static_cast<std::uint32_t>(list.size()),
-                                                   .pBindings = list.data()};
-    VkDescriptorSetLayout set_layout = VK_NULL_HANDLE;
-    gpu::check(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout), "creating a set layout");
-    p.set_layout = {device, set_layout};
+             VkShaderStageFlags push_stages, VkDescriptorSetLayout graph_layout = VK_NULL_HANDLE) {
+    VkDescriptorSetLayout set_layout = graph_layout;
+    if (!set_layout) {
+        std::vector<VkDescriptorSetLayoutBinding> list;
+        for (std::uint32_t i = 0; i < bindings.size(); ++i) list.push_back({i, bindings[i], 1, stages, nullptr});
+        const VkDescriptorSetLayoutCreateInfo set_info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                                       .bindingCount = static_cast<std::uint32_t>(list.size()),
+                                                       .pBindings = list.data()};
+        gpu::check(vkCreateDescriptorSetLayout(device, &set_info, nullptr, &set_layout), "creating a set layout");
+        p.set_layout = {device, set_layout};
+    }
     const VkPushConstantRange push{push_stages, 0, sizeof(Params)};
     const VkPipelineLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
                                           .setLayoutCount = 1,
@@ -54,11 +57,13 @@ void GraphGpuTest::TearDown() {
     EXPECT_EQ(context_->validation_messages(), 0u) << "the validation layers reported problems (printed above)";
 }
 
-Pipeline compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv,
-                          const std::vector<VkDescriptorType>& bindings) {
+namespace {
+
+Pipeline make_compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv,
+                               const std::vector<VkDescriptorType>& bindings, VkDescriptorSetLayout graph_layout) {
     Pipeline p;
     p.bind_point = VK_PIPELINE_BIND_POINT_COMPUTE;
-    layouts(device, p, bindings, VK_SHADER_STAGE_COMPUTE_BIT, VK_SHADER_STAGE_COMPUTE_BIT);
+    layouts(device, p, bindings, VK_SHADER_STAGE_COMPUTE_BIT, VK_SHADER_STAGE_COMPUTE_BIT, graph_layout);
     const gpu::ShaderModule shader(device, spirv, "test compute shader");
     const VkComputePipelineCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
@@ -74,10 +79,21 @@ Pipeline compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv,
     return p;
 }
 
+}  // namespace
+
+Pipeline compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv,
+                          const std::vector<VkDescriptorType>& bindings) {
+    return make_compute_pipeline(device, spirv, bindings, VK_NULL_HANDLE);
+}
+
+Pipeline compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv, VkDescriptorSetLayout graph_layout) {
+    return make_compute_pipeline(device, spirv, {}, graph_layout);
+}
+
 Pipeline graphics_pipeline(VkDevice device, const GraphicsPipelineDesc& desc) {
     Pipeline p;
     p.bind_point = VK_PIPELINE_BIND_POINT_GRAPHICS;
-    layouts(device, p, desc.bindings, VK_SHADER_STAGE_FRAGMENT_BIT, graphics_stages);
+    layouts(device, p, desc.bindings, VK_SHADER_STAGE_FRAGMENT_BIT, graphics_stages, desc.graph_layout);
     const gpu::ShaderModule vertex(device, fullscreen_vert, "fullscreen.vert");
     std::vector<VkPipelineShaderStageCreateInfo> stages = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO,
@@ -107,7 +123,7 @@ Pipeline graphics_pipeline(VkDevice device, const GraphicsPipelineDesc& desc) {
         .lineWidth = 1.0f};
     const VkPipelineMultisampleStateCreateInfo multisample{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
-        .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
+        .rasterizationSamples = desc.samples};
     const bool has_depth = desc.depth_format != VK_FORMAT_UNDEFINED;
     const VkPipelineDepthStencilStateCreateInfo depth{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
@@ -177,15 +193,7 @@ Descriptors::Descriptors(VkDevice device) : device_(device) {
     VkDescriptorPool pool = VK_NULL_HANDLE;
     gpu::check(vkCreateDescriptorPool(device, &info, nullptr, &pool), "creating a descriptor pool");
     pool_ = {device, pool};
-    const VkSamplerCreateInfo sampler_info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
-                                           .magFilter = VK_FILTER_NEAREST,
-                                           .minFilter = VK_FILTER_NEAREST,
-                                           .addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                           .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
-                                           .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE};
-    VkSampler sampler = VK_NULL_HANDLE;
-    gpu::check(vkCreateSampler(device, &sampler_info, nullptr, &sampler), "creating a sampler");
-    nearest_ = {device, sampler};
+    nearest_ = nearest_sampler(device);
 }
 
 VkDescriptorSet Descriptors::allocate(const Pipeline& pipeline) {
@@ -232,14 +240,15 @@ void Descriptors::storage_buffer(VkDescriptorSet set, std::uint32_t binding, VkB
     vkUpdateDescriptorSets(device_, 1, &write, 0, nullptr);
 }
 
-Image::Image(const gpu::Context& context, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage) {
+Image::Image(const gpu::Context& context, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
+             std::uint32_t layers) {
     const VkDevice device = context.device();
     const VkImageCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
                                  .imageType = VK_IMAGE_TYPE_2D,
                                  .format = format,
                                  .extent = {extent.width, extent.height, 1},
                                  .mipLevels = 1,
-                                 .arrayLayers = 1,
+                                 .arrayLayers = layers,
                                  .samples = VK_SAMPLE_COUNT_1_BIT,
                                  .tiling = VK_IMAGE_TILING_OPTIMAL,
                                  .usage = usage,
@@ -260,9 +269,9 @@ Image::Image(const gpu::Context& context, VkFormat format, VkExtent2D extent, Vk
     gpu::check(vkBindImageMemory(device, image, memory, 0), "binding an engine image");
     const VkImageViewCreateInfo view_info{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
                                           .image = image,
-                                          .viewType = VK_IMAGE_VIEW_TYPE_2D,
+                                          .viewType = layers == 1 ? VK_IMAGE_VIEW_TYPE_2D : VK_IMAGE_VIEW_TYPE_2D_ARRAY,
                                           .format = format,
-                                          .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}};
+                                          .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, layers}};
     VkImageView view = VK_NULL_HANDLE;
     gpu::check(vkCreateImageView(device, &view_info, nullptr, &view), "creating an engine image view");
     view_ = {device, view};
@@ -305,15 +314,65 @@ void ReusableCommands::submit_and_wait() {
     gpu::check(vkWaitForFences(context_.device(), 1, &fence, VK_TRUE, UINT64_MAX), "waiting for a fence");
 }
 
+Owned<VkSampler, vkDestroySampler> nearest_sampler(VkDevice device) {
+    const VkSamplerCreateInfo info{.sType = VK_STRUCTURE_TYPE_SAMPLER_CREATE_INFO,
+                                   .magFilter = VK_FILTER_NEAREST,
+                                   .minFilter = VK_FILTER_NEAREST,
+                                   .addressModeU = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                   .addressModeV = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE,
+                                   .addressModeW = VK_SAMPLER_ADDRESS_MODE_CLAMP_TO_EDGE};
+    VkSampler sampler = VK_NULL_HANDLE;
+    gpu::check(vkCreateSampler(device, &info, nullptr, &sampler), "creating a sampler");
+    return {device, sampler};
+}
+
+void clear_outside_the_graph(const gpu::Context& context, const Image& image, float value) {
+    context.submit_and_wait([&](VkCommandBuffer cmd) {
+        const VkImageMemoryBarrier2 barrier{.sType = VK_STRUCTURE_TYPE_IMAGE_MEMORY_BARRIER_2,
+                                            .srcStageMask = VK_PIPELINE_STAGE_2_NONE,
+                                            .dstStageMask = VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT,
+                                            .dstAccessMask = VK_ACCESS_2_TRANSFER_WRITE_BIT,
+                                            .oldLayout = VK_IMAGE_LAYOUT_UNDEFINED,
+                                            .newLayout = VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
+                                            .srcQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                            .dstQueueFamilyIndex = VK_QUEUE_FAMILY_IGNORED,
+                                            .image = image.image(),
+                                            .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1}};
+        const VkDependencyInfo dependency{.sType = VK_STRUCTURE_TYPE_DEPENDENCY_INFO,
+                                          .imageMemoryBarrierCount = 1,
+                                          .pImageMemoryBarriers = &barrier};
+        vkCmdPipelineBarrier2(cmd, &dependency);
+        const VkClearColorValue colour{{value, value, value, value}};
+        const VkImageSubresourceRange range{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+        vkCmdClearColorImage(cmd, image.image(), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &colour, 1, &range);
+    });
+}
+
+void expect_coordinates_added(const std::vector<float>& texels, VkExtent2D extent, float initial, float times) {
+    std::uint32_t wrong = 0;
+    for (std::uint32_t y = 0; y < extent.height; ++y) {
+        for (std::uint32_t x = 0; x < extent.width; ++x) {
+            const float* t = &texels[4 * (x + y * extent.width)];
+            wrong += t[0] == initial + times * static_cast<float>(x) && t[1] == initial + times * static_cast<float>(y) &&
+                             t[2] == initial && t[3] == initial + times
+                         ? 0
+                         : 1;
+        }
+    }
+    EXPECT_EQ(wrong, 0u) << "texels differ from " << initial << " + " << times << " * (x, y, 0, 1); texel 1 is ("
+                         << texels[4] << ", " << texels[5] << ", " << texels[6] << ", " << texels[7] << ")";
+}
+
 void dispatch_over(VkCommandBuffer cmd, VkExtent2D extent) {
     vkCmdDispatch(cmd, (extent.width + 7) / 8, (extent.height + 7) / 8, 1);
 }
 
 void draw_fullscreen(VkCommandBuffer cmd) { vkCmdDraw(cmd, 3, 1, 0, 0); }
 
-void copy_image_to_buffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer) {
-    const VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
-                                   .imageExtent = {extent.width, extent.height, 1}};
+void copy_image_to_buffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer,
+                          std::uint32_t layers, std::uint32_t depth) {
+    const VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, layers},
+                                   .imageExtent = {extent.width, extent.height, depth}};
     vkCmdCopyImageToBuffer(cmd, image, VK_IMAGE_LAYOUT_TRANSFER_SRC_OPTIMAL, buffer, 1, &region);
 }
 
@@ -337,6 +396,28 @@ gpu::Buffer readback_buffer(const gpu::Context& context, VkDeviceSize size, cons
     gpu::Buffer buffer(context, size, VK_BUFFER_USAGE_TRANSFER_DST_BIT, name);
     std::memset(buffer.mapped(), 0xff, size);  // NaNs: a value never written cannot pass by luck
     return buffer;
+}
+
+void add_copy_out(graph::Graph& graph, graph::ImageHandle image, graph::BufferHandle& readback, VkExtent2D extent,
+                  std::uint32_t layers, std::uint32_t depth) {
+    const graph::BufferHandle overwritten = readback;  // a version the pass declares, for pass.buffer()
+    graph.add_pass("copy_out", graph::PassKind::transfer, [&](graph::PassBuilder& b) {
+        b.read(image, graph::Usage::transfer_src);
+        readback = b.write(readback, graph::Usage::transfer_dst);
+    }, [=](const graph::PassContext& pass) {
+        copy_image_to_buffer(pass.cmd, pass.image(image), extent, pass.buffer(overwritten), layers, depth);
+    });
+}
+
+void add_copy_out(graph::Graph& graph, graph::BufferHandle buffer, graph::BufferHandle& readback, VkDeviceSize bytes) {
+    const graph::BufferHandle overwritten = readback;
+    graph.add_pass("copy_out", graph::PassKind::transfer, [&](graph::PassBuilder& b) {
+        b.read(buffer, graph::Usage::transfer_src);
+        readback = b.write(readback, graph::Usage::transfer_dst);
+    }, [=](const graph::PassContext& pass) {
+        const VkBufferCopy region{0, 0, bytes};
+        vkCmdCopyBuffer(pass.cmd, pass.buffer(buffer), pass.buffer(overwritten), 1, &region);
+    });
 }
 
 graph::BufferHandle import_readback(graph::Graph& graph, const gpu::Buffer& buffer, const std::string& name,

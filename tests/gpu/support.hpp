@@ -70,6 +70,9 @@ struct Pipeline {
 // the Params block of the shaders (a vec4 and a float).
 Pipeline compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv,
                           const std::vector<VkDescriptorType>& bindings);
+// The same with set 0 a layout the graph made for the pass
+// (ExecutableGraph::set_layout), which the pipeline does not own.
+Pipeline compute_pipeline(VkDevice device, std::span<const std::uint32_t> spirv, VkDescriptorSetLayout graph_layout);
 
 // The fullscreen triangle of fullscreen.vert, with `fragment` shading into
 // the colour formats; no fragment shader and no colour formats: depth only.
@@ -79,6 +82,8 @@ struct GraphicsPipelineDesc {
     std::vector<VkFormat> color_formats;
     VkFormat depth_format = VK_FORMAT_UNDEFINED;
     std::vector<VkDescriptorType> bindings;  // fragment stage
+    VkDescriptorSetLayout graph_layout = VK_NULL_HANDLE;  // instead of `bindings`: the graph's, not owned
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;
 };
 Pipeline graphics_pipeline(VkDevice device, const GraphicsPipelineDesc& desc);
 
@@ -110,10 +115,12 @@ private:
     Owned<VkSampler, vkDestroySampler> nearest_;
 };
 
-// An image the engine owns (not a graph transient), in device-local memory.
+// An image the engine owns (not a graph transient), in device-local memory,
+// with a view of all its layers.
 class Image {
 public:
-    Image(const gpu::Context& context, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage);
+    Image(const gpu::Context& context, VkFormat format, VkExtent2D extent, VkImageUsageFlags usage,
+          std::uint32_t layers = 1);
     VkImage image() const { return image_.get(); }
     VkImageView view() const { return view_.get(); }
 
@@ -122,6 +129,14 @@ private:
     Owned<VkDeviceMemory, vkFreeMemory> memory_;
     Owned<VkImageView, vkDestroyImageView> view_;
 };
+
+// Outside any graph: UNDEFINED -> TRANSFER_DST_OPTIMAL, then a clear to
+// `value`, which leaves the image in state_after(Usage::transfer_dst).
+void clear_outside_the_graph(const gpu::Context& context, const Image& image, float value);
+
+// RGBA32F texels after add_coords.comp ran `times` times on an image that held `initial`:
+// initial + times * (x, y, 0, 1).
+void expect_coordinates_added(const std::vector<float>& texels, VkExtent2D extent, float initial, float times = 1.0f);
 
 // A command buffer recorded once and submitted as often as wanted.
 class ReusableCommands {
@@ -137,17 +152,29 @@ private:
     VkCommandBuffer cmd_ = VK_NULL_HANDLE;  // freed with the pool
 };
 
+// A nearest-filtering, clamping sampler, for descriptors the graph writes.
+Owned<VkSampler, vkDestroySampler> nearest_sampler(VkDevice device);
+
 void dispatch_over(VkCommandBuffer cmd, VkExtent2D extent);  // 8x8 workgroups covering `extent`
 void draw_fullscreen(VkCommandBuffer cmd);
 
-// Copies a whole colour image, in TRANSFER_SRC_OPTIMAL, into `buffer`.
-void copy_image_to_buffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer);
+// Copies mip 0 of a colour image, in TRANSFER_SRC_OPTIMAL, into `buffer`,
+// tightly packed: `layers` layers (or `depth` slices of a 3D image), layer by layer.
+void copy_image_to_buffer(VkCommandBuffer cmd, VkImage image, VkExtent2D extent, VkBuffer buffer,
+                          std::uint32_t layers = 1, std::uint32_t depth = 1);
 // Makes transfer writes to `buffer` visible to the host (after a test's own copy).
 void transfer_to_host_barrier(VkCommandBuffer cmd, VkBuffer buffer);
 
 // A host-visible readback buffer, and its contents as floats.
 gpu::Buffer readback_buffer(const gpu::Context& context, VkDeviceSize size, const char* name);
 std::vector<float> floats(const gpu::Buffer& buffer);
+
+// A transfer pass 'copy_out' that copies mip 0 of `image` (`layers` layers,
+// or `depth` slices), or all of `buffer`, into `readback`, which it overwrites
+// (`readback` becomes the version it makes).
+void add_copy_out(graph::Graph& graph, graph::ImageHandle image, graph::BufferHandle& readback, VkExtent2D extent,
+                  std::uint32_t layers = 1, std::uint32_t depth = 1);
+void add_copy_out(graph::Graph& graph, graph::BufferHandle buffer, graph::BufferHandle& readback, VkDeviceSize bytes);
 
 // Imports `buffer` whole; the graph leaves it ready for the host to read
 // (final host_read). `initial`: its state before each execution.
