@@ -318,6 +318,10 @@ void plan_barriers(const Graph& graph, CompiledPlan& plan) {
         for (std::size_t i = 0; i < block.resources.size(); ++i) {
             const std::uint32_t previous = block.resources[(i + block.resources.size() - 1) % block.resources.size()];
             if (tracked[previous]) continue;  // alone in its block, tracked
+            // A host-written buffer (alone in its block, one per frame in flight) is
+            // filled by the host before each submission, which makes those writes
+            // visible: its first use waits for nothing.
+            if (block.host_visible) continue;
             Track t;
             for (std::size_t c = 0; c < end.count(previous); ++c) {
                 t.write_stages |= end.of(previous)[c].write_stages | end.of(previous)[c].read_stages;

@@ -30,13 +30,11 @@ TEST(HostWrite, VersionZeroIsReadableAndTheBufferLivesInHostVisibleMemoryOfItsOw
     EXPECT_TRUE(plan.blocks[u.block].host_visible);
     EXPECT_EQ(plan.blocks[u.block].resources, std::vector<std::uint32_t>{uniforms.index}) << "never aliased";
     EXPECT_FALSE(plan.blocks[plan.resources[scratch.index].block].host_visible);
-    // The host's writes are made visible by the submission itself; the only
-    // barrier orders this frame's reads after the previous frame's.
+    // The host's writes are made visible by the submission itself, and the host
+    // writes only after waiting for the frame that last read this copy: no
+    // barrier at all.
     const std::string text = barrier_plan_text(g, plan);
-    EXPECT_NE(text.find("  buffer 'uniforms' | src VERTEX_SHADER|FRAGMENT_SHADER NONE"
-                        " | dst VERTEX_SHADER|FRAGMENT_SHADER UNIFORM_READ\n"),
-              std::string::npos)
-        << text;
+    EXPECT_EQ(text.find("buffer 'uniforms'"), std::string::npos) << text;
 }
 
 TEST(HostWrite, AnotherTransientReadBeforeItIsWrittenIsStillAnError) {
