@@ -48,6 +48,14 @@ def loglog_interpolate(xs: list[float], ys: list[float], x: float) -> Interpolat
     return Interpolated(value, bool(t < lx[0] or t > lx[-1]))
 
 
+def at_samples(samples: list[int], errors: list[float], spp: float) -> Interpolated:
+    """A path tracer's error at ``spp`` samples per pixel from its curve at other counts, on the log-log line
+    of error against samples (Monte Carlo error falls as a power of the sample count). For a count the
+    sampler cannot render, such as 8 with a sampler that needs squares, that is the segment between the
+    squares either side (4 and 9)."""
+    return loglog_interpolate([float(n) for n in samples], errors, float(spp))
+
+
 @dataclass(frozen=True)
 class Versus:
     equal_time_error: Interpolated  # the path tracer's error in the technique's time

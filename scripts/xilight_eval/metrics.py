@@ -52,6 +52,18 @@ def relmse(test: np.ndarray, reference: np.ndarray, mask: np.ndarray | None = No
     return float(np.mean(d * d / (ref * ref + epsilon)))
 
 
+def mean_radiance(image: np.ndarray, mask: np.ndarray | None = None) -> float:
+    """Mean linear radiance over the pixels (and channels) of ``mask``: how much light a region gets."""
+    return float(np.mean(_selected(image.astype(np.float64), mask)))
+
+
+def region_ratio(test: np.ndarray, reference: np.ndarray, mask: np.ndarray) -> dict[str, float]:
+    """The mean radiance of a region in both images and their ratio test / reference (1: as bright)."""
+    _check(test, reference)
+    mine, truth = mean_radiance(test, mask), mean_radiance(reference, mask)
+    return {"mean": mine, "reference_mean": truth, "ratio": mine / truth if truth > 0.0 else float("inf")}
+
+
 def srgb_encode(linear: np.ndarray) -> np.ndarray:
     """Linear radiance to display sRGB in [0, 1], clipped as an 8-bit PNG would be (no tone mapping)."""
     x = np.clip(linear.astype(np.float64), 0.0, 1.0)

@@ -24,6 +24,9 @@ STRATA = 8
 # Neighbouring pixels lie in the same plane when their plane offsets differ by less than this
 # fraction of the scene's extent (0.56 mm in the Cornell box).
 PLANE_TOLERANCE = 1e-3
+# A hit counts as lying in a plane that bounds a region (``beyond``) when within this fraction of the
+# scene's extent of it: 0.8 mm in two_rooms, under a tenth of a pixel at 512 x 512, far above float rounding.
+REGION_TOLERANCE = 1e-4
 
 
 @dataclass(frozen=True)
@@ -31,6 +34,7 @@ class PixelGeometry:
     hit: np.ndarray  # (H, W) bool: the ray hits the scene
     emissive: np.ndarray  # (H, W) bool: the hit is on an emitter
     normal: np.ndarray  # (H, W, 3) shading normal at the hit
+    position: np.ndarray  # (H, W, 3) world-space hit point (meaningless where there is no hit)
     plane: np.ndarray  # (H, W) n . p: with the normal, which plane the hit lies in
     facing: np.ndarray  # (H, W) bool: some of the light is above the hit's tangent plane
     visibility: np.ndarray  # (H, W) float in [0, 1]; 0 where not facing
@@ -124,11 +128,14 @@ def pixel_geometry(scene: gltf.Scene, mi_scene, width: int, height: int) -> Pixe
     facing = total_np > 0.0
     vis = np.where(facing, np.array(visible).reshape(height, width) / np.where(facing, total_np, 1.0), 0.0)
     normal_np = _to_hw3(normal, width, height)
+    hit = np.array(si.is_valid()).reshape(height, width)
+    position = np.where(hit[..., None], _to_hw3(si.p, width, height), 0.0)
     return PixelGeometry(
-        hit=np.array(si.is_valid()).reshape(height, width),
+        hit=hit,
         emissive=np.array(emissive).reshape(height, width),
         normal=normal_np,
-        plane=np.einsum("hwc,hwc->hw", normal_np, _to_hw3(si.p, width, height)),
+        position=position,
+        plane=np.einsum("hwc,hwc->hw", normal_np, position),
         facing=facing,
         visibility=vis,
     )
@@ -182,3 +189,12 @@ def evaluation_masks(geometry: PixelGeometry, scene: gltf.Scene) -> dict[str, np
     return {"image": image, "lit": image & geometry.facing & (geometry.visibility >= 1.0), "shadow": shadow,
             "umbra": shadow & (geometry.visibility <= 0.0),
             "penumbra": shadow & (geometry.visibility > 0.0), "away": image & ~geometry.facing}
+
+
+def beyond(geometry: PixelGeometry, scene: gltf.Scene, axis: int, offset: float) -> np.ndarray:
+    """Pixels whose primary hit lies at or beyond the plane ``position[axis] = offset`` (an emitter's
+    excepted): a region of the scene, such as the room behind a wall, by where its surfaces are rather
+    than by how they look. A surface lying in the plane itself (the wall's face) counts, to within
+    ``REGION_TOLERANCE`` of the scene's extent, so that rounding cannot split it."""
+    margin = REGION_TOLERANCE * mitsuba_scene.scene_extent(scene)
+    return geometry.hit & ~geometry.emissive & (geometry.position[..., axis] > offset - margin)

@@ -29,15 +29,19 @@ def binary(explicit: str | Path | None = None) -> Path:
 @dataclass(frozen=True)
 class Settings:
     technique: str  # phong | hard | seed
-    samples: int = 36
+    samples: int | None = 36  # None: xilight's default
     radius: float | None = None  # None: xilight's default
-    shadow_map: int = 2048
+    shadow_map: int | None = 2048  # None: xilight's default
     indirect: str | None = None  # probes | constant | none; None: xilight's default (probes)
     ambient: float | None = None  # --indirect constant: None is xilight's scene-derived default
     extra: tuple[str, ...] = ()   # further options, e.g. ("--probes", "216")
 
     def args(self) -> list[str]:
-        args = ["--technique", self.technique, "--samples", str(self.samples), "--shadow-map", str(self.shadow_map)]
+        args = ["--technique", self.technique]
+        if self.samples is not None:
+            args += ["--samples", str(self.samples)]
+        if self.shadow_map is not None:
+            args += ["--shadow-map", str(self.shadow_map)]
         if self.radius is not None:
             args += ["--radius", repr(self.radius)]
         if self.indirect is not None:
