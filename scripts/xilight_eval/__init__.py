@@ -1,4 +1,4 @@
-"""Evaluation of xilight against a path-traced ground truth (issue 4).
+"""Evaluation of xilight against a path-traced ground truth.
 
 The modules are small and reused by the scripts and the tests:
 
@@ -10,6 +10,7 @@ The modules are small and reused by the scripts and the tests:
   the shadow masks;
 - ``metrics``: RMSE, relative MSE and FLIP, over the image or a mask;
 - ``xilight_runner``: runs ``xilight render`` and reads its image and stats;
-- ``sweep``, ``plots``, ``report``: the speed-against-error sweep, its figures
-  and ``docs/results.md``.
+- ``sweep``: the speed-against-error sweep over its scenes and points;
+- ``indirect``: a scene's indirect-light results read against their targets;
+- ``plots``, ``report``: the figures and ``docs/results.md``.
 """

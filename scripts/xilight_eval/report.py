@@ -12,7 +12,7 @@ from pathlib import Path
 
 import numpy as np
 
-from . import compare
+from . import compare, indirect
 from .sweep import THESIS_SHADOW_MAPS
 
 # Table 4.2 of the thesis (fps on a GeForce GT 630M, 800 x 800, r = 30), by N and shadow-map size.
@@ -44,7 +44,7 @@ def _by(points: list[dict], **where) -> list[dict]:
 
 
 def _machine(result: dict) -> str:
-    m, d, cfg = result["machine"], result["device"], result["config"]
+    m, d = result["machine"], result["device"]
     rows = [
         ["CPU", f"{m['cpu_model']}, {m['cpus']} cores available (`nproc`), {m['memory_gib']} GiB; the sweep ran "
                 f"at niceness {m['niceness']}"],
@@ -56,7 +56,6 @@ def _machine(result: dict) -> str:
         ["commit", f"`{m['commit']}` (the tree the sweep ran on)"],
         ["xilight binary", f"`{result['xilight']['path']}`, built {result['xilight']['modified']}, sha256 "
                            f"`{result['xilight']['sha256'][:16]}`"],
-        ["image", f"{cfg['size']} x {cfg['size']}"],
     ]
     return _table(["", ""], rows)
 
@@ -112,8 +111,8 @@ def _quartiles(result: dict, label: str) -> tuple[float, float]:
 
 def _spread(result: dict) -> float:
     """The median over points of the interquartile range of their frame times, relative to the median."""
-    return float(np.median([(lambda q: (q[1] - q[0]) / p["ms"])(_quartiles(result, p["label"]))
-                            for p in result["points"] if p["frames"] >= 4]))
+    timed = [p for p in result["points"] if p["frames"] >= 4] or [p for p in result["points"] if p["frames"] >= 2]
+    return float(np.median([(lambda q: (q[1] - q[0]) / p["ms"])(_quartiles(result, p["label"])) for p in timed]))
 
 
 def _all_points(result: dict) -> str:
@@ -324,7 +323,7 @@ def _summary(result: dict) -> list[str]:
     umbra_words = ("worse than `hard` at every setting" if d_umbra == 0 else
                    f"better than `hard` at {d_umbra} of {n} settings")
     lines.append(
-        f"- **Shadows alone** (`--ambient 0` against direct light only). In the penumbra `seed` is better than "
+        f"- **Shadows alone** (`--indirect none` against direct light only). In the penumbra `seed` is better than "
         f"`hard` at {d_penumbra} of {n} settings (best RMSE {_f(best_pen['direct_rmse_penumbra'])}, "
         f"{best_pen['label']}, against {_f(hard['direct_rmse_penumbra'])})"
         + (": ξ softens the shadow's edge towards the area light's penumbra" if 2 * d_penumbra > n else "")
@@ -377,39 +376,426 @@ def _summary(result: dict) -> list[str]:
     return lines
 
 
+def thesis_view(result: dict, scene: dict) -> dict:
+    """The thesis scene's results shaped as the thesis's analysis reads them: its constant-ambient points
+    (each with its direct-only companion), their references, masks, curve and strip."""
+    return {
+        "config": {**result["config"], "size": scene["size"]},
+        "machine": result["machine"],
+        "device": result["device"],
+        "scene": scene["path"],
+        "mask_pixels": scene["mask_pixels"],
+        "references": scene["references"],
+        "points": [p for p in scene["points"] if p["indirect"] == "constant"],
+        "frame_ms": scene["frame_ms"],
+        "mitsuba": scene["mitsuba"],
+        "strip": [{"label": label, **scene["images"][label]} for label in scene["strip"]],
+    }
+
+
+def _thesis(view: dict, figures: dict[str, str], heading: str) -> list[str]:
+    """The thesis's techniques (Table 4.2's grid, constant ambient) on the Cornell box, as sections."""
+    cfg = view["config"]
+    seeds = _by(view["points"], technique="seed")
+    radii = sorted({p["radius"] for p in seeds})
+    samples = sorted({p["samples"] for p in seeds})
+    sizes = sorted({p["shadow_map"] for p in seeds})
+    versus_table, versus_lines = _versus_mitsuba(view)
+    global_table, global_lines = _regions(view, "global")
+    direct_table, direct_lines = _regions(view, "direct")
+    frames = ", ".join(f"{'phong/hard' if str(n) == '0' else f'N = {n}'}: {cfg['rounds'] * k}"
+                       for n, k in cfg["repeats"].items())
+    pixels = view["mask_pixels"]
+    return [
+        f"## {heading}",
+        "",
+        f"The thesis's three techniques with its constant ambient (`--indirect constant`), on "
+        f"`{Path(view['scene']).name}` at {cfg['size']} x {cfg['size']}.",
+        "",
+        "### What was measured",
+        "",
+        f"- Points: `phong`; `hard` with shadow maps {', '.join(map(str, sizes))}; `seed` with N in "
+        f"{', '.join(map(str, samples))}, the same shadow maps and radius r in {', '.join(f'{r:g}' for r in radii)} "
+        "scene units (mm; the thesis used 30, xilight's default is 28): "
+        f"{len(view['points'])} points.",
+        "- Each point is rendered twice. With the constant ambient (derived from the scene, docs/method.md) it is "
+        "timed and compared with the **global-illumination** reference (Mitsuba `path`, unbounded depth). With "
+        "`--indirect none` it is compared with the **direct-only** reference (`max_depth` 2): that isolates the "
+        "shadows, i.e. how well each technique reproduces the area light's penumbra.",
+        f"- Frames per point: {frames} (over {cfg['rounds']} rounds). The last table gives each point's quartiles "
+        f"and the 1-minute load average while it was timed ({view['machine']['cpus']} cores): the interquartile "
+        f"range is typically {_spread(view):.0%} of the median, so smaller differences in time are not resolved.",
+        f"- Masks: **image** {pixels['image']} of {pixels['total']} pixels; **lit** {pixels['lit']}; **shadow** "
+        f"{pixels['shadow']} (**umbra** {pixels.get('umbra', 0)}, **penumbra** {pixels.get('penumbra', 0)}); "
+        f"**facing away** {pixels.get('away', 0)}.",
+        "",
+        "### The references and their own noise",
+        "",
+        "The sample counts were chosen so that the references' noise stays well below the smallest error measured:",
+        "",
+        _references(view),
+        "",
+        "### Error against time",
+        "",
+        f"![error against time, global illumination]({figures['error_vs_ms_global']})",
+        "",
+        f"![error against time, direct light]({figures['error_vs_ms_direct']})",
+        "",
+        "Orange rings: the Pareto front of xilight's points (nothing else is both faster and more accurate; "
+        "error differences smaller than the reference's own error count as ties, since the reference cannot "
+        "tell them apart). "
+        "Grey: Mitsuba at increasing samples per pixel. Dotted: the reference's own noise.",
+        "",
+        "Pareto fronts (point: ms, error):",
+        "",
+        *_fronts(view),
+        "",
+        "### Table 4.2, with time and error",
+        "",
+        "The thesis's frame rates (its OpenGL implementation on a GeForce GT 630M) next to this run's at r = 30. "
+        "RMSE GI and FLIP GI: whole image mask, constant ambient, against global illumination. RMSE direct, "
+        "shadow: `--indirect none` against the direct-only reference, in the shadow mask.",
+        "",
+        _table_4_2(view),
+        "",
+        "Cost per hemisphere sample (least squares over N at r = 30): " + "; ".join(_cost(view)) +
+        ". The thesis's GPU needed about 0.44-0.77 ms per sample per frame.",
+        "",
+        "### Against Mitsuba at equal time and equal error",
+        "",
+        "For each point on a Pareto front, Mitsuba's error in the same time and Mitsuba's time to the same "
+        "error, interpolated on its log-log curve (extrapolated along the end segment outside the measured "
+        "sample counts, and marked so).",
+        "",
+        versus_table,
+        "",
+        "Mitsuba's curve:",
+        "",
+        _mitsuba_table(view),
+        "",
+        "### What the numbers say",
+        "",
+        *_summary(view),
+        *versus_lines,
+        "",
+        "#### By region",
+        "",
+        "Against global illumination, with the constant ambient, by region. Bias is the mean of "
+        "xilight minus the reference (positive: too bright), in linear radiance:",
+        "",
+        global_table,
+        "",
+        *global_lines,
+        "",
+        "Shadows alone: `--indirect none` against the direct-only reference:",
+        "",
+        direct_table,
+        "",
+        *direct_lines,
+        "",
+        "Mean RMSE of all `seed` points by radius: " + "; ".join(_radius(view)) + ".",
+        "",
+        "### Images",
+        "",
+        f"![images against global illumination]({figures['strip_global']})",
+        "",
+        f"![images against direct light]({figures['strip_direct']})",
+        "",
+        "Top: Mitsuba's reference and xilight's images (sRGB, reduced to about 200 pixels). Bottom: FLIP error "
+        "maps (black: none, yellow: large), computed at full size, and the shadow mask.",
+        "",
+        "### All points",
+        "",
+        _all_points(view),
+        "",
+    ]
+
+
+def _sky(scene: dict) -> str:
+    return "none" if max(scene["sky"]) <= 0.0 else ",".join(f"{c:g}" for c in scene["sky"])
+
+
+def _verdict(ok: bool | None) -> str:
+    return "-" if ok is None else ("**yes**" if ok else "**no**")
+
+
+def _label(p: dict) -> str:
+    return f"`{p['label']}`" + (" (default)" if p.get("default") else "")
+
+
+def _region_header(region: dict | None) -> list[str]:
+    return [f"{region['name'].replace('_', ' ')} / truth"] if region else []
+
+
+def _errors(row: dict, prefix: str, region: dict | None) -> list[str]:
+    """The whole-image errors of a row (xilight's: prefix "global_"; Mitsuba's: none), and its region's ratio."""
+    cells = [_f(row[f"{prefix}flip_all"]), _f(row[f"{prefix}flip_image"]), _f(row[f"{prefix}rmse_all"]),
+             _signed(row[f"{prefix}bias_all"])]
+    return cells + ([_f(row[f"{prefix}region_ratio"])] if region else [])
+
+
+def _gi_table(scene: dict) -> str:
+    region = scene["region"]
+    header = ["point", "frames", "ms (frame)", "capture ms (CPU)", "still ms", "updates", "probes (active)", "rays",
+              "FLIP all", "FLIP image", "RMSE all", "bias all"] + _region_header(region)
+    rows = []
+    for p in indirect.compared(scene):
+        probes = p["indirect"] == "probes"
+        row = [_label(p), str(p["frames"]), _ms(p["ms"]), _ms(p["gi_capture_ms"]) if probes else "-",
+               _ms(p["still_ms"]),
+               (f"{p['gi_updates']}" + ("" if p.get("gi_converged", True) else " (not converged)")) if probes else "-",
+               f"{p['gi_probes']} ({p['gi_active_probes']})" if probes else "-",
+               str(p["gi_rays_per_probe"]) if probes else "-", *_errors(p, "global_", region)]
+        rows.append(row)
+    return _table(header, rows)
+
+
+def _curve_table(scene: dict) -> str:
+    region = scene["region"]
+    header = ["Mitsuba spp", "ms (wall, CPU)", "FLIP all", "FLIP image", "RMSE all", "bias all"] + _region_header(region)
+    rows = []
+    curve = indirect.curve(scene)
+    threshold = indirect.mitsuba_threshold(scene) if len(curve) >= 2 else None
+    for m in curve:
+        if threshold and threshold.below < threshold.spp < m["spp"] and threshold.above == m["spp"]:
+            rows.append([f"{threshold.spp} (interpolated)", "", _f(threshold.value), "", "", ""] +
+                        ([""] if region else []))
+        rows.append([str(m["spp"]), _ms(m["ms"]), *_errors(m, "", region)])
+    return _table(header, rows)
+
+
+def _direct_table(scene: dict) -> str:
+    rows = []
+    for p in indirect.baselines(scene):
+        rows.append([f"`{p['technique']}`", _f(p["direct_flip_all"]), _f(p["direct_rmse_image"]),
+                     _f(p["direct_rmse_lit"]) if "direct_rmse_lit" in p else "-",
+                     _f(p["direct_rmse_shadow"]) if "direct_rmse_shadow" in p else "-"])
+    noise = scene["references"]["direct"]["noise"]
+    rows.append(["reference's own noise", _f(noise["flip_all"]), _f(noise["rmse_image"]),
+                 _f(noise["rmse_lit"]) if "rmse_lit" in noise else "-",
+                 _f(noise["rmse_shadow"]) if "rmse_shadow" in noise else "-"])
+    return _table(["`--indirect none`", "FLIP all", "RMSE image", "RMSE lit", "RMSE shadow"], rows)
+
+
+def _threshold_words(t: indirect.Threshold) -> str:
+    if t.below == t.spp == t.above:
+        return f"{_f(t.value)} (measured)"
+    how = "extrapolated beyond" if t.extrapolated else "interpolated between"
+    return (f"{_f(t.value)} ({how} {t.below} and {t.above} spp on the log-log curve; {_f(t.at_above)} "
+            f"at {t.above} spp)")
+
+
+def _scene_lines(scene: dict) -> list[str]:
+    """What one scene's numbers say about the indirect light, each sentence from the numbers it quotes."""
+    ref = indirect.default(scene)
+    if ref is None:
+        return ["- No default point was measured on this scene."]
+    v = indirect.verdicts(scene)
+    lines = []
+    hard = indirect.baseline(scene, "hard")
+    sentence = f"- **The default** (`{ref['label']}`): mean FLIP {_f(v.flip)} over the whole image"
+    if v.threshold:
+        sentence += (f", Mitsuba at {v.threshold.spp} spp {_threshold_words(v.threshold)}: "
+                     + ("at most that" if v.flip_ok else "above that")
+                     + (f", and {'at most' if v.flip_ok_above else 'above'} the {v.threshold.above} spp value"
+                        if v.threshold.above != v.threshold.spp else ""))
+    if hard:
+        gain = 1.0 - v.flip / hard["global_flip_all"]
+        sentence += (f". The constant ambient (`{hard['label']}`) scores {_f(hard['global_flip_all'])}: the probes "
+                     f"{'take' if gain >= 0 else 'add'} {abs(gain):.0%} of its FLIP "
+                     f"{'away' if gain >= 0 else ''}".rstrip())
+    lines.append(sentence + ".")
+    if hard:
+        lines.append(
+            f"- **Cost**: a still image takes {_ms(ref['ms'])} ms of frame ({_ms(ref['gi_gpu_ms'])} ms of it in the "
+            f"{ref['gi_updates']} probe updates and their passes) plus {_ms(ref['gi_capture_ms'])} ms of capture, "
+            f"{_ms(ref['still_ms'])} ms, against {_ms(hard['ms'])} ms for a `{hard['label']}` frame: "
+            f"{v.cost:.2f}x ({'within' if v.cost_ok else 'over'} {indirect.TARGET_COST:g}x).")
+    if v.region is not None:
+        region = scene["region"]
+        truth, mine = ref["global_region_reference_mean"], ref["global_region_mean"]
+        constant = f"; with the constant ambient (`{hard['label']}`) {_f(hard['global_region_ratio'])}x" if hard else ""
+        lines.append(
+            f"- **{region['words'][0].upper() + region['words'][1:]}** ({scene['mask_pixels'][region['name']]} "
+            f"pixels): mean radiance {_f(mine)} against the truth's {_f(truth)}, {_f(v.region)}x "
+            f"({'within' if v.region_ok else 'outside'} {indirect.TARGET_REGION:.0%}){constant}.")
+    for option, points in indirect.axes(scene).items():
+        from .sweep import GI_OPTIONS
+
+        word, key, _ = GI_OPTIONS[option]
+        values = []
+        for p in points:
+            used = p[f"gi_{key}"]
+            shown = f"{used:g}" if isinstance(used, float) else str(used)
+            if key == "probes":
+                shown += f" ({p['gi_probe_counts']})"
+            values.append(f"{shown}{' (default)' if p.get('default') else ''}: FLIP {_f(p['global_flip_all'])} in "
+                          f"{_ms(p['still_ms'])} ms, {p['gi_updates']} updates")
+        flips = [p["global_flip_all"] for p in points]
+        lines.append(f"- **{word.capitalize()}** (`{option}`): " + "; ".join(values) +
+                     f". FLIP spans {_f(min(flips))}-{_f(max(flips))}.")
+    seed = next((p for p in indirect.probe_points(scene) if p["technique"] == "seed" and not p["extra"]), None)
+    if seed:
+        delta = seed["global_flip_all"] - v.flip
+        lines.append(f"- **ξ with the probes** (`{seed['label']}`): FLIP {_f(seed['global_flip_all'])}, "
+                     f"{'higher' if delta > 0 else 'lower'} than the default's by {_f(abs(delta), 2)}, in "
+                     f"{_ms(seed['still_ms'])} ms.")
+    curve = indirect.curve(scene)
+    front = indirect.front(scene)
+    lines.append("- **Pareto front** (still ms, FLIP all): " + ", ".join(
+        f"`{p['label']}` ({_ms(p['still_ms'])} ms, {_f(p['global_flip_all'])})" for p in front) + ".")
+    if len(curve) >= 2:
+        times, errors = [m["ms"] for m in curve], [m["flip_all"] for m in curve]
+        at_error = compare.loglog_interpolate(errors, times, v.flip)
+        if v.flip >= curve[0]["flip_all"]:
+            words = f"Mitsuba's 1 spp is already more accurate ({_f(curve[0]['flip_all'])} in {_ms(curve[0]['ms'])} ms)"
+        else:
+            words = (f"Mitsuba needs {_ms(at_error.value)} ms{_extrapolated(at_error)} to reach the default's FLIP, "
+                     f"{at_error.value / ref['still_ms']:.2g}x its still time (both on this machine's CPU)")
+        lines.append(f"- **Against the path tracer**: {words}.")
+    return lines
+
+
+def _scene_section(scene: dict, figures: dict[str, str]) -> list[str]:
+    name = scene["name"]
+    refs = scene["references"]
+    sky = _sky(scene)
+    return [
+        f"### {name}",
+        "",
+        f"`{scene['path']}`, {scene['size']} x {scene['size']}, sky {sky}"
+        + (f" (`--sky {sky}` in every xilight render; the global reference's constant emitter)" if sky != "none"
+           else "") + f"; references {refs['global']['spp']} spp (global) and {refs['direct']['spp']} spp (direct).",
+        "",
+        f"![error against time, {name}]({figures[f'gi_error_{name}']})",
+        "",
+        "Every probes point and the constant-ambient baselines against global illumination. *still ms*: what a "
+        "converged still image costs, the frame (all its probe updates included) plus, for probes, the "
+        "one-time capture on the CPU; the plot's time axis. *updates*: probe updates to convergence.",
+        "",
+        _gi_table(scene),
+        "",
+        "Mitsuba against the same reference:",
+        "",
+        _curve_table(scene),
+        "",
+        *_scene_lines(scene),
+        "",
+        "Direct light alone, against the direct-only reference (no sky): the shadowing each baseline gives the "
+        "probes' direct light.",
+        "",
+        _direct_table(scene),
+        "",
+        f"![images, {name}]({figures[f'gi_strip_{name}']})",
+        "",
+    ]
+
+
+def _targets(result: dict) -> list[str]:
+    scenes = [s for s in result["scenes"] if indirect.default(s) is not None]
+    rows, met, costs = [], [], []
+    for s in scenes:
+        v = indirect.verdicts(s)
+        t = v.threshold
+        rows.append([s["name"], _f(v.flip), _f(t.value) + (" (extrapolated)" if t.extrapolated else "") if t else "-",
+                     f"{_f(t.at_above)} ({t.above} spp)" if t else "-", _verdict(v.flip_ok),
+                     f"{_ms(indirect.default(s)['still_ms'])} / {_ms(v.hard['ms'])}" if v.hard else "-",
+                     f"{v.cost:.2f}" if v.cost is not None else "-", _verdict(v.cost_ok),
+                     _f(v.region) if v.region is not None else "-", _verdict(v.region_ok)])
+        met.append((s["name"], v))
+    table = _table(["scene", "default: FLIP all", f"Mitsuba {indirect.TARGET_SPP} spp", "Mitsuba, measured above",
+                    f"FLIP <= Mitsuba {indirect.TARGET_SPP} spp", "still ms / hard ms", "ratio",
+                    f"<= {indirect.TARGET_COST:g}x", "region / truth", f"within {indirect.TARGET_REGION:.0%}"], rows)
+    accurate = [n for n, v in met if v.flip_ok]
+    missed = [f"{n} ({_f(v.flip)} > {_f(v.threshold.value)})" for n, v in met if v.flip_ok is False]
+    cheap = [n for n, v in met if v.cost_ok]
+    lines = [f"- **Accuracy**: the default's whole-image FLIP is at most Mitsuba's at {indirect.TARGET_SPP} spp on "
+             f"{len(accurate)} of {len(met)} scenes" + (f" ({', '.join(accurate)})" if accurate else "")
+             + (f"; it is not on {', '.join(missed)}" if missed else "") + "."]
+    above = [n for n, v in met if v.flip_ok_above]
+    if met and met[0][1].threshold:
+        lines.append(f"  Against the measured {met[0][1].threshold.above} spp instead, a stricter bar: "
+                     f"{len(above)} of {len(met)}.")
+    lines.append(f"- **Cost**: a converged still image costs at most {indirect.TARGET_COST:g}x a `hard` frame on "
+                 f"{len(cheap)} of {len(met)} scenes: " + ", ".join(
+                     f"{n} {v.cost:.2f}x" for n, v in met if v.cost is not None) + ".")
+    for n, v in met:
+        if v.region is not None:
+            region = next(s for s in scenes if s["name"] == n)["region"]
+            lines.append(f"- **Leak test** ({n}, {region['words']}): {_f(v.region)}x the truth's mean radiance, "
+                         f"{'within' if v.region_ok else 'outside'} {indirect.TARGET_REGION:.0%}.")
+    return [table, "", *lines]
+
+
+def _grid_words(scenes: list[dict]) -> str:
+    """The GI grid as measured: the default's settings (from --stats) and the options varied around it."""
+    from .sweep import GI_OPTIONS
+
+    defaults = [p for p in (indirect.default(s) for s in scenes) if p is not None]
+    if not defaults:
+        return "- No scene was measured with the default (`--indirect probes`)."
+    probes = sorted({p["gi_probes"] for p in defaults})
+    rays = sorted({p["gi_rays_per_probe"] for p in defaults})
+    tolerances = sorted({p["gi_tolerance"] for p in defaults})
+    varied = {}
+    for s in scenes:
+        for p in indirect.probe_points(s):
+            words = p["extra"].split()
+            if p["technique"] == "hard" and len(words) == 2 and words[0] in GI_OPTIONS:
+                varied.setdefault(words[0], set()).add(float(words[1]))
+    seeds = any(p["technique"] == "seed" for s in scenes for p in indirect.probe_points(s))
+    return ("- The GI grid: the default (`hard probes`: `xilight render` without options, here "
+            f"{_span_numbers(probes)} probes as fitted to each scene, {_span_numbers(rays)} rays each, tolerance "
+            f"{_span_numbers([round(t, 6) for t in tolerances])})"
+            + (", then one option at a time around it: " + "; ".join(
+                f"`{o}` {', '.join(f'{v:g}' for v in sorted(vs))}" for o, vs in varied.items()) if varied else "")
+            + ("; and `seed probes` (ξ's shadows with the probes)" if seeds else "") + ".")
+
+
+def _span_numbers(values: list) -> str:
+    return f"{values[0]:g}" if len(values) == 1 else f"{values[0]:g}-{values[-1]:g}"
+
+
+def _scenes_table(result: dict) -> str:
+    rows = []
+    for s in result["scenes"]:
+        refs = s["references"]
+        ref_words = [f"{r['spp']} spp, {r['seconds'] / 60:.1f} min" + (" (cached)" if r["from_cache"] else "")
+                     for r in (refs["global"], refs["direct"])]
+        probes = sum(p["indirect"] == "probes" for p in s["points"])
+        curve = sorted({m["spp"] for m in s["mitsuba"] if m["reference"] == "global"})
+        rows.append([f"`{s['name']}`", f"{s['size']} x {s['size']}", _sky(s), *ref_words,
+                     f"{len(s['points'])} ({probes} with probes)", ", ".join(map(str, curve))])
+    return _table(["scene", "image", "sky", "global reference", "direct reference", "points",
+                   "Mitsuba's curve (spp)"], rows)
+
+
 def render(result: dict, figures: dict[str, str], command: str, data: str) -> str:
     """The Markdown; ``figures`` maps figure names to paths and ``data`` is the data folder,
     both relative to the document."""
     cfg = result["config"]
-    seeds = _by(result["points"], technique="seed")
-    radii = sorted({p["radius"] for p in seeds})
-    samples = sorted({p["samples"] for p in seeds})
-    sizes = sorted({p["shadow_map"] for p in seeds})
-    refs = result["references"]
-    versus_table, versus_lines = _versus_mitsuba(result)
-    global_table, global_lines = _regions(result, "global")
-    direct_table, direct_lines = _regions(result, "direct")
-    frames = ", ".join(f"{'phong/hard' if n == '0' else 'N = ' + n}: {cfg['rounds'] * k}"
-                       for n, k in cfg["repeats"].items())
-    cached = sum(info["seconds"] for info in refs.values() if info["from_cache"])
-    afresh = (f"; rendering the references afresh adds {cached / 60:.1f} min, "
+    scenes = result["scenes"]
+    cached = sum(r["seconds"] for s in scenes for r in s["references"].values() if r["from_cache"])
+    afresh = (f"; rendering the cached references afresh would add {cached / 60:.0f} min, "
               f"{(result['seconds'] + cached) / 60:.0f} min in all") if cached else ""
-    ref_time = ", ".join(
-        f"{name} {info['spp']} spp in {info['seconds'] / 60:.1f} min" + (" (from the cache)" if info["from_cache"]
-                                                                          else "")
-        for name, info in refs.items())
+    thesis = next((s for s in scenes if s["thesis"]), None)
+    names = ", ".join(f"`{s['name']}`" for s in scenes)
+    repeats = ", ".join(f"{'phong/hard' if str(n) == '0' else f'N = {n}'}: {cfg['rounds'] * k}"
+                        for n, k in cfg["repeats"].items())
     out = [
         "# Speed against error",
         "",
         "<!-- Generated by scripts/make-results.sh from docs/results/sweep.json; edit the generator "
         "(scripts/xilight_eval/report.py), not this file. -->",
         "",
-        "How far each of xilight's techniques and settings is from a path-traced ground truth of the same "
-        "scene and camera, and what it costs (issue 4). Every number below comes from one run of",
+        f"How far xilight's techniques and settings are from a path-traced ground truth of the same scene and "
+        f"camera, and what they cost, on {len(scenes)} scenes ({names}). The indirect light computed from the "
+        "scene (`--indirect probes`, the default) is held to its targets first; the thesis's techniques with "
+        "their constant ambient follow. Every number below comes from one run of",
         "",
         f"```sh\n{command}\n```",
         "",
-        f"which took {result['seconds'] / 60:.1f} min here (references: {ref_time}{afresh}). The data are in "
+        f"which took {result['seconds'] / 60:.1f} min here{afresh}. The data are in "
         f"[`{data}/sweep.csv`]({data}/sweep.csv), [`{data}/mitsuba.csv`]({data}/mitsuba.csv) and "
         f"[`{data}/sweep.json`]({data}/sweep.json), which also records every per-pass time.",
         "",
@@ -423,120 +809,62 @@ def render(result: dict, figures: dict[str, str], command: str, data: str) -> st
         "and Mitsuba's CPU variant would not, so the equal-time and equal-error ratios describe this machine "
         "only; the errors do not depend on the machine.",
         "",
-        "## What was measured",
+        "## Scenes and what was measured",
         "",
-        f"- Scene `{Path(result['scene']).name}`, {cfg['size']} x {cfg['size']}. Points: `phong`; `hard` with "
-        f"shadow maps {', '.join(map(str, sizes))}; `seed` with N in {', '.join(map(str, samples))}, the same "
-        f"shadow maps and radius r in {', '.join(f'{r:g}' for r in radii)} scene units (mm; the thesis used 30, "
-        "xilight's default is 28): "
-        f"{len(result['points'])} points.",
-        "- Each point is rendered twice. With xilight's default ambient (derived from the scene, "
-        "docs/method.md) it is timed and compared with the **global-illumination** reference (Mitsuba `path`, "
-        "unbounded depth). With `--ambient 0` it is compared with the **direct-only** reference (`max_depth` 2): "
-        "that isolates the shadows, i.e. how well each technique reproduces the area light's penumbra.",
-        f"- Time: the median of the frame times that `xilight render --repeat K --stats` reports, over "
-        f"{cfg['rounds']} rounds through the whole grid (a busy spell on the shared machine then slows one round "
-        f"of every point rather than all frames of a few), so by N ({frames}) frames; each frame is all passes "
-        "from both shadow maps to the readback. The last table gives each point's quartiles and the 1-minute "
-        f"load average while it was timed ({result['machine']['cpus']} cores): the interquartile range is "
-        f"typically {_spread(result):.0%} of the median, so smaller differences in time are not resolved. "
-        "Mitsuba: wall time of "
-        "`mi.render` (after one untimed render that compiles its kernels), median of 3 for up to 16 spp.",
-        "- Metrics: RMSE and relative MSE (epsilon 0.01) on linear radiance; mean FLIP (LDR, 67 pixels per "
-        "degree) on the sRGB encodings, clipped to [0, 1] as a PNG is.",
-        f"- Masks, from ray casting the pixel centres in the reference's scene: **image** = every pixel showing "
-        f"the scene except the light and pixels next to it or to a geometric edge "
-        f"({result['mask_pixels']['image']} of {result['mask_pixels']['total']} pixels; there a pixel-centre "
-        "sample and the reference's pixel average differ for reasons that have nothing to do with lighting, "
-        "and the light's radiance of 18 would dominate every mean). It splits into **lit** = surfaces that see "
-        f"all of the light ({result['mask_pixels']['lit']} pixels), **shadow** = surfaces facing the light that "
-        f"do not see all of it ({result['mask_pixels']['shadow']}: **umbra**, none of it, "
-        f"{result['mask_pixels']['umbra']}, and **penumbra**, part, {result['mask_pixels']['penumbra']}) and "
-        f"**facing away** from the light ({result['mask_pixels']['away']}). Visibility is tested against 128 "
-        "points on the light.",
+        _scenes_table(result),
         "",
-        "## The references and their own noise",
+        "- A point is a technique (`--technique`: how direct light is shadowed), an indirect term (`--indirect "
+        "probes`, computed from the scene; `constant`, the thesis's ambient) and further options. Every point is "
+        "rendered with the scene's sky, timed, and compared with the **global-illumination** reference (Mitsuba "
+        "`path`, unbounded depth, the sky as a `constant` emitter). Each constant-ambient point is also rendered "
+        "with `--indirect none` and compared with the **direct-only** reference (`max_depth` 2, no sky: to xilight "
+        "the sky is indirect light).",
+        _grid_words(scenes),
+        f"- Time: the median of the frame times `xilight render --repeat K --stats` reports, over {cfg['rounds']} "
+        "rounds through every point of every scene (a busy spell on the shared machine then slows one round of "
+        f"every point rather than all frames of a few): by N ({repeats}) and {cfg['rounds'] * cfg['gi_repeats']} "
+        "with probes. Each frame is all passes from the shadow maps to the readback; with probes it runs every "
+        "probe update to convergence, from scratch. The capture of the probes' rays runs once per render on the "
+        "CPU (`capture_ms` of `--stats`), median over the rounds. Mitsuba: wall time of `mi.render` (after one "
+        "untimed render that compiles its kernels), median of 3 for up to 16 spp.",
+        "- Metrics: RMSE, bias (mean of xilight minus the reference) and relative MSE (epsilon 0.01) on linear "
+        "radiance; mean FLIP (LDR, 67 pixels per degree) on the sRGB encodings, clipped to [0, 1] as a PNG is.",
+        "- Masks, from ray casting the pixel centres in the reference's scene: **all** = every pixel, background "
+        "and lights included (what the targets use); **image** = every pixel showing the scene except emitters "
+        "and pixels next to them or to a geometric edge (there a pixel-centre sample and the reference's pixel "
+        "average differ for reasons that have nothing to do with lighting). **image** splits into **lit** "
+        "(surfaces that see all of the shadowing light), **shadow** (surfaces facing it that do not: **umbra**, "
+        "none of it, and **penumbra**, part) and **facing away** from it; a mask a scene does not have (a sun "
+        "casts no penumbra) is left out. Visibility is tested against 128 points on an area light.",
+        "- Each reference is the mean of two renders with different seeds and half the samples each (Mitsuba's "
+        "`multijitter` sampler, box pixel filter); their difference measures the reference's own error without "
+        "knowing the truth: RMSE(half₁, half₂)/2 for RMSE, relMSE/4 for relMSE; for FLIP, which is not additive, "
+        "the FLIP between the two halves, an upper bound.",
         "",
-        "Each reference is the mean of two renders with different seeds and half the samples each "
-        "(Mitsuba's `multijitter` sampler, box pixel filter). Their difference measures the reference's own "
-        "error without knowing the truth: RMSE(half₁, half₂)/2 for RMSE, relMSE/4 for relMSE. FLIP is not "
-        "additive; its entry is the FLIP between the two halves, an upper bound. The sample counts were "
-        "chosen so that this noise stays well below the smallest error measured:",
+        "## Indirect light: the targets",
         "",
-        _references(result),
+        f"The default is held to three targets: its whole-image mean FLIP (mask **all**) at most Mitsuba's at "
+        f"{indirect.TARGET_SPP} spp on the same scene; a converged still image (frame plus capture) at most "
+        f"{indirect.TARGET_COST:g}x a `hard` frame with the constant ambient and the same shadow map, in the same "
+        f"run; and where a scene has a region that must stay dark (two_rooms' unlit room), its mean radiance "
+        f"within {indirect.TARGET_REGION:.0%} of the truth's. Mitsuba's sampler needs square counts: "
+        f"{indirect.TARGET_SPP} spp is interpolated on the log-log curve of FLIP against samples between the "
+        "squares either side (4 and 9), and that value decides; the measured 9 spp, a stricter bar, is given "
+        "beside it.",
         "",
-        "## Error against time",
+        *_targets(result),
         "",
-        f"![error against time, global illumination]({figures['error_vs_ms_global']})",
+        "## Indirect light by scene",
         "",
-        f"![error against time, direct light]({figures['error_vs_ms_direct']})",
-        "",
-        "Orange rings: the Pareto front of xilight's points (nothing else is both faster and more accurate; "
-        "error differences smaller than the reference's own error count as ties, since the reference cannot "
-        "tell them apart). "
-        "Grey: Mitsuba at increasing samples per pixel. Dotted: the reference's own noise.",
-        "",
-        "Pareto fronts (point: ms, error):",
-        "",
-        *_fronts(result),
-        "",
-        "## Table 4.2, with time and error",
-        "",
-        "The thesis's frame rates (its OpenGL implementation on a GeForce GT 630M) next to this run's at r = 30. "
-        "RMSE GI and FLIP GI: whole image, default ambient, against global illumination. RMSE direct, shadow: "
-        "`--ambient 0` against the direct-only reference, in the shadow mask.",
-        "",
-        _table_4_2(result),
-        "",
-        "Cost per hemisphere sample (least squares over N at r = 30): " + "; ".join(_cost(result)) +
-        ". The thesis's GPU needed about 0.44-0.77 ms per sample per frame.",
-        "",
-        "## Against Mitsuba at equal time and equal error",
-        "",
-        "For each point on a Pareto front, Mitsuba's error in the same time and Mitsuba's time to the same "
-        "error, interpolated on its log-log curve (extrapolated along the end segment outside the measured "
-        "sample counts, and marked so).",
-        "",
-        versus_table,
-        "",
-        "Mitsuba's curve:",
-        "",
-        _mitsuba_table(result),
-        "",
-        "## What the numbers say",
-        "",
-        *_summary(result),
-        *versus_lines,
-        "",
-        "### By region",
-        "",
-        "Against global illumination, with xilight's default ambient, by region. Bias is the mean of "
-        "xilight minus the reference (positive: too bright), in linear radiance:",
-        "",
-        global_table,
-        "",
-        *global_lines,
-        "",
-        "Shadows alone: `--ambient 0` against the direct-only reference:",
-        "",
-        direct_table,
-        "",
-        *direct_lines,
-        "",
-        "Mean RMSE of all `seed` points by radius: " + "; ".join(_radius(result)) + ".",
-        "",
-        "## Images",
-        "",
-        f"![images against global illumination]({figures['strip_global']})",
-        "",
-        f"![images against direct light]({figures['strip_direct']})",
-        "",
-        "Top: Mitsuba's reference and xilight's images (sRGB, reduced 4x). Bottom: FLIP error maps "
-        "(black: none, yellow: large), computed at full size, and the shadow mask.",
-        "",
-        "## All points",
-        "",
-        _all_points(result),
+        "Each plot: mean FLIP and RMSE over the whole image against the time of a still image (log-log); the "
+        "default is the large star, orange rings mark the Pareto front (differences below the reference's own "
+        "error count as ties), grey is Mitsuba at increasing samples per pixel, the dashed line its FLIP at "
+        f"{indirect.TARGET_SPP} spp. Each strip: the reference, the default and the constant ambient, with their "
+        "FLIP maps.",
         "",
     ]
+    for s in scenes:
+        out += _scene_section(s, figures)
+    if thesis is not None:
+        out += _thesis(thesis_view(result, thesis), figures, "The thesis's techniques on the Cornell box")
     return "\n".join(out)

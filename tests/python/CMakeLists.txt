@@ -6,7 +6,8 @@ set(XILIGHT_RUN_PYTEST ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.sh)
 add_test(NAME python_env COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/python-env.sh)
 set_tests_properties(python_env PROPERTIES LABELS python FIXTURES_SETUP python_env TIMEOUT 600)
 
-foreach(name metrics compare gltf references direct_agreement reduced_sweep results_doc)
+foreach(name metrics compare gltf references direct_agreement sweep_scenes indirect dark_room
+             reduced_sweep results_doc)
   add_test(NAME python_${name}
            COMMAND bash ${XILIGHT_RUN_PYTEST} $<TARGET_FILE:xilight> ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
   set_tests_properties(python_${name} PROPERTIES LABELS python FIXTURES_REQUIRED python_env TIMEOUT 300)
