@@ -6,7 +6,7 @@ set(XILIGHT_RUN_PYTEST ${CMAKE_CURRENT_SOURCE_DIR}/run_pytest.sh)
 add_test(NAME python_env COMMAND bash ${PROJECT_SOURCE_DIR}/scripts/python-env.sh)
 set_tests_properties(python_env PROPERTIES LABELS python FIXTURES_SETUP python_env TIMEOUT 600)
 
-foreach(name metrics compare gltf references direct_agreement sweep_scenes indirect dark_room
+foreach(name metrics compare gltf references direct_agreement sweep_scenes indirect dark_room clean_tree
              reduced_sweep results_doc)
   add_test(NAME python_${name}
            COMMAND bash ${XILIGHT_RUN_PYTEST} $<TARGET_FILE:xilight> ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py)
