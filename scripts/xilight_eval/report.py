@@ -864,7 +864,10 @@ def render(result: dict, figures: dict[str, str], command: str, data: str) -> st
         "",
     ]
     for s in scenes:
-        out += _scene_section(s, figures)
+        if indirect.default(s) is not None:
+            out += _scene_section(s, figures)
+        else:
+            out += [f"### {s['name']}", "", "Not measured with the indirect light (no default point).", ""]
     if thesis is not None:
         out += _thesis(thesis_view(result, thesis), figures, "The thesis's techniques on the Cornell box")
     return "\n".join(out)
