@@ -14,9 +14,10 @@
 #include "frame.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 1) uniform sampler2D front_faces;
-layout(set = 0, binding = 2) uniform sampler2D back_faces;
-layout(set = 0, binding = 3, rg32f) uniform writeonly image2D combined;
+// One layer per map or cube face (render/light_view.hpp); z of the dispatch is the layer.
+layout(set = 0, binding = 1) uniform sampler2DArray front_faces;
+layout(set = 0, binding = 2) uniform sampler2DArray back_faces;
+layout(set = 0, binding = 3, rg32f) uniform writeonly image2DArray combined;
 
 // Hardware depth, reversed (1 at near .. 0 at far, light_view.cpp), back to
 // linear depth along the light's axis.
@@ -27,7 +28,7 @@ float linear_depth(float d) {
 }
 
 void main() {
-    ivec2 texel = ivec2(gl_GlobalInvocationID.xy);
+    ivec3 texel = ivec3(gl_GlobalInvocationID);
     if (any(greaterThanEqual(texel, imageSize(combined)))) return;
     float front = texelFetch(front_faces, texel, 0).r;
     float back = texelFetch(back_faces, texel, 0).r;

@@ -8,8 +8,8 @@
 
 layout(set = 0, binding = 0, std140) uniform Frame {
     mat4 camera_view_proj;
-    mat4 light_view;       // world -> light view space (looks down -z)
-    mat4 light_proj;       // light view -> clip (Vulkan, y down, depth 0..1)
+    mat4 light_views[6];   // world -> view space (looks down -z) of each shadow-map layer (light_view.hpp)
+    mat4 light_proj;       // each layer's view -> clip (Vulkan, y down, reversed depth 1..0)
     vec4 camera_position;  // xyz
     vec4 light_position;   // xyz; w: LIGHT_* type
     vec4 light_direction;  // xyz: where the light travels (area: the emitter's normal)
@@ -17,8 +17,8 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     vec4 spot_cones;       // x: cos(outer), y: cos(inner)
     vec4 ambient;          // rgb: constant ambient irradiance
     vec4 shadow;           // x near, y far, z 1 if orthographic, w texel size at unit depth (or absolute)
-    vec4 seed;             // x: hemisphere radius, y: sample count, z: shadow-map size
-    ivec4 counts;          // x: emitter triangles
+    vec4 seed;             // x: hemisphere radius, y: sample count, z: texels per side of a shadow-map layer
+    ivec4 counts;          // x: emitter triangles; y: shadow-map layers (1, or 5 or 6 cube faces)
     vec4 emitter[3 * MAX_EMITTER_TRIANGLES];  // area light corners, CCW seen from the lit side
     // Indirect light from probes (shaders/probes.glsl); zero without them.
     vec4 sky;              // rgb: the radiance rays that leave the scene see

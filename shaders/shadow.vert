@@ -5,5 +5,6 @@
 #include "frame.glsl"
 
 layout(location = 0) in vec3 position;
+layout(push_constant) uniform Layer { uint layer; };  // of the shadow maps: the map, or a cube face
 
-void main() { gl_Position = frame.light_proj * frame.light_view * vec4(position, 1.0); }
+void main() { gl_Position = frame.light_proj * frame.light_views[layer] * vec4(position, 1.0); }

@@ -2,25 +2,48 @@
 // texel .r is the depth (along the light's axis) a point must not exceed to
 // be lit, .g the occluder's thickness there (0 when only one layer was seen,
 // which then needs a depth bias).
-layout(set = 0, binding = 1) uniform sampler2D shadow_depth;
+layout(set = 0, binding = 1) uniform sampler2DArray shadow_depth;  // one layer per map or cube face
 
 // World size of one shadow-map texel at light depth z.
 float texel_size(float z) { return frame.shadow.w * (frame.shadow.z > 0.5 ? 1.0 : z); }
 
-// 1 if x is lit, 0 if in shadow. Points outside the light's frustum are lit.
+// The layer whose frustum holds x, -1 where none does (render/light_view.cpp,
+// shadow_layer): the one map, or the cube face of x's largest coordinate in
+// the light's frame (front, right, left, up, down, back).
+int shadow_layer(vec3 x) {
+    if (frame.counts.y == 1) return 0;
+    vec3 v = (frame.light_views[0] * vec4(x, 1.0)).xyz;
+    vec3 a = abs(v);
+    int face;
+    if (-v.z >= a.x && -v.z >= a.y) face = 0;
+    else if (v.z >= a.x && v.z >= a.y) face = 5;
+    else if (a.x >= a.y) face = v.x > 0.0 ? 1 : 2;
+    else face = v.y > 0.0 ? 3 : 4;
+    return face < frame.counts.y ? face : -1;
+}
+
+float light_depth(vec3 x) {
+    int layer = max(shadow_layer(x), 0);
+    return -(frame.light_views[layer] * vec4(x, 1.0)).z;
+}
+
+// 1 if x is lit, 0 if in shadow. Points no layer holds are lit: nothing
+// casts a shadow there (light_view.hpp).
 float visibility(vec3 x, float bias_texels) {
-    vec4 view = frame.light_view * vec4(x, 1.0);
+    int layer = shadow_layer(x);
+    if (layer < 0) return 1.0;
+    vec4 view = frame.light_views[layer] * vec4(x, 1.0);
     float z = -view.z;
     if (z < frame.shadow.x || z > frame.shadow.y) return 1.0;
     vec4 clip = frame.light_proj * view;
     vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
-    if (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0)))) return 1.0;
-    vec2 texel = texelFetch(shadow_depth, ivec2(uv * frame.seed.z), 0).rg;
-    float limit = texel.r + (texel.g > 0.0 ? 0.0 : bias_texels * texel_size(z));
+    if (frame.counts.y == 1 && (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0))))) return 1.0;
+    // A cube face holds all of its directions: only rounding reaches past its edge.
+    ivec2 texel = clamp(ivec2(uv * frame.seed.z), ivec2(0), ivec2(frame.seed.z) - 1);
+    vec2 stored = texelFetch(shadow_depth, ivec3(texel, layer), 0).rg;
+    float limit = stored.r + (stored.g > 0.0 ? 0.0 : bias_texels * texel_size(z));
     return z <= limit ? 1.0 : 0.0;
 }
-
-float light_depth(vec3 x) { return -(frame.light_view * vec4(x, 1.0)).z; }
 
 // The binary shadow-map test of a surface point: normal offset towards the
 // light plus a slope-scaled bias, both in texels, against acne.

@@ -33,8 +33,11 @@ void report_render(const render::Renderer& renderer, const render::FrameResult& 
     std::string indirect;
     if (s.indirect == render::Indirect::constant) indirect = ", ambient " + triple(renderer.ambient());
     if (s.sky != glm::vec3(0.0f)) indirect += ", sky " + triple(s.sky);
+    const render::LightView& light = renderer.light_view();
+    const std::string maps = light.cube() ? format("shadow maps: a cube of %u faces %u across", light.layers(), light.map_size)
+                                          : format("shadow map %u", s.shadow_map);
     detail("settings: " + rendering_summary(renderer, unsigned(frame.frame_ms.size())) +
-           format(", r = %g, shadow map %u", double(renderer.radius()), s.shadow_map) + indirect);
+           format(", r = %g, ", double(renderer.radius())) + maps + indirect);
     if (frame.gi) {
         const render::GiReport& gi = *frame.gi;
         detail(format("probes: %ux%ux%u (%u on, %u moved off geometry), %u rays each, %u updates%s, capture %.0f ms",

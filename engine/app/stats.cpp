@@ -16,6 +16,9 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
                      {"samples", s.samples},
                      {"radius", renderer.radius()},
                      {"shadow_map", s.shadow_map},
+                     // One map, or a cube of 5 or 6 faces (docs/method.md), each this many texels across.
+                     {"shadow_layers", renderer.light_view().layers()},
+                     {"shadow_layer_size", renderer.light_view().map_size},
                      {"width", s.size.x},
                      {"height", s.size.y},
                      {"indirect", render::indirect_name(s.indirect)},

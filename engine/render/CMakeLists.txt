@@ -4,6 +4,7 @@ add_library(xilight_render STATIC
   frame_uniforms.cpp
   gi_gather.cpp
   gi_passes.cpp
+  light_coverage.cpp
   light_view.cpp
   pipelines.cpp
   probe_state.cpp

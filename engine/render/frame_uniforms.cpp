@@ -47,7 +47,7 @@ FrameUniforms make_frame_uniforms(const scene::Scene& scene, const LightView& li
     const scene::Camera camera = camera_for(scene, settings.camera);
     FrameUniforms u{};
     u.camera_view_proj = scene::projection_matrix(camera, aspect) * scene::view_matrix(camera);
-    u.light_view = light_view.view;
+    for (std::uint32_t layer = 0; layer < light_view.layers(); ++layer) u.light_views[layer] = light_view.views[layer];
     u.light_proj = light_view.proj;
     u.camera_position = glm::vec4(camera.position, 1.0f);
     u.light_position = glm::vec4(light.position, light_type_code(light.type));
@@ -56,7 +56,8 @@ FrameUniforms make_frame_uniforms(const scene::Scene& scene, const LightView& li
     u.spot_cones = glm::vec4(std::cos(light.outer_cone), std::cos(light.inner_cone), 0.0f, 0.0f);
     u.ambient = glm::vec4(ambient, 0.0f);
     u.shadow = glm::vec4(light_view.near, light_view.far, light_view.orthographic ? 1.0f : 0.0f, light_view.texel_size);
-    u.seed = glm::vec4(radius, static_cast<float>(settings.samples), static_cast<float>(settings.shadow_map), 0.0f);
+    u.seed = glm::vec4(radius, static_cast<float>(settings.samples), static_cast<float>(light_view.map_size), 0.0f);
+    u.counts.y = static_cast<int>(light_view.layers());
     if (light.type == scene::LightType::area) {
         const std::size_t triangles = light.triangles.size() / 3;
         if (triangles > static_cast<std::size_t>(max_emitter_triangles)) {

@@ -15,7 +15,7 @@ inline constexpr int max_emitter_triangles = 16;
 
 struct FrameUniforms {
     glm::mat4 camera_view_proj;
-    glm::mat4 light_view;
+    glm::mat4 light_views[6];  // one per shadow-map layer
     glm::mat4 light_proj;
     glm::vec4 camera_position;
     glm::vec4 light_position;   // w: light type, see frame.glsl
@@ -24,8 +24,8 @@ struct FrameUniforms {
     glm::vec4 spot_cones;
     glm::vec4 ambient;
     glm::vec4 shadow;           // near, far, orthographic, texel size
-    glm::vec4 seed;             // radius, samples, shadow-map size
-    glm::ivec4 counts;          // emitter triangles
+    glm::vec4 seed;             // radius, samples, texels per side of a shadow-map layer
+    glm::ivec4 counts;          // emitter triangles, shadow-map layers
     glm::vec4 emitter[3 * max_emitter_triangles];
     // Indirect light from probes (zero without them; frame.glsl says what each holds).
     glm::vec4 sky;
@@ -36,7 +36,7 @@ struct FrameUniforms {
     glm::vec4 probe_atlas_size;
     glm::vec4 gi;
 };
-static_assert(sizeof(FrameUniforms) == 3 * 64 + 8 * 16 + 16 + 3 * max_emitter_triangles * 16 + 7 * 16);
+static_assert(sizeof(FrameUniforms) == 8 * 64 + 8 * 16 + 16 + 3 * max_emitter_triangles * 16 + 7 * 16);
 
 class ProbeVolume;
 

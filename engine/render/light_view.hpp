@@ -1,4 +1,4 @@
-// The shadow-casting light's view and projection, fitted to the scene.
+// The shadow-casting light's views and projection, fitted to the scene.
 #pragma once
 
 #include "scene/scene.hpp"
@@ -6,30 +6,51 @@
 #include <glm/glm.hpp>
 
 #include <cstdint>
+#include <optional>
+#include <vector>
 
 namespace xilight::render {
 
+// The faces of a cube around the light, in the order of the shadow maps'
+// layers; front looks along the light's axis. An area or spot light lights
+// nothing behind it, so its cube has five faces (no back).
+enum class CubeFace : std::uint32_t { front, right, left, up, down, back };
+inline constexpr const char* cube_face_names[] = {"front", "right", "left", "up", "down", "back"};
+
 struct LightView {
-    glm::mat4 view{1.0f};  // world -> light view space (looks down -z)
-    glm::mat4 proj{1.0f};  // light view -> Vulkan clip space (y down, reversed depth: 1 at near, 0 at far)
-    float near = 0.0f;     // depth range along the light's axis
+    // World -> view space (looking down -z) of each layer of the shadow maps:
+    // one map, or the faces of a cube around the light (CubeFace order).
+    std::vector<glm::mat4> views;
+    glm::mat4 proj{1.0f};  // every layer's: view -> Vulkan clip space (y down, reversed depth: 1 at near, 0 at far)
+    float near = 0.0f;     // depth range along each layer's axis
     float far = 1.0f;
     bool orthographic = false;
+    std::uint32_t map_size = 1;  // texels per side of each layer
     // World size of one shadow-map texel: at unit depth (perspective) or anywhere (orthographic).
     float texel_size = 0.0f;
-    // Point lights only: vertices behind the light or beyond its frustum,
-    // which its light reaches without any shadow test.
-    std::size_t unshadowed_vertices = 0;
+
+    std::uint32_t layers() const { return static_cast<std::uint32_t>(views.size()); }
+    bool cube() const { return views.size() > 1; }
 };
 
-// Perspective from the light's position along its axis (the emitter's normal
-// for area lights, towards the scene for point lights), orthographic for
-// directional lights. The frustum covers every vertex in front of the light,
-// up to 80 degrees off the axis (less for a spot light's cone); receivers
-// outside it count as lit. near is half the nearest depth of any triangle
-// clipped to the frustum, leaving out surfaces coplanar with the light (the
-// Cornell box's ceiling around its emitter), which would squeeze the depth
-// range to nothing (docs/robustness.md).
+// Orthographic for directional lights. Otherwise one perspective map from the
+// light's position along its axis (the emitter's normal for area lights,
+// towards the scene's centre for point lights), `map_size` texels across,
+// whose frustum holds every vertex in front of the light, up to 80 degrees off
+// the axis (and within a spot's cone): an occluder's shadow then lies inside
+// it. When the light casts shadows outside that frustum as well
+// (light_coverage.hpp: a lamp inside a room, an area light beside a wall that
+// reaches its plane), a cube of faces around the light instead, 90 degrees
+// and `map_size` / 2 texels across each, about as many texels in all.
+// near is half the nearest depth of any triangle clipped to a layer's
+// frustum, leaving out surfaces coplanar with the light (the Cornell box's
+// ceiling around its emitter), which would squeeze the depth range to nothing
+// (docs/robustness.md).
 LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, std::uint32_t map_size);
+
+// The layer of the shadow maps whose frustum holds p (the cube face by p's
+// largest coordinate in the light's frame), none where no layer does: there
+// nothing casts a shadow. shaders/shadow_test.glsl is the GPU's twin.
+std::optional<std::uint32_t> shadow_layer(const LightView& view, glm::vec3 p);
 
 }  // namespace xilight::render

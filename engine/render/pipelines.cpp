@@ -26,6 +26,7 @@
 #include "spirv/probe_view_vert.h"
 #include "spirv/shadow_vert.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -133,6 +134,13 @@ bool has_pass(const graph::Graph& g, const char* name) {
     return false;
 }
 
+// The first pass called `name` or `name`_something (one of several alike, such as cube faces), if any.
+std::optional<std::string> pass_like(const graph::Graph& g, const std::string& name) {
+    for (const graph::PassDecl& p : g.passes())
+        if (p.name == name || p.name.starts_with(name + "_")) return p.name;
+    return std::nullopt;
+}
+
 VkPipeline make_compute(VkDevice device, VkPipelineLayout layout, const std::vector<std::uint32_t>& code,
                         const char* name) {
     const gpu::ShaderModule module(device, code, name);
@@ -199,9 +207,9 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
                      bool has_specular, const ShaderCode& code)
     : device_(context.device()) {
     // A pass's set layout is the one the graph derives from its declared uses.
-    auto layouts = [&](PassPipeline& p, const char* pass, VkShaderStageFlags push_stages, std::uint32_t push_bytes) {
-        p.set_layout = gpu::create_set_layout(device_, frame.set_layout_bindings(pass), pass);
-        p.layout = gpu::create_pipeline_layout(device_, p.set_layout, push_stages, push_bytes, pass);
+    auto layouts = [&](PassPipeline& p, const std::string& pass, VkShaderStageFlags push_stages, std::uint32_t push_bytes) {
+        p.set_layout = gpu::create_set_layout(device_, frame.set_layout_bindings(pass), pass.c_str());
+        p.layout = gpu::create_pipeline_layout(device_, p.set_layout, push_stages, push_bytes, pass.c_str());
     };
     const int technique = static_cast<int>(settings.technique);
     const bool probes = has_pass(frame, gi_relight_pass);
@@ -211,8 +219,9 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
         const gpu::ShaderModule frag(device_, code.forward_frag[technique][probes ? 1 : 0], "forward.frag");
         forward.pipeline = make_graphics(device_, {forward.layout, vert.handle(), frag.handle(), true, has_specular,
                                                    VK_CULL_MODE_NONE, true, VK_COMPARE_OP_LESS});
-        if (has_pass(frame, shadow_pass)) {
-            layouts(shadow, shadow_pass, 0, 0);
+        const std::optional<std::string> first_shadow_pass = pass_like(frame, shadow_pass);
+        if (first_shadow_pass) {
+            layouts(shadow, *first_shadow_pass, VK_SHADER_STAGE_VERTEX_BIT, sizeof(std::uint32_t));  // the layer
             const gpu::ShaderModule shadow_vert_module(device_, code.shadow_vert, "shadow.vert");
             shadow.pipeline = make_graphics(device_, {shadow.layout, shadow_vert_module.handle(), VK_NULL_HANDLE, false,
                                                       false, VK_CULL_MODE_NONE, true, VK_COMPARE_OP_GREATER});
@@ -222,7 +231,7 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
         if (probes) {
             layouts(gi_direct, gi_direct_pass, 0, 0);
             gi_direct.pipeline = make_compute(device_, gi_direct.layout,
-                                              code.gi_direct_comp[has_pass(frame, shadow_pass) ? 1 : 0], "gi_direct.comp");
+                                              code.gi_direct_comp[first_shadow_pass ? 1 : 0], "gi_direct.comp");
             layouts(gi_check, gi_check_pass, 0, 0);
             // A still frame extrapolates the tail of its updates; the viewer converges over frames.
             const bool extrapolate = has_pass(frame, gi_extrapolate_pass);

@@ -61,7 +61,7 @@ private:
 
 // The names of the passes whose declared uses give each pipeline its layout.
 inline constexpr const char* forward_pass = "forward";
-inline constexpr const char* shadow_pass = "shadow_back_faces_culled";  // and shadow_front_faces_culled
+inline constexpr const char* shadow_pass = "shadow_back_faces_culled";  // a cube face's: with its name after "_"
 inline constexpr const char* combine_pass = "combine";
 inline constexpr const char* gi_direct_pass = "gi_direct";
 inline constexpr const char* gi_check_pass = "gi_check_1";      // and every later update's

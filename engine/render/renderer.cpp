@@ -117,14 +117,6 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
         notes_.push_back("the scene has " + std::to_string(scene_.lights.size()) + " lights; only the first ('" +
                          scene_.lights.front().name + "') is rendered");
     }
-    if (settings_.technique != Technique::phong && light_view_.unshadowed_vertices > 0) {
-        std::size_t vertices = 0;
-        for (const auto& prim : scene_.primitives) vertices += prim.vertices.size();
-        notes_.push_back("point light '" + scene_.lights.front().name + "': " +
-                         std::to_string(light_view_.unshadowed_vertices) + " of " + std::to_string(vertices) +
-                         " vertices lie behind it or more than 80 degrees off its shadow map's axis, where its "
-                         "light casts no shadow (one map per light; docs/method.md)");
-    }
     if (settings_.ambient && settings_.indirect != Indirect::constant) {
         notes_.push_back("--ambient is the constant indirect light; with --indirect " +
                          std::string(indirect_name(settings_.indirect)) + " it is not used");

@@ -90,6 +90,8 @@ public:
     const RenderSettings& settings() const { return settings_; }
     float radius() const { return radius_; }
     glm::vec3 ambient() const { return ambient_; }
+    // The shadow maps' layout: one map or a cube of faces (phong renders none).
+    const LightView& light_view() const { return light_view_; }
     const std::vector<std::string>& notes() const { return notes_; }  // what was adjusted, one line each
 
 private:
@@ -121,7 +123,8 @@ private:
                                            const Shaded& shaded);
     void draw_geometry(const graph::PassContext& pass, const FrameResources& f, const PassPipeline& pipeline) const;
     void add_readback_pass(graph::Graph& g, const FrameResources& f, graph::ImageHandle radiance);
-    void draw_shadow(const graph::PassContext& pass, const FrameResources& f, VkCullModeFlags cull) const;
+    void draw_shadow(const graph::PassContext& pass, const FrameResources& f, VkCullModeFlags cull,
+                     std::uint32_t layer) const;
     void compile_frame(const ShaderCode& shaders);
     void write_uniforms();
 

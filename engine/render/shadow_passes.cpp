@@ -2,6 +2,8 @@
 #include "render/bindings.hpp"
 #include "render/renderer.hpp"
 
+#include <string>
+
 namespace xilight::render {
 
 using graph::AttachmentOps;
@@ -10,11 +12,26 @@ using graph::PassContext;
 using graph::PassKind;
 using graph::Usage;
 
+namespace {
+
+// The passes of one layer are called after its cube face (shadow_back_faces_culled_front, ...).
+std::string layer_pass(const char* pass, const LightView& view, std::uint32_t layer) {
+    return view.cube() ? std::string(pass) + "_" + cube_face_names[layer] : std::string(pass);
+}
+
+}  // namespace
+
 graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResources& f) {
-    const VkExtent2D map{settings_.shadow_map, settings_.shadow_map};
-    graph::ImageHandle front_faces = g.create_image({"shadow_front_faces", depth_format, map});
-    graph::ImageHandle back_faces = g.create_image({"shadow_back_faces", depth_format, map});
-    graph::ImageHandle combined = g.create_image({"shadow_combined", combined_shadow_format, map});
+    // One layer per map or cube face (light_view.hpp), arrays even with one: one shader for both.
+    const std::uint32_t layers = light_view_.layers();
+    const VkExtent2D map{light_view_.map_size, light_view_.map_size};
+    auto layered = [&](const char* name, VkFormat format) {
+        return graph::ImageDesc{.name = name, .format = format, .extent = map, .array_layers = layers,
+                                .type = graph::ImageType::image_2d_array};
+    };
+    graph::ImageHandle front_faces = g.create_image(layered("shadow_front_faces", depth_format));
+    graph::ImageHandle back_faces = g.create_image(layered("shadow_back_faces", depth_format));
+    graph::ImageHandle combined = g.create_image(layered("shadow_combined", combined_shadow_format));
     // The light's depth is reversed (light_view.hpp): 0 is the far plane, where nothing is.
     const AttachmentOps clear_far = AttachmentOps::clear_depth(0.0f);
     auto geometry = [&](PassBuilder& b) {
@@ -22,18 +39,20 @@ graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResou
         b.read(f.vertices, Usage::vertex_input);
         b.read(f.indices, Usage::vertex_input);
     };
-    g.add_pass("shadow_back_faces_culled", PassKind::graphics,
-               [&](PassBuilder& b) {
-                   geometry(b);
-                   front_faces = b.depth_attachment(front_faces, clear_far);
-               },
-               [this, f](const PassContext& pass) { draw_shadow(pass, f, VK_CULL_MODE_BACK_BIT); });
-    g.add_pass("shadow_front_faces_culled", PassKind::graphics,
-               [&](PassBuilder& b) {
-                   geometry(b);
-                   back_faces = b.depth_attachment(back_faces, clear_far);
-               },
-               [this, f](const PassContext& pass) { draw_shadow(pass, f, VK_CULL_MODE_FRONT_BIT); });
+    for (std::uint32_t layer = 0; layer < layers; ++layer) {
+        g.add_pass(layer_pass("shadow_back_faces_culled", light_view_, layer), PassKind::graphics,
+                   [&](PassBuilder& b) {
+                       geometry(b);
+                       front_faces = b.depth_attachment(front_faces, clear_far, graph::Subresources::layer(layer));
+                   },
+                   [this, f, layer](const PassContext& pass) { draw_shadow(pass, f, VK_CULL_MODE_BACK_BIT, layer); });
+        g.add_pass(layer_pass("shadow_front_faces_culled", light_view_, layer), PassKind::graphics,
+                   [&](PassBuilder& b) {
+                       geometry(b);
+                       back_faces = b.depth_attachment(back_faces, clear_far, graph::Subresources::layer(layer));
+                   },
+                   [this, f, layer](const PassContext& pass) { draw_shadow(pass, f, VK_CULL_MODE_FRONT_BIT, layer); });
+    }
     g.add_pass("combine", PassKind::compute,
                [&](PassBuilder& b) {
                    b.read(f.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
@@ -43,18 +62,19 @@ graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResou
                           {.binding = binding::combine_back_faces, .sampler = samplers_.nearest});
                    combined = b.write(combined, Usage::storage_write_compute, {.binding = binding::combine_output});
                },
-               [this](const PassContext& pass) {
+               [this, layers](const PassContext& pass) {
                    const PassPipeline& p = pipelines_->combine;
                    vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
                    const VkDescriptorSet set = pass.descriptor_set();
                    vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 0, nullptr);
-                   const std::uint32_t groups = (settings_.shadow_map + 7) / 8;
-                   vkCmdDispatch(pass.cmd, groups, groups, 1);
+                   const std::uint32_t groups = (light_view_.map_size + 7) / 8;
+                   vkCmdDispatch(pass.cmd, groups, groups, layers);
                });
     return combined;
 }
 
-void Renderer::draw_shadow(const PassContext& pass, const FrameResources& f, VkCullModeFlags cull) const {
+void Renderer::draw_shadow(const PassContext& pass, const FrameResources& f, VkCullModeFlags cull,
+                           std::uint32_t layer) const {
     const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
     const VkRect2D scissor{{0, 0}, pass.render_extent};
     vkCmdSetViewport(pass.cmd, 0, 1, &viewport);
@@ -63,6 +83,7 @@ void Renderer::draw_shadow(const PassContext& pass, const FrameResources& f, VkC
     vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
     const VkDescriptorSet set = pass.descriptor_set();
     vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 1, &set, 0, nullptr);
+    vkCmdPushConstants(pass.cmd, p.layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(layer), &layer);
     const VkDeviceSize offset = 0;
     const VkBuffer vertices = pass.buffer(f.vertices);
     vkCmdBindVertexBuffers(pass.cmd, 0, 1, &vertices, &offset);

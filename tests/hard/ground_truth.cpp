@@ -27,13 +27,25 @@ std::optional<double> intersect(glm::dvec3 origin, glm::dvec3 direction, glm::dv
 struct LightFrame {
     bool directional = false;
     glm::dvec3 position{0.0}, travel{0.0};  // the light's position, or where its light travels
-    glm::dvec3 right{0.0}, up{0.0};         // the shadow map's axes in world space
-    double texel_size = 0.0;                // at unit depth, or everywhere when orthographic
-    bool orthographic = false;
-    glm::dmat4 view{1.0};
+    render::LightView shadow;               // the shadow maps' layers
     double reach = 0.0;                     // longer than any segment across the scene
 
-    double texel_at(glm::dvec3 p) const { return orthographic ? texel_size : texel_size * -(view * glm::dvec4(p, 1.0)).z; }
+    // The view of the shadow-map layer that holds p (the nearest one's, outside all of them).
+    glm::dmat4 view_at(glm::dvec3 p) const {
+        return glm::dmat4(shadow.views[render::shadow_layer(shadow, glm::vec3(p)).value_or(0)]);
+    }
+    // The shadow map's axes in world space there.
+    glm::dvec3 right_at(glm::dvec3 p) const {
+        const glm::dmat4 v = view_at(p);
+        return {v[0][0], v[1][0], v[2][0]};
+    }
+    glm::dvec3 up_at(glm::dvec3 p) const {
+        const glm::dmat4 v = view_at(p);
+        return {v[0][1], v[1][1], v[2][1]};
+    }
+    double texel_at(glm::dvec3 p) const {
+        return shadow.orthographic ? shadow.texel_size : shadow.texel_size * -(view_at(p) * glm::dvec4(p, 1.0)).z;
+    }
     glm::dvec3 towards_light(glm::dvec3 p) const { return directional ? p - travel * reach : position; }
 
     // The point of the plane through p (normal n) that the shadow map sees
@@ -54,11 +66,7 @@ LightFrame light_frame(const scene::Scene& scene, const render::LightView& light
     frame.directional = light.type == scene::LightType::directional;
     frame.position = light.position;
     frame.travel = glm::normalize(glm::dvec3(light.direction));
-    frame.view = glm::dmat4(light_view.view);
-    frame.right = glm::dvec3(frame.view[0][0], frame.view[1][0], frame.view[2][0]);
-    frame.up = glm::dvec3(frame.view[0][1], frame.view[1][1], frame.view[2][1]);
-    frame.texel_size = light_view.texel_size;
-    frame.orthographic = light_view.orthographic;
+    frame.shadow = light_view;
     frame.reach = 4.0 * glm::length(glm::dvec3(scene.bounds.extent())) + glm::length(frame.position) + 1.0;
     return frame;
 }
@@ -74,7 +82,8 @@ std::pair<bool, float> visibility_and_edge(const RayCaster& caster, const LightF
                                            glm::dvec3 n, std::size_t receiver) {
     const bool lit = !caster.occluded(p, light.towards_light(p), receiver);
     const double texel = light.texel_at(p);
-    const glm::dvec3 offsets[] = {light.right, -light.right, light.up, -light.up};
+    const glm::dvec3 right = light.right_at(p), up = light.up_at(p);
+    const glm::dvec3 offsets[] = {right, -right, up, -up};
     for (double texels : probe_texels) {
         for (const glm::dvec3& offset : offsets) {
             const auto probe = light.on_plane(p, n, p + offset * (texels * texel));

@@ -8,13 +8,6 @@
 namespace xilight::hard {
 namespace {
 
-// Whether a point lies inside the light's (perspective) shadow frustum.
-bool inside_frustum(const render::LightView& view, glm::vec3 p) {
-    const glm::vec3 v = glm::vec3(view.view * glm::vec4(p, 1.0f));
-    const float z = -v.z, tan_half = 1.0f / view.proj[0][0];
-    return z >= view.near && z <= view.far && std::abs(v.x) <= tan_half * z && std::abs(v.y) <= tan_half * z;
-}
-
 void expect_everything_in_shadow(HardCase& scene_case) {
     const ShadowErrors errors = scene_case.shadow_errors();
     scene_case.report("every receiver: " + errors.describe(edge_band_texels) + " (limits 0 and 0)");
@@ -25,62 +18,53 @@ void expect_everything_in_shadow(HardCase& scene_case) {
 
 using LightPlacement = HardCaseTest;
 
-// The spot's cone (75 degrees) lies within what one perspective map covers.
+// The spot's cone (75 degrees) reaches the box's walls up to its own plane:
+// a cube of five faces holds it (OneMapWhere... below).
 TEST_F(LightPlacement, SpotLightInsideAClosedBox) {
     HardCase box("light_in_box", load_scene("scenes/hard/light_in_box.gltf"));
     expect_everything_in_shadow(box);
     box.expect_common_properties();
 }
 
-// A point light shines everywhere, but its one shadow map covers at most 80
-// degrees around its axis: beyond, points count as lit (docs/method.md).
-// Inside the frustum the test must still be right.
-TEST_F(LightPlacement, PointLightInsideAClosedBoxIsShadowedWithinItsFrustum) {
+// A point light shines everywhere: inside a closed box it gets a cube of six
+// faces, and every receiver outside the box is in shadow.
+TEST_F(LightPlacement, PointLightInsideAClosedBoxShadowsEverything) {
     scene::Scene scene = load_scene("scenes/hard/light_in_box.gltf");
     scene.lights.front().type = scene::LightType::point;
     HardCase box("light_in_box as a point light", std::move(scene));
-    const render::LightView view = box.light_view();
-    std::size_t inside = 0, outside = 0, leaks_inside = 0, leaks_outside = 0;
-    const auto& truth = box.truth();
-    for (std::size_t i = 0; i < truth.size(); ++i) {
-        if (truth[i].kind != PixelKind::receiver || truth[i].edge_texels <= edge_band_texels) continue;
-        const bool in = inside_frustum(view, truth[i].position);
-        const bool leak = rgb(box.hard(), i) == rgb(box.phong(), i);
-        (in ? inside : outside)++;
-        if (leak) (in ? leaks_inside : leaks_outside)++;
-    }
-    box.report("shadowed receivers inside the frustum: " + std::to_string(inside) + ", leaks " +
-               std::to_string(leaks_inside) + " (limit 0); outside it (lit by design): " + std::to_string(outside) +
-               ", of which rendered lit " + std::to_string(leaks_outside));
-    EXPECT_GT(inside, 2000u);
-    EXPECT_EQ(leaks_inside, 0u);
+    EXPECT_EQ(box.light_view().layers(), 6u);
+    expect_everything_in_shadow(box);
     box.expect_common_properties();
 }
 
-// What the one map cannot shadow is said, not left for the user to find: the
-// renderer notes the point light's vertices outside its frustum; the spot
-// light, whose cone the map covers, gets no such note.
-TEST_F(LightPlacement, APointLightSaysWhatItsMapCannotShadow) {
-    const std::size_t messages_before = device()->validation_messages();
-    const auto unshadowed_note = [&](scene::LightType type) {
-        scene::Scene scene = load_scene("scenes/hard/light_in_box.gltf");
-        scene.lights.front().type = type;
-        render::RenderSettings settings;
-        settings.technique = render::Technique::hard;
-        settings.indirect = render::Indirect::none;
-        settings.size = {8, 8};
-        settings.shadow_map = 64;
-        const render::Renderer renderer(*device(), scene, settings);
-        for (const std::string& note : renderer.notes()) {
-            if (note.find("where its light casts no shadow") != std::string::npos) return note;
-        }
-        return std::string();
+// One map when the light casts no shadow outside it (the Cornell box: its
+// walls reach up to the light's plane, with nothing behind them); a cube
+// when it does: a point light with geometry all around it (six faces), a spot
+// inside a box, whose walls reach its plane with the ground behind them, and
+// an area light beside a wall that reaches its plane, with a room behind it
+// (five faces: nothing behind them is lit). A cube's faces are 90 degrees
+// and half the map's size.
+TEST_F(LightPlacement, OneMapWhereItHoldsEverythingTheLightReachesACubeWhereNot) {
+    const auto view_of = [](const char* path, std::optional<scene::LightType> type) {
+        scene::Scene scene = load_scene(path);
+        if (type) scene.lights.front().type = *type;
+        return render::fit_light_view(scene, scene.lights.front(), 1024);
     };
-    const std::string point = unshadowed_note(scene::LightType::point);
-    std::printf("[light_in_box as a point light] note: %s\n", point.empty() ? "(none)" : point.c_str());
-    EXPECT_NE(point, "");
-    EXPECT_EQ(unshadowed_note(scene::LightType::spot), "");
-    EXPECT_EQ(device()->validation_messages(), messages_before) << "the validation layers reported messages";
+    const render::LightView cornell = view_of("scenes/cornell_box.gltf", std::nullopt);
+    EXPECT_EQ(cornell.layers(), 1u);
+    EXPECT_EQ(cornell.map_size, 1024u);
+    EXPECT_EQ(view_of("scenes/hard/light_in_box.gltf", std::nullopt).layers(), 5u);
+    const render::LightView point = view_of("scenes/hard/light_in_box.gltf", scene::LightType::point);
+    EXPECT_EQ(point.layers(), 6u);
+    EXPECT_EQ(point.map_size, 512u);
+    EXPECT_FLOAT_EQ(point.proj[0][0], 1.0f) << "90 degrees across";
+    const render::LightView rooms = view_of("scenes/gi/two_rooms.gltf", std::nullopt);
+    EXPECT_EQ(rooms.layers(), 5u);
+    // Every point in front of the area light lies in one face; behind it, in none.
+    const glm::vec3 light = load_scene("scenes/gi/two_rooms.gltf").lights.front().position;
+    EXPECT_EQ(render::shadow_layer(rooms, light + glm::vec3(0.0f, -1.0f, 0.0f)), 0u);   // below: front
+    EXPECT_TRUE(render::shadow_layer(rooms, light + glm::vec3(4.0f, -0.2f, -1.0f)).has_value());  // far beside it
+    EXPECT_FALSE(render::shadow_layer(rooms, light + glm::vec3(0.0f, 1.0f, 0.0f)).has_value());  // above: back
 }
 
 // The light sits on the box's top face: every ray from it downwards runs

@@ -91,3 +91,21 @@ def test_the_ci_preset_exercises_every_path_small():
     assert {p.technique for p in points if p.indirect == "constant"} == {"phong", "hard", "seed"}
     for s in sweep.CI.scenes:
         assert {4, 9} <= set(s.mitsuba_spp["global"]), "8 spp is interpolated, not extrapolated"
+
+
+def _ground_truth_script():
+    import importlib.util
+
+    path = sweep.xilight_runner.REPO_ROOT / "scripts" / "ground-truth.py"
+    spec = importlib.util.spec_from_file_location("ground_truth", path)
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+def test_ground_truth_renders_a_sweep_scene_with_the_sweep_settings_and_another_with_the_gi_scenes():
+    script = _ground_truth_script()
+    for s in sweep.FULL.scenes:
+        assert script.sweep_defaults(s.file()) == (s.size, s.reference_spp, s.sky), s.name
+    other = sweep.xilight_runner.REPO_ROOT / "scenes" / "hard" / "grazing_80.gltf"
+    assert script.sweep_defaults(other) == (512, sweep.GI_SPP, (0.0, 0.0, 0.0))

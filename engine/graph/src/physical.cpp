@@ -16,16 +16,8 @@ constexpr VkImageUsageFlags view_usages = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_
                                           VK_IMAGE_USAGE_COLOR_ATTACHMENT_BIT |
                                           VK_IMAGE_USAGE_DEPTH_STENCIL_ATTACHMENT_BIT;
 
-// A view over all layers keeps the image's own type (cube, array, 3D); a
-// view of some layers is 2D for one and a 2D array for several.
-VkImageViewType view_type(const ImageDesc& desc, const VkImageSubresourceRange& range) {
-    if (desc.type == ImageType::image_3d) return VK_IMAGE_VIEW_TYPE_3D;
-    const bool all_layers = range.baseArrayLayer == 0 && range.layerCount == desc.array_layers;
-    if (desc.type == ImageType::cube && all_layers) {
-        return desc.array_layers == 6 ? VK_IMAGE_VIEW_TYPE_CUBE : VK_IMAGE_VIEW_TYPE_CUBE_ARRAY;
-    }
-    if (range.layerCount == 1 && (desc.array_layers == 1 || !all_layers)) return VK_IMAGE_VIEW_TYPE_2D;
-    return VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+Subresources part_of(const VkImageSubresourceRange& range) {
+    return {range.baseMipLevel, range.levelCount, range.baseArrayLayer, range.layerCount};
 }
 
 }  // namespace
@@ -140,7 +132,7 @@ void Physical::create_image(std::uint32_t r, Copy& copy, const Allocation& memor
     const VkImageViewCreateInfo vinfo{
         .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
         .image = copy.image,
-        .viewType = view_type(res.image, range),
+        .viewType = view_type(res.image, part_of(range)),
         .format = res.image.format,
         // Views of depth images see the depth aspect only, which is what sampling wants.
         .subresourceRange = {is_depth_format(res.image.format) ? VkImageAspectFlags{VK_IMAGE_ASPECT_DEPTH_BIT}
@@ -199,7 +191,7 @@ VkImageView Physical::view(std::uint32_t resource, const Subresources& part, std
     const VkImageViewCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
         .image = c.image,
-        .viewType = view_type(res.image, range),
+        .viewType = view_type(res.image, part_of(range)),
         .format = res.image.format,
         .subresourceRange = {is_depth_format(res.image.format) ? VkImageAspectFlags{VK_IMAGE_ASPECT_DEPTH_BIT}
                                                                : VkImageAspectFlags{VK_IMAGE_ASPECT_COLOR_BIT},

@@ -136,4 +136,15 @@ VkImageSubresourceRange resolve(const ImageDesc& desc, const Subresources& range
             range.layer_count == all_remaining ? layers - base_layer : range.layer_count};
 }
 
+VkImageViewType view_type(const ImageDesc& desc, const Subresources& part) {
+    if (desc.type == ImageType::image_3d) return VK_IMAGE_VIEW_TYPE_3D;
+    const VkImageSubresourceRange range = resolve(desc, part);
+    const bool all_layers = range.baseArrayLayer == 0 && range.layerCount == desc.array_layers;
+    if (desc.type == ImageType::cube && all_layers) {
+        return desc.array_layers == 6 ? VK_IMAGE_VIEW_TYPE_CUBE : VK_IMAGE_VIEW_TYPE_CUBE_ARRAY;
+    }
+    if (desc.type == ImageType::image_2d_array && all_layers) return VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+    return range.layerCount == 1 ? VK_IMAGE_VIEW_TYPE_2D : VK_IMAGE_VIEW_TYPE_2D_ARRAY;
+}
+
 }  // namespace xilight::graph

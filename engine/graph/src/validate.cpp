@@ -121,6 +121,7 @@ void check_image(const What& what, const ImageDesc& d, std::vector<std::string>&
     }
     switch (d.type) {
     case ImageType::image_2d:
+    case ImageType::image_2d_array:
         if (d.depth != 1) problems.push_back(what() + " is 2D but has a depth of " + std::to_string(d.depth));
         break;
     case ImageType::cube:
@@ -132,7 +133,7 @@ void check_image(const What& what, const ImageDesc& d, std::vector<std::string>&
         if (d.array_layers != 1) problems.push_back(what() + " is 3D and cannot have array layers");
         break;
     }
-    if (d.samples != VK_SAMPLE_COUNT_1_BIT && (d.mip_levels != 1 || d.type != ImageType::image_2d)) {
+    if (d.samples != VK_SAMPLE_COUNT_1_BIT && (d.mip_levels != 1 || d.type == ImageType::cube || d.type == ImageType::image_3d)) {
         problems.push_back(what() + " is multisampled, so it must be 2D with one mip level");
     }
 }

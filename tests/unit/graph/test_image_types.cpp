@@ -31,6 +31,32 @@ TEST(ImageTypes, ValidDescriptionsOfEveryType) {
     EXPECT_TRUE(problems_of({.name = "msaa", .format = rgba8, .extent = {16, 16}, .samples = VK_SAMPLE_COUNT_4_BIT}).empty());
 }
 
+// A shader declares the view's type (sampler2D, sampler2DArray, samplerCube):
+// the whole image keeps its type, part of it is 2D or a 2D array, and an
+// image_2d_array stays an array with one layer, for shaders that take a
+// count of layers.
+TEST(ImageTypes, EachPartOfAnImageIsViewedAsTheTypeItsShaderDeclares) {
+    const ImageDesc flat{.name = "flat", .format = rgba8, .extent = {8, 8}};
+    const ImageDesc array{.name = "array", .format = rgba8, .extent = {8, 8}, .array_layers = 6};
+    const ImageDesc one{.name = "one", .format = rgba8, .extent = {8, 8}, .type = ImageType::image_2d_array};
+    const ImageDesc cube{.name = "cube", .format = rgba8, .extent = {8, 8}, .array_layers = 6, .type = ImageType::cube};
+    const ImageDesc cubes{.name = "cubes", .format = rgba8, .extent = {8, 8}, .array_layers = 12, .type = ImageType::cube};
+    const ImageDesc volume{.name = "volume", .format = rgba8, .extent = {8, 8}, .type = ImageType::image_3d, .depth = 8};
+    EXPECT_EQ(view_type(flat, {}), VK_IMAGE_VIEW_TYPE_2D);
+    EXPECT_EQ(view_type(array, {}), VK_IMAGE_VIEW_TYPE_2D_ARRAY);
+    EXPECT_EQ(view_type(array, Subresources::layer(2)), VK_IMAGE_VIEW_TYPE_2D);
+    EXPECT_EQ(view_type(array, {0, all_remaining, 2, 3}), VK_IMAGE_VIEW_TYPE_2D_ARRAY);
+    EXPECT_EQ(view_type(one, {}), VK_IMAGE_VIEW_TYPE_2D_ARRAY);
+    EXPECT_EQ(view_type(one, Subresources::layer(0)), VK_IMAGE_VIEW_TYPE_2D_ARRAY);
+    EXPECT_EQ(view_type(cube, {}), VK_IMAGE_VIEW_TYPE_CUBE);
+    EXPECT_EQ(view_type(cube, Subresources::layer(4)), VK_IMAGE_VIEW_TYPE_2D);
+    EXPECT_EQ(view_type(cubes, {}), VK_IMAGE_VIEW_TYPE_CUBE_ARRAY);
+    EXPECT_EQ(view_type(volume, {}), VK_IMAGE_VIEW_TYPE_3D);
+    EXPECT_TRUE(problems_of(one).empty());
+    EXPECT_TRUE(problems_of({.name = "arrays", .format = rgba8, .extent = {8, 8}, .array_layers = 4,
+                             .samples = VK_SAMPLE_COUNT_4_BIT, .type = ImageType::image_2d_array}).empty());
+}
+
 TEST(ImageTypes, CubeMapsHaveSquareFacesInMultiplesOfSixLayers) {
     EXPECT_EQ(problems_of({.name = "c", .format = rgba8, .extent = {16, 8}, .array_layers = 5, .type = ImageType::cube,
                            .depth = 2}),

@@ -35,7 +35,8 @@ struct BufferHandle {
 };
 
 enum class ImageType {
-    image_2d,  // one layer, or a 2D array when array_layers > 1
+    image_2d,        // one layer, or a 2D array when array_layers > 1
+    image_2d_array,  // a 2D array even with one layer (shaders that take a count of layers)
     cube,      // array_layers a multiple of 6 (a cube array beyond 6); square extent
     image_3d,  // `depth` slices; one layer
 };
@@ -119,5 +120,9 @@ VkImageAspectFlags aspect_of(VkFormat format);
 // Layers as Vulkan counts them (a 3D image has one), and the resolved range.
 std::uint32_t layer_count(const ImageDesc& desc);
 VkImageSubresourceRange resolve(const ImageDesc& desc, const Subresources& range);
+// The type of the view the graph makes of `range`: a view of every layer keeps
+// the image's type (cube, array, 3D); a view of some layers is 2D for one and
+// a 2D array for several.
+VkImageViewType view_type(const ImageDesc& desc, const Subresources& range);
 
 }  // namespace xilight::graph
