@@ -1,7 +1,8 @@
 #version 460
 // One update of the probes, part 2: each probe's irradiance tile from its
 // rays' radiance, E(n) = pi * sum(L cos) / sum(cos) over the rays in n's
-// hemisphere (exact for uniform radiance). One workgroup per probe, one
+// hemisphere (exact for uniform radiance), with the fixed weights of
+// engine/gi/probe_blend.hpp. One workgroup per probe, one
 // invocation per interior texel, which also writes the border texels that
 // repeat it across the octahedral fold (so bilinear filtering is seamless,
 // and no invocation waits for another). Also measures how much the update
@@ -13,13 +14,14 @@
 #include "probe_layout.glsl"
 #include "gi_status.glsl"
 
-const float PI = 3.14159265358979;
 const uint N = 6u;  // interior texels per side: engine/render/probe_volume.hpp
 
 layout(local_size_x = 6, local_size_y = 6) in;  // N x N
 layout(set = 0, binding = 7, std430) readonly buffer Radiance { vec4 radiance[]; };
 layout(set = 0, binding = 9, rgba32f) uniform image2D irradiance_out;
-layout(set = 0, binding = 10, std430) readonly buffer Directions { vec4 directions[]; };
+// Texel t's rays and weights at [t * rays, (t + 1) * rays), ended by END (engine/gi/probe_blend.hpp).
+layout(set = 0, binding = 10, std430) readonly buffer BlendTerms { uvec2 terms[]; };  // ray, float bits of its weight
+const uint END = 0xffffffffu;
 #if KEEP_CHANGE
 layout(set = 0, binding = 17, rgba32f) uniform writeonly image2D irradiance_change;  // e - before, for gi_extrapolate.comp
 #endif
@@ -51,17 +53,15 @@ void main() {
     uint probe = gl_WorkGroupID.x;
     if (probe_data[probe].w == 0.0) return;
     uvec2 t = gl_LocalInvocationID.xy;
-    vec3 n = octahedral_decode((vec2(t) + 0.5) / float(N) * 2.0 - 1.0);
     uint rays = frame.probe_counts.w;
     uint first = probe * rays;
-    vec3 sum = vec3(0.0);
-    float total = 0.0;
-    for (uint k = 0u; k < rays; ++k) {
-        float c = max(dot(n, directions[k].xyz), 0.0);
-        sum += c * radiance[first + k].rgb;
-        total += c;
+    uint list = (t.y * N + t.x) * rays;
+    vec3 e = vec3(0.0);
+    for (uint j = 0u; j < rays; ++j) {
+        uvec2 term = terms[list + j];
+        if (term.x == END) break;
+        e += uintBitsToFloat(term.y) * radiance[first + term.x].rgb;
     }
-    vec3 e = total > 0.0 ? PI * sum / total : vec3(0.0);
     ivec2 corner = probe_tile_corner(probe, N);
     vec3 before = imageLoad(irradiance_out, corner + 1 + ivec2(t)).rgb;
     store(corner, t.x + 1u, t.y + 1u, e, e - before);

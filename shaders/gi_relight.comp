@@ -22,13 +22,11 @@ struct Weights {
 };
 layout(set = 0, binding = 12, std430) readonly buffer HitWeights { Weights hit_weights[]; };
 
-vec3 irradiance_from(uint probe, vec3 n) {
-    return textureLod(probe_irradiance, probe_tile_uv(probe, n, frame.probe_atlas.y, frame.probe_atlas_size.xy), 0.0).rgb;
-}
-
 void main() {
     uint probe = gl_WorkGroupID.x;
     uint rays = frame.probe_counts.w;
+    uint interior = frame.probe_atlas.y;
+    vec2 atlas_size = frame.probe_atlas_size.xy;
     for (uint ray = gl_LocalInvocationID.x; ray < rays; ray += gl_WorkGroupSize.x) {
         uint id = probe * rays + ray;
         Weights w = hit_weights[id];
@@ -36,11 +34,15 @@ void main() {
         float total = dot(w.weights_low, vec4(1.0)) + dot(w.weights_high, vec4(1.0));
         if (total > 0.0) {  // a hit some probe sees
             Hit hit = hits[id];
-            vec3 n = hit.normal.xyz;
+            // The hit's normal is the same direction in every probe's tile: encode it once.
+            vec2 in_tile = 1.0 + (octahedral_encode(hit.normal.xyz) * 0.5 + 0.5) * float(interior);
             vec3 e = vec3(0.0);
+            // All eight, weights of zero included: no divergence between invocations.
             for (int i = 0; i < 4; ++i) {
-                if (w.weights_low[i] > 0.0) e += w.weights_low[i] * irradiance_from(w.probes_low[i], n);
-                if (w.weights_high[i] > 0.0) e += w.weights_high[i] * irradiance_from(w.probes_high[i], n);
+                vec2 low = (vec2(probe_tile_corner(w.probes_low[i], interior)) + in_tile) / atlas_size;
+                vec2 high = (vec2(probe_tile_corner(w.probes_high[i], interior)) + in_tile) / atlas_size;
+                e += w.weights_low[i] * textureLod(probe_irradiance, low, 0.0).rgb;
+                e += w.weights_high[i] * textureLod(probe_irradiance, high, 0.0).rgb;
             }
             l += hit.albedo.rgb / PI * e;
         }

@@ -1,12 +1,14 @@
 # xilight::gi: what indirect light needs that does not need a GPU: the probe
 # grid fitted to the scene, the fixed ray directions, a triangle BVH, the
 # one-time capture of what every probe sees (relocation and classification
-# included), and the probes' filtered depth moments. The passes that relight
+# included), the probes' filtered depth moments and the fixed weights that
+# blend their rays into irradiance. The passes that relight
 # and blend the probes every update are in engine/render (gi_passes.cpp).
 add_library(xilight_gi STATIC
   bvh.cpp
   depth_moments.cpp
   octahedral.cpp
+  probe_blend.cpp
   probe_capture.cpp
   probe_grid.cpp
   probe_weights.cpp

@@ -53,7 +53,7 @@ Renderer::FrameResources Renderer::frame_resources(graph::Graph& g) {
                                        .final = graph::state_after(Usage::host_read)});
         f.probe_data = probes_->import_probes(g);
         f.probe_hits = probes_->import_hits(g);
-        f.probe_directions = probes_->import_directions(g);
+        f.probe_blend_terms = probes_->import_blend_terms(g);
         f.probe_hit_weights = probes_->import_hit_weights(g);
         f.probe_depth = probes_->import_depth(g);
     }

@@ -110,7 +110,7 @@ graph::ImageHandle Renderer::add_gi_passes(graph::Graph& g, const FrameResources
                    [&](PassBuilder& b) {
                        b.read(f.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
                        b.read(*f.probe_data, Usage::storage_read_compute, {.binding = binding::probe_data});
-                       b.read(*f.probe_directions, Usage::storage_read_compute, {.binding = binding::probe_directions});
+                       b.read(*f.probe_blend_terms, Usage::storage_read_compute, {.binding = binding::probe_blend_terms});
                        b.read(radiance, Usage::storage_read_compute, {.binding = binding::probe_radiance});
                        b.read(status, Usage::indirect_read);
                        status = b.write(status, Usage::storage_read_write_compute, {.binding = binding::gi_status});

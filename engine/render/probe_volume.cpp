@@ -1,6 +1,7 @@
 #include "render/probe_volume.hpp"
 
 #include "gi/depth_moments.hpp"
+#include "gi/probe_blend.hpp"
 #include "gi/probe_capture.hpp"
 #include "gi/probe_weights.hpp"
 #include "xilight/graph/executable.hpp"
@@ -72,7 +73,8 @@ ProbeVolume::ProbeVolume(const gpu::Context& context, const scene::Scene& scene,
               "probe positions"),
       hits_(context, bytes(c.capture.hits.size(), sizeof(gi::ProbeRayHit)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
             "probe ray hits"),
-      directions_(context, bytes(rays_, sizeof(glm::vec4)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "probe ray directions"),
+      blend_terms_(context, bytes(std::size_t{irradiance_interior} * irradiance_interior * rays_, sizeof(gi::BlendTerm)),
+                   VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "probe blend terms"),
       weights_(context, bytes(c.weights.size(), sizeof(gi::ProbeWeights)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                "probe hit weights"),
       depth_(context, probe_depth_format, {depth_layout_.width(), depth_layout_.height()},
@@ -80,9 +82,7 @@ ProbeVolume::ProbeVolume(const gpu::Context& context, const scene::Scene& scene,
     probes_.upload(std::span<const glm::vec4>(c.capture.probes));
     hits_.upload(std::span<const gi::ProbeRayHit>(c.capture.hits));
     weights_.upload(std::span<const gi::ProbeWeights>(c.weights));
-    std::vector<glm::vec4> directions;
-    for (const glm::vec3& d : c.capture.directions) directions.emplace_back(d, 0.0f);
-    directions_.upload(std::span<const glm::vec4>(directions));
+    blend_terms_.upload(std::span<const gi::BlendTerm>(gi::blend_terms(c.capture.directions, irradiance_interior)));
 
     // The depth moments into their image, by a one-pass graph run once.
     gpu::Buffer staging(context, bytes(c.depth.texels.size(), sizeof(glm::vec2)), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
@@ -119,8 +119,8 @@ graph::BufferHandle ProbeVolume::import_hits(graph::Graph& g) const {
     return g.import_buffer({.desc = {"probe_ray_hits", hits_.size()}, .buffer = hits_.handle()});
 }
 
-graph::BufferHandle ProbeVolume::import_directions(graph::Graph& g) const {
-    return g.import_buffer({.desc = {"probe_ray_directions", directions_.size()}, .buffer = directions_.handle()});
+graph::BufferHandle ProbeVolume::import_blend_terms(graph::Graph& g) const {
+    return g.import_buffer({.desc = {"probe_blend_terms", blend_terms_.size()}, .buffer = blend_terms_.handle()});
 }
 
 graph::BufferHandle ProbeVolume::import_hit_weights(graph::Graph& g) const {

@@ -44,7 +44,7 @@ public:
     // Imports into a frame graph: read-only data, in the state the set-up left it.
     graph::BufferHandle import_probes(graph::Graph& g) const;
     graph::BufferHandle import_hits(graph::Graph& g) const;
-    graph::BufferHandle import_directions(graph::Graph& g) const;
+    graph::BufferHandle import_blend_terms(graph::Graph& g) const;
     graph::BufferHandle import_hit_weights(graph::Graph& g) const;
     graph::ImageHandle import_depth(graph::Graph& g) const;
 
@@ -60,7 +60,7 @@ private:
     float max_distance_ = 0.0f;
     std::uint32_t active_ = 0, relocated_ = 0, max_updates_ = 0;
     double capture_ms_ = 0.0;
-    gpu::Buffer probes_, hits_, directions_, weights_;
+    gpu::Buffer probes_, hits_, blend_terms_, weights_;
     gpu::Image depth_;
 };
 

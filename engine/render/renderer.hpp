@@ -100,7 +100,7 @@ private:
         graph::BufferHandle uniforms, vertices, indices;
         std::optional<graph::BufferHandle> hemisphere, readback, gi_report;
         // With probes: what the capture found, read-only.
-        std::optional<graph::BufferHandle> probe_data, probe_hits, probe_directions, probe_hit_weights;
+        std::optional<graph::BufferHandle> probe_data, probe_hits, probe_blend_terms, probe_hit_weights;
         std::optional<graph::ImageHandle> probe_depth;
     };
     // What the forward pass reads of the indirect light: the probes'

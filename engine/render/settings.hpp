@@ -33,7 +33,7 @@ std::optional<Indirect> parse_indirect(std::string_view name);
 struct ProbeSettings {
     std::optional<std::uint32_t> budget;  // probes in all; default: 512
     std::optional<float> spacing;         // scene units between probes, instead of a budget
-    std::uint32_t rays = 256;             // fixed directions per probe, 16-1024
+    std::uint32_t rays = 128;             // fixed directions per probe, 16-1024
     float tolerance = 0.02f;              // converged when the estimated error left in any probe texel is below this, relatively
     // Updates (one bounce each) a still frame may run before it stops;
     // default: from the scene's reflectances, enough for the tolerance.

@@ -190,7 +190,7 @@ def thesis_grid(radii: tuple[float, ...]) -> tuple[Point, ...]:
     return tuple(points)
 
 
-def gi_grid(probes=(64, 216, 1000), rays=(64, 128), tolerances=(0.05, 0.005)) -> tuple[Point, ...]:
+def gi_grid(probes=(64, 216, 1000), rays=(64, 256), tolerances=(0.05, 0.005)) -> tuple[Point, ...]:
     """The default, then one probe option at a time around it (the default's values are left out: they are
     the default point), and seed's shadows with the probes."""
     points = [DEFAULT]

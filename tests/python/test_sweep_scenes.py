@@ -55,7 +55,7 @@ def test_every_scene_has_the_baselines_the_default_and_the_gi_grid():
         assert sweep.DEFAULT in s.points
         options = {(p.extra[0], p.extra[1]) for p in s.points if p.indirect == "probes" and p.extra}
         assert options == {("--probes", "64"), ("--probes", "216"), ("--probes", "1000"), ("--probe-rays", "64"),
-                           ("--probe-rays", "128"), ("--gi-tolerance", "0.05"), ("--gi-tolerance", "0.005")}
+                           ("--probe-rays", "256"), ("--gi-tolerance", "0.05"), ("--gi-tolerance", "0.005")}
         assert sweep.Point("seed", "probes") in s.points
     cornell = _scene(sweep.FULL, "cornell_box")
     assert set(sweep.thesis_grid((15.0, 30.0, 60.0))) <= set(cornell.points)

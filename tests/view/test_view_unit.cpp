@@ -161,8 +161,8 @@ TEST(RenderCommandLine, QuotesForTheShellAndNamesEveryChangedSetting) {
     render::RenderSettings gi = s;
     gi.sky = glm::vec3(0.5f, 0.75f, 1.0f);
     gi.probes.budget = 64;
-    gi.probes.rays = 128;
-    EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", gi).find(" --indirect=probes --sky=0.5,0.75,1 --probes=64 --probe-rays=128"),
+    gi.probes.rays = 256;
+    EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", gi).find(" --indirect=probes --sky=0.5,0.75,1 --probes=64 --probe-rays=256"),
               std::string::npos);
     s.camera = render::CameraPose{{1.0f, -2.0f, 3.0f}, {0.0f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}, 40.0f};
     s.light_position = glm::vec3(-1.5f, 2.0f, 0.25f);
