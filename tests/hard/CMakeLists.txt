@@ -23,3 +23,7 @@ gtest_discover_tests(test_hard PROPERTIES LABELS hard DISCOVERY_TIMEOUT 60)
 add_test(NAME hard_scenes_are_up_to_date
          COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/make_hard_scenes.py" --check)
 set_tests_properties(hard_scenes_are_up_to_date PROPERTIES LABELS hard)
+# The indirect light's evaluation scenes (scenes/gi/) are generated too.
+add_test(NAME gi_scenes_are_up_to_date
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/make_gi_scenes.py" --check)
+set_tests_properties(gi_scenes_are_up_to_date PROPERTIES LABELS hard)
