@@ -87,7 +87,8 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
         ->check(whole_number_in(16, 1024, "from 16 to 1024"))
         ->capture_default_str();
     cmd.add_option("--gi-tolerance", o.settings.probes.tolerance,
-                   "Converged when an update changes no probe texel by more than this fraction")
+                   "Converged when the error the updates leave (estimated from how their changes shrink) is at most this "
+                   "fraction of every probe texel (docs/method.md)")
         ->check(number_in(1e-6, 0.5, "from 1e-6 to 0.5"))
         ->capture_default_str();
     cmd.add_flag("--show-probes", o.settings.show_probes,
@@ -102,7 +103,8 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
                    "r, radius of the hemisphere in scene units (seed); default: 5% of the scene's largest extent")
         ->check(number_in(0.0, HUGE_VAL, ">= 0"));
     cmd.add_option("--shadow-map", o.settings.shadow_map,
-                   "Texels per side of each shadow map (512, 1024, 2048, ...); clamped to the device limit")
+                   "Texels per side of each shadow map (512, 1024, 2048, ...); clamped to the device limit. A light that "
+                   "casts shadows beyond one map's 80 degrees gets a cube of maps, each face half this size")
         ->check(whole_number_in(1, 4294967295.0, "from 1 to 4294967295"))
         ->capture_default_str();
     cmd.add_option("--size", o.size, "Image size WIDTHxHEIGHT")->capture_default_str();
