@@ -111,6 +111,17 @@ check "the probes' session has no validation messages" test "$(grep -c 'vulkan v
 check "after 30 frames the window shows the converged still within 2/255 on 99% of its pixels" \
   "$xilight" diff "$work/gi.png" "$work/gi_window.png" --fail 0.008 --failpercent 1
 
+# One and three frames in flight: the same frames, validation-clean (two is every session above).
+for slots in 1 3; do
+  xvfb-run -a -s "-screen 0 640x480x24" "$xilight" view "$box" --shadow-map 256 --size 100x80 --validate --no-hot-reload \
+    --frames-in-flight "$slots" --frames 6 >"$work/out" 2>"$work/flight$slots.log"
+  code=$?
+  check "the session with $slots in flight exits 0 (got $code)" test "$code" -eq 0
+  check "the session with $slots in flight has no validation messages" \
+    test "$(grep -c 'vulkan validation' "$work/flight$slots.log")" -eq 0
+  check "the session with $slots in flight says so" grep -q "6 frames in .*, $slots in flight)" "$work/flight$slots.log"
+done
+
 if [ "$failures" -ne 0 ]; then sed 's/^/    /' "$work/log" "$work/gi.log" | tail -40; fi
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]
