@@ -4,9 +4,12 @@ Vectors are tuples; quads are wound counter-clockwise seen from the side they
 face; every document has one embedded buffer and one buffer view per accessor.
 """
 
+import argparse
 import base64
 import math
 import struct
+import sys
+from pathlib import Path
 
 WHITE = (0.8, 0.8, 0.8)
 GREY = (0.5, 0.5, 0.5)
@@ -185,3 +188,30 @@ class SceneWriter:
         if used:
             doc["extensionsUsed"] = used
         return doc
+
+
+def generate_or_check(files, description, default_output, script):
+    """The command line of a scene generator: write `files` ({name: bytes}) into --output, or with
+    --check exit 1 when a file there is missing, out of date, or not one of them. Returns the exit code."""
+    parser = argparse.ArgumentParser(description=description)
+    parser.add_argument("--check", action="store_true",
+                        help="regenerate in memory and exit 1 if a file is missing or differs")
+    parser.add_argument("--output", type=Path, default=default_output)
+    args = parser.parse_args()
+    if args.check:
+        stale = [name for name, content in files.items()
+                 if not (args.output / name).is_file() or (args.output / name).read_bytes() != content]
+        extra = sorted(p.name for p in args.output.glob("*.gltf") if p.name not in files) if args.output.is_dir() else []
+        for name in stale:
+            print(f"{args.output / name} is missing or out of date; run {script}", file=sys.stderr)
+        for name in extra:
+            print(f"{args.output / name} is not written by {script}", file=sys.stderr)
+        if stale or extra:
+            return 1
+        print(f"{args.output}: {len(files)} scenes up to date")
+        return 0
+    args.output.mkdir(parents=True, exist_ok=True)
+    for name, content in files.items():
+        (args.output / name).write_bytes(content)
+    print(f"wrote {len(files)} scenes to {args.output}")
+    return 0

@@ -12,14 +12,13 @@
 Usage: make_gi_scenes.py [--check] [--output DIR]
 """
 
-import argparse
 import json
 import math
 import sys
 from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from gltf_scene_writer import SceneWriter, box_quads, normalize, quad  # noqa: E402
+from gltf_scene_writer import SceneWriter, box_quads, generate_or_check, normalize, quad  # noqa: E402
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
 DEFAULT_OUTPUT = REPO_ROOT / "scenes" / "gi"
@@ -149,26 +148,7 @@ def scenes():
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--check", action="store_true",
-                        help="regenerate in memory and exit 1 if a file is missing or differs")
-    parser.add_argument("--output", type=Path, default=DEFAULT_OUTPUT)
-    args = parser.parse_args()
-    files = scenes()
-    if args.check:
-        stale = [n for n, content in files.items()
-                 if not (args.output / n).is_file() or (args.output / n).read_bytes() != content]
-        for name in stale:
-            print(f"{args.output / name} is missing or out of date; run {Path(__file__).name}", file=sys.stderr)
-        if stale:
-            return 1
-        print(f"{args.output}: {len(files)} scenes up to date")
-        return 0
-    args.output.mkdir(parents=True, exist_ok=True)
-    for name, content in files.items():
-        (args.output / name).write_bytes(content)
-    print(f"wrote {len(files)} scenes to {args.output}")
-    return 0
+    return generate_or_check(scenes(), __doc__.splitlines()[0], DEFAULT_OUTPUT, Path(__file__).name)
 
 
 if __name__ == "__main__":

@@ -31,7 +31,6 @@ Usage:
     make_hard_scenes.py --output DIR
 """
 
-import argparse
 import base64
 import json
 import math
@@ -41,7 +40,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 import make_cornell_box  # noqa: E402  (the scaled boxes start from the published one)
-from gltf_scene_writer import (GREY, NAN, WHITE, SceneWriter, box_quads, floor_quad,  # noqa: E402
+from gltf_scene_writer import (GREY, NAN, WHITE, SceneWriter, box_quads, floor_quad, generate_or_check,  # noqa: E402
                                quad, scale)
 
 REPO_ROOT = Path(__file__).resolve().parent.parent
@@ -253,30 +252,7 @@ def scenes():
 
 
 def main():
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--check", action="store_true",
-                        help="regenerate in memory and exit 1 if a file is missing or differs")
-    parser.add_argument("--output", type=Path, default=DEFAULT_OUTPUT)
-    args = parser.parse_args()
-
-    files = scenes()
-    if args.check:
-        stale = [name for name, content in files.items()
-                 if not (args.output / name).is_file() or (args.output / name).read_bytes() != content]
-        extra = sorted(p.name for p in args.output.glob("*.gltf") if p.name not in files) if args.output.is_dir() else []
-        for name in stale:
-            print(f"{args.output / name} is missing or out of date; run {Path(__file__).name}", file=sys.stderr)
-        for name in extra:
-            print(f"{args.output / name} is not written by {Path(__file__).name}", file=sys.stderr)
-        if stale or extra:
-            return 1
-        print(f"{args.output}: {len(files)} scenes up to date")
-        return 0
-    args.output.mkdir(parents=True, exist_ok=True)
-    for name, content in files.items():
-        (args.output / name).write_bytes(content)
-    print(f"wrote {len(files)} scenes to {args.output}")
-    return 0
+    return generate_or_check(scenes(), __doc__.splitlines()[0], DEFAULT_OUTPUT, Path(__file__).name)
 
 
 if __name__ == "__main__":

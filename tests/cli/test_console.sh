@@ -38,7 +38,9 @@ expect 0 "a long render into a log" -- "$xilight" render "$box" -o "$work/long.p
 check "a log gets no progress line unless asked" bash -c "! grep -q 'xilight: rendering' '$work/err'"
 expect 0 "a long render with --progress" -- "$xilight" render "$box" -o "$work/long.png" "${long[@]}" --progress
 has "$work/err" "xilight: rendering 512x512, hard, probes, x20, " "--progress names the step and the time"
-expect 0 "a short render with --progress" -- "$xilight" render "$box" -o "$work/short.png" "${small[@]}" --progress
+# Direct light only: the probes' capture alone takes seconds in a sanitizer build.
+expect 0 "a short render with --progress" -- "$xilight" render "$box" -o "$work/short.png" "${small[@]}" --indirect none \
+  --progress
 check "a run shorter than the delay shows no progress" bash -c "! grep -q 'xilight: rendering' '$work/err'"
 if command -v script >/dev/null; then
   # A terminal: the line is redrawn in place and cleared at the end.

@@ -182,7 +182,7 @@ rm -f "$work/out/big.exr"
 
 # An interrupted run leaves the existing output and no temporary file.
 cp "$work/existing" "$work/out/keep.png"
-"$xilight" render "$box" -o "$work/out/keep.png" --size 1024x1024 --samples 4096 >/dev/null 2>&1 &
+"$xilight" render "$box" -o "$work/out/keep.png" --size 1024x1024 --technique seed --samples 4096 >/dev/null 2>&1 &
 sleep 1
 kill -TERM $! 2>/dev/null
 wait $! 2>/dev/null

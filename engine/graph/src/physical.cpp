@@ -126,21 +126,26 @@ void Physical::create_image(std::uint32_t r, Copy& copy, const Allocation& memor
     name(VK_OBJECT_TYPE_IMAGE, reinterpret_cast<std::uint64_t>(copy.image), res.name() + suffix);
     // An image only transfers touch cannot have a view (VUID-VkImageViewCreateInfo-image-04441).
     if ((plan.image_usage & view_usages) == 0) return;
-    copy.view = VK_NULL_HANDLE;  // made below, through the same cache as the views of parts
-    const Subresources whole{};
-    const VkImageSubresourceRange range = resolve(res.image, whole);
-    const VkImageViewCreateInfo vinfo{
+    const VkImageSubresourceRange whole = resolve(res.image, Subresources{});
+    copy.view = make_view(res, copy.image, whole, what, res.name() + suffix);
+}
+
+VkImageView Physical::make_view(const ResourceDecl& res, VkImage image, const VkImageSubresourceRange& range,
+                                const std::string& what, const std::string& debug_name) {
+    const VkImageViewCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
-        .image = copy.image,
+        .image = image,
         .viewType = view_type(res.image, part_of(range)),
         .format = res.image.format,
         // Views of depth images see the depth aspect only, which is what sampling wants.
         .subresourceRange = {is_depth_format(res.image.format) ? VkImageAspectFlags{VK_IMAGE_ASPECT_DEPTH_BIT}
                                                                : VkImageAspectFlags{VK_IMAGE_ASPECT_COLOR_BIT},
                              range.baseMipLevel, range.levelCount, range.baseArrayLayer, range.layerCount}};
-    check(vk_.vkCreateImageView(device_.device, &vinfo, device_.allocation_callbacks, &copy.view), what);
-    views_[{copy.image, range.baseMipLevel, range.levelCount, range.baseArrayLayer, range.layerCount}] = copy.view;
-    name(VK_OBJECT_TYPE_IMAGE_VIEW, reinterpret_cast<std::uint64_t>(copy.view), res.name() + suffix);
+    VkImageView view = VK_NULL_HANDLE;
+    check(vk_.vkCreateImageView(device_.device, &info, device_.allocation_callbacks, &view), what);
+    views_[{image, range.baseMipLevel, range.levelCount, range.baseArrayLayer, range.layerCount}] = view;
+    name(VK_OBJECT_TYPE_IMAGE_VIEW, reinterpret_cast<std::uint64_t>(view), debug_name);
+    return view;
 }
 
 void Physical::create_buffer(std::uint32_t r, Copy& copy, const Allocation& memory, const std::string& suffix) {
@@ -188,22 +193,9 @@ VkImageView Physical::view(std::uint32_t resource, const Subresources& part, std
     if (!c.image || (!res.imported() && (plan_.resources[resource].image_usage & view_usages) == 0)) return VK_NULL_HANDLE;
     const auto key = std::tuple{c.image, range.baseMipLevel, range.levelCount, range.baseArrayLayer, range.layerCount};
     if (auto it = views_.find(key); it != views_.end()) return it->second;
-    const VkImageViewCreateInfo info{
-        .sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
-        .image = c.image,
-        .viewType = view_type(res.image, part_of(range)),
-        .format = res.image.format,
-        .subresourceRange = {is_depth_format(res.image.format) ? VkImageAspectFlags{VK_IMAGE_ASPECT_DEPTH_BIT}
-                                                               : VkImageAspectFlags{VK_IMAGE_ASPECT_COLOR_BIT},
-                             range.baseMipLevel, range.levelCount, range.baseArrayLayer, range.layerCount}};
-    VkImageView view = VK_NULL_HANDLE;
-    check(vk_.vkCreateImageView(device_.device, &info, device_.allocation_callbacks, &view),
-          "creating a view of part of image '" + res.name() + "'");
-    views_[key] = view;
-    name(VK_OBJECT_TYPE_IMAGE_VIEW, reinterpret_cast<std::uint64_t>(view),
-         res.name() + " mips " + std::to_string(range.baseMipLevel) + "+" + std::to_string(range.levelCount) +
-             " layers " + std::to_string(range.baseArrayLayer) + "+" + std::to_string(range.layerCount));
-    return view;
+    return make_view(res, c.image, range, "creating a view of part of image '" + res.name() + "'",
+                     res.name() + " mips " + std::to_string(range.baseMipLevel) + "+" + std::to_string(range.levelCount) +
+                         " layers " + std::to_string(range.baseArrayLayer) + "+" + std::to_string(range.layerCount));
 }
 
 TrackedState* Physical::tracked(std::uint32_t resource, std::uint32_t slot, std::uint64_t frame) {

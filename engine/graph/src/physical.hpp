@@ -60,6 +60,9 @@ private:
     void create_block(const MemoryBlock& block, std::uint32_t copies);
     void create_image(std::uint32_t resource, Copy& copy, const Allocation& memory, const std::string& suffix);
     void create_buffer(std::uint32_t resource, Copy& copy, const Allocation& memory, const std::string& suffix);
+    // Creates a view of `range` of `image` (which belongs to `res`), caches and names it.
+    VkImageView make_view(const ResourceDecl& res, VkImage image, const VkImageSubresourceRange& range,
+                          const std::string& what, const std::string& debug_name);
     void name(VkObjectType type, std::uint64_t handle, const std::string& name) const;
     void destroy();
 
