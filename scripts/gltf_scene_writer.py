@@ -161,10 +161,11 @@ class SceneWriter:
         self.nodes.append({"name": "camera", "camera": len(self.cameras) - 1, "translation": list(eye),
                            "rotation": rotation_towards(sub(target, eye))})
 
-    def light(self, kind, intensity, position=(0.0, 0.0, 0.0), direction=(0.0, -1.0, 0.0), outer_cone=None):
+    def light(self, kind, intensity, position=(0.0, 0.0, 0.0), direction=(0.0, -1.0, 0.0), outer_cone=None,
+              inner_cone=0.0):
         light = {"name": f"{kind} light", "type": kind, "color": [1.0, 1.0, 1.0], "intensity": intensity}
         if outer_cone is not None:
-            light["spot"] = {"innerConeAngle": 0.0, "outerConeAngle": outer_cone}
+            light["spot"] = {"innerConeAngle": inner_cone, "outerConeAngle": outer_cone}
         self.lights.append(light)
         self.nodes.append({"name": light["name"], "translation": list(position),
                            "rotation": rotation_towards(direction),

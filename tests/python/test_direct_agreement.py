@@ -65,3 +65,51 @@ def test_a_shifted_camera_fails_the_same_check(setup):
     ok, report = agreement(scene, phong, mask, cache, SHIFT)
     print("\n" + report)
     assert not ok, "the check cannot see a camera moved by 20 units: " + report
+
+
+# The punctual lights the conversion learnt (KHR_lights_punctual), each over a floor with a box
+# on it: xilight's direct light and Mitsuba's agree the same way where the light is fully visible
+# (for the spot, inside its inner cone: between the cones the two fade by different laws).
+PUNCTUAL = {
+    "point": dict(intensity=20.0, position=(-2.0, 4.0, 1.0)),
+    "spot": dict(intensity=30.0, position=(-1.0, 5.0, 1.0), direction=(0.2, -1.0, -0.1), inner_cone=0.6,
+                 outer_cone=0.9),
+    "directional": dict(intensity=2.0, direction=(0.4, -1.0, -0.3)),
+}
+
+
+@pytest.fixture(scope="module", params=sorted(PUNCTUAL))
+def punctual_setup(request, xilight, tmp_path_factory):
+    import json
+
+    import make_hard_scenes
+
+    kind = request.param
+    writer = make_hard_scenes.floor_and_box(f"a floor and a box under a {kind} light")
+    writer.light(kind, **PUNCTUAL[kind])
+    writer.camera(eye=(-4.0, 5.0, 7.0), target=(1.0, 0.0, 0.0))
+    folder = tmp_path_factory.mktemp(kind)
+    path = folder / f"{kind}.gltf"
+    path.write_text(json.dumps(writer.document(), indent=1) + "\n")
+    scene = gltf.load(path)
+    phong = xilight_runner.render(path, xilight_runner.Settings("phong", indirect="none"), SIZE, SIZE,
+                                  xilight=xilight).image
+    hard = xilight_runner.render(path, xilight_runner.Settings("hard", indirect="none"), SIZE, SIZE,
+                                 xilight=xilight).image
+    geometry = visibility.pixel_geometry(scene, mitsuba_scene.load(scene, SIZE, SIZE, references.DIRECT_ONLY),
+                                         SIZE, SIZE)
+    mask = visibility.fully_lit(geometry, scene, MARGIN) & (phong == hard).all(axis=-1)
+    if kind == "spot":
+        light = scene.lights[0]
+        to_point = geometry.position - np.asarray(light.position)
+        cos_angle = to_point @ np.asarray(light.direction) / np.linalg.norm(to_point, axis=-1)
+        mask &= cos_angle > np.cos(light.inner_cone) + 0.01
+    return kind, scene, phong, mask, folder
+
+
+def test_punctual_lights_agree_where_they_are_fully_visible(punctual_setup):
+    kind, scene, phong, mask, cache = punctual_setup
+    assert mask.mean() > 0.2, f"{kind}: the mask should keep most of the lit floor"
+    ok, report = agreement(scene, phong, mask, cache, (0.0, 0.0, 0.0))
+    print(f"\n{kind} light: " + report)
+    assert ok, report

@@ -50,7 +50,9 @@ TEST(ProbeBlend, EachTexelSumsTheRaysOfItsHemisphereInOrderWithWeightsAddingUpTo
                 for (std::size_t j = 0; j < rays && terms[texel * rays + j].ray != end_of_terms; ++j) {
                     const BlendTerm& term = terms[texel * rays + j];
                     EXPECT_GT(glm::dot(n, directions[term.ray]), 0.0f) << "only the texel's hemisphere";
-                    if (count > 0) EXPECT_GT(term.ray, previous) << "in ray order";
+                    if (count > 0) {
+                        EXPECT_GT(term.ray, previous) << "in ray order";
+                    }
                     previous = term.ray;
                     total += term.weight;
                     ++count;
