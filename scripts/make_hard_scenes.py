@@ -18,6 +18,8 @@ with the property tests/hard/ checks on each):
   light_in_box       a spot light inside a closed box standing on a floor
   light_touching     a point light on the top face of a box
   coplanar_receiver  a point light in the plane of the floor, lighting a wall
+  several_lights     a floor with a box and a pillar under an area light, a
+                     point light, a spot and a directional light at once
   no_light, no_camera  defaults apply
   degenerate         degenerate triangles, zero-length and NaN normals,
                      coincident vertices; degenerate_reference is the same
@@ -174,6 +176,24 @@ def coplanar_receiver():
     return scene
 
 
+def several_lights():
+    scene = SceneWriter("a floor with a box and a pillar lit by four lights of the four kinds at once: an "
+                        "area light above the camera's view, a point light, a spot and a directional light")
+    white, grey = scene.material("white", WHITE), scene.material("grey", GREY)
+    lamp = scene.material("lamp", WHITE, emission=(8.0, 8.0, 8.0))
+    scene.mesh("floor", white, [floor_quad(-6.0, 6.0, -6.0, 6.0)])
+    scene.mesh("box", grey, box_quads((-0.5, 0.0, -0.5), (0.5, 1.0, 0.5)))
+    scene.mesh("pillar", grey, box_quads((2.0, 0.0, -2.0), (2.5, 2.0, -1.5)))
+    scene.mesh("lamp", lamp, [floor_quad(-2.5, -1.5, -2.5, -1.5, y=4.0, facing=(0, -1, 0))])
+    scene.light("point", 6.0, position=(2.5, 2.5, 1.5))
+    scene.light("spot", 10.0, position=(-1.0, 4.0, 2.0), direction=(0.3, -1.0, -0.4), inner_cone=0.3,
+                outer_cone=0.6)
+    scene.light("directional", 0.3, direction=(-0.5, -1.0, -0.3))
+    # Below the lamp's plane and looking down: the camera never sees the emitter itself.
+    scene.camera(eye=(0.0, 3.5, 7.0), target=(0.0, 0.0, 0.0))
+    return scene
+
+
 def corner_room(description):
     """A floor, a back wall and a box: the default light hangs just under the wall's top."""
     scene = SceneWriter(description)
@@ -240,7 +260,8 @@ def scenes():
     writers.update({
         "grazing_point": grazing_point(), "depth_range": depth_range(), "thin_wall": thin_wall(),
         "lone_quad": lone_quad(), "light_in_box": light_in_box(), "light_touching": light_touching(),
-        "coplanar_receiver": coplanar_receiver(), "no_light": no_light(), "no_camera": no_camera(),
+        "coplanar_receiver": coplanar_receiver(), "several_lights": several_lights(),
+        "no_light": no_light(), "no_camera": no_camera(),
         "degenerate": broken_geometry(clean=False), "degenerate_reference": broken_geometry(clean=True),
     })
     documents = {name: writer.document() for name, writer in writers.items()}

@@ -14,22 +14,23 @@
 #include "frame.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-// One layer per map or cube face (render/light_view.hpp); z of the dispatch is the layer.
+// One layer per map or cube face of each light (render/light_view.hpp); z of the dispatch is the layer.
 layout(set = 0, binding = 1) uniform sampler2DArray front_faces;
 layout(set = 0, binding = 2) uniform sampler2DArray back_faces;
 layout(set = 0, binding = 3, rg32f) uniform writeonly image2DArray combined;
 
 // Hardware depth, reversed (1 at near .. 0 at far, light_view.cpp), back to
-// linear depth along the light's axis.
-float linear_depth(float d) {
-    float near = frame.shadow.x, far = frame.shadow.y;
-    if (frame.shadow.z > 0.5) return far - d * (far - near);
+// linear depth along the axis of the light `shadow` belongs to.
+float linear_depth(vec4 shadow, float d) {
+    float near = shadow.x, far = shadow.y;
+    if (shadow.z > 0.5) return far - d * (far - near);
     return near * far / (near + d * (far - near));
 }
 
 void main() {
     ivec3 texel = ivec3(gl_GlobalInvocationID);
     if (any(greaterThanEqual(texel, imageSize(combined)))) return;
+    vec4 shadow = frame.lights[frame.layer_light[texel.z].x].shadow;
     float front = texelFetch(front_faces, texel, 0).r;
     float back = texelFetch(back_faces, texel, 0).r;
     const float INF = uintBitsToFloat(0x7f800000u);
@@ -37,10 +38,10 @@ void main() {
     // The maps are cleared to 0, the far plane; a smaller value is deeper.
     bool has_front = front > 0.0, has_back = back > 0.0;
     if (has_front && has_back && back < front) {
-        float entry = linear_depth(front), exit = linear_depth(back);
+        float entry = linear_depth(shadow, front), exit = linear_depth(shadow, back);
         result = vec2(0.5 * (entry + exit), exit - entry);
     } else if (has_front || has_back) {
-        result = vec2(linear_depth(max(front, back)), 0.0);
+        result = vec2(linear_depth(shadow, max(front, back)), 0.0);
     }
     imageStore(combined, texel, vec4(result, 0.0, 0.0));
 }

@@ -6,6 +6,10 @@
 //   2 seed:  the thesis's model, eq. 3.15 and 3.16: for a point in shadow,
 //            xi = the fraction of N points on a hemisphere of radius r around
 //            it that the shadow map sees lit; xi scales ambient and diffuse.
+// Every light of the frame adds its own term, shadowed by its own maps. With
+// seed, each light's xi scales its diffuse term, and the ambient is scaled by
+// the lights' xi averaged with their unshadowed irradiance as weights (with
+// one light, exactly eq. 3.16).
 // PROBES 1: the ambient term is the indirect irradiance the probe grid
 // computed from the scene, gathered at a reduced resolution
 // (shaders/indirect_upsample.glsl); 0: the constant frame.ambient.
@@ -38,14 +42,14 @@ mat3 tangent_frame(vec3 n) {
     return mat3(vec3(1.0 + s * n.x * n.x * a, s * b, -s * n.x), vec3(b, s + n.y * n.y * a, -n.y), n);
 }
 
-// Eq. 3.15: the fraction of hemisphere points around p that are lit.
-float xi(vec3 p, vec3 n) {
+// Eq. 3.15: the fraction of hemisphere points around p that `light` lights.
+float xi(int light, vec3 p, vec3 n) {
     mat3 frame_n = tangent_frame(n);
     int count = int(frame.seed.y);
     float lit = 0.0;
     for (int i = 0; i < count; ++i) {
         vec3 s = p + frame.seed.x * (frame_n * hemisphere.directions[i].xyz);
-        lit += visibility(s, 1.0);
+        lit += visibility(light, s, 1.0);
     }
     return lit / float(count);
 }
@@ -65,26 +69,39 @@ void main() {
 #else
     vec3 ambient = albedo / PI * frame.ambient.rgb;   // i_a, eq. 3.13
 #endif
-    vec3 diffuse = albedo / PI * direct_irradiance(p, n);  // i_d, eq. 3.10
-    vec3 specular = vec3(0.0);
-    if (has_specular) {  // normalised Phong lobe about the light's direction, eq. 3.11
-        vec3 l = light_vector(p);
-        vec3 v = normalize(frame.camera_position.xyz - p);
-        vec3 r = reflect(-l, n);
-        float e = material.specular.a;
-        specular = material.specular.rgb * (e + 2.0) / (2.0 * PI) * pow(max(dot(r, v), 0.0), e) *
-                   direct_irradiance(p, n);
-    }
-    vec3 color;
+    vec3 v = normalize(frame.camera_position.xyz - p);
+    vec3 direct = vec3(0.0);
+#if TECHNIQUE == 2
+    float ambient_weight = 0.0, ambient_lit = 0.0;  // the lights' xi, weighted by their irradiance
+#endif
+    for (int light = 0; light < frame.counts.x; ++light) {
+        vec3 e = direct_irradiance(light, p, n);
+        if (e == vec3(0.0)) continue;
+        vec3 diffuse = albedo / PI * e;  // i_d, eq. 3.10
+        vec3 specular = vec3(0.0);
+        if (has_specular) {  // normalised Phong lobe about the light's direction, eq. 3.11
+            vec3 r = reflect(-light_vector(light, p), n);
+            float exponent = material.specular.a;
+            specular = material.specular.rgb * (exponent + 2.0) / (2.0 * PI) * pow(max(dot(r, v), 0.0), exponent) * e;
+        }
 #if TECHNIQUE == 0
-    color = ambient + diffuse + specular;
+        direct += diffuse + specular;
 #else
-    bool lit = diffuse == vec3(0.0) || surface_visibility(p, n) > 0.5;
+        bool lit = surface_visibility(light, p, n) > 0.5;
 #if TECHNIQUE == 1
-    color = lit ? ambient + diffuse + specular : ambient;
+        if (lit) direct += diffuse + specular;
 #else
-    color = lit ? ambient + diffuse + specular : xi(p, n) * (ambient + diffuse) + specular;  // eq. 3.16
+        float fraction = lit ? 1.0 : xi(light, p, n);
+        direct += fraction * diffuse + specular;  // eq. 3.16
+        float weight = dot(e, vec3(0.2126, 0.7152, 0.0722));
+        ambient_weight += weight;
+        ambient_lit += weight * fraction;
 #endif
 #endif
+    }
+#if TECHNIQUE == 2
+    if (ambient_weight > 0.0) ambient *= ambient_lit / ambient_weight;
+#endif
+    vec3 color = ambient + direct;
     radiance = vec4(color + material.emission.rgb, 1.0);
 }

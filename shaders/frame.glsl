@@ -1,25 +1,34 @@
 // The per-frame uniforms every pass of the frame reads (std140). The C++
 // twin is engine/render/frame_uniforms.hpp; keep the two in the same order.
-#define MAX_EMITTER_TRIANGLES 16
+#define MAX_LIGHTS 8              // render/frame_uniforms.hpp: lights beyond are left out with a note
+#define MAX_SHADOW_LAYERS 48      // all lights' shadow-map layers together: a cube of 6 each
+#define MAX_EMITTER_TRIANGLES 64  // all area lights' triangles together
 #define LIGHT_AREA 0
 #define LIGHT_POINT 1
 #define LIGHT_SPOT 2
 #define LIGHT_DIRECTIONAL 3
 
+struct Light {
+    mat4 proj;         // view -> clip (Vulkan, y down, reversed depth 1..0) of each of its shadow-map layers
+    vec4 position;     // xyz; w: LIGHT_* type
+    vec4 direction;    // xyz: where the light travels (area: the emitter's normal)
+    vec4 color;        // area: radiance; point/spot: intensity (W/sr); directional: irradiance
+    vec4 cones;        // spot: x cos(outer), y cos(inner)
+    vec4 shadow;       // x near, y far, z 1 if orthographic, w texel size at unit depth (or absolute)
+    ivec4 layers;      // x: its first shadow-map layer, y: how many (0: none, 1, or 5 or 6 cube faces), z: texels per side
+    ivec4 emitter;     // area: x its first triangle in Frame.emitter, y how many
+};
+
 layout(set = 0, binding = 0, std140) uniform Frame {
     mat4 camera_view_proj;
-    mat4 light_views[6];   // world -> view space (looks down -z) of each shadow-map layer (light_view.hpp)
-    mat4 light_proj;       // each layer's view -> clip (Vulkan, y down, reversed depth 1..0)
+    mat4 light_views[MAX_SHADOW_LAYERS];  // world -> view space (looks down -z) of each shadow-map layer (light_view.hpp)
+    ivec4 layer_light[MAX_SHADOW_LAYERS];  // x: the light each layer belongs to
     vec4 camera_position;  // xyz
-    vec4 light_position;   // xyz; w: LIGHT_* type
-    vec4 light_direction;  // xyz: where the light travels (area: the emitter's normal)
-    vec4 light_color;      // area: radiance; point/spot: intensity (W/sr); directional: irradiance
-    vec4 spot_cones;       // x: cos(outer), y: cos(inner)
     vec4 ambient;          // rgb: constant ambient irradiance
-    vec4 shadow;           // x near, y far, z 1 if orthographic, w texel size at unit depth (or absolute)
-    vec4 seed;             // x: hemisphere radius, y: sample count, z: texels per side of a shadow-map layer
-    ivec4 counts;          // x: emitter triangles; y: shadow-map layers (1, or 5 or 6 cube faces)
-    vec4 emitter[3 * MAX_EMITTER_TRIANGLES];  // area light corners, CCW seen from the lit side
+    vec4 seed;             // x: hemisphere radius, y: sample count
+    ivec4 counts;          // x: lights
+    Light lights[MAX_LIGHTS];
+    vec4 emitter[3 * MAX_EMITTER_TRIANGLES];  // area lights' corners, CCW seen from the lit side
     // Indirect light from probes (shaders/probes.glsl); zero without them.
     vec4 sky;              // rgb: the radiance rays that leave the scene see
     vec4 probe_origin;     // xyz: the first probe's grid position; w: the longest distance the depth moments hold

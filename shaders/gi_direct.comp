@@ -1,5 +1,5 @@
 #version 460
-// The light that reaches each probe ray's hit straight from the light
+// The light that reaches each probe ray's hit straight from the lights
 // (SHADOWS: through the frame's shadow test), plus what the hit emits; the
 // sky for rays that leave the scene. It does not change from one update to
 // the next, so the frame computes it once. One workgroup per probe.
@@ -31,10 +31,14 @@ void main() {
         } else if (hit.normal.w != 0.0) {  // the back of a single-sided surface is black
             vec3 x = hit.position.xyz;
             vec3 n = hit.normal.xyz;
-            vec3 e = direct_irradiance(x, n);
+            vec3 e = vec3(0.0);
+            for (int light = 0; light < frame.counts.x; ++light) {
+                vec3 from_light = direct_irradiance(light, x, n);
 #if SHADOWS
-            if (e != vec3(0.0)) e *= surface_visibility(x, n);
+                if (from_light != vec3(0.0)) from_light *= surface_visibility(light, x, n);
 #endif
+                e += from_light;
+            }
             l = hit.emission.rgb + hit.albedo.rgb / PI * e;
         }
         direct[id] = vec4(l, 1.0);

@@ -37,31 +37,33 @@ float triangle_form_factor(vec3 a, vec3 b, vec3 c, vec3 p, vec3 n) {
     return isnan(ff) ? 0.0 : clamp(ff, 0.0, PI);
 }
 
-// Irradiance from the frame's light at p (normal n), ignoring occlusion.
-vec3 direct_irradiance(vec3 p, vec3 n) {
-    int type = int(frame.light_position.w);
+// Irradiance from the frame's light `light` at p (normal n), ignoring occlusion.
+vec3 direct_irradiance(int light, vec3 p, vec3 n) {
+    Light l = frame.lights[light];
+    int type = int(l.position.w);
     if (type == LIGHT_AREA) {
         float ff = 0.0;
-        for (int t = 0; t < frame.counts.x; ++t) {
+        for (int t = l.emitter.x; t < l.emitter.x + l.emitter.y; ++t) {
             ff += triangle_form_factor(frame.emitter[3 * t].xyz, frame.emitter[3 * t + 1].xyz,
                                        frame.emitter[3 * t + 2].xyz, p, n);
         }
-        return frame.light_color.rgb * ff;
+        return l.color.rgb * ff;
     }
-    if (type == LIGHT_DIRECTIONAL) return frame.light_color.rgb * max(dot(n, -frame.light_direction.xyz), 0.0);
-    vec3 to_light = frame.light_position.xyz - p;
+    if (type == LIGHT_DIRECTIONAL) return l.color.rgb * max(dot(n, -l.direction.xyz), 0.0);
+    vec3 to_light = l.position.xyz - p;
     float d2 = max(dot(to_light, to_light), 1e-30);
-    vec3 l = to_light * inversesqrt(d2);
+    vec3 towards = to_light * inversesqrt(d2);
     float falloff = 1.0;
     if (type == LIGHT_SPOT) {
-        float cos_angle = dot(-l, frame.light_direction.xyz);
-        falloff = smoothstep(frame.spot_cones.x, max(frame.spot_cones.y, frame.spot_cones.x + 1e-4), cos_angle);
+        float cos_angle = dot(-towards, l.direction.xyz);
+        falloff = smoothstep(l.cones.x, max(l.cones.y, l.cones.x + 1e-4), cos_angle);
     }
-    return frame.light_color.rgb * falloff * max(dot(n, l), 0.0) / d2;
+    return l.color.rgb * falloff * max(dot(n, towards), 0.0) / d2;
 }
 
 // Unit direction from p towards the light (its centroid for an area light).
-vec3 light_vector(vec3 p) {
-    if (int(frame.light_position.w) == LIGHT_DIRECTIONAL) return -frame.light_direction.xyz;
-    return normalize(frame.light_position.xyz - p);
+vec3 light_vector(int light, vec3 p) {
+    Light l = frame.lights[light];
+    if (int(l.position.w) == LIGHT_DIRECTIONAL) return -l.direction.xyz;
+    return normalize(l.position.xyz - p);
 }

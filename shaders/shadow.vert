@@ -5,6 +5,9 @@
 #include "frame.glsl"
 
 layout(location = 0) in vec3 position;
-layout(push_constant) uniform Layer { uint layer; };  // of the shadow maps: the map, or a cube face
+layout(push_constant) uniform Layer { uint layer; };  // of the shadow maps: a light's map, or a cube face
 
-void main() { gl_Position = frame.light_proj * frame.light_views[layer] * vec4(position, 1.0); }
+void main() {
+    mat4 proj = frame.lights[frame.layer_light[layer].x].proj;
+    gl_Position = proj * frame.light_views[layer] * vec4(position, 1.0);
+}

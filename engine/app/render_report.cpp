@@ -33,9 +33,15 @@ void report_render(const render::Renderer& renderer, const render::FrameResult& 
     std::string indirect;
     if (s.indirect == render::Indirect::constant) indirect = ", ambient " + triple(renderer.ambient());
     if (s.sky != glm::vec3(0.0f)) indirect += ", sky " + triple(s.sky);
-    const render::LightView& light = renderer.light_view();
-    const std::string maps = light.cube() ? format("shadow maps: a cube of %u faces %u across", light.layers(), light.map_size)
-                                          : format("shadow map %u", s.shadow_map);
+    std::string maps;
+    const std::vector<render::LightView>& views = renderer.light_views();
+    for (std::size_t l = 0; l < views.size(); ++l) {
+        const render::LightView& view = views[l];
+        if (!maps.empty()) maps += "; ";
+        if (views.size() > 1) maps += format("light %zu: ", l);
+        maps += view.cube() ? format("shadow maps: a cube of %u faces %u across", view.layers(), view.map_size)
+                            : format("shadow map %u", view.map_size);
+    }
     detail("settings: " + rendering_summary(renderer, unsigned(frame.frame_ms.size())) +
            format(", r = %g, ", double(renderer.radius())) + maps + indirect);
     if (frame.gi) {

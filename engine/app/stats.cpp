@@ -16,14 +16,23 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
                      {"samples", s.samples},
                      {"radius", renderer.radius()},
                      {"shadow_map", s.shadow_map},
-                     // One map, or a cube of 5 or 6 faces (docs/method.md), each this many texels across.
-                     {"shadow_layers", renderer.light_view().layers()},
-                     {"shadow_layer_size", renderer.light_view().map_size},
+                     // The first light's: one map, or a cube of 5 or 6 faces (docs/method.md),
+                     // each this many texels across ("lights" has every light's).
+                     {"shadow_layers", renderer.light_views().front().layers()},
+                     {"shadow_layer_size", renderer.light_views().front().map_size},
                      {"width", s.size.x},
                      {"height", s.size.y},
                      {"indirect", render::indirect_name(s.indirect)},
                      {"ambient", {renderer.ambient().x, renderer.ambient().y, renderer.ambient().z}},
                      {"sky", {s.sky.x, s.sky.y, s.sky.z}}};
+    nlohmann::ordered_json lights = nlohmann::ordered_json::array();
+    for (std::size_t l = 0; l < renderer.light_views().size(); ++l) {
+        const render::LightView& view = renderer.light_views()[l];
+        lights.push_back({{"name", renderer.scene().lights[l].name},
+                          {"shadow_layers", view.layers()},
+                          {"shadow_layer_size", view.map_size}});
+    }
+    j["lights"] = lights;
     j["device"] = {{"name", context.device_name()}, {"driver", context.driver_info()}};
     j["executions"] = frame.frame_ms.size();
     nlohmann::ordered_json passes = nlohmann::ordered_json::object();

@@ -40,33 +40,49 @@ CameraPose pose_of(const scene::Camera& camera) {
     return {camera.position, camera.position + camera.forward, camera.up, glm::degrees(camera.yfov)};
 }
 
-FrameUniforms make_frame_uniforms(const scene::Scene& scene, const LightView& light_view, const RenderSettings& settings,
-                                  glm::vec3 ambient, float radius, const ProbeVolume* probes) {
-    const scene::Light& light = scene.lights.front();
+FrameUniforms make_frame_uniforms(const scene::Scene& scene, std::span<const LightView> light_views,
+                                  const RenderSettings& settings, glm::vec3 ambient, float radius,
+                                  const ProbeVolume* probes) {
+    if (light_views.size() > static_cast<std::size_t>(max_lights) || light_views.size() > scene.lights.size()) {
+        throw std::logic_error("make_frame_uniforms: more light views than the frame or the scene has lights");
+    }
     const float aspect = static_cast<float>(settings.size.x) / static_cast<float>(settings.size.y);
     const scene::Camera camera = camera_for(scene, settings.camera);
     FrameUniforms u{};
     u.camera_view_proj = scene::projection_matrix(camera, aspect) * scene::view_matrix(camera);
-    for (std::uint32_t layer = 0; layer < light_view.layers(); ++layer) u.light_views[layer] = light_view.views[layer];
-    u.light_proj = light_view.proj;
     u.camera_position = glm::vec4(camera.position, 1.0f);
-    u.light_position = glm::vec4(light.position, light_type_code(light.type));
-    u.light_direction = glm::vec4(glm::normalize(light.direction), 0.0f);
-    u.light_color = glm::vec4(light.color, 0.0f);
-    u.spot_cones = glm::vec4(std::cos(light.outer_cone), std::cos(light.inner_cone), 0.0f, 0.0f);
     u.ambient = glm::vec4(ambient, 0.0f);
-    u.shadow = glm::vec4(light_view.near, light_view.far, light_view.orthographic ? 1.0f : 0.0f, light_view.texel_size);
-    u.seed = glm::vec4(radius, static_cast<float>(settings.samples), static_cast<float>(light_view.map_size), 0.0f);
-    u.counts.y = static_cast<int>(light_view.layers());
-    if (light.type == scene::LightType::area) {
-        const std::size_t triangles = light.triangles.size() / 3;
-        if (triangles > static_cast<std::size_t>(max_emitter_triangles)) {
-            throw std::runtime_error(scene.source.string() + ": the area light '" + light.name + "' has " +
-                                     std::to_string(triangles) + " triangles; at most " +
-                                     std::to_string(max_emitter_triangles) + " are supported");
+    u.seed = glm::vec4(radius, static_cast<float>(settings.samples), 0.0f, 0.0f);
+    u.counts.x = static_cast<int>(light_views.size());
+    int layer = 0, triangle = 0;
+    for (std::size_t i = 0; i < light_views.size(); ++i) {
+        const scene::Light& light = scene.lights[i];
+        const LightView& view = light_views[i];
+        LightUniforms& l = u.lights[i];
+        l.proj = view.proj;
+        l.position = glm::vec4(light.position, light_type_code(light.type));
+        l.direction = glm::vec4(glm::normalize(light.direction), 0.0f);
+        l.color = glm::vec4(light.color, 0.0f);
+        l.cones = glm::vec4(std::cos(light.outer_cone), std::cos(light.inner_cone), 0.0f, 0.0f);
+        l.shadow = glm::vec4(view.near, view.far, view.orthographic ? 1.0f : 0.0f, view.texel_size);
+        l.layers = glm::ivec4(layer, static_cast<int>(view.layers()), static_cast<int>(view.map_size), 0);
+        for (const glm::mat4& v : view.views) {
+            u.layer_light[layer].x = static_cast<int>(i);
+            u.light_views[layer++] = v;
         }
-        u.counts.x = static_cast<int>(triangles);
-        for (std::size_t i = 0; i < light.triangles.size(); ++i) u.emitter[i] = glm::vec4(light.triangles[i], 1.0f);
+        if (light.type != scene::LightType::area) continue;
+        const std::size_t triangles = light.triangles.size() / 3;
+        if (triangle + triangles > static_cast<std::size_t>(max_emitter_triangles)) {
+            const std::string count = std::to_string(triangle + triangles);
+            throw std::runtime_error(scene.source.string() + ": " +
+                                     (triangle == 0 ? "the area light '" + light.name + "' has " + count + " triangles"
+                                                    : "the area lights have " + count + " triangles with '" +
+                                                          light.name + "'") +
+                                     "; at most " + std::to_string(max_emitter_triangles) + " are supported");
+        }
+        l.emitter = glm::ivec4(triangle, static_cast<int>(triangles), 0, 0);
+        for (std::size_t c = 0; c < light.triangles.size(); ++c) u.emitter[3 * triangle + c] = glm::vec4(light.triangles[c], 1.0f);
+        triangle += static_cast<int>(triangles);
     }
     u.sky = glm::vec4(settings.sky, 0.0f);
     if (probes) {

@@ -8,24 +8,38 @@
 #include <glm/glm.hpp>
 
 #include <optional>
+#include <span>
 
 namespace xilight::render {
 
-inline constexpr int max_emitter_triangles = 16;
+// The frame's capacity for lights (shaders/frame.glsl): a scene's lights
+// beyond max_lights are left out with a note, and its area lights together
+// may have at most max_emitter_triangles triangles.
+inline constexpr int max_lights = 8;
+inline constexpr int max_shadow_layers = 6 * max_lights;
+inline constexpr int max_emitter_triangles = 64;
+
+struct LightUniforms {
+    glm::mat4 proj;
+    glm::vec4 position;   // w: light type, see frame.glsl
+    glm::vec4 direction;
+    glm::vec4 color;
+    glm::vec4 cones;      // cos(outer), cos(inner)
+    glm::vec4 shadow;     // near, far, orthographic, texel size
+    glm::ivec4 layers;    // first shadow-map layer, layers, texels per side
+    glm::ivec4 emitter;   // first triangle, triangles
+};
+static_assert(sizeof(LightUniforms) == 64 + 7 * 16);
 
 struct FrameUniforms {
     glm::mat4 camera_view_proj;
-    glm::mat4 light_views[6];  // one per shadow-map layer
-    glm::mat4 light_proj;
+    glm::mat4 light_views[max_shadow_layers];
+    glm::ivec4 layer_light[max_shadow_layers];  // x: the light of each layer
     glm::vec4 camera_position;
-    glm::vec4 light_position;   // w: light type, see frame.glsl
-    glm::vec4 light_direction;
-    glm::vec4 light_color;
-    glm::vec4 spot_cones;
     glm::vec4 ambient;
-    glm::vec4 shadow;           // near, far, orthographic, texel size
-    glm::vec4 seed;             // radius, samples, texels per side of a shadow-map layer
-    glm::ivec4 counts;          // emitter triangles, shadow-map layers
+    glm::vec4 seed;             // radius, samples
+    glm::ivec4 counts;          // lights
+    LightUniforms lights[max_lights];
     glm::vec4 emitter[3 * max_emitter_triangles];
     // Indirect light from probes (zero without them; frame.glsl says what each holds).
     glm::vec4 sky;
@@ -36,7 +50,8 @@ struct FrameUniforms {
     glm::vec4 probe_atlas_size;
     glm::vec4 gi;
 };
-static_assert(sizeof(FrameUniforms) == 8 * 64 + 8 * 16 + 16 + 3 * max_emitter_triangles * 16 + 7 * 16);
+static_assert(sizeof(FrameUniforms) == 64 + max_shadow_layers * (64 + 16) + 4 * 16 + sizeof(LightUniforms) * max_lights +
+                                            3 * max_emitter_triangles * 16 + 7 * 16);
 
 class ProbeVolume;
 
@@ -50,7 +65,10 @@ CameraPose pose_of(const scene::Camera& camera);
 // Everything a frame needs to know, in shader units. `ambient` and `radius`
 // are the resolved values (defaults already applied).
 // `probes` is null without probe-computed indirect light.
-FrameUniforms make_frame_uniforms(const scene::Scene& scene, const LightView& light_view, const RenderSettings& settings,
+// The frame renders the scene's first light_views.size() lights (at most
+// max_lights), each with its shadow maps' views.
+FrameUniforms make_frame_uniforms(const scene::Scene& scene, std::span<const LightView> light_views,
+                                  const RenderSettings& settings,
                                   glm::vec3 ambient, float radius, const ProbeVolume* probes);
 
 }  // namespace xilight::render

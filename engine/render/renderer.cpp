@@ -82,13 +82,25 @@ scene::Scene with_light_at(const scene::Scene& scene, glm::vec3 position) {
     return moved;
 }
 
-// The primitives whose emission is the frame's direct light (lights[0], an area light).
-std::vector<bool> direct_light_primitives(const scene::Scene& scene) {
+// The primitives whose emission is the frame's direct light: the emitters of
+// its first `lights` lights that are area lights.
+std::vector<bool> direct_light_primitives(const scene::Scene& scene, std::size_t lights) {
     std::vector<bool> result(scene.primitives.size(), false);
-    const scene::Light& light = scene.lights.front();
-    if (light.type != scene::LightType::area) return result;
-    for (std::size_t p = 0; p < scene.primitives.size(); ++p) result[p] = is_emitter_of(scene.primitives[p], light, scene);
+    for (std::size_t l = 0; l < lights; ++l) {
+        const scene::Light& light = scene.lights[l];
+        if (light.type != scene::LightType::area) continue;
+        for (std::size_t p = 0; p < scene.primitives.size(); ++p)
+            if (is_emitter_of(scene.primitives[p], light, scene)) result[p] = true;
+    }
     return result;
+}
+
+// The shadow maps' views of each light the frame renders: the scene's first max_lights.
+std::vector<LightView> fit_light_views(const scene::Scene& scene, std::uint32_t map_size) {
+    std::vector<LightView> views;
+    const std::size_t count = std::min(scene.lights.size(), static_cast<std::size_t>(max_lights));
+    for (std::size_t l = 0; l < count; ++l) views.push_back(fit_light_view(scene, scene.lights[l], map_size));
+    return views;
 }
 
 float default_radius(const scene::Scene& scene) {
@@ -110,12 +122,15 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
       ambient_(settings_.indirect == Indirect::constant
                    ? settings_.ambient.value_or(lighting::default_ambient_irradiance(scene_))
                    : glm::vec3(0.0f)),
-      light_view_(fit_light_view(scene_, scene_.lights.front(), settings_.shadow_map)),
+      light_views_(fit_light_views(scene_, settings_.shadow_map)),
       buffers_(context, scene_),
       samplers_(context) {
-    if (scene_.lights.size() > 1) {
-        notes_.push_back("the scene has " + std::to_string(scene_.lights.size()) + " lights; only the first ('" +
-                         scene_.lights.front().name + "') is rendered");
+    if (scene_.lights.size() > light_views_.size()) {
+        std::string left_out;
+        for (std::size_t l = light_views_.size(); l < scene_.lights.size(); ++l)
+            left_out += (left_out.empty() ? "'" : ", '") + scene_.lights[l].name + "'";
+        notes_.push_back("the scene has " + std::to_string(scene_.lights.size()) + " lights; the first " +
+                         std::to_string(max_lights) + " are rendered, not " + left_out);
     }
     if (settings_.ambient && settings_.indirect != Indirect::constant) {
         notes_.push_back("--ambient is the constant indirect light; with --indirect " +
@@ -129,7 +144,7 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
         hemisphere_->upload(std::span<const glm::vec4>(directions));
     }
     if (settings_.indirect == Indirect::probes) {
-        probes_ = std::make_unique<ProbeVolume>(context, scene_, settings_.probes, direct_light_primitives(scene_));
+        probes_ = std::make_unique<ProbeVolume>(context, scene_, settings_.probes, direct_light_primitives(scene_, light_views_.size()));
         if (settings_.probes.progressive) {
             const gi::AtlasLayout& atlas = probes_->irradiance_layout();
             probe_state_ = std::make_unique<ProbeState>(context, VkExtent2D{atlas.width(), atlas.height()},
@@ -144,7 +159,7 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
 Renderer::~Renderer() = default;
 
 void Renderer::write_uniforms() {
-    const FrameUniforms uniforms = make_frame_uniforms(scene_, light_view_, settings_, ambient_, radius_, probes_.get());
+    const FrameUniforms uniforms = make_frame_uniforms(scene_, light_views_, settings_, ambient_, radius_, probes_.get());
     std::memcpy(graph_->host_memory(uniforms_), &uniforms, sizeof uniforms);
 }
 

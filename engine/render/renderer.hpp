@@ -88,10 +88,13 @@ public:
     std::optional<GiReport> gi_report() const;
 
     const RenderSettings& settings() const { return settings_; }
+    const scene::Scene& scene() const { return scene_; }  // as rendered: with the light moved where settings say
     float radius() const { return radius_; }
     glm::vec3 ambient() const { return ambient_; }
-    // The shadow maps' layout: one map or a cube of faces (phong renders none).
-    const LightView& light_view() const { return light_view_; }
+    // Each rendered light's shadow-map layout, in the scene's order: one map or
+    // a cube of faces (phong renders none). The frame renders at most
+    // max_lights lights.
+    const std::vector<LightView>& light_views() const { return light_views_; }
     const std::vector<std::string>& notes() const { return notes_; }  // what was adjusted, one line each
 
 private:
@@ -123,8 +126,9 @@ private:
                                            const Shaded& shaded);
     void draw_geometry(const graph::PassContext& pass, const FrameResources& f, const PassPipeline& pipeline) const;
     void add_readback_pass(graph::Graph& g, const FrameResources& f, graph::ImageHandle radiance);
+    // One layer of the shadow maps, `size` texels across.
     void draw_shadow(const graph::PassContext& pass, const FrameResources& f, VkCullModeFlags cull,
-                     std::uint32_t layer) const;
+                     std::uint32_t layer, std::uint32_t size) const;
     void compile_frame(const ShaderCode& shaders);
     void write_uniforms();
 
@@ -136,7 +140,7 @@ private:
     FrameOutput output_;
     float radius_ = 0.0f;
     glm::vec3 ambient_{0.0f};
-    LightView light_view_;
+    std::vector<LightView> light_views_;  // one per rendered light
     SceneBuffers buffers_;
     Samplers samplers_;
     std::optional<gpu::Buffer> hemisphere_;

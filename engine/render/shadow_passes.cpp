@@ -1,7 +1,8 @@
-// The thesis's two depth-only shadow maps and their combination (shaders/combine.comp).
+// The thesis's two depth-only shadow maps of each light and their combination (shaders/combine.comp).
 #include "render/bindings.hpp"
 #include "render/renderer.hpp"
 
+#include <algorithm>
 #include <string>
 
 namespace xilight::render {
@@ -14,19 +15,29 @@ using graph::Usage;
 
 namespace {
 
-// The passes of one layer are called after its cube face (shadow_back_faces_culled_front, ...).
-std::string layer_pass(const char* pass, const LightView& view, std::uint32_t layer) {
-    return view.cube() ? std::string(pass) + "_" + cube_face_names[layer] : std::string(pass);
+// The passes of one layer are called after its light, when the frame has
+// several, and its cube face: shadow_back_faces_culled_light1_front, ...
+std::string layer_pass(const char* pass, std::size_t light, std::size_t lights, const LightView& view,
+                       std::uint32_t face) {
+    std::string name = pass;
+    if (lights > 1) name += "_light" + std::to_string(light);
+    if (view.cube()) name += std::string("_") + cube_face_names[face];
+    return name;
 }
 
 }  // namespace
 
 graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResources& f) {
-    // One layer per map or cube face (light_view.hpp), arrays even with one: one shader for both.
-    const std::uint32_t layers = light_view_.layers();
-    const VkExtent2D map{light_view_.map_size, light_view_.map_size};
+    // One array holds every light's layers (its map or cube faces, light_view.hpp),
+    // an array even with one: one shader for all. A light's layers use the first
+    // map_size texels of the array's side, the largest light's.
+    std::uint32_t layers = 0, side = 1;
+    for (const LightView& view : light_views_) {
+        layers += view.layers();
+        side = std::max(side, view.map_size);
+    }
     auto layered = [&](const char* name, VkFormat format) {
-        return graph::ImageDesc{.name = name, .format = format, .extent = map, .array_layers = layers,
+        return graph::ImageDesc{.name = name, .format = format, .extent = {side, side}, .array_layers = layers,
                                 .type = graph::ImageType::image_2d_array};
     };
     graph::ImageHandle front_faces = g.create_image(layered("shadow_front_faces", depth_format));
@@ -39,19 +50,28 @@ graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResou
         b.read(f.vertices, Usage::vertex_input);
         b.read(f.indices, Usage::vertex_input);
     };
-    for (std::uint32_t layer = 0; layer < layers; ++layer) {
-        g.add_pass(layer_pass("shadow_back_faces_culled", light_view_, layer), PassKind::graphics,
-                   [&](PassBuilder& b) {
-                       geometry(b);
-                       front_faces = b.depth_attachment(front_faces, clear_far, graph::Subresources::layer(layer));
-                   },
-                   [this, f, layer](const PassContext& pass) { draw_shadow(pass, f, VK_CULL_MODE_BACK_BIT, layer); });
-        g.add_pass(layer_pass("shadow_front_faces_culled", light_view_, layer), PassKind::graphics,
-                   [&](PassBuilder& b) {
-                       geometry(b);
-                       back_faces = b.depth_attachment(back_faces, clear_far, graph::Subresources::layer(layer));
-                   },
-                   [this, f, layer](const PassContext& pass) { draw_shadow(pass, f, VK_CULL_MODE_FRONT_BIT, layer); });
+    std::uint32_t layer = 0;
+    for (std::size_t light = 0; light < light_views_.size(); ++light) {
+        const LightView& view = light_views_[light];
+        for (std::uint32_t face = 0; face < view.layers(); ++face, ++layer) {
+            const std::uint32_t size = view.map_size;
+            g.add_pass(layer_pass("shadow_back_faces_culled", light, light_views_.size(), view, face), PassKind::graphics,
+                       [&](PassBuilder& b) {
+                           geometry(b);
+                           front_faces = b.depth_attachment(front_faces, clear_far, graph::Subresources::layer(layer));
+                       },
+                       [this, f, layer, size](const PassContext& pass) {
+                           draw_shadow(pass, f, VK_CULL_MODE_BACK_BIT, layer, size);
+                       });
+            g.add_pass(layer_pass("shadow_front_faces_culled", light, light_views_.size(), view, face), PassKind::graphics,
+                       [&](PassBuilder& b) {
+                           geometry(b);
+                           back_faces = b.depth_attachment(back_faces, clear_far, graph::Subresources::layer(layer));
+                       },
+                       [this, f, layer, size](const PassContext& pass) {
+                           draw_shadow(pass, f, VK_CULL_MODE_FRONT_BIT, layer, size);
+                       });
+        }
     }
     g.add_pass("combine", PassKind::compute,
                [&](PassBuilder& b) {
@@ -62,21 +82,21 @@ graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResou
                           {.binding = binding::combine_back_faces, .sampler = samplers_.nearest});
                    combined = b.write(combined, Usage::storage_write_compute, {.binding = binding::combine_output});
                },
-               [this, layers](const PassContext& pass) {
+               [this, layers, side](const PassContext& pass) {
                    const PassPipeline& p = pipelines_->combine;
                    vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.pipeline);
                    const VkDescriptorSet set = pass.descriptor_set();
                    vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 0, nullptr);
-                   const std::uint32_t groups = (light_view_.map_size + 7) / 8;
+                   const std::uint32_t groups = (side + 7) / 8;
                    vkCmdDispatch(pass.cmd, groups, groups, layers);
                });
     return combined;
 }
 
 void Renderer::draw_shadow(const PassContext& pass, const FrameResources& f, VkCullModeFlags cull,
-                           std::uint32_t layer) const {
-    const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
-    const VkRect2D scissor{{0, 0}, pass.render_extent};
+                           std::uint32_t layer, std::uint32_t size) const {
+    const VkViewport viewport{0, 0, float(size), float(size), 0, 1};
+    const VkRect2D scissor{{0, 0}, {size, size}};
     vkCmdSetViewport(pass.cmd, 0, 1, &viewport);
     vkCmdSetScissor(pass.cmd, 0, 1, &scissor);
     const PassPipeline& p = pipelines_->shadow;

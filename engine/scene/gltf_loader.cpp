@@ -224,8 +224,9 @@ private:
         scene_.camera = *camera;
     }
 
-    // Area lights first: lights[0] casts the shadows, and an emitter in the
-    // scene is what the image shows lighting it.
+    // Area lights first: a frame renders the first lights when a scene has
+    // more than it holds, and an emitter in the scene is what the image shows
+    // lighting it.
     void place_lights(std::vector<Light> punctual_lights) {
         scene_.lights = std::move(area_lights_);
         for (Light& light : punctual_lights) scene_.lights.push_back(std::move(light));

@@ -82,7 +82,7 @@ struct Scene {
     std::vector<Material> materials;    // never empty (a default white one when the file has none)
     std::vector<Primitive> primitives;  // never empty
     Camera camera;
-    std::vector<Light> lights;          // never empty; lights[0] is the one that casts shadows
+    std::vector<Light> lights;          // never empty; area lights first
     Bounds bounds;                      // of all primitives
     std::vector<std::string> warnings;  // things the loader fixed or ignored, one line each
 };

@@ -15,6 +15,7 @@ add_executable(test_hard
   test_occluders.cpp
   test_parameter_extremes.cpp
   test_scale.cpp
+  test_several_lights.cpp
 )
 target_link_libraries(test_hard PRIVATE xilight::render GTest::gtest_main)
 target_compile_definitions(test_hard PRIVATE XILIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
