@@ -18,6 +18,10 @@ with the property tests/hard/ checks on each):
   light_in_box       a spot light inside a closed box standing on a floor
   light_touching     a point light on the top face of a box
   coplanar_receiver  a point light in the plane of the floor, lighting a wall
+  penumbra_small/large  a square area light (0.5 and 2 units across) 4
+                     units over a floor, half of which a plate at
+                     height 2 hides from it: a straight penumbra whose
+                     exact profile is known
   several_lights     a floor with a box and a pillar under an area light, a
                      point light, a spot and a directional light at once
   no_light, no_camera  defaults apply
@@ -176,6 +180,21 @@ def coplanar_receiver():
     return scene
 
 
+def penumbra(side):
+    scene = SceneWriter(f"a square area light {side} units across, 4 units over a floor; a plate at height 2 "
+                        "covers x < 0 and hides part of the light from the floor near x = 0")
+    white, grey = scene.material("white", WHITE), scene.material("grey", GREY)
+    lamp = scene.material("lamp", WHITE, emission=(10.0, 10.0, 10.0))
+    half = side / 2.0
+    scene.mesh("floor", white, [floor_quad(-6.0, 6.0, -6.0, 6.0)])
+    scene.mesh("plate", grey, [floor_quad(-8.0, 0.0, -8.0, 8.0, y=2.0, facing=(0, 1, 0)),
+                               floor_quad(-8.0, 0.0, -8.0, 8.0, y=2.0, facing=(0, -1, 0))])
+    scene.mesh("lamp", lamp, [floor_quad(-half, half, -half, half, y=4.0, facing=(0, -1, 0))])
+    # Under the plate, looking down at the floor across the penumbra.
+    scene.camera(eye=(1.0, 1.8, 0.0), target=(1.0, 0.0, 0.0), yfov_degrees=100.0)
+    return scene
+
+
 def several_lights():
     scene = SceneWriter("a floor with a box and a pillar lit by four lights of the four kinds at once: an "
                         "area light above the camera's view, a point light, a spot and a directional light")
@@ -261,6 +280,7 @@ def scenes():
         "grazing_point": grazing_point(), "depth_range": depth_range(), "thin_wall": thin_wall(),
         "lone_quad": lone_quad(), "light_in_box": light_in_box(), "light_touching": light_touching(),
         "coplanar_receiver": coplanar_receiver(), "several_lights": several_lights(),
+        "penumbra_small": penumbra(0.5), "penumbra_large": penumbra(2.0),
         "no_light": no_light(), "no_camera": no_camera(),
         "degenerate": broken_geometry(clean=False), "degenerate_reference": broken_geometry(clean=True),
     })

@@ -30,7 +30,7 @@ float linear_depth(vec4 shadow, float d) {
 void main() {
     ivec3 texel = ivec3(gl_GlobalInvocationID);
     if (any(greaterThanEqual(texel, imageSize(combined)))) return;
-    vec4 shadow = frame.lights[frame.layer_light[texel.z].x].shadow;
+    vec4 shadow = frame.lights[int(frame.layer_eye[texel.z].w)].shadow;
     float front = texelFetch(front_faces, texel, 0).r;
     float back = texelFetch(back_faces, texel, 0).r;
     const float INF = uintBitsToFloat(0x7f800000u);

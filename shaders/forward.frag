@@ -6,6 +6,11 @@
 //   2 seed:  the thesis's model, eq. 3.15 and 3.16: for a point in shadow,
 //            xi = the fraction of N points on a hemisphere of radius r around
 //            it that the shadow map sees lit; xi scales ambient and diffuse.
+//   3 soft:  the light's visibility from each point, 0 to 1: shadow maps from
+//            points spread over an area light's emitter, each filtered, weighted
+//            by what their part of the emitter brings (shadow_test.glsl,
+//            light_visibility); punctual lights get one filtered map. It scales
+//            the exact unoccluded irradiance.
 // Every light of the frame adds its own term, shadowed by its own maps. With
 // seed, each light's xi scales its diffuse term, and the ambient is scaled by
 // the lights' xi averaged with their unshadowed irradiance as weights (with
@@ -49,7 +54,7 @@ float xi(int light, vec3 p, vec3 n) {
     float lit = 0.0;
     for (int i = 0; i < count; ++i) {
         vec3 s = p + frame.seed.x * (frame_n * hemisphere.directions[i].xyz);
-        lit += visibility(light, s, 1.0);
+        lit += visibility(light, 0, s, 1.0);
     }
     return lit / float(count);
 }
@@ -86,6 +91,8 @@ void main() {
         }
 #if TECHNIQUE == 0
         direct += diffuse + specular;
+#elif TECHNIQUE == 3
+        direct += light_visibility(light, p, n) * (diffuse + specular);
 #else
         bool lit = surface_visibility(light, p, n) > 0.5;
 #if TECHNIQUE == 1

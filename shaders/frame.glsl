@@ -1,7 +1,7 @@
 // The per-frame uniforms every pass of the frame reads (std140). The C++
 // twin is engine/render/frame_uniforms.hpp; keep the two in the same order.
 #define MAX_LIGHTS 8              // render/frame_uniforms.hpp: lights beyond are left out with a note
-#define MAX_SHADOW_LAYERS 48      // all lights' shadow-map layers together: a cube of 6 each
+#define MAX_SHADOW_LAYERS 96      // all lights' shadow-map layers together
 #define MAX_EMITTER_TRIANGLES 64  // all area lights' triangles together
 #define LIGHT_AREA 0
 #define LIGHT_POINT 1
@@ -15,14 +15,15 @@ struct Light {
     vec4 color;        // area: radiance; point/spot: intensity (W/sr); directional: irradiance
     vec4 cones;        // spot: x cos(outer), y cos(inner)
     vec4 shadow;       // x near, y far, z 1 if orthographic, w texel size at unit depth (or absolute)
-    ivec4 layers;      // x: its first shadow-map layer, y: how many (0: none, 1, or 5 or 6 cube faces), z: texels per side
+    ivec4 layers;      // x: its first shadow-map layer; y: layers per eye (1, or 5 or 6 cube faces);
+                       // z: texels per side; w: eyes (1, or points over an area light: soft)
     ivec4 emitter;     // area: x its first triangle in Frame.emitter, y how many
 };
 
 layout(set = 0, binding = 0, std140) uniform Frame {
     mat4 camera_view_proj;
     mat4 light_views[MAX_SHADOW_LAYERS];  // world -> view space (looks down -z) of each shadow-map layer (light_view.hpp)
-    ivec4 layer_light[MAX_SHADOW_LAYERS];  // x: the light each layer belongs to
+    vec4 layer_eye[MAX_SHADOW_LAYERS];     // xyz: where each layer looks from; w: its light
     vec4 camera_position;  // xyz
     vec4 ambient;          // rgb: constant ambient irradiance
     vec4 seed;             // x: hemisphere radius, y: sample count

@@ -1,6 +1,7 @@
 #version 460
 // The light that reaches each probe ray's hit straight from the lights
-// (SHADOWS: through the frame's shadow test), plus what the hit emits; the
+// (SHADOWS 1: through the frame's binary shadow test, 2: the soft technique's
+// visibility), plus what the hit emits; the
 // sky for rays that leave the scene. It does not change from one update to
 // the next, so the frame computes it once. One workgroup per probe.
 #extension GL_GOOGLE_include_directive : require
@@ -34,8 +35,10 @@ void main() {
             vec3 e = vec3(0.0);
             for (int light = 0; light < frame.counts.x; ++light) {
                 vec3 from_light = direct_irradiance(light, x, n);
-#if SHADOWS
+#if SHADOWS == 1
                 if (from_light != vec3(0.0)) from_light *= surface_visibility(light, x, n);
+#elif SHADOWS == 2
+                if (from_light != vec3(0.0)) from_light *= light_visibility(light, x, n);
 #endif
                 e += from_light;
             }

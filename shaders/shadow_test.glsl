@@ -7,11 +7,11 @@ layout(set = 0, binding = 1) uniform sampler2DArray shadow_depth;  // every ligh
 // World size of one of the light's shadow-map texels at its depth z.
 float texel_size(Light l, float z) { return l.shadow.w * (l.shadow.z > 0.5 ? 1.0 : z); }
 
-// The layer whose frustum holds x, -1 where none does (render/light_view.cpp,
-// shadow_layer): the light's one map, or the cube face of x's largest
-// coordinate in the light's frame (front, right, left, up, down, back).
-int shadow_layer(Light l, vec3 x) {
-    int first = l.layers.x;
+// The layer of eye e's maps whose frustum holds x, -1 where none does
+// (render/light_view.cpp, shadow_layer): its one map, or the cube face of x's
+// largest coordinate in the light's frame (front, right, left, up, down, back).
+int shadow_layer(Light l, int e, vec3 x) {
+    int first = l.layers.x + e * l.layers.y;
     if (l.layers.y == 1) return first;
     vec3 v = (frame.light_views[first] * vec4(x, 1.0)).xyz;
     vec3 a = abs(v);
@@ -23,40 +23,121 @@ int shadow_layer(Light l, vec3 x) {
     return face < l.layers.y ? first + face : -1;
 }
 
-float light_depth(Light l, vec3 x) {
-    int layer = shadow_layer(l, x);
-    return -(frame.light_views[layer < 0 ? l.layers.x : layer] * vec4(x, 1.0)).z;
+float light_depth(Light l, int e, vec3 x) {
+    int layer = shadow_layer(l, e, x);
+    return -(frame.light_views[layer < 0 ? l.layers.x + e * l.layers.y : layer] * vec4(x, 1.0)).z;
 }
 
-// 1 if x is lit by the light, 0 if in its shadow. Points no layer holds are
-// lit: nothing casts a shadow there (light_view.hpp).
-float visibility(int light, vec3 x, float bias_texels) {
-    Light l = frame.lights[light];
-    int layer = shadow_layer(l, x);
-    if (layer < 0) return 1.0;
+// Where x falls in its layer of eye e's maps: xy the texel coordinates, z the
+// depth along the layer's axis, w the layer; w < 0 where no layer holds x.
+vec4 shadow_coordinates(Light l, int e, vec3 x) {
+    int layer = shadow_layer(l, e, x);
+    if (layer < 0) return vec4(-1.0);
     vec4 view = frame.light_views[layer] * vec4(x, 1.0);
     float z = -view.z;
-    if (z < l.shadow.x || z > l.shadow.y) return 1.0;
+    if (z < l.shadow.x || z > l.shadow.y) return vec4(-1.0);
     vec4 clip = l.proj * view;
     vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
-    if (l.layers.y == 1 && (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0))))) return 1.0;
-    // A cube face holds all of its directions: only rounding reaches past its edge.
+    if (l.layers.y == 1 && (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0))))) return vec4(-1.0);
     // The light's layers use the first texels of the array's (render/shadow_passes.cpp).
-    int size = l.layers.z;
-    ivec2 texel = clamp(ivec2(uv * float(size)), ivec2(0), ivec2(size - 1));
+    return vec4(uv * float(l.layers.z), z, float(layer));
+}
+
+// Whether depth z passes the combined texel: 1 lit, 0 in shadow. `bias` (a
+// depth) applies where the texel saw one surface only.
+float texel_test(Light l, ivec2 texel, int layer, float z, float bias) {
+    // A cube face holds all of its directions: only rounding reaches past its edge.
+    texel = clamp(texel, ivec2(0), ivec2(l.layers.z - 1));
     vec2 stored = texelFetch(shadow_depth, ivec3(texel, layer), 0).rg;
-    float limit = stored.r + (stored.g > 0.0 ? 0.0 : bias_texels * texel_size(l, z));
+    float limit = stored.r + (stored.g > 0.0 ? 0.0 : bias);
     return z <= limit ? 1.0 : 0.0;
 }
 
-// The binary shadow-map test of a surface point: normal offset towards the
-// light plus a slope-scaled bias, both in texels, against acne.
-float surface_visibility(int light, vec3 p, vec3 n) {
+// 1 if x is lit from eye e of the light, 0 if in shadow there. Points no
+// layer holds are lit: nothing casts a shadow there (light_view.hpp).
+float visibility(int light, int e, vec3 x, float bias_texels) {
     Light l = frame.lights[light];
-    vec3 towards = light_vector(light, p);
-    float cos_theta = clamp(dot(n, towards), 0.05, 1.0);
+    vec4 c = shadow_coordinates(l, e, x);
+    if (c.w < 0.0) return 1.0;
+    return texel_test(l, ivec2(c.xy), int(c.w), c.z, bias_texels * texel_size(l, c.z));
+}
+
+// The same, filtered: the four nearest texels' tests, blended bilinearly
+// (percentage-closer filtering), so that a shadow's edge is a ramp one texel
+// wide rather than a staircase.
+float filtered_visibility(int light, int e, vec3 x, float bias_texels) {
+    Light l = frame.lights[light];
+    vec4 c = shadow_coordinates(l, e, x);
+    if (c.w < 0.0) return 1.0;
+    vec2 t = c.xy - 0.5;
+    ivec2 base = ivec2(floor(t));
+    vec2 f = t - vec2(base);
+    int layer = int(c.w);
+    float bias = bias_texels * texel_size(l, c.z);
+    float a = texel_test(l, base, layer, c.z, bias);
+    float b = texel_test(l, base + ivec2(1, 0), layer, c.z, bias);
+    float d = texel_test(l, base + ivec2(0, 1), layer, c.z, bias);
+    float g = texel_test(l, base + ivec2(1, 1), layer, c.z, bias);
+    return mix(mix(a, b, f.x), mix(d, g, f.x), f.y);
+}
+
+// Unit direction from p towards eye e of the light.
+vec3 eye_vector(int light, int e, vec3 p) {
+    Light l = frame.lights[light];
+    if (int(l.position.w) == LIGHT_DIRECTIONAL) return -l.direction.xyz;
+    return normalize(frame.layer_eye[l.layers.x + e * l.layers.y].xyz - p);
+}
+
+// A surface point's test point and bias: a normal offset towards the light
+// plus a slope-scaled bias, both in texels, against acne. Returns the bias;
+// moves p.
+float surface_offset(int light, int e, inout vec3 p, vec3 n) {
+    Light l = frame.lights[light];
+    float cos_theta = clamp(dot(n, eye_vector(light, e, p)), 0.05, 1.0);
     float slope = min(sqrt(1.0 - cos_theta * cos_theta) / cos_theta, 8.0);
-    float texel = texel_size(l, max(light_depth(l, p), l.shadow.x));
-    vec3 offset = p + n * (1.5 * texel);
-    return visibility(light, offset, 1.0 + slope);
+    float texel = texel_size(l, max(light_depth(l, e, p), l.shadow.x));
+    p += n * (1.5 * texel);
+    return 1.0 + slope;
+}
+
+// The binary shadow-map test of a surface point from the light's one eye.
+float surface_visibility(int light, vec3 p, vec3 n) {
+    float bias = surface_offset(light, 0, p, n);
+    return visibility(light, 0, p, bias);
+}
+
+
+// How much of the light reaches a surface point, 0 to 1 (the soft
+// technique): each eye's filtered test, weighted by how much of the light's
+// irradiance at p the part of the emitter around that eye brings (cosines at
+// both ends over the squared distance; each eye stands for an equal share of
+// the area). With one eye, that eye's filtered test. The first four eyes are
+// the emitter's outermost (render/renderer.cpp): where they agree that p is
+// wholly lit or wholly shadowed, so is it taken to be, and the others are
+// not asked. Only an occluder that hides part of the light's middle and none
+// of its rim escapes this (a thin pole's faint shadow far from it).
+float light_visibility(int light, vec3 p, vec3 n) {
+    Light l = frame.lights[light];
+    int eyes = l.layers.w;
+    // One offset and bias for all eyes: they share the projection, and see p
+    // at about the same depth and angle.
+    vec3 x = p;
+    float bias = surface_offset(light, 0, x, n);
+    if (eyes == 1) return filtered_visibility(light, 0, x, bias);
+    float lit = 0.0, total = 0.0;
+    bool all_lit = true, all_dark = true;
+    for (int e = 0; e < eyes; ++e) {
+        if (e == 4 && (all_lit || all_dark)) break;
+        vec3 to_eye = frame.layer_eye[l.layers.x + e * l.layers.y].xyz - p;
+        float d2 = max(dot(to_eye, to_eye), 1e-30);
+        vec3 w = to_eye * inversesqrt(d2);
+        // The small floor keeps an average where no eye is above p's horizon.
+        float weight = (max(dot(n, w), 0.0) * max(dot(-w, l.direction.xyz), 0.0) + 1e-6) / d2;
+        float v = filtered_visibility(light, e, x, bias);
+        all_lit = all_lit && v == 1.0;
+        all_dark = all_dark && v == 0.0;
+        lit += weight * v;
+        total += weight;
+    }
+    return all_lit ? 1.0 : all_dark ? 0.0 : lit / total;
 }

@@ -68,8 +68,9 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")->required();
     cmd.add_option("--technique", o.technique,
                    "How the direct light is shadowed. phong: not at all; hard: a binary shadow-map test; "
-                   "seed: the thesis's hemisphere-sampled shadow factor scaling ambient and diffuse")
-        ->check(CLI::IsMember({"phong", "hard", "seed"}))
+                   "seed: the thesis's hemisphere-sampled shadow factor scaling ambient and diffuse; soft: the "
+                   "light's visibility, by filtered maps from points spread over each area light (--light-samples)")
+        ->check(CLI::IsMember({"phong", "hard", "seed", "soft"}))
         ->capture_default_str();
     cmd.add_option("--indirect", o.indirect,
                    "The light after the first bounce. probes: computed from the scene by a grid of irradiance "
@@ -106,6 +107,11 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
                    "Texels per side of each shadow map (512, 1024, 2048, ...); clamped to the device limit. A light that "
                    "casts shadows beyond one map's 80 degrees gets a cube of maps, each face half this size")
         ->check(whole_number_in(1, 4294967295.0, "from 1 to 4294967295"))
+        ->capture_default_str();
+    cmd.add_option("--light-samples", o.settings.light_samples,
+                   "Points over each area light that shadow maps look from (soft), 1-64; each map is --shadow-map "
+                   "divided by ceil(sqrt of this) across")
+        ->check(whole_number_in(1, 64, "from 1 to 64"))
         ->capture_default_str();
     cmd.add_option("--size", o.size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd.add_option("--ambient", o.ambient,

@@ -16,6 +16,7 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
                      {"samples", s.samples},
                      {"radius", renderer.radius()},
                      {"shadow_map", s.shadow_map},
+                     {"light_samples", s.light_samples},
                      // The first light's: one map, or a cube of 5 or 6 faces (docs/method.md),
                      // each this many texels across ("lights" has every light's).
                      {"shadow_layers", renderer.light_views().front().layers()},
@@ -29,6 +30,7 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
     for (std::size_t l = 0; l < renderer.light_views().size(); ++l) {
         const render::LightView& view = renderer.light_views()[l];
         lights.push_back({{"name", renderer.scene().lights[l].name},
+                          {"eyes", view.eyes.size()},
                           {"shadow_layers", view.layers()},
                           {"shadow_layer_size", view.map_size}});
     }

@@ -1,9 +1,11 @@
 # Physically based CPU reference for the lighting formulas the shaders use:
-# polygon form factors, hemisphere sample sets, the default ambient term.
+# polygon form factors, hemisphere sample sets, points over area lights, the
+# default ambient term.
 add_library(xilight_lighting STATIC
   area_light.cpp
   hemisphere.cpp
   ambient.cpp
+  light_samples.cpp
 )
 add_library(xilight::lighting ALIAS xilight_lighting)
 

@@ -65,10 +65,14 @@ FrameUniforms make_frame_uniforms(const scene::Scene& scene, std::span<const Lig
         l.color = glm::vec4(light.color, 0.0f);
         l.cones = glm::vec4(std::cos(light.outer_cone), std::cos(light.inner_cone), 0.0f, 0.0f);
         l.shadow = glm::vec4(view.near, view.far, view.orthographic ? 1.0f : 0.0f, view.texel_size);
-        l.layers = glm::ivec4(layer, static_cast<int>(view.layers()), static_cast<int>(view.map_size), 0);
-        for (const glm::mat4& v : view.views) {
-            u.layer_light[layer].x = static_cast<int>(i);
-            u.light_views[layer++] = v;
+        if (layer + view.layers() > static_cast<std::size_t>(max_shadow_layers)) {
+            throw std::logic_error("make_frame_uniforms: more shadow-map layers than the frame holds");
+        }
+        l.layers = glm::ivec4(layer, static_cast<int>(view.faces), static_cast<int>(view.map_size),
+                              static_cast<int>(view.eyes.size()));
+        for (std::size_t v = 0; v < view.views.size(); ++v) {
+            u.layer_eye[layer] = glm::vec4(view.eyes[v / view.faces], static_cast<float>(i));
+            u.light_views[layer++] = view.views[v];
         }
         if (light.type != scene::LightType::area) continue;
         const std::size_t triangles = light.triangles.size() / 3;

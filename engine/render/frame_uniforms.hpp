@@ -16,7 +16,7 @@ namespace xilight::render {
 // beyond max_lights are left out with a note, and its area lights together
 // may have at most max_emitter_triangles triangles.
 inline constexpr int max_lights = 8;
-inline constexpr int max_shadow_layers = 6 * max_lights;
+inline constexpr int max_shadow_layers = 96;
 inline constexpr int max_emitter_triangles = 64;
 
 struct LightUniforms {
@@ -26,7 +26,7 @@ struct LightUniforms {
     glm::vec4 color;
     glm::vec4 cones;      // cos(outer), cos(inner)
     glm::vec4 shadow;     // near, far, orthographic, texel size
-    glm::ivec4 layers;    // first shadow-map layer, layers, texels per side
+    glm::ivec4 layers;    // first shadow-map layer, layers per eye, texels per side, eyes
     glm::ivec4 emitter;   // first triangle, triangles
 };
 static_assert(sizeof(LightUniforms) == 64 + 7 * 16);
@@ -34,7 +34,7 @@ static_assert(sizeof(LightUniforms) == 64 + 7 * 16);
 struct FrameUniforms {
     glm::mat4 camera_view_proj;
     glm::mat4 light_views[max_shadow_layers];
-    glm::ivec4 layer_light[max_shadow_layers];  // x: the light of each layer
+    glm::vec4 layer_eye[max_shadow_layers];  // xyz: where each layer looks from, w: its light
     glm::vec4 camera_position;
     glm::vec4 ambient;
     glm::vec4 seed;             // radius, samples

@@ -8,6 +8,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <stdexcept>
 
 namespace xilight::render {
 namespace {
@@ -124,6 +125,7 @@ LightView directional_view(const scene::Scene& scene, glm::vec3 axis, float scen
     half *= 1.01f;
     const float margin = 0.01f * (z_max - z_min) + 1e-6f * scene_size;
     lv.views = {view};
+    lv.eyes = {eye};
     lv.near = std::max(z_min - margin, 0.0f);
     lv.far = z_max + margin;
     lv.orthographic = true;
@@ -136,17 +138,28 @@ LightView directional_view(const scene::Scene& scene, glm::vec3 axis, float scen
 }  // namespace
 
 LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, std::uint32_t map_size) {
+    const glm::vec3 eye = light.position;
+    return fit_light_view(scene, light, map_size, std::span(&eye, 1));
+}
+
+LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, std::uint32_t map_size,
+                         std::span<const glm::vec3> eyes) {
+    if (eyes.empty()) throw std::invalid_argument("fit_light_view: no eye to look from");
     const glm::vec3 axis = light_axis(scene, light);
     const float scene_size = std::max(glm::length(scene.bounds.extent()), 1e-30f);
     if (light.type == scene::LightType::directional) return directional_view(scene, axis, scene_size, map_size);
 
-    const glm::vec3 eye = light.position;
-    const glm::mat4 view = glm::lookAtRH(eye, eye + axis, up_for(axis));
+    // Every eye looks along the light's axis; the layout (one map or a cube)
+    // and the projection are one for all, wide and deep enough for each.
+    std::vector<glm::mat4> views;
+    for (const glm::vec3& eye : eyes) views.push_back(glm::lookAtRH(eye, eye + axis, up_for(axis)));
     float z_max = 0.0f, reach = 0.0f;
-    for (const auto& prim : scene.primitives) {
-        for (const auto& v : prim.vertices) {
-            z_max = std::max(z_max, glm::dot(v.position - eye, axis));
-            reach = std::max(reach, glm::distance(v.position, eye));
+    for (const glm::vec3& eye : eyes) {
+        for (const auto& prim : scene.primitives) {
+            for (const auto& v : prim.vertices) {
+                z_max = std::max(z_max, glm::dot(v.position - eye, axis));
+                reach = std::max(reach, glm::distance(v.position, eye));
+            }
         }
     }
     if (z_max <= 0.0f) z_max = scene_size;  // nothing in front of the light: any frustum will do
@@ -160,33 +173,41 @@ LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, s
     const float widest = std::tan(glm::radians(80.0f));
     const float cone = light.type == scene::LightType::spot ? std::tan(std::min(light.outer_cone, 1.5f)) : widest;
     float tan_half = std::tan(glm::radians(1.0f));
-    for (const auto& prim : scene.primitives) {
-        for (const auto& v : prim.vertices) {
-            const glm::vec3 p = glm::vec3(view * glm::vec4(v.position, 1.0f));
-            const float z = -p.z;
-            if (z > coplanar) tan_half = std::max({tan_half, std::abs(p.x) / z, std::abs(p.y) / z});
+    for (const glm::mat4& view : views) {
+        for (const auto& prim : scene.primitives) {
+            for (const auto& v : prim.vertices) {
+                const glm::vec3 p = glm::vec3(view * glm::vec4(v.position, 1.0f));
+                const float z = -p.z;
+                if (z > coplanar) tan_half = std::max({tan_half, std::abs(p.x) / z, std::abs(p.y) / z});
+            }
         }
     }
     tan_half = std::min({tan_half * 1.01f, widest, cone});
+    const glm::mat4 light_view = glm::lookAtRH(light.position, light.position + axis, up_for(axis));
     LightView lv;
-    if (!shadows_outside_frustum(scene, light, view, tan_half, coplanar)) {
-        lv.views = {view};
-        lv.near = 0.5f * nearest_surface_depth(scene, view, tan_half, coplanar, {}, z_max);
+    lv.eyes.assign(eyes.begin(), eyes.end());
+    if (!shadows_outside_frustum(scene, light, light_view, tan_half, coplanar)) {
+        float nearest = z_max;
+        for (const glm::mat4& view : views) nearest = std::min(nearest, nearest_surface_depth(scene, view, tan_half, coplanar, {}, z_max));
+        lv.views = views;
+        lv.near = 0.5f * nearest;
         lv.far = 1.01f * z_max;
         lv.proj = reversed_perspective(tan_half, lv.near, lv.far);
         lv.map_size = map_size;
         lv.texel_size = 2.0f * tan_half / static_cast<float>(map_size);
         return lv;
     }
-    const std::uint32_t faces = light.type == scene::LightType::point ? 6 : 5;
+    lv.faces = light.type == scene::LightType::point ? 6 : 5;
     float nearest = reach;
-    for (std::uint32_t f = 0; f < faces; ++f) {
-        const glm::mat4 rotation = face_rotation(static_cast<CubeFace>(f));
-        lv.views.push_back(rotation * view);
-        // An area or spot light lights only what lies in front of it.
-        std::vector<glm::vec4> also;
-        if (light.type != scene::LightType::point) also.push_back(in_front_plane(rotation, coplanar));
-        nearest = std::min(nearest, nearest_surface_depth(scene, lv.views.back(), 1.0f, coplanar, also, reach));
+    for (const glm::mat4& view : views) {
+        for (std::uint32_t f = 0; f < lv.faces; ++f) {
+            const glm::mat4 rotation = face_rotation(static_cast<CubeFace>(f));
+            lv.views.push_back(rotation * view);
+            // An area or spot light lights only what lies in front of it.
+            std::vector<glm::vec4> also;
+            if (light.type != scene::LightType::point) also.push_back(in_front_plane(rotation, coplanar));
+            nearest = std::min(nearest, nearest_surface_depth(scene, lv.views.back(), 1.0f, coplanar, also, reach));
+        }
     }
     lv.near = 0.5f * nearest;
     lv.far = 1.01f * reach;

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <vector>
 
 namespace xilight::render {
@@ -19,8 +20,13 @@ inline constexpr const char* cube_face_names[] = {"front", "right", "left", "up"
 
 struct LightView {
     // World -> view space (looking down -z) of each layer of the shadow maps:
-    // one map, or the faces of a cube around the light (CubeFace order).
+    // for each eye, one map or the faces of a cube around it (CubeFace order).
     std::vector<glm::mat4> views;
+    // Where the maps look from: the light's position, or (the soft technique)
+    // points spread over an area light's emitter, each with `faces` layers.
+    // A directional light's one eye lies outside the scene.
+    std::vector<glm::vec3> eyes;
+    std::uint32_t faces = 1;  // layers per eye: 1, or 5 or 6 cube faces
     glm::mat4 proj{1.0f};  // every layer's: view -> Vulkan clip space (y down, reversed depth: 1 at near, 0 at far)
     float near = 0.0f;     // depth range along each layer's axis
     float far = 1.0f;
@@ -30,7 +36,7 @@ struct LightView {
     float texel_size = 0.0f;
 
     std::uint32_t layers() const { return static_cast<std::uint32_t>(views.size()); }
-    bool cube() const { return views.size() > 1; }
+    bool cube() const { return faces > 1; }
 };
 
 // Orthographic for directional lights. Otherwise one perspective map from the
@@ -48,9 +54,15 @@ struct LightView {
 // (docs/robustness.md).
 LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, std::uint32_t map_size);
 
-// The layer of the shadow maps whose frustum holds p (the cube face by p's
-// largest coordinate in the light's frame), none where no layer does: there
-// nothing casts a shadow. shaders/shadow_test.glsl is the GPU's twin.
+// The same from each of `eyes` (points over an area light's emitter), all
+// looking along the light's axis: one layout and one projection that hold
+// what each eye needs, decided for the light's own position.
+LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, std::uint32_t map_size,
+                         std::span<const glm::vec3> eyes);
+
+// The layer of the first eye's shadow maps whose frustum holds p (the cube
+// face by p's largest coordinate in the light's frame), none where no layer
+// does: there nothing casts a shadow. shaders/shadow_test.glsl is the GPU's twin.
 std::optional<std::uint32_t> shadow_layer(const LightView& view, glm::vec3 p);
 
 }  // namespace xilight::render

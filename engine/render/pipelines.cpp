@@ -11,6 +11,8 @@
 #include "spirv/forward_frag_phong_probes.h"
 #include "spirv/forward_frag_seed.h"
 #include "spirv/forward_frag_seed_probes.h"
+#include "spirv/forward_frag_soft.h"
+#include "spirv/forward_frag_soft_probes.h"
 #include "spirv/forward_vert.h"
 #include "spirv/gi_blend_comp.h"
 #include "spirv/gi_blend_kept_comp.h"
@@ -18,6 +20,7 @@
 #include "spirv/gi_check_extrapolated_comp.h"
 #include "spirv/gi_direct_comp.h"
 #include "spirv/gi_direct_shadowed_comp.h"
+#include "spirv/gi_direct_soft_comp.h"
 #include "spirv/gi_extrapolate_comp.h"
 #include "spirv/gi_gather_comp.h"
 #include "spirv/gi_relight_comp.h"
@@ -162,10 +165,11 @@ const ShaderCode& ShaderCode::built_in() {
     static const ShaderCode code{words(::forward_vert),
                                  {{words(::forward_frag_phong), words(::forward_frag_phong_probes)},
                                   {words(::forward_frag_hard), words(::forward_frag_hard_probes)},
-                                  {words(::forward_frag_seed), words(::forward_frag_seed_probes)}},
+                                  {words(::forward_frag_seed), words(::forward_frag_seed_probes)},
+                                  {words(::forward_frag_soft), words(::forward_frag_soft_probes)}},
                                  words(::shadow_vert),
                                  words(::combine_comp),
-                                 {words(::gi_direct_comp), words(::gi_direct_shadowed_comp)},
+                                 {words(::gi_direct_comp), words(::gi_direct_shadowed_comp), words(::gi_direct_soft_comp)},
                                  {words(::gi_check_comp), words(::gi_check_extrapolated_comp)},
                                  words(::gi_relight_comp),
                                  {words(::gi_blend_comp), words(::gi_blend_kept_comp)},
@@ -230,8 +234,9 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
         }
         if (probes) {
             layouts(gi_direct, gi_direct_pass, 0, 0);
-            gi_direct.pipeline = make_compute(device_, gi_direct.layout,
-                                              code.gi_direct_comp[first_shadow_pass ? 1 : 0], "gi_direct.comp");
+            // The probes' direct light is shadowed as the frame's is: not at all, binary, or soft.
+            const int shadows = !first_shadow_pass ? 0 : settings.technique == Technique::soft ? 2 : 1;
+            gi_direct.pipeline = make_compute(device_, gi_direct.layout, code.gi_direct_comp[shadows], "gi_direct.comp");
             layouts(gi_check, gi_check_pass, 0, 0);
             // A still frame extrapolates the tail of its updates; the viewer converges over frames.
             const bool extrapolate = has_pass(frame, gi_extrapolate_pass);

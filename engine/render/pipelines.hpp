@@ -29,10 +29,10 @@ struct PassPipeline {
 // build time; the viewer swaps in code it recompiled from edited sources.
 struct ShaderCode {
     std::vector<std::uint32_t> forward_vert;
-    std::vector<std::uint32_t> forward_frag[3][2];  // [Technique: TECHNIQUE=0, 1, 2][PROBES=0, 1]
+    std::vector<std::uint32_t> forward_frag[4][2];  // [Technique: TECHNIQUE=0, 1, 2, 3][PROBES=0, 1]
     std::vector<std::uint32_t> shadow_vert;
     std::vector<std::uint32_t> combine_comp;
-    std::vector<std::uint32_t> gi_direct_comp[2];  // [SHADOWS=0, 1]
+    std::vector<std::uint32_t> gi_direct_comp[3];  // [SHADOWS=0 none, 1 binary, 2 soft]
     std::vector<std::uint32_t> gi_check_comp[2];  // [EXTRAPOLATE=0, 1]
     std::vector<std::uint32_t> gi_relight_comp;
     std::vector<std::uint32_t> gi_blend_comp[2];  // [KEEP_CHANGE=0, 1]

@@ -2,6 +2,7 @@
 
 #include "lighting/ambient.hpp"
 #include "lighting/hemisphere.hpp"
+#include "lighting/light_samples.hpp"
 #include "render/frame_uniforms.hpp"
 #include "render/gi_status.hpp"
 
@@ -38,6 +39,10 @@ RenderSettings checked(RenderSettings s, const gpu::Context& context, std::vecto
     if (!(glm::all(glm::greaterThanEqual(s.sky, glm::vec3(0.0f))) &&
           glm::all(glm::lessThan(s.sky, glm::vec3(std::numeric_limits<float>::infinity()))))) {
         throw std::invalid_argument("--sky must be finite and >= 0");
+    }
+    if (s.light_samples < 1 || s.light_samples > lighting::max_light_samples) {
+        throw std::invalid_argument("--light-samples must be between 1 and " +
+                                    std::to_string(lighting::max_light_samples));
     }
     if (s.probes.rays < 16 || s.probes.rays > 1024) throw std::invalid_argument("--probe-rays must be between 16 and 1024");
     if (!(s.probes.tolerance > 0.0f && s.probes.tolerance < 1.0f)) {
@@ -95,11 +100,61 @@ std::vector<bool> direct_light_primitives(const scene::Scene& scene, std::size_t
     return result;
 }
 
-// The shadow maps' views of each light the frame renders: the scene's first max_lights.
-std::vector<LightView> fit_light_views(const scene::Scene& scene, std::uint32_t map_size) {
+// The points in an order whose first four span the set: the one farthest
+// from their centre, then each next the one farthest from those before it.
+// The soft test asks these four first (shaders/shadow_test.glsl).
+std::vector<glm::vec3> outermost_first(std::vector<glm::vec3> points) {
+    glm::vec3 centre(0.0f);
+    for (const glm::vec3& p : points) centre += p / static_cast<float>(points.size());
+    std::vector<float> nearest(points.size());
+    for (std::size_t i = 0; i < points.size(); ++i) nearest[i] = glm::distance(points[i], centre);
+    for (std::size_t chosen = 0; chosen < points.size(); ++chosen) {
+        const std::size_t far = std::max_element(nearest.begin() + chosen, nearest.end()) - nearest.begin();
+        std::swap(points[chosen], points[far]);
+        std::swap(nearest[chosen], nearest[far]);
+        for (std::size_t i = chosen + 1; i < points.size(); ++i) {
+            const float d = glm::distance(points[i], points[chosen]);
+            nearest[i] = chosen == 0 ? d : std::min(nearest[i], d);
+        }
+    }
+    return points;
+}
+
+// The shadow maps' views of each light the frame renders: the scene's first
+// max_lights. With soft, an area light's maps look from points over its
+// emitter, as many as the frame's layers leave room for (a note says when
+// that is fewer than asked), each map smaller so that the light's maps hold
+// about as many texels as one.
+std::vector<LightView> fit_light_views(const scene::Scene& scene, const RenderSettings& settings,
+                                       std::vector<std::string>& notes) {
     std::vector<LightView> views;
     const std::size_t count = std::min(scene.lights.size(), static_cast<std::size_t>(max_lights));
-    for (std::size_t l = 0; l < count; ++l) views.push_back(fit_light_view(scene, scene.lights[l], map_size));
+    std::uint32_t layers = 0;
+    for (std::size_t l = 0; l < count; ++l) {
+        const scene::Light& light = scene.lights[l];
+        LightView view = fit_light_view(scene, light, settings.shadow_map);
+        if (settings.technique == Technique::soft && light.type == scene::LightType::area && settings.light_samples > 1) {
+            // Room left after keeping a cube's worth for each light after this one.
+            const int spare = max_shadow_layers - static_cast<int>(layers) - 6 * static_cast<int>(count - l - 1);
+            const auto samples = static_cast<std::uint32_t>(
+                std::clamp(spare / static_cast<int>(view.faces), 1, static_cast<int>(settings.light_samples)));
+            if (samples < settings.light_samples) {
+                notes.push_back("the area light '" + light.name + "' gets " + std::to_string(samples) +
+                                " light samples, not " + std::to_string(settings.light_samples) +
+                                ": the frame holds " + std::to_string(max_shadow_layers) + " shadow-map layers");
+            }
+            if (samples == 1) {
+                layers += view.layers();
+                views.push_back(std::move(view));
+                continue;
+            }
+            const auto side = static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(samples))));
+            const std::vector<glm::vec3> eyes = outermost_first(lighting::area_light_samples(light.triangles, samples));
+            view = fit_light_view(scene, light, std::max(settings.shadow_map / side, 16u), eyes);
+        }
+        layers += view.layers();
+        views.push_back(std::move(view));
+    }
     return views;
 }
 
@@ -122,7 +177,7 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
       ambient_(settings_.indirect == Indirect::constant
                    ? settings_.ambient.value_or(lighting::default_ambient_irradiance(scene_))
                    : glm::vec3(0.0f)),
-      light_views_(fit_light_views(scene_, settings_.shadow_map)),
+      light_views_(fit_light_views(scene_, settings_, notes_)),
       buffers_(context, scene_),
       samplers_(context) {
     if (scene_.lights.size() > light_views_.size()) {

@@ -7,12 +7,13 @@ std::string_view technique_name(Technique technique) {
     case Technique::phong: return "phong";
     case Technique::hard: return "hard";
     case Technique::seed: return "seed";
+    case Technique::soft: return "soft";
     }
     return "?";
 }
 
 std::optional<Technique> parse_technique(std::string_view name) {
-    for (Technique t : {Technique::phong, Technique::hard, Technique::seed})
+    for (Technique t : {Technique::phong, Technique::hard, Technique::seed, Technique::soft})
         if (technique_name(t) == name) return t;
     return std::nullopt;
 }

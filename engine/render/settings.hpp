@@ -14,6 +14,7 @@ enum class Technique {
     phong,  // constant ambient, no shadows (thesis Fig. 4.2)
     hard,   // plus a binary shadow-map test (Fig. 4.3)
     seed,   // the thesis's hemisphere-sampled shadow factor (eq. 3.15, 3.16)
+    soft,   // the light's visibility from each point: filtered maps from points over an area light
 };
 
 std::string_view technique_name(Technique technique);
@@ -58,6 +59,9 @@ struct RenderSettings {
     std::uint32_t samples = 36;          // N, points on the hemisphere
     std::optional<float> radius;         // r in scene units; default: 5% of the scene's largest extent
     std::uint32_t shadow_map = 2048;     // texels per side of each shadow map
+    // soft: points over each area light that shadow maps look from (1-64); each
+    // map has shadow_map / ceil(sqrt(light_samples)) texels per side.
+    std::uint32_t light_samples = 16;
     glm::uvec2 size{800, 800};           // image width and height
     std::optional<glm::vec3> ambient;    // constant ambient irradiance; default: from the scene
     Indirect indirect = Indirect::probes;

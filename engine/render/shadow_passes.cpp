@@ -16,12 +16,14 @@ using graph::Usage;
 namespace {
 
 // The passes of one layer are called after its light, when the frame has
-// several, and its cube face: shadow_back_faces_culled_light1_front, ...
+// several, its eye, when the light has several (soft), and its cube face:
+// shadow_back_faces_culled_light1_eye3_front, ...
 std::string layer_pass(const char* pass, std::size_t light, std::size_t lights, const LightView& view,
-                       std::uint32_t face) {
+                       std::uint32_t layer) {
     std::string name = pass;
     if (lights > 1) name += "_light" + std::to_string(light);
-    if (view.cube()) name += std::string("_") + cube_face_names[face];
+    if (view.eyes.size() > 1) name += "_eye" + std::to_string(layer / view.faces);
+    if (view.cube()) name += std::string("_") + cube_face_names[layer % view.faces];
     return name;
 }
 
@@ -53,9 +55,9 @@ graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResou
     std::uint32_t layer = 0;
     for (std::size_t light = 0; light < light_views_.size(); ++light) {
         const LightView& view = light_views_[light];
-        for (std::uint32_t face = 0; face < view.layers(); ++face, ++layer) {
+        for (std::uint32_t own = 0; own < view.layers(); ++own, ++layer) {
             const std::uint32_t size = view.map_size;
-            g.add_pass(layer_pass("shadow_back_faces_culled", light, light_views_.size(), view, face), PassKind::graphics,
+            g.add_pass(layer_pass("shadow_back_faces_culled", light, light_views_.size(), view, own), PassKind::graphics,
                        [&](PassBuilder& b) {
                            geometry(b);
                            front_faces = b.depth_attachment(front_faces, clear_far, graph::Subresources::layer(layer));
@@ -63,7 +65,7 @@ graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResou
                        [this, f, layer, size](const PassContext& pass) {
                            draw_shadow(pass, f, VK_CULL_MODE_BACK_BIT, layer, size);
                        });
-            g.add_pass(layer_pass("shadow_front_faces_culled", light, light_views_.size(), view, face), PassKind::graphics,
+            g.add_pass(layer_pass("shadow_front_faces_culled", light, light_views_.size(), view, own), PassKind::graphics,
                        [&](PassBuilder& b) {
                            geometry(b);
                            back_faces = b.depth_attachment(back_faces, clear_far, graph::Subresources::layer(layer));

@@ -23,10 +23,11 @@ constexpr std::array bindings{
     KeyBinding{"O", GLFW_KEY_O, Action::light_up, "move the light up (+y)"},
     KeyBinding{"U", GLFW_KEY_U, Action::light_down, "move the light down (-y)"},
     KeyBinding{"BACKSPACE", GLFW_KEY_BACKSPACE, Action::reset_light, "put the light back"},
-    KeyBinding{"T", GLFW_KEY_T, Action::next_technique, "next technique (phong, hard, seed)"},
+    KeyBinding{"T", GLFW_KEY_T, Action::next_technique, "next technique (phong, hard, seed, soft)"},
     KeyBinding{"1", GLFW_KEY_1, Action::technique_phong, "technique phong"},
     KeyBinding{"2", GLFW_KEY_2, Action::technique_hard, "technique hard"},
     KeyBinding{"3", GLFW_KEY_3, Action::technique_seed, "technique seed"},
+    KeyBinding{"4", GLFW_KEY_4, Action::technique_soft, "technique soft"},
     KeyBinding{"LEFT_BRACKET", GLFW_KEY_LEFT_BRACKET, Action::fewer_samples, "N / 2"},
     KeyBinding{"RIGHT_BRACKET", GLFW_KEY_RIGHT_BRACKET, Action::more_samples, "N * 2"},
     KeyBinding{"MINUS", GLFW_KEY_MINUS, Action::smaller_radius, "r * 0.8"},
@@ -63,11 +64,13 @@ render::RenderSettings adjusted(render::RenderSettings s, Action action, float r
     case Action::next_technique:
         s.technique = s.technique == Technique::phong ? Technique::hard
                       : s.technique == Technique::hard ? Technique::seed
+                      : s.technique == Technique::seed ? Technique::soft
                                                        : Technique::phong;
         break;
     case Action::technique_phong: s.technique = Technique::phong; break;
     case Action::technique_hard: s.technique = Technique::hard; break;
     case Action::technique_seed: s.technique = Technique::seed; break;
+    case Action::technique_soft: s.technique = Technique::soft; break;
     case Action::fewer_samples: s.samples = std::max(s.samples / 2, 1u); break;
     case Action::more_samples: s.samples = std::min(s.samples * 2, 4096u); break;
     case Action::smaller_radius: s.radius = radius * 0.8f; break;

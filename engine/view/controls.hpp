@@ -16,7 +16,7 @@ namespace xilight::view {
 enum class Action {
     fly_forward, fly_back, fly_left, fly_right, fly_up, fly_down, reset_camera,
     light_left, light_right, light_away, light_near, light_up, light_down, reset_light,
-    next_technique, technique_phong, technique_hard, technique_seed,
+    next_technique, technique_phong, technique_hard, technique_seed, technique_soft,
     fewer_samples, more_samples, smaller_radius, larger_radius, smaller_shadow_map, larger_shadow_map,
     less_ambient, more_ambient,
     screenshot, toggle_panel, quit,

@@ -40,7 +40,7 @@ ShaderReload ShaderReloader::compile_all() const {
     };
     build("forward.vert", {}, code.forward_vert);
     // The variants shaders/CMakeLists.txt compiles at build time.
-    for (int technique = 0; technique < 3; ++technique) {
+    for (int technique = 0; technique < 4; ++technique) {
         for (int probes = 0; probes < 2; ++probes) {
             build("forward.frag", {"TECHNIQUE=" + std::to_string(technique), "PROBES=" + std::to_string(probes)},
                   code.forward_frag[technique][probes]);
@@ -48,7 +48,7 @@ ShaderReload ShaderReloader::compile_all() const {
     }
     build("shadow.vert", {}, code.shadow_vert);
     build("combine.comp", {}, code.combine_comp);
-    for (int shadows = 0; shadows < 2; ++shadows) {
+    for (int shadows = 0; shadows < 3; ++shadows) {
         build("gi_direct.comp", {"SHADOWS=" + std::to_string(shadows)}, code.gi_direct_comp[shadows]);
     }
     for (int still = 0; still < 2; ++still) {

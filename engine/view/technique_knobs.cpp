@@ -9,6 +9,7 @@ const std::vector<TechniqueKnobs>& technique_knobs() {
         {render::Technique::phong, {}},
         {render::Technique::hard, {Knob::shadow_map}},
         {render::Technique::seed, {Knob::samples, Knob::radius, Knob::shadow_map}},
+        {render::Technique::soft, {Knob::shadow_map}},
     };
     return table;
 }

@@ -7,8 +7,8 @@ set(golden_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(driver_file ${golden_dir}/DRIVER)
 
 xilight_add_golden_driver_check(DRIVER_FILE ${driver_file})
-# The thesis's three techniques, with its constant ambient term.
-foreach(technique phong hard seed)
+# The thesis's three techniques and soft, with its constant ambient term.
+foreach(technique phong hard seed soft)
   xilight_add_golden_test(NAME cornell_box_${technique}
                           SCENE ${PROJECT_SOURCE_DIR}/scenes/cornell_box.gltf
                           GOLDEN ${golden_dir}/cornell_box_${technique}.png
@@ -21,6 +21,14 @@ xilight_add_golden_test(NAME cornell_box_default
                         GOLDEN ${golden_dir}/cornell_box_default.png
                         DRIVER_FILE ${driver_file}
                         ARGS --size 256x256 --shadow-map 1024)
+
+# Four lights of four kinds at once, each shadowed by its own maps (direct
+# light only: the constant ambient of a sun over an open floor saturates).
+xilight_add_golden_test(NAME several_lights_hard
+                        SCENE ${PROJECT_SOURCE_DIR}/scenes/hard/several_lights.gltf
+                        GOLDEN ${golden_dir}/several_lights_hard.png
+                        DRIVER_FILE ${driver_file}
+                        ARGS --technique hard --indirect none --size 256x256 --shadow-map 1024)
 
 # Goldens stay small: the folder must not grow past 2 MiB.
 add_test(NAME golden_budget

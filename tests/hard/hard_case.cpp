@@ -108,6 +108,7 @@ const render::FrameResult& HardCase::cached(const std::string& key, render::Rend
 const render::FrameResult& HardCase::phong() { return cached("phong", settings(render::Technique::phong)); }
 const render::FrameResult& HardCase::hard() { return cached("hard", settings(render::Technique::hard)); }
 const render::FrameResult& HardCase::seed() { return cached("seed", settings(render::Technique::seed)); }
+const render::FrameResult& HardCase::soft() { return cached("soft", settings(render::Technique::soft)); }
 
 const render::FrameResult& HardCase::seed_without_radius() {
     render::RenderSettings s = settings(render::Technique::seed);

@@ -101,6 +101,7 @@ public:
     const render::FrameResult& hard();
     const render::FrameResult& seed();
     const render::FrameResult& seed_without_radius();  // seed with r = 0
+    const render::FrameResult& soft();
 
     render::LightView light_view() const;
     const std::vector<PixelTruth>& truth();

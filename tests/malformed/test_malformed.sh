@@ -225,7 +225,9 @@ option --size --size 99999x99999
 option --shadow-map --shadow-map 0
 option --shadow-map --shadow-map -1
 option --repeat --repeat 0
-option --technique --technique soft
+option --technique --technique blurry
+option --light-samples --light-samples 0
+option --light-samples --light-samples 65
 option --shadow-map --shadow-map 1.5
 option --shadow-map --shadow-map abc
 option --fov --fov 200

@@ -49,8 +49,8 @@ cp -r "$src/shaders" "$work/shaders"
   echo "1 orbit 35 12"
   echo "2 zoom 1.5"
   echo "3 key W"
-  echo "4 key T"   # seed -> phong
-  echo "5 key T"   # phong -> hard
+  echo "4 key T"   # seed -> soft
+  echo "5 key 2"   # soft -> hard
   for i in $(seq 0 19); do echo "$((6 + i)) resize $((96 + 8 * (i % 5))) $((80 + 4 * (i % 3)))"; done
   echo "26 resize 120 90"
   echo "27 screenshot $work/orbit.png"

@@ -78,7 +78,7 @@ TEST(Controls, EveryKeyNameMapsToItsBinding) {
 
 TEST(Controls, SettingsActionsStayInRange) {
     render::RenderSettings s;
-    s.technique = render::Technique::seed;
+    s.technique = render::Technique::soft;
     s.samples = 4096;
     s.shadow_map = 32;
     s = adjusted(s, Action::next_technique, 1.0f, glm::vec3(1.0f), 8192);

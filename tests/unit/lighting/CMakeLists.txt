@@ -4,5 +4,6 @@ xilight_add_unit_test(test_lighting
     test_area_light_robustness.cpp
     test_hemisphere.cpp
     test_ambient.cpp
+    test_light_samples.cpp
   LIBS xilight::lighting
 )

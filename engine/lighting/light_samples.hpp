@@ -1,0 +1,27 @@
+// Points spread over an area light's emitter: the soft technique renders a
+// shadow map from each and weights their verdicts (docs/method.md).
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+namespace xilight::lighting {
+
+// Upper bound on the points per area light (the frame's shadow-map layers bound it further).
+constexpr std::uint32_t max_light_samples = 64;
+
+// `count` points on the emitter whose triangles are `corners` (three per
+// triangle), each standing for about an equal share of its area, spread so
+// that a straight line splits them about as it splits the area.
+// Deterministic: Lloyd's relaxation of a Hammersley set (i + 0.5 over count
+// along the triangles' cumulative area, the base-2 radical inverse of i
+// across it, mapped onto each triangle by the square-root warp, which keeps
+// area uniform) over a dense Hammersley set of the emitter. Throws
+// std::invalid_argument for count 0, count above max_light_samples, or an
+// emitter of no area.
+std::vector<glm::vec3> area_light_samples(std::span<const glm::vec3> corners, std::uint32_t count);
+
+}  // namespace xilight::lighting
