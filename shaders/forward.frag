@@ -11,6 +11,9 @@
 //            by what their part of the emitter brings (shadow_test.glsl,
 //            light_visibility); punctual lights get one filtered map. It scales
 //            the exact unoccluded irradiance.
+//   4 pcf:   hard's test over a k x k block of texels (--pcf-size), averaged
+//   5 pcss:  percentage-closer soft shadows: PCF as wide as the penumbra that
+//            the light's size and the blockers' depth give
 // Every light of the frame adds its own term, shadowed by its own maps. With
 // seed, each light's xi scales its diffuse term, and the ambient is scaled by
 // the lights' xi averaged with their unshadowed irradiance as weights (with
@@ -93,6 +96,10 @@ void main() {
         direct += diffuse + specular;
 #elif TECHNIQUE == 3
         direct += light_visibility(light, p, n) * (diffuse + specular);
+#elif TECHNIQUE == 4
+        direct += pcf_visibility(light, p, n, int(frame.seed.z)) * (diffuse + specular);
+#elif TECHNIQUE == 5
+        direct += pcss_visibility(light, p, n) * (diffuse + specular);
 #else
         bool lit = surface_visibility(light, p, n) > 0.5;
 #if TECHNIQUE == 1

@@ -13,7 +13,7 @@ struct Light {
     vec4 position;     // xyz; w: LIGHT_* type
     vec4 direction;    // xyz: where the light travels (area: the emitter's normal)
     vec4 color;        // area: radiance; point/spot: intensity (W/sr); directional: irradiance
-    vec4 cones;        // spot: x cos(outer), y cos(inner)
+    vec4 cones;        // spot: x cos(outer), y cos(inner); z: the light's radius (area: of a disc of its area)
     vec4 shadow;       // x near, y far, z 1 if orthographic, w texel size at unit depth (or absolute)
     ivec4 layers;      // x: its first shadow-map layer; y: layers per eye (1, or 5 or 6 cube faces);
                        // z: texels per side; w: eyes (1, or points over an area light: soft)
@@ -26,7 +26,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     vec4 layer_eye[MAX_SHADOW_LAYERS];     // xyz: where each layer looks from; w: its light
     vec4 camera_position;  // xyz
     vec4 ambient;          // rgb: constant ambient irradiance
-    vec4 seed;             // x: hemisphere radius, y: sample count
+    vec4 seed;             // x: hemisphere radius, y: sample count; z: pcf's kernel, texels across
     ivec4 counts;          // x: lights
     Light lights[MAX_LIGHTS];
     vec4 emitter[3 * MAX_EMITTER_TRIANGLES];  // area lights' corners, CCW seen from the lit side

@@ -141,3 +141,70 @@ float light_visibility(int light, vec3 p, vec3 n) {
     }
     return all_lit ? 1.0 : all_dark ? 0.0 : lit / total;
 }
+
+// Percentage-closer filtering (Reeves et al. 1987): the share of a k x k
+// block of texels around a surface point's that the point passes, from the
+// light's one eye. A texel `d` texels away is compared with the depth bias
+// grown by d times the surface's slope, so that a surface at a grazing angle
+// does not shadow itself across the block.
+float pcf_visibility(int light, vec3 p, vec3 n, int k) {
+    Light l = frame.lights[light];
+    float bias_texels = surface_offset(light, 0, p, n);
+    vec4 c = shadow_coordinates(l, 0, p);
+    if (c.w < 0.0) return 1.0;
+    float texel = texel_size(l, c.z);
+    float slope = (bias_texels - 1.0) * texel;  // depth per texel across the surface
+    ivec2 centre = ivec2(c.xy);
+    float lit = 0.0;
+    for (int y = 0; y < k; ++y) {
+        for (int x = 0; x < k; ++x) {
+            ivec2 offset = ivec2(x, y) - k / 2;
+            float bias = bias_texels * texel + length(vec2(offset)) * slope;
+            lit += texel_test(l, centre + offset, int(c.w), c.z, bias);
+        }
+    }
+    return lit / float(k * k);
+}
+
+// Percentage-closer soft shadows (Fernando 2005) on the combined map: a
+// blocker search over the texels that the light's disc (cones.z) covers
+// seen from p through the near plane, then PCF over the penumbra width that
+// the mean blocker depth gives by similar triangles,
+// w = radius (z - z_blocker) / z_blocker. Punctual lights (radius 0) get one
+// texel's PCF. The sample grids are fixed: 4 x 4 to search, 6 x 6 to filter.
+float pcss_visibility(int light, vec3 p, vec3 n) {
+    Light l = frame.lights[light];
+    float bias_texels = surface_offset(light, 0, p, n);
+    vec4 c = shadow_coordinates(l, 0, p);
+    if (c.w < 0.0) return 1.0;
+    int layer = int(c.w);
+    float z = c.z;
+    float texel = texel_size(l, z);  // world size of one texel at p's depth
+    float bias = bias_texels * texel;
+    float slope = (bias_texels - 1.0) * texel;  // depth per texel across the surface, as in pcf
+    float radius = l.cones.z;
+    float search = clamp(radius * (z - l.shadow.x) / (l.shadow.x * texel), 1.0, 64.0);
+    float blockers = 0.0, blocker_depth = 0.0;
+    for (int y = 0; y < 4; ++y) {
+        for (int x = 0; x < 4; ++x) {
+            vec2 offset = (vec2(x, y) - 1.5) / 1.5 * search;
+            ivec2 at = clamp(ivec2(c.xy + offset), ivec2(0), ivec2(l.layers.z - 1));
+            float stored = texelFetch(shadow_depth, ivec3(at, layer), 0).r;
+            if (stored + bias + length(offset) * slope < z) {
+                blockers += 1.0;
+                blocker_depth += stored;
+            }
+        }
+    }
+    if (blockers == 0.0) return 1.0;
+    blocker_depth /= blockers;
+    float width = clamp(radius * (z - blocker_depth) / (blocker_depth * texel), 1.0, 64.0);
+    float lit = 0.0;
+    for (int y = 0; y < 6; ++y) {
+        for (int x = 0; x < 6; ++x) {
+            vec2 offset = (vec2(x, y) - 2.5) / 2.5 * width;
+            lit += texel_test(l, ivec2(c.xy + offset), layer, z, bias + length(offset) * slope);
+        }
+    }
+    return lit / 36.0;
+}

@@ -69,8 +69,9 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--technique", o.technique,
                    "How the direct light is shadowed. phong: not at all; hard: a binary shadow-map test; "
                    "seed: the thesis's hemisphere-sampled shadow factor scaling ambient and diffuse; soft: the "
-                   "light's visibility, by filtered maps from points spread over each area light (--light-samples)")
-        ->check(CLI::IsMember({"phong", "hard", "seed", "soft"}))
+                   "light's visibility, by filtered maps from points spread over each area light (--light-samples); pcf: "
+                   "hard's test averaged over a block of texels (--pcf-size); pcss: percentage-closer soft shadows")
+        ->check(CLI::IsMember({"phong", "hard", "seed", "soft", "pcf", "pcss"}))
         ->capture_default_str();
     cmd.add_option("--indirect", o.indirect,
                    "The light after the first bounce. probes: computed from the scene by a grid of irradiance "
@@ -112,6 +113,9 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
                    "Points over each area light that shadow maps look from (soft), 1-64; each map is --shadow-map "
                    "divided by ceil(sqrt of this) across")
         ->check(whole_number_in(1, 64, "from 1 to 64"))
+        ->capture_default_str();
+    cmd.add_option("--pcf-size", o.settings.pcf_size, "Texels across pcf's block, odd, 1-15")
+        ->check(whole_number_in(1, 15, "odd, from 1 to 15"))
         ->capture_default_str();
     cmd.add_option("--size", o.size, "Image size WIDTHxHEIGHT")->capture_default_str();
     cmd.add_option("--ambient", o.ambient,

@@ -23,6 +23,7 @@ std::string rendering_summary(const render::Renderer& renderer, unsigned repeat)
                        std::string(render::technique_name(s.technique));
     if (s.technique == render::Technique::seed) text += ", N = " + std::to_string(s.samples);
     if (s.technique == render::Technique::soft) text += ", " + std::to_string(s.light_samples) + " light samples";
+    if (s.technique == render::Technique::pcf) text += ", " + std::to_string(s.pcf_size) + "x" + std::to_string(s.pcf_size);
     text += ", " + std::string(render::indirect_name(s.indirect));
     if (repeat > 1) text += ", x" + std::to_string(repeat);
     return text;

@@ -17,6 +17,7 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
                      {"radius", renderer.radius()},
                      {"shadow_map", s.shadow_map},
                      {"light_samples", s.light_samples},
+                     {"pcf_size", s.pcf_size},
                      // The first light's: one map, or a cube of 5 or 6 faces (docs/method.md),
                      // each this many texels across ("lights" has every light's).
                      {"shadow_layers", renderer.light_views().front().layers()},

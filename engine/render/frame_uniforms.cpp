@@ -20,6 +20,16 @@ float light_type_code(scene::LightType type) {
     return 0.0f;
 }
 
+// The radius of a disc of the area light's area (PCSS's light size); 0 for punctual lights.
+float light_radius(const scene::Light& light) {
+    double area = 0.0;
+    for (std::size_t t = 0; t + 2 < light.triangles.size(); t += 3) {
+        area += 0.5 * glm::length(glm::cross(light.triangles[t + 1] - light.triangles[t],
+                                             light.triangles[t + 2] - light.triangles[t]));
+    }
+    return static_cast<float>(std::sqrt(area / 3.14159265358979));
+}
+
 }  // namespace
 
 scene::Camera camera_for(const scene::Scene& scene, const std::optional<CameraPose>& pose) {
@@ -52,7 +62,7 @@ FrameUniforms make_frame_uniforms(const scene::Scene& scene, std::span<const Lig
     u.camera_view_proj = scene::projection_matrix(camera, aspect) * scene::view_matrix(camera);
     u.camera_position = glm::vec4(camera.position, 1.0f);
     u.ambient = glm::vec4(ambient, 0.0f);
-    u.seed = glm::vec4(radius, static_cast<float>(settings.samples), 0.0f, 0.0f);
+    u.seed = glm::vec4(radius, static_cast<float>(settings.samples), static_cast<float>(settings.pcf_size), 0.0f);
     u.counts.x = static_cast<int>(light_views.size());
     int layer = 0, triangle = 0;
     for (std::size_t i = 0; i < light_views.size(); ++i) {
@@ -63,7 +73,7 @@ FrameUniforms make_frame_uniforms(const scene::Scene& scene, std::span<const Lig
         l.position = glm::vec4(light.position, light_type_code(light.type));
         l.direction = glm::vec4(glm::normalize(light.direction), 0.0f);
         l.color = glm::vec4(light.color, 0.0f);
-        l.cones = glm::vec4(std::cos(light.outer_cone), std::cos(light.inner_cone), 0.0f, 0.0f);
+        l.cones = glm::vec4(std::cos(light.outer_cone), std::cos(light.inner_cone), light_radius(light), 0.0f);
         l.shadow = glm::vec4(view.near, view.far, view.orthographic ? 1.0f : 0.0f, view.texel_size);
         if (layer + view.layers() > static_cast<std::size_t>(max_shadow_layers)) {
             throw std::logic_error("make_frame_uniforms: more shadow-map layers than the frame holds");

@@ -24,7 +24,7 @@ struct LightUniforms {
     glm::vec4 position;   // w: light type, see frame.glsl
     glm::vec4 direction;
     glm::vec4 color;
-    glm::vec4 cones;      // cos(outer), cos(inner)
+    glm::vec4 cones;      // cos(outer), cos(inner), radius
     glm::vec4 shadow;     // near, far, orthographic, texel size
     glm::ivec4 layers;    // first shadow-map layer, layers per eye, texels per side, eyes
     glm::ivec4 emitter;   // first triangle, triangles
@@ -37,7 +37,7 @@ struct FrameUniforms {
     glm::vec4 layer_eye[max_shadow_layers];  // xyz: where each layer looks from, w: its light
     glm::vec4 camera_position;
     glm::vec4 ambient;
-    glm::vec4 seed;             // radius, samples
+    glm::vec4 seed;             // radius, samples, pcf kernel
     glm::ivec4 counts;          // lights
     LightUniforms lights[max_lights];
     glm::vec4 emitter[3 * max_emitter_triangles];

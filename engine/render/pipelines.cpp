@@ -13,6 +13,10 @@
 #include "spirv/forward_frag_seed_probes.h"
 #include "spirv/forward_frag_soft.h"
 #include "spirv/forward_frag_soft_probes.h"
+#include "spirv/forward_frag_pcf.h"
+#include "spirv/forward_frag_pcf_probes.h"
+#include "spirv/forward_frag_pcss.h"
+#include "spirv/forward_frag_pcss_probes.h"
 #include "spirv/forward_vert.h"
 #include "spirv/gi_blend_comp.h"
 #include "spirv/gi_blend_kept_comp.h"
@@ -166,7 +170,9 @@ const ShaderCode& ShaderCode::built_in() {
                                  {{words(::forward_frag_phong), words(::forward_frag_phong_probes)},
                                   {words(::forward_frag_hard), words(::forward_frag_hard_probes)},
                                   {words(::forward_frag_seed), words(::forward_frag_seed_probes)},
-                                  {words(::forward_frag_soft), words(::forward_frag_soft_probes)}},
+                                  {words(::forward_frag_soft), words(::forward_frag_soft_probes)},
+                                  {words(::forward_frag_pcf), words(::forward_frag_pcf_probes)},
+                                  {words(::forward_frag_pcss), words(::forward_frag_pcss_probes)}},
                                  words(::shadow_vert),
                                  words(::combine_comp),
                                  {words(::gi_direct_comp), words(::gi_direct_shadowed_comp), words(::gi_direct_soft_comp)},

@@ -29,7 +29,7 @@ struct PassPipeline {
 // build time; the viewer swaps in code it recompiled from edited sources.
 struct ShaderCode {
     std::vector<std::uint32_t> forward_vert;
-    std::vector<std::uint32_t> forward_frag[4][2];  // [Technique: TECHNIQUE=0, 1, 2, 3][PROBES=0, 1]
+    std::vector<std::uint32_t> forward_frag[6][2];  // [Technique: TECHNIQUE=0 to 5][PROBES=0, 1]
     std::vector<std::uint32_t> shadow_vert;
     std::vector<std::uint32_t> combine_comp;
     std::vector<std::uint32_t> gi_direct_comp[3];  // [SHADOWS=0 none, 1 binary, 2 soft]

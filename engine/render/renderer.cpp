@@ -40,6 +40,9 @@ RenderSettings checked(RenderSettings s, const gpu::Context& context, std::vecto
           glm::all(glm::lessThan(s.sky, glm::vec3(std::numeric_limits<float>::infinity()))))) {
         throw std::invalid_argument("--sky must be finite and >= 0");
     }
+    if (s.pcf_size < 1 || s.pcf_size > 15 || s.pcf_size % 2 == 0) {
+        throw std::invalid_argument("--pcf-size must be odd, from 1 to 15");
+    }
     if (s.light_samples < 1 || s.light_samples > lighting::max_light_samples) {
         throw std::invalid_argument("--light-samples must be between 1 and " +
                                     std::to_string(lighting::max_light_samples));

@@ -8,12 +8,15 @@ std::string_view technique_name(Technique technique) {
     case Technique::hard: return "hard";
     case Technique::seed: return "seed";
     case Technique::soft: return "soft";
+    case Technique::pcf: return "pcf";
+    case Technique::pcss: return "pcss";
     }
     return "?";
 }
 
 std::optional<Technique> parse_technique(std::string_view name) {
-    for (Technique t : {Technique::phong, Technique::hard, Technique::seed, Technique::soft})
+    for (Technique t : {Technique::phong, Technique::hard, Technique::seed, Technique::soft, Technique::pcf,
+                        Technique::pcss})
         if (technique_name(t) == name) return t;
     return std::nullopt;
 }

@@ -15,6 +15,8 @@ enum class Technique {
     hard,   // plus a binary shadow-map test (Fig. 4.3)
     seed,   // the thesis's hemisphere-sampled shadow factor (eq. 3.15, 3.16)
     soft,   // the light's visibility from each point: filtered maps from points over an area light
+    pcf,    // baseline: hard's test averaged over a block of texels
+    pcss,   // baseline: percentage-closer soft shadows (Fernando 2005)
 };
 
 std::string_view technique_name(Technique technique);
@@ -62,6 +64,7 @@ struct RenderSettings {
     // soft: points over each area light that shadow maps look from (1-64); each
     // map has shadow_map / ceil(sqrt(light_samples)) texels per side.
     std::uint32_t light_samples = 16;
+    std::uint32_t pcf_size = 3;          // pcf: texels across the block, odd, 1-15
     glm::uvec2 size{800, 800};           // image width and height
     std::optional<glm::vec3> ambient;    // constant ambient irradiance; default: from the scene
     Indirect indirect = Indirect::probes;

@@ -46,16 +46,19 @@ std::string render_command_line(const std::filesystem::path& binary, const std::
     line += " --samples=" + std::to_string(s.samples);
     if (s.radius) line += " --radius=" + exact(*s.radius);
     line += " --shadow-map=" + std::to_string(s.shadow_map);
+    const render::RenderSettings defaults;
+    if (s.light_samples != defaults.light_samples) line += " --light-samples=" + std::to_string(s.light_samples);
+    if (s.pcf_size != defaults.pcf_size) line += " --pcf-size=" + std::to_string(s.pcf_size);
     line += " --size=" + std::to_string(s.size.x) + "x" + std::to_string(s.size.y);
     if (s.ambient) line += " --ambient=" + triple(*s.ambient);
     line += " --indirect=" + std::string(render::indirect_name(s.indirect));
     if (s.indirect == render::Indirect::probes) {
-        const render::ProbeSettings defaults;
+        const render::ProbeSettings& probe_defaults = defaults.probes;
         if (s.sky != glm::vec3(0.0f)) line += " --sky=" + triple(s.sky);
         if (s.probes.budget) line += " --probes=" + std::to_string(*s.probes.budget);
         if (s.probes.spacing) line += " --probe-spacing=" + exact(*s.probes.spacing);
-        if (s.probes.rays != defaults.rays) line += " --probe-rays=" + std::to_string(s.probes.rays);
-        if (s.probes.tolerance != defaults.tolerance) line += " --gi-tolerance=" + exact(s.probes.tolerance);
+        if (s.probes.rays != probe_defaults.rays) line += " --probe-rays=" + std::to_string(s.probes.rays);
+        if (s.probes.tolerance != probe_defaults.tolerance) line += " --gi-tolerance=" + exact(s.probes.tolerance);
         if (s.probes.max_updates) line += " --gi-updates=" + std::to_string(*s.probes.max_updates);
     }
     if (s.camera) {

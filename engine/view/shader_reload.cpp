@@ -40,7 +40,7 @@ ShaderReload ShaderReloader::compile_all() const {
     };
     build("forward.vert", {}, code.forward_vert);
     // The variants shaders/CMakeLists.txt compiles at build time.
-    for (int technique = 0; technique < 4; ++technique) {
+    for (int technique = 0; technique < 6; ++technique) {
         for (int probes = 0; probes < 2; ++probes) {
             build("forward.frag", {"TECHNIQUE=" + std::to_string(technique), "PROBES=" + std::to_string(probes)},
                   code.forward_frag[technique][probes]);

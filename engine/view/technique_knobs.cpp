@@ -10,6 +10,8 @@ const std::vector<TechniqueKnobs>& technique_knobs() {
         {render::Technique::hard, {Knob::shadow_map}},
         {render::Technique::seed, {Knob::samples, Knob::radius, Knob::shadow_map}},
         {render::Technique::soft, {Knob::shadow_map}},
+        {render::Technique::pcf, {Knob::shadow_map}},
+        {render::Technique::pcss, {Knob::shadow_map}},
     };
     return table;
 }

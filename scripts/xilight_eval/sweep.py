@@ -71,7 +71,7 @@ OPEN_SKY = tuple(float(c) for c in _load_scene_script().OPEN_SKY)
 
 @dataclass(frozen=True)
 class Point:
-    technique: str  # phong | hard | seed: how direct light is shadowed
+    technique: str  # phong | hard | seed | soft | pcf | pcss: how direct light is shadowed
     indirect: str = "constant"  # probes | constant | none
     samples: int | None = None  # seed only; None: xilight's default
     shadow_map: int | None = None  # hard and seed; None: xilight's default
@@ -202,6 +202,10 @@ def gi_grid(probes=(64, 216, 1000), rays=(64, 256), tolerances=(0.05, 0.005)) ->
 
 
 BASELINES = (Point("phong"), Point("hard"), Point("seed"))  # the thesis's techniques, xilight's defaults
+# Shadows as the lights cast them: soft (the default 16 and 36 light samples) beside the usual
+# filtering baselines, PCF 3x3 and 5x5 and PCSS, each with the constant ambient and its direct-only render.
+SHADOWS = (Point("soft"), Point("soft", extra=("--light-samples", "36")), Point("pcf"),
+           Point("pcf", extra=("--pcf-size", "5")), Point("pcss"))
 
 CORNELL_SPP = {"global": 800, "direct": 800}
 GI_SPP = {"global": 1152, "direct": 288}
@@ -214,16 +218,18 @@ FULL = Config(
     name="full",
     scenes=(
         SceneSpec("cornell_box", "scenes/cornell_box.gltf", 800, CORNELL_SPP, {"global": CURVE, "direct": CURVE},
-                  thesis_grid((15.0, 30.0, 60.0)) + gi_grid(),
+                  thesis_grid((15.0, 30.0, 60.0)) + SHADOWS + gi_grid(),
                   strip=(Point("phong"), Point("hard", shadow_map=2048), Point("seed", samples=36, shadow_map=2048,
                                                                                radius=30.0),
                          Point("seed", samples=2592, shadow_map=2048, radius=30.0),
                          Point("seed", samples=648, shadow_map=2048, radius=60.0)),
                   thesis=True),
-        SceneSpec("cornell_variant", "scenes/gi/cornell_variant.gltf", 512, GI_SPP, GI_CURVE, BASELINES + gi_grid()),
-        SceneSpec("sun_room", "scenes/gi/sun_room.gltf", 512, GI_SPP, GI_CURVE, BASELINES + gi_grid()),
-        SceneSpec("open_sky", "scenes/gi/open_sky.gltf", 512, GI_SPP, GI_CURVE, BASELINES + gi_grid(), sky=OPEN_SKY),
-        SceneSpec("two_rooms", "scenes/gi/two_rooms.gltf", 512, GI_SPP, GI_CURVE, BASELINES + gi_grid(),
+        SceneSpec("cornell_variant", "scenes/gi/cornell_variant.gltf", 512, GI_SPP, GI_CURVE,
+                  BASELINES + SHADOWS + gi_grid()),
+        SceneSpec("sun_room", "scenes/gi/sun_room.gltf", 512, GI_SPP, GI_CURVE, BASELINES + SHADOWS + gi_grid()),
+        SceneSpec("open_sky", "scenes/gi/open_sky.gltf", 512, GI_SPP, GI_CURVE, BASELINES + SHADOWS + gi_grid(),
+                  sky=OPEN_SKY),
+        SceneSpec("two_rooms", "scenes/gi/two_rooms.gltf", 512, GI_SPP, GI_CURVE, BASELINES + SHADOWS + gi_grid(),
                   region=DARK_ROOM),
     ),
     rounds=3,

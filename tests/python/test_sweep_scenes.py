@@ -46,12 +46,13 @@ def test_only_open_sky_has_a_sky_and_only_the_global_reference_sees_it():
     assert "--sky" not in sweep.Point("hard").settings("none").args(), "the direct-only companion has no sky"
 
 
-def test_every_scene_has_the_baselines_the_default_and_the_gi_grid():
+def test_every_scene_has_the_baselines_the_shadow_techniques_the_default_and_the_gi_grid():
     for s in sweep.FULL.scenes:
         labels = [p.label for p in s.points]
         assert len(labels) == len(set(labels)), f"{s.name}: labels must be unique"
         constant = {p.technique for p in s.points if p.indirect == "constant"}
-        assert constant == {"phong", "hard", "seed"}
+        assert constant == {"phong", "hard", "seed", "soft", "pcf", "pcss"}
+        assert set(sweep.SHADOWS) <= set(s.points), f"{s.name}: soft and the filtering baselines"
         assert sweep.DEFAULT in s.points
         options = {(p.extra[0], p.extra[1]) for p in s.points if p.indirect == "probes" and p.extra}
         assert options == {("--probes", "64"), ("--probes", "216"), ("--probes", "1000"), ("--probe-rays", "64"),
@@ -59,7 +60,7 @@ def test_every_scene_has_the_baselines_the_default_and_the_gi_grid():
         assert sweep.Point("seed", "probes") in s.points
     cornell = _scene(sweep.FULL, "cornell_box")
     assert set(sweep.thesis_grid((15.0, 30.0, 60.0))) <= set(cornell.points)
-    assert sum(p.indirect == "constant" for p in cornell.points) == 1 + 3 + 5 * 3 * 3
+    assert sum(p.indirect == "constant" for p in cornell.points) == 1 + 3 + 5 * 3 * 3 + len(sweep.SHADOWS)
 
 
 def test_the_default_is_xilight_render_without_options():
