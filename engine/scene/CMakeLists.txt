@@ -8,6 +8,7 @@ add_library(xilight_scene STATIC
   area_light.cpp
   camera.cpp
   gltf_accessor.cpp
+  gltf_data_uri.cpp
   gltf_document.cpp
   gltf_loader.cpp
   gltf_material.cpp

@@ -32,6 +32,13 @@ tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::
 // tinygltf would skip or wrap it silently. Called by parse_document.
 void check_property_types(const std::filesystem::path& file, std::span<const unsigned char> json_text);
 
+// Where, in a document's JSON, the headers of its "uri" members' data URIs
+// have upper-case letters ("DATA:Application/Octet-Stream;BASE64,"). Media
+// types and the scheme are case-insensitive, but tinygltf knows the
+// lower-case spellings only; parse_document lowers these letters, which keeps
+// every length and offset. Usually empty.
+std::vector<std::size_t> data_uri_upper_case_letters(std::span<const unsigned char> json);
+
 struct LoadContext {
     std::filesystem::path file;
     tinygltf::Model model;

@@ -224,6 +224,19 @@ tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::
     if (bytes.size() > std::numeric_limits<unsigned int>::max()) throw_scene_error(file, "the file is larger than 4 GiB");
     const std::string base_dir = file.parent_path().string();
 
+    // tinygltf reads data URIs in lower case only: lower their headers, in a
+    // copy, when the file has any other spelling.
+    std::vector<unsigned char> lowered;
+    const bool glb = is_glb(bytes);
+    if (glb) check_glb_layout(file, bytes);
+    const std::span<const unsigned char> json = glb ? glb_json(bytes) : bytes;
+    if (const auto letters = data_uri_upper_case_letters(json); !letters.empty()) {
+        const std::size_t json_offset = std::size_t(json.data() - bytes.data());
+        lowered.assign(bytes.begin(), bytes.end());
+        for (const std::size_t i : letters) lowered[json_offset + i] = static_cast<unsigned char>(json[i] | 0x20);
+        bytes = lowered;
+    }
+
     tinygltf::TinyGLTF parser;
     parser.SetImageLoader(&skip_image, nullptr);
     parser.SetFsCallbacks({&external_file_exists, &external_file_path, &read_external_file, &refuse_writing, nullptr});
@@ -232,8 +245,7 @@ tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::
     std::string warning;
     bool parsed = false;
     try {
-        if (is_glb(bytes)) {
-            check_glb_layout(file, bytes);
+        if (glb) {
             check_json_nesting(file, glb_json(bytes));
             check_property_types(file, glb_json(bytes));
             parsed = parser.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
