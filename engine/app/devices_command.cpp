@@ -1,6 +1,7 @@
 #include "app/devices_command.hpp"
 
 #include "app/exit_codes.hpp"
+#include "app/failure.hpp"
 #include "gpu/context.hpp"
 
 #include <cstdio>
@@ -26,8 +27,7 @@ int run_devices(const DevicesOptions& o) {
         std::printf("xilight uses: %s (%s)\n", context.device_name().c_str(), context.driver_info().c_str());
         return exit_ok;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "xilight: %s\n", e.what());
-        return exit_no_device;
+        return fail(exit_no_device, e.what());  // it may quote --device or XILIGHT_DEVICE
     }
 }
 

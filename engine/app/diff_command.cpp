@@ -54,8 +54,8 @@ void print_summary(std::FILE* out, const DiffResult& r, const std::string& part)
     std::fprintf(out, "%s%s: mean %.6g, RMS %.6g, PSNR %.2f dB, max %.6g at (%d, %d) %s, %llu of %llu pixels (%.4g%%) "
                       "over --fail %g",
                  part.c_str(), upper(image::verdict_name(r.verdict)).c_str(), m.mean_error, m.rms_error, m.psnr,
-                 m.max_error, m.max_x, m.max_y, m.max_channel.c_str(), static_cast<unsigned long long>(m.failing_pixels),
-                 static_cast<unsigned long long>(m.pixels), percent_of(m.failing_pixels, m.pixels), r.tolerances.fail);
+                 m.max_error, m.max_x, m.max_y, one_line(m.max_channel).c_str(),
+                 static_cast<unsigned long long>(m.failing_pixels), static_cast<unsigned long long>(m.pixels), percent_of(m.failing_pixels, m.pixels), r.tolerances.fail);
     if (m.nonfinite_pixels > 0) {
         std::fprintf(out, ", %llu with NaN or infinite differences", static_cast<unsigned long long>(m.nonfinite_pixels));
     }
@@ -67,11 +67,11 @@ void print_details(std::FILE* out, const DiffResult& r) {
     const image::DiffMetrics& m = r.metrics;
     const image::DiffTolerances& t = r.tolerances;
     std::fprintf(out, "  %d x %d, compared channels:", r.golden.width, r.golden.height);
-    for (const std::string& c : r.compared_channels) std::fprintf(out, " %s", c.c_str());
+    for (const std::string& c : r.compared_channels) std::fprintf(out, " %s", one_line(c).c_str());  // names from the files
     std::fprintf(out, "\n  mean error = %.6g\n  RMS error = %.6g\n  peak SNR = %.6g dB\n", m.mean_error, m.rms_error,
                  m.psnr);
     std::fprintf(out, "  max error = %.6g at (%d, %d) %s: golden %s, actual %s\n", m.max_error, m.max_x, m.max_y,
-                 m.max_channel.c_str(), values(m.golden_at_max).c_str(), values(m.actual_at_max).c_str());
+                 one_line(m.max_channel).c_str(), values(m.golden_at_max).c_str(), values(m.actual_at_max).c_str());
     std::fprintf(out, "  %llu pixels (%.4g%%) over --fail %g\n  %llu pixels (%.4g%%) over --warn %g\n",
                  static_cast<unsigned long long>(m.failing_pixels), percent_of(m.failing_pixels, m.pixels), t.fail,
                  static_cast<unsigned long long>(m.warning_pixels), percent_of(m.warning_pixels, m.pixels), t.warn);

@@ -24,23 +24,6 @@ std::string vulkan_hint(VkResult result) {
 
 }  // namespace
 
-std::string one_line(const std::string& text) {
-    std::string line;
-    for (const char c : text) {
-        const auto byte = static_cast<unsigned char>(c);
-        if (c == '\n') {
-            line += "\\n";
-        } else if (byte < 0x20 || byte == 0x7f) {
-            char escaped[8];
-            std::snprintf(escaped, sizeof escaped, "\\x%02x", byte);
-            line += escaped;
-        } else {
-            line += c;
-        }
-    }
-    return line;
-}
-
 int fail(int code, const std::string& message) {
     std::fprintf(stderr, "xilight: %s\n", one_line(message).c_str());
     return code;

@@ -2,15 +2,16 @@
 // exit code of its kind (exit_codes.hpp).
 #pragma once
 
+#include "text/one_line.hpp"
+
 #include <string>
 
 namespace xilight::app {
 
-// `text` with its control characters escaped ("\n", "\x1b"), so that a file
-// name holding a newline cannot split an error across lines.
-std::string one_line(const std::string& text);
+using text::one_line;
 
-// Prints "xilight: MESSAGE" (as one line) on stderr and returns `code`.
+// Prints "xilight: MESSAGE" (as one line of UTF-8, text/one_line.hpp) on
+// stderr and returns `code`.
 int fail(int code, const std::string& message);
 
 // For a `catch (...)` block around rendering: reports the exception being

@@ -1,6 +1,7 @@
 #include "app/progress.hpp"
 
 #include "app/console.hpp"
+#include "app/failure.hpp"
 
 #include <unistd.h>
 
@@ -61,7 +62,7 @@ void Progress::run() {
 }
 
 void Progress::show(bool terminal, double seconds) {
-    std::fprintf(stderr, "%sxilight: %s, %.0f s%s", terminal ? "\r\x1b[K" : "", step_.c_str(), seconds,
+    std::fprintf(stderr, "%sxilight: %s, %.0f s%s", terminal ? "\r\x1b[K" : "", one_line(step_).c_str(), seconds,
                  terminal ? "" : "\n");
     std::fflush(stderr);
     shown_ = true;

@@ -3,4 +3,4 @@
 add_library(xilight_gpu STATIC buffer.cpp context.cpp image.cpp layouts.cpp shader.cpp)
 add_library(xilight::gpu ALIAS xilight_gpu)
 target_include_directories(xilight_gpu PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
-target_link_libraries(xilight_gpu PUBLIC xilight::graph Vulkan::Vulkan)
+target_link_libraries(xilight_gpu PUBLIC xilight::graph Vulkan::Vulkan PRIVATE xilight::text)

@@ -1,5 +1,7 @@
 #include "gpu/context.hpp"
 
+#include "text/one_line.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -99,11 +101,12 @@ VKAPI_ATTR VkBool32 VKAPI_CALL Context::on_message(VkDebugUtilsMessageSeverityFl
     // The loader's own remarks (e.g. that VK_INSTANCE_LAYERS added a layer)
     // are not validation messages: they must not fail a --validate run.
     if (data->pMessageIdName && std::strcmp(data->pMessageIdName, "Loader Message") == 0) {
-        std::fprintf(stderr, "xilight: note: Vulkan loader: %s\n", data->pMessage);
+        // They quote the environment and manifest paths: text from outside.
+        std::fprintf(stderr, "xilight: note: Vulkan loader: %s\n", text::one_line(data->pMessage).c_str());
         return VK_FALSE;
     }
     static_cast<Context*>(self)->messages_++;
-    std::fprintf(stderr, "vulkan validation: %s\n", data->pMessage);
+    std::fprintf(stderr, "vulkan validation: %s\n", text::one_line(data->pMessage).c_str());
     return VK_FALSE;
 }
 

@@ -31,7 +31,7 @@ target_include_directories(xilight_view PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(xilight_view
   PUBLIC xilight::render xilight::image
   # glfw after ImGui: its GLFW back end is in the static libimgui.a.
-  PRIVATE xilight_shaders glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits PkgConfig::imgui glfw)
+  PRIVATE xilight::text xilight_shaders glslang::glslang glslang::SPIRV glslang::glslang-default-resource-limits PkgConfig::imgui glfw)
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   # Debian's glslang is built without RTTI, which UBSan's vptr check needs.
   set_source_files_properties(glsl_compiler.cpp PROPERTIES COMPILE_OPTIONS -fno-sanitize=vptr)

@@ -2,6 +2,9 @@
 
 #include "view/screenshot.hpp"
 
+#include "text/one_line.hpp"
+
+#include <algorithm>
 #include <cstdio>
 #include <fstream>
 
@@ -66,8 +69,16 @@ Viewer::Viewer(Window& window, const gpu::Context& context, const scene::Scene& 
 
 Viewer::~Viewer() { sync_.wait_all(); }
 
+// File names and shader compilers' messages: each line escaped
+// (text/one_line.hpp), the lines of a compiler's report kept apart.
 void Viewer::log(const std::string& message) const {
-    std::fprintf(stderr, "xilight view: frame %llu: %s\n", static_cast<unsigned long long>(frame_), message.c_str());
+    std::string lines;
+    for (std::size_t begin = 0; begin <= message.size();) {
+        const std::size_t end = std::min(message.find('\n', begin), message.size());
+        lines += (begin == 0 ? "" : "\n") + text::one_line(std::string_view(message).substr(begin, end - begin));
+        begin = end + 1;
+    }
+    std::fprintf(stderr, "xilight view: frame %llu: %s\n", static_cast<unsigned long long>(frame_), lines.c_str());
 }
 
 void Viewer::run() {

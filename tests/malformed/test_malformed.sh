@@ -113,6 +113,11 @@ bomb = {"asset": {"version": "2.0"}, "scene": 0, "scenes": [{"nodes": list(range
         "buffers": [{"byteLength": len(positions),
                      "uri": "data:application/octet-stream;base64," + base64.b64encode(positions).decode()}]}
 write("instancing_bomb.gltf", bomb)
+# Bytes that are not UTF-8: in a name (the JSON parser's error quotes them) and,
+# %-encoded, in a buffer URI (tinygltf decodes it and names the file).
+named = json.dumps(dict(triangle, nodes=[dict(triangle["nodes"][0], name="NAME")]))
+open(f"{work}/latin1_name.gltf", "wb").write(named.encode().replace(b'"NAME"', b'"caf\xe9 \xff"'))
+write("uri_not_utf8.gltf", dict(triangle, buffers=[dict(triangle["buffers"][0], uri="missing%FF%E9.bin")]))
 EOF
 mkfifo "$work/fifo.bin" "$work/fifo.gltf"
 mkdir "$work/folder.gltf"
@@ -159,6 +164,18 @@ rm -r "$work/out/adir" "$work/out/loop_a.json" "$work/out/loop_b.json" "$work/ou
 
 # A newline in a file name is escaped, so the error stays one line.
 check_run 66 'no\nsuch.gltf' "no such file" -- "$xilight" render "$work/no"$'\n'"such.gltf" -o "$work/out/keep.png"
+
+# Bytes that are not UTF-8, and a C1 control (U+009B, a CSI to some
+# terminals), from a file name, a glTF name and a URI: each appears as \xNN
+# and stderr stays valid UTF-8.
+stderr_is_utf8() { python3 -c 'import sys; sys.stdin.buffer.read().decode("utf-8")' <"$work/err" 2>/dev/null; }
+check_run 66 'no\xffsuch\xc2\x9b.gltf' "no such file" -- \
+  "$xilight" render "$work/no"$'\xff'"such"$'\xc2\x9b'".gltf" -o "$work/out/keep.png"
+check "a file name not in UTF-8: stderr is UTF-8" stderr_is_utf8
+render 65 "$work/latin1_name.gltf" "ill-formed UTF-8 byte; last read: '\"caf\\xe9 '"
+check "a name not in UTF-8: stderr is UTF-8" stderr_is_utf8
+render 65 "$work/uri_not_utf8.gltf" 'missing\xff\xe9.bin'
+check "a URI not in UTF-8: stderr is UTF-8" stderr_is_utf8
 
 # A run killed while it writes the image removes its temporary file (the
 # signal handler of engine/image/atomic_file.cpp) and keeps the old output.
