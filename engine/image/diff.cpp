@@ -1,6 +1,7 @@
 #include "image/diff.hpp"
 
 #include "image/atomic_file.hpp"
+#include "image/captured_stderr.hpp"
 #include "image/diff_images.hpp"
 #include "image/image_io.hpp"
 
@@ -25,9 +26,27 @@ std::string joined(const std::vector<std::string>& names) {
     return text;
 }
 
-// Reads the whole file as floats; false (with `error` naming the file) when it cannot.
+// OpenImageIO's error, which repeats libpng's lines over several, as one
+// line: "Read error: hit end of file; PNG read error: IDAT: ...".
+std::string one_message(const std::string& error) {
+    std::vector<std::string> parts;
+    for (std::size_t begin = 0; begin < error.size();) {
+        const std::size_t end = std::min(error.find('\n', begin), error.size());
+        std::string part = error.substr(begin, end - begin);
+        begin = end + 1;
+        if (!part.empty() && std::find(parts.begin(), parts.end(), part) == parts.end()) parts.push_back(part);
+    }
+    std::string message;
+    for (const std::string& part : parts) message += (message.empty() ? "" : "; ") + part;
+    return message.empty() ? "unknown error" : message;
+}
+
+// Reads the whole file as floats; false (with `error` naming the file) when it
+// cannot. What the image libraries print meanwhile becomes `notes` when the
+// file is read (a libpng warning, say); when it is not, OpenImageIO's error
+// says it already.
 bool read_image(std::string_view role, const std::filesystem::path& file, ImagePart part, OIIO::ImageBuf& buffer,
-                DiffImageInfo& info, std::string& error) {
+                DiffImageInfo& info, std::string& error, std::vector<std::string>& notes) {
     // Values as stored: no premultiplying an unassociated alpha (as OIIO does
     // for PNG by default), so an RGBA file's colours compare with an RGB one's.
     // A FIFO or a device would block the reader or feed it without end.
@@ -39,11 +58,14 @@ bool read_image(std::string_view role, const std::filesystem::path& file, ImageP
     }
     OIIO::ImageSpec config;
     config.attribute("oiio:UnassociatedAlpha", 1);
+    const CapturedStderr library_output;
     buffer.reset(file.string(), part.subimage, part.miplevel, nullptr, &config);
     if (!buffer.read(part.subimage, part.miplevel, /*force=*/true, OIIO::TypeDesc::FLOAT)) {
-        error = "cannot read the " + std::string(role) + " image " + file.string() + ": " + buffer.geterror();
+        error = "cannot read the " + std::string(role) + " image " + file.string() + ": " +
+                one_message(buffer.geterror());
         return false;
     }
+    for (const std::string& line : library_output.lines()) notes.push_back(file.string() + ": " + line);
     const OIIO::ImageSpec& spec = buffer.spec();
     info.width = spec.width;
     info.height = spec.height;
@@ -192,6 +214,7 @@ std::vector<ImagePart> parts_of(const std::filesystem::path& file) {
     std::vector<ImagePart> parts;
     std::error_code ec;
     if (!std::filesystem::is_regular_file(file, ec)) return parts;
+    const CapturedStderr library_output;  // read_image reports what is wrong
     auto input = OIIO::ImageInput::open(file.string());
     if (!input) {
         OIIO::geterror();  // read_image reports it
@@ -212,8 +235,8 @@ DiffResult compare_images(const std::filesystem::path& golden_file, const std::f
     result.golden.file = golden_file;
     result.actual.file = actual_file;
     OIIO::ImageBuf golden, actual;
-    if (!read_image("golden", golden_file, part, golden, result.golden, result.message) ||
-        !read_image("actual", actual_file, part, actual, result.actual, result.message)) {
+    if (!read_image("golden", golden_file, part, golden, result.golden, result.message, result.notes) ||
+        !read_image("actual", actual_file, part, actual, result.actual, result.message, result.notes)) {
         result.verdict = DiffVerdict::unreadable;
         return result;
     }

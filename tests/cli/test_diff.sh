@@ -142,6 +142,24 @@ assert json.load(open(sys.argv[1]))['verdict'] == 'unreadable'" "$work/missing.j
 echo "not an image" >"$work/junk.png"
 expect 4 "not an image" -- "$xilight" diff "$work/phong.png" "$work/junk.png"
 has "$work/err" "junk.png" "the unreadable file is named"
+# A truncated PNG, inside its header or its pixels, as golden and as actual:
+# stderr is xilight's one line, naming the file and the problem, and nothing
+# is written. (libpng printed "libpng error: IDAT: Read error: hit end of
+# file" itself, up to three times, beside xilight's line.)
+size=$(stat -c %s "$work/phong.png")
+for cut in 20 $((size - 20)); do
+  head -c "$cut" "$work/phong.png" >"$work/cut.png"
+  for role in golden actual; do
+    if [ $role = golden ]; then pair=("$work/cut.png" "$work/phong.png"); else pair=("$work/phong.png" "$work/cut.png"); fi
+    what="the $role cut after $cut of $size bytes"
+    expect 4 "$what" -- "$xilight" diff "${pair[@]}" -o "$work/cut_d.png" --heatmap "$work/cut_h.png"
+    check "$what: stderr is one line" [ "$(wc -l <"$work/err")" -eq 1 ]
+    has "$work/err" "xilight: cannot read the $role image $work/cut.png: " "$what: the line names the file"
+    has "$work/err" "hit end of file" "$what: the line names the problem"
+    check "$what: nothing on stdout" [ ! -s "$work/out" ]
+    check "$what: no output file" test ! -e "$work/cut_d.png" -a ! -e "$work/cut_h.png"
+  done
+done
 expect 4 "an output folder that does not exist" -- \
   "$xilight" diff "$work/phong.png" "$work/hard.png" --heatmap "$work/no/such/dir/h.png"
 has "$work/err" "does not exist" "the unwritable output is explained"
