@@ -1,5 +1,6 @@
 #include "app/option_checks.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 
@@ -29,6 +30,20 @@ CLI::Validator number_in(double low, double high, const std::string& description
 
 CLI::Validator whole_number_in(double low, double high, const std::string& description) {
     return checked_number(low, high, description, true);
+}
+
+CLI::Validator whole_number_of(std::vector<double> values, const std::string& description) {
+    return CLI::Validator(
+        [values, description](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double value = std::strtod(text.c_str(), &end);
+            const bool parsed = end != text.c_str() && *end == '\0';
+            if (!parsed || std::find(values.begin(), values.end(), value) == values.end()) {
+                return "expected " + description + ", got '" + text + "'";
+            }
+            return {};
+        },
+        description);
 }
 
 }  // namespace xilight::app

@@ -108,6 +108,11 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
         ->check(whole_number_in(1, 4294967295.0, "from 1 to 4294967295"))
         ->capture_default_str();
     cmd.add_option("--size", o.size, "Image size WIDTHxHEIGHT")->capture_default_str();
+    cmd.add_option("--msaa", o.settings.msaa,
+                   "Samples per pixel (multisample anti-aliasing): 1, 2, 4 or 8, as the device supports; the "
+                   "resolve averages linear radiance. 1: none")
+        ->check(whole_number_of({1, 2, 4, 8}, "1, 2, 4 or 8"))
+        ->capture_default_str();
     cmd.add_option("--ambient", o.ambient,
                    "Constant ambient irradiance, one value or R,G,B; default: derived from the scene's emitted "
                    "power, areas and reflectances");

@@ -43,7 +43,8 @@ void report_render(const render::Renderer& renderer, const render::FrameResult& 
                             : format("shadow map %u", view.map_size);
     }
     detail("settings: " + rendering_summary(renderer, unsigned(frame.frame_ms.size())) +
-           format(", r = %g, ", double(renderer.radius())) + maps + indirect);
+           format(", r = %g, ", double(renderer.radius())) + maps + indirect +
+           format(", %u sample%s per pixel", s.msaa, s.msaa == 1 ? "" : "s"));
     if (frame.gi) {
         const render::GiReport& gi = *frame.gi;
         detail(format("probes: %ux%ux%u (%u on, %u moved off geometry), %u rays each, %u updates%s, capture %.0f ms",

@@ -22,6 +22,7 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
                      {"shadow_layer_size", renderer.light_views().front().map_size},
                      {"width", s.size.x},
                      {"height", s.size.y},
+                     {"msaa", s.msaa},
                      {"indirect", render::indirect_name(s.indirect)},
                      {"ambient", {renderer.ambient().x, renderer.ambient().y, renderer.ambient().z}},
                      {"sky", {s.sky.x, s.sky.y, s.sky.z}}};

@@ -190,6 +190,8 @@ void Context::pick_device(const std::string& preference) {
     device_name_ = props.properties.deviceName;
     driver_info_ = std::string(driver.driverName) + " " + driver.driverInfo;
     max_image_dimension_ = props.properties.limits.maxImageDimension2D;
+    framebuffer_sample_counts_ =
+        props.properties.limits.framebufferColorSampleCounts & props.properties.limits.framebufferDepthSampleCounts;
 }
 
 void Context::create_device(const ContextOptions& options) {

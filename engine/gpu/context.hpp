@@ -40,6 +40,9 @@ public:
     const std::string& device_name() const { return device_name_; }
     const std::string& driver_info() const { return driver_info_; }
     std::uint32_t max_image_dimension() const { return max_image_dimension_; }
+    // Sample counts the device renders to both a colour (float) and a depth
+    // attachment with: framebufferColorSampleCounts & framebufferDepthSampleCounts.
+    VkSampleCountFlags framebuffer_sample_counts() const { return framebuffer_sample_counts_; }
 
     // Warnings and errors the validation layers reported so far.
     std::size_t validation_messages() const { return messages_.load(); }
@@ -75,6 +78,7 @@ private:
     std::string device_name_;
     std::string driver_info_;
     std::uint32_t max_image_dimension_ = 0;
+    VkSampleCountFlags framebuffer_sample_counts_ = VK_SAMPLE_COUNT_1_BIT;
     std::atomic<std::size_t> messages_{0};
 };
 

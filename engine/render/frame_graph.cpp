@@ -22,9 +22,12 @@ graph::Graph Renderer::build_frame_graph() {
         probe_irradiance = add_gi_passes(g, f, shadow);
         indirect = add_gather_passes(g, f, *probe_irradiance);
     }
-    const Shaded shaded = add_forward_pass(g, f, shadow, indirect);
+    // With multisampling, the last pass that draws into the multisampled
+    // radiance resolves it: the probe view when it draws, else the forward pass.
+    const bool probe_view = settings_.show_probes && probe_irradiance;
+    const Shaded shaded = add_forward_pass(g, f, shadow, indirect, !probe_view);
     graph::ImageHandle radiance = shaded.radiance;
-    if (settings_.show_probes && probe_irradiance) radiance = add_probe_view_pass(g, f, *probe_irradiance, shaded);
+    if (probe_view) radiance = add_probe_view_pass(g, f, *probe_irradiance, shaded);
     if (output_.consume) {
         output_.consume(g, radiance);
     } else {
@@ -62,10 +65,18 @@ Renderer::FrameResources Renderer::frame_resources(graph::Graph& g) {
 
 Renderer::Shaded Renderer::add_forward_pass(graph::Graph& g, const FrameResources& f,
                                             std::optional<graph::ImageHandle> shadow,
-                                            const std::optional<IndirectLight>& indirect) {
+                                            const std::optional<IndirectLight>& indirect, bool last) {
     const VkExtent2D extent{settings_.size.x, settings_.size.y};
-    graph::ImageHandle radiance = g.create_image({"radiance", radiance_format, extent});
-    graph::ImageHandle depth = g.create_image({"camera_depth", depth_format, extent});
+    const auto samples = static_cast<VkSampleCountFlagBits>(settings_.msaa);
+    const bool multisampled = samples != VK_SAMPLE_COUNT_1_BIT;
+    // Single-sampled, the pass draws the radiance itself; multisampled, it
+    // draws "radiance_msaa", which the resolve averages into "radiance".
+    graph::ImageHandle radiance = g.create_image(
+        {.name = multisampled ? "radiance_msaa" : "radiance", .format = radiance_format, .extent = extent, .samples = samples});
+    graph::ImageHandle depth =
+        g.create_image({.name = "camera_depth", .format = depth_format, .extent = extent, .samples = samples});
+    std::optional<graph::ImageHandle> resolved;
+    if (multisampled && last) resolved = resolve_target(g);
     g.add_pass("forward", PassKind::graphics,
                [&](PassBuilder& b) {
                    b.read(f.uniforms, Usage::uniform_read, {.binding = binding::frame});
@@ -83,16 +94,28 @@ Renderer::Shaded Renderer::add_forward_pass(graph::Graph& g, const FrameResource
                    }
                    // Camera rays that leave the scene see the sky, as the probes' rays do.
                    const glm::vec3 sky = settings_.sky;
-                   radiance = b.color_attachment(radiance, AttachmentOps::clear_color(sky.r, sky.g, sky.b, 1));
-                   depth = b.depth_attachment(depth, AttachmentOps::clear_depth(1.0f));
+                   AttachmentOps colour = AttachmentOps::clear_color(sky.r, sky.g, sky.b, 1);
+                   AttachmentOps depth_ops = AttachmentOps::clear_depth(1.0f);
+                   if (resolved) {  // nothing reads the samples after the resolve
+                       colour.store = depth_ops.store = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+                   }
+                   radiance = b.color_attachment(radiance, colour);
+                   depth = b.depth_attachment(depth, depth_ops);
+                   if (resolved) resolved = b.resolve_attachment(*resolved, radiance);
                },
                [this, f](const PassContext& pass) { draw_geometry(pass, f, pipelines_->forward); });
-    return {radiance, depth};
+    return {resolved.value_or(radiance), depth};
+}
+
+graph::ImageHandle Renderer::resolve_target(graph::Graph& g) const {
+    return g.create_image({"radiance", radiance_format, {settings_.size.x, settings_.size.y}});
 }
 
 graph::ImageHandle Renderer::add_probe_view_pass(graph::Graph& g, const FrameResources& f,
                                                  graph::ImageHandle probe_irradiance, const Shaded& shaded) {
-    graph::ImageHandle radiance = shaded.radiance;
+    graph::ImageHandle radiance = shaded.radiance;  // multisampled, when the frame is: this pass resolves it
+    std::optional<graph::ImageHandle> resolved;
+    if (settings_.msaa > 1) resolved = resolve_target(g);
     const std::uint32_t probes = probes_->grid().probe_count();
     g.add_pass(probe_view_pass, PassKind::graphics,
                [&](PassBuilder& b) {
@@ -100,8 +123,11 @@ graph::ImageHandle Renderer::add_probe_view_pass(graph::Graph& g, const FrameRes
                    b.read(*f.probe_data, Usage::storage_read_vertex, {.binding = binding::probe_data});
                    b.read(probe_irradiance, Usage::sampled_fragment,
                           {.binding = binding::probe_irradiance, .sampler = samplers_.linear});
-                   radiance = b.color_attachment(radiance, AttachmentOps::keep());
+                   AttachmentOps colour = AttachmentOps::keep();
+                   if (resolved) colour.store = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+                   radiance = b.color_attachment(radiance, colour);
                    b.depth_read(shaded.depth);
+                   if (resolved) resolved = b.resolve_attachment(*resolved, radiance);
                },
                [this, probes](const PassContext& pass) {
                    const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
@@ -115,7 +141,7 @@ graph::ImageHandle Renderer::add_probe_view_pass(graph::Graph& g, const FrameRes
                    vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 1, &set, 0, nullptr);
                    vkCmdDraw(pass.cmd, 6, probes, 0, 0);
                });
-    return radiance;
+    return resolved.value_or(radiance);
 }
 
 // The scene as the camera sees it, with `pipeline` (forward.vert's inputs and

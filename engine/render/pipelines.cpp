@@ -52,6 +52,7 @@ struct GraphicsDesc {
     std::uint32_t colours = 1;
     bool scene_vertices = true;  // the scene's vertex buffer; else the shader makes its vertices
     bool depth_write = true;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // the attachments' (the camera's passes: RenderSettings::msaa)
 };
 
 VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
@@ -89,7 +90,7 @@ VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
         .depthBiasEnable = d.colour ? VK_TRUE : VK_FALSE, .lineWidth = 1.0f};
     const VkPipelineMultisampleStateCreateInfo multisample{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_MULTISAMPLE_STATE_CREATE_INFO,
-        .rasterizationSamples = VK_SAMPLE_COUNT_1_BIT};
+        .rasterizationSamples = d.samples};
     const VkPipelineDepthStencilStateCreateInfo depth{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
         .depthTestEnable = VK_TRUE, .depthWriteEnable = d.depth_write ? VK_TRUE : VK_FALSE,
@@ -217,8 +218,11 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
         layouts(forward, forward_pass, VK_SHADER_STAGE_FRAGMENT_BIT, sizeof(MaterialConstants));
         const gpu::ShaderModule vert(device_, code.forward_vert, "forward.vert");
         const gpu::ShaderModule frag(device_, code.forward_frag[technique][probes ? 1 : 0], "forward.frag");
-        forward.pipeline = make_graphics(device_, {forward.layout, vert.handle(), frag.handle(), true, has_specular,
-                                                   VK_CULL_MODE_NONE, true, VK_COMPARE_OP_LESS});
+        const auto camera_samples = static_cast<VkSampleCountFlagBits>(settings.msaa);
+        forward.pipeline = make_graphics(device_, {.layout = forward.layout, .vertex = vert.handle(),
+                                                   .fragment = frag.handle(), .colour = true, .specular = has_specular,
+                                                   .cull = VK_CULL_MODE_NONE, .cull_is_dynamic = true,
+                                                   .depth_compare = VK_COMPARE_OP_LESS, .samples = camera_samples});
         const std::optional<std::string> first_shadow_pass = pass_like(frame, shadow_pass);
         if (first_shadow_pass) {
             layouts(shadow, *first_shadow_pass, VK_SHADER_STAGE_VERTEX_BIT, sizeof(std::uint32_t));  // the layer
@@ -259,7 +263,7 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
                 const gpu::ShaderModule view_frag(device_, code.probe_view_frag, "probe_view.frag");
                 probe_view.pipeline = make_graphics(device_, {probe_view.layout, view_vert.handle(), view_frag.handle(), true,
                                                               false, VK_CULL_MODE_NONE, false, VK_COMPARE_OP_LESS, 1,
-                                                              false, false});
+                                                              false, false, camera_samples});
             }
         }
     } catch (...) {

@@ -43,6 +43,19 @@ RenderSettings checked(RenderSettings s, const gpu::Context& context, std::vecto
     if (!(s.probes.tolerance > 0.0f && s.probes.tolerance < 1.0f)) {
         throw std::invalid_argument("--gi-tolerance must be between 0 and 1");
     }
+    if (s.msaa != 1 && s.msaa != 2 && s.msaa != 4 && s.msaa != 8) {
+        throw std::invalid_argument("--msaa must be 1, 2, 4 or 8");
+    }
+    // A count the device lacks is an error, not a fallback: the same command
+    // line renders the same image, or none.
+    if (!(context.framebuffer_sample_counts() & s.msaa)) {
+        std::string counts;
+        for (std::uint32_t n : {1u, 2u, 4u, 8u})
+            if (context.framebuffer_sample_counts() & n) counts += (counts.empty() ? "" : ", ") + std::to_string(n);
+        throw std::invalid_argument("--msaa " + std::to_string(s.msaa) + ": " + context.device_name() +
+                                    " cannot render " + std::to_string(s.msaa) +
+                                    " samples per pixel to colour and depth; it can render " + counts);
+    }
     if (s.shadow_map > max_dim) {
         notes.push_back("shadow map " + std::to_string(s.shadow_map) + " exceeds the device limit; using " +
                         std::to_string(max_dim));

@@ -116,12 +116,17 @@ private:
     graph::ImageHandle add_shadow_passes(graph::Graph& g, const FrameResources& f);
     graph::ImageHandle add_gi_passes(graph::Graph& g, const FrameResources& f, std::optional<graph::ImageHandle> shadow);
     IndirectLight add_gather_passes(graph::Graph& g, const FrameResources& f, graph::ImageHandle probe_irradiance);
-    // The forward pass's results: the radiance and the camera's depth.
+    // The forward pass's results: the radiance and the camera's depth. The
+    // depth has settings_.msaa samples; so has the radiance, for a later pass
+    // to draw over and resolve, unless this pass is the last to draw (`last`):
+    // then it is the single-sampled resolve.
     struct Shaded {
         graph::ImageHandle radiance, depth;
     };
     Shaded add_forward_pass(graph::Graph& g, const FrameResources& f, std::optional<graph::ImageHandle> shadow,
-                            const std::optional<IndirectLight>& indirect);
+                            const std::optional<IndirectLight>& indirect, bool last);
+    // The single-sampled "radiance" a multisample resolve writes.
+    graph::ImageHandle resolve_target(graph::Graph& g) const;
     graph::ImageHandle add_probe_view_pass(graph::Graph& g, const FrameResources& f, graph::ImageHandle probe_irradiance,
                                            const Shaded& shaded);
     void draw_geometry(const graph::PassContext& pass, const FrameResources& f, const PassPipeline& pipeline) const;

@@ -64,6 +64,10 @@ struct RenderSettings {
     glm::vec3 sky{0.0f};                 // radiance rays that leave the scene see (the indirect light's sky)
     ProbeSettings probes;
     bool show_probes = false;            // draw the probes over the image, as spheres they light
+    // Samples per pixel of the camera's passes (1, 2, 4 or 8; the device must
+    // support it for colour and depth). The resolve averages the linear
+    // radiance (rgba32f) before any encoding; 1: no multisampling, no resolve.
+    std::uint32_t msaa = 4;
     std::optional<CameraPose> camera;    // default: the scene's camera
     // Moves the shadow-casting light (lights[0]) here; an area light's emitter
     // moves with it, its centroid landing on this point. Default: where the scene puts it.

@@ -47,6 +47,7 @@ std::string render_command_line(const std::filesystem::path& binary, const std::
     if (s.radius) line += " --radius=" + exact(*s.radius);
     line += " --shadow-map=" + std::to_string(s.shadow_map);
     line += " --size=" + std::to_string(s.size.x) + "x" + std::to_string(s.size.y);
+    line += " --msaa=" + std::to_string(s.msaa);
     if (s.ambient) line += " --ambient=" + triple(*s.ambient);
     line += " --indirect=" + std::string(render::indirect_name(s.indirect));
     if (s.indirect == render::Indirect::probes) {

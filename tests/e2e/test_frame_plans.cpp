@@ -1,6 +1,7 @@
 // The real frame's barrier plan, as engine/render/frame_graph.cpp builds it
-// for each technique, against the text committed in tests/e2e/frame_plans/
-// (XILIGHT_BLESS=1 writes them anew: review the diff). docs/rendergraph.md
+// for each technique (and without multisampling, and with the probe view),
+// against the text committed in tests/e2e/frame_plans/ (XILIGHT_BLESS=1
+// writes them anew: review the diff). docs/rendergraph.md
 // shows the thesis's frame, and must show it as it is.
 #include "gpu/context.hpp"
 #include "render/renderer.hpp"
@@ -31,6 +32,8 @@ struct Case {
     const char* name;
     Technique technique;
     Indirect indirect;
+    std::uint32_t msaa = RenderSettings{}.msaa;
+    bool show_probes = false;
 };
 
 class FramePlans : public ::testing::TestWithParam<Case> {
@@ -54,6 +57,8 @@ protected:
         s.size = {64, 64};
         s.shadow_map = 256;
         s.probes.max_updates = 2;  // the loop's shape, twice
+        s.msaa = c.msaa;
+        s.show_probes = c.show_probes;
         const Renderer renderer(*context_, scene, s);
         return graph::barrier_plan_text(renderer.frame_graph().graph(), renderer.frame_graph().plan());
     }
@@ -73,7 +78,12 @@ INSTANTIATE_TEST_SUITE_P(Techniques, FramePlans,
                          ::testing::Values(Case{"phong_constant", Technique::phong, Indirect::constant},
                                            Case{"hard_constant", Technique::hard, Indirect::constant},
                                            Case{"seed_constant", Technique::seed, Indirect::constant},
-                                           Case{"hard_probes", Technique::hard, Indirect::probes}),
+                                           Case{"hard_probes", Technique::hard, Indirect::probes},
+                                           // Without multisampling: no resolve, no multisampled image.
+                                           Case{"hard_constant_msaa1", Technique::hard, Indirect::constant, 1},
+                                           // The probe view draws into the multisampled images and resolves them.
+                                           Case{"hard_probes_shown", Technique::hard, Indirect::probes,
+                                                RenderSettings{}.msaa, true}),
                          [](const auto& info) { return std::string(info.param.name); });
 
 // docs/rendergraph.md's frame example is the thesis's frame, verbatim.

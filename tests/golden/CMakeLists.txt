@@ -7,20 +7,30 @@ set(golden_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(driver_file ${golden_dir}/DRIVER)
 
 xilight_add_golden_driver_check(DRIVER_FILE ${driver_file})
-# The thesis's three techniques, with its constant ambient term.
-foreach(technique phong hard seed)
-  xilight_add_golden_test(NAME cornell_box_${technique}
+# The thesis's three techniques, with its constant ambient term; each with
+# the default 4x multisampling and without (the *_msaa1 goldens are the frames
+# from before multisampling, unchanged).
+foreach(msaa 4 1)
+  if(msaa EQUAL 4)
+    set(suffix "")
+  else()
+    set(suffix "_msaa${msaa}")
+  endif()
+  foreach(technique phong hard seed)
+    xilight_add_golden_test(NAME cornell_box_${technique}${suffix}
+                            SCENE ${PROJECT_SOURCE_DIR}/scenes/cornell_box.gltf
+                            GOLDEN ${golden_dir}/cornell_box_${technique}${suffix}.png
+                            DRIVER_FILE ${driver_file}
+                            ARGS --technique ${technique} --indirect constant --size 256x256 --shadow-map 1024
+                                 --msaa ${msaa})
+  endforeach()
+  # The default: indirect light from the probes.
+  xilight_add_golden_test(NAME cornell_box_default${suffix}
                           SCENE ${PROJECT_SOURCE_DIR}/scenes/cornell_box.gltf
-                          GOLDEN ${golden_dir}/cornell_box_${technique}.png
+                          GOLDEN ${golden_dir}/cornell_box_default${suffix}.png
                           DRIVER_FILE ${driver_file}
-                          ARGS --technique ${technique} --indirect constant --size 256x256 --shadow-map 1024)
+                          ARGS --size 256x256 --shadow-map 1024 --msaa ${msaa})
 endforeach()
-# The default: indirect light from the probes.
-xilight_add_golden_test(NAME cornell_box_default
-                        SCENE ${PROJECT_SOURCE_DIR}/scenes/cornell_box.gltf
-                        GOLDEN ${golden_dir}/cornell_box_default.png
-                        DRIVER_FILE ${driver_file}
-                        ARGS --size 256x256 --shadow-map 1024)
 
 # Goldens stay small: the folder must not grow past 2 MiB.
 add_test(NAME golden_budget

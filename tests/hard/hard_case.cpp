@@ -96,6 +96,10 @@ render::RenderSettings HardCase::settings(render::Technique technique) const {
     settings.size = image_size;
     settings.shadow_map = shadow_map_;
     settings.indirect = render::Indirect::none;  // the shadows alone
+    // One sample per pixel, at its centre, where the ground truth's ray goes:
+    // a multisampled pixel on a geometric edge blends two surfaces, neither
+    // lit nor in shadow.
+    settings.msaa = 1;
     return settings;
 }
 

@@ -94,7 +94,7 @@ public:
     HardCase(std::string name, scene::Scene scene, std::uint32_t shadow_map = 1024);
 
     scene::Scene& scene() { return scene_; }
-    render::RenderSettings settings(render::Technique technique) const;
+    render::RenderSettings settings(render::Technique technique) const;  // without multisampling (--msaa 1)
 
     // Zero ambient, the case's shadow map; seed uses the default N and r.
     const render::FrameResult& phong();

@@ -232,6 +232,11 @@ option --fov --fov 200
 option --radius --radius abc
 option --bogus --bogus
 option --samples --samples
+option --msaa --msaa 0
+option --msaa --msaa 3
+option --msaa --msaa 16
+option --msaa --msaa 4.5
+option --msaa --msaa abc
 
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -157,7 +157,10 @@ TEST(RenderCommandLine, QuotesForTheShellAndNamesEveryChangedSetting) {
     s.size = {320, 200};
     const std::string plain = render_command_line("/opt/x light/bin/xilight", "/s.gltf", "/o.png", s);
     EXPECT_EQ(plain, "'/opt/x light/bin/xilight' render /s.gltf -o /o.png --technique=hard --samples=36 "
-                     "--shadow-map=2048 --size=320x200 --indirect=probes");
+                     "--shadow-map=2048 --size=320x200 --msaa=4 --indirect=probes");
+    render::RenderSettings aliased = s;
+    aliased.msaa = 1;
+    EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", aliased).find(" --size=320x200 --msaa=1 "), std::string::npos);
     render::RenderSettings gi = s;
     gi.sky = glm::vec3(0.5f, 0.75f, 1.0f);
     gi.probes.budget = 64;
