@@ -67,10 +67,9 @@ void PanelContents::settings_widgets(const PanelView& view, PanelRequest& reques
     render::RenderSettings s = view.settings;
     int technique = static_cast<int>(s.technique);
     bool changed = false;
-    bool first = true;
+    std::size_t column = 0;
     for (const TechniqueKnobs& row : technique_knobs()) {
-        if (!first) ImGui::SameLine();
-        first = false;
+        if (column++ % 3 != 0) ImGui::SameLine();  // three a row: six fit a small window's panel
         if (ImGui::RadioButton(render::technique_name(row.technique).data(), &technique, static_cast<int>(row.technique))) {
             s.technique = row.technique;
             changed = true;

@@ -50,6 +50,7 @@ std::string render_command_line(const std::filesystem::path& binary, const std::
     if (s.light_samples != defaults.light_samples) line += " --light-samples=" + std::to_string(s.light_samples);
     if (s.pcf_size != defaults.pcf_size) line += " --pcf-size=" + std::to_string(s.pcf_size);
     line += " --size=" + std::to_string(s.size.x) + "x" + std::to_string(s.size.y);
+    line += " --msaa=" + std::to_string(s.msaa);
     if (s.ambient) line += " --ambient=" + triple(*s.ambient);
     line += " --indirect=" + std::string(render::indirect_name(s.indirect));
     if (s.indirect == render::Indirect::probes) {
