@@ -137,7 +137,7 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--fov", o.fov, "Vertical field of view in degrees; default: the scene camera's")
         ->check(number_in(0.01, 179.0, "from 0.01 to 179"));
     cmd.add_option("--light-position", o.light_position,
-                   "Move the shadow-casting light to X,Y,Z (an area light's emitter with it; a directional light "
+                   "Move the scene's first light to X,Y,Z (an area light's emitter with it; a directional light "
                    "then shines from there towards the scene's centre)");
     cmd.add_option("--device", o.device,
                    "Vulkan device: index or part of its name (overrides XILIGHT_DEVICE); default: the first "

@@ -76,7 +76,7 @@ struct RenderSettings {
     // radiance (rgba32f) before any encoding; 1: no multisampling, no resolve.
     std::uint32_t msaa = 4;
     std::optional<CameraPose> camera;    // default: the scene's camera
-    // Moves the shadow-casting light (lights[0]) here; an area light's emitter
+    // Moves the scene's first light (lights[0]) here; an area light's emitter
     // moves with it, its centroid landing on this point. Default: where the scene puts it.
     std::optional<glm::vec3> light_position;
     friend bool operator==(const RenderSettings&, const RenderSettings&) = default;

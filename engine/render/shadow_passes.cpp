@@ -47,32 +47,26 @@ graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResou
     graph::ImageHandle combined = g.create_image(layered("shadow_combined", combined_shadow_format));
     // The light's depth is reversed (light_view.hpp): 0 is the far plane, where nothing is.
     const AttachmentOps clear_far = AttachmentOps::clear_depth(0.0f);
-    auto geometry = [&](PassBuilder& b) {
-        b.read(f.uniforms, Usage::uniform_read, {.binding = binding::frame});
-        b.read(f.vertices, Usage::vertex_input);
-        b.read(f.indices, Usage::vertex_input);
+    // One depth-only pass into one layer of `maps`, culling `cull`.
+    auto add_depth_pass = [&](const std::string& name, graph::ImageHandle& maps, VkCullModeFlags cull,
+                              std::uint32_t layer, std::uint32_t size) {
+        g.add_pass(name, PassKind::graphics,
+                   [&](PassBuilder& b) {
+                       b.read(f.uniforms, Usage::uniform_read, {.binding = binding::frame});
+                       b.read(f.vertices, Usage::vertex_input);
+                       b.read(f.indices, Usage::vertex_input);
+                       maps = b.depth_attachment(maps, clear_far, graph::Subresources::layer(layer));
+                   },
+                   [this, f, cull, layer, size](const PassContext& pass) { draw_shadow(pass, f, cull, layer, size); });
     };
     std::uint32_t layer = 0;
     for (std::size_t light = 0; light < light_views_.size(); ++light) {
         const LightView& view = light_views_[light];
         for (std::uint32_t own = 0; own < view.layers(); ++own, ++layer) {
-            const std::uint32_t size = view.map_size;
-            g.add_pass(layer_pass("shadow_back_faces_culled", light, light_views_.size(), view, own), PassKind::graphics,
-                       [&](PassBuilder& b) {
-                           geometry(b);
-                           front_faces = b.depth_attachment(front_faces, clear_far, graph::Subresources::layer(layer));
-                       },
-                       [this, f, layer, size](const PassContext& pass) {
-                           draw_shadow(pass, f, VK_CULL_MODE_BACK_BIT, layer, size);
-                       });
-            g.add_pass(layer_pass("shadow_front_faces_culled", light, light_views_.size(), view, own), PassKind::graphics,
-                       [&](PassBuilder& b) {
-                           geometry(b);
-                           back_faces = b.depth_attachment(back_faces, clear_far, graph::Subresources::layer(layer));
-                       },
-                       [this, f, layer, size](const PassContext& pass) {
-                           draw_shadow(pass, f, VK_CULL_MODE_FRONT_BIT, layer, size);
-                       });
+            add_depth_pass(layer_pass("shadow_back_faces_culled", light, light_views_.size(), view, own), front_faces,
+                           VK_CULL_MODE_BACK_BIT, layer, view.map_size);
+            add_depth_pass(layer_pass("shadow_front_faces_culled", light, light_views_.size(), view, own), back_faces,
+                           VK_CULL_MODE_FRONT_BIT, layer, view.map_size);
         }
     }
     g.add_pass("combine", PassKind::compute,

@@ -1,5 +1,6 @@
 // End to end on the device (lavapipe in CI): the Cornell box through the
 // whole renderer, with the validation layers and synchronization validation.
+#include "cornell_box_device.hpp"
 #include "render/renderer.hpp"
 #include "scene/camera.hpp"
 
@@ -14,23 +15,11 @@ namespace {
 
 constexpr glm::uvec2 image_size{200, 200};
 
-class CornellBox : public ::testing::Test {
+class CornellBox : public CornellBoxDevice {
 protected:
-    static void SetUpTestSuite() {
-        scene_ = std::make_unique<scene::Scene>(scene::load_gltf(XILIGHT_SOURCE_DIR "/scenes/cornell_box.gltf"));
-        try {
-            context_ = std::make_unique<gpu::Context>(gpu::ContextOptions{.validation = true});
-        } catch (const std::exception& e) {
-            skip_reason_ = e.what();
-        }
-    }
     static void TearDownTestSuite() {
         images_.clear();
-        context_.reset();
-        scene_.reset();
-    }
-    void SetUp() override {
-        if (!context_) GTEST_SKIP() << "no Vulkan device: " << skip_reason_;
+        CornellBoxDevice::TearDownTestSuite();
     }
 
     // Each technique is rendered once and shared by the tests.
@@ -54,9 +43,6 @@ protected:
     }
     static float luminance(glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
-    static inline std::unique_ptr<scene::Scene> scene_;
-    static inline std::unique_ptr<gpu::Context> context_;
-    static inline std::string skip_reason_;
     static inline std::map<Technique, FrameResult> images_;
 };
 

@@ -3,6 +3,7 @@
 // frame is a blend of the surfaces either side, averaged in linear radiance,
 // where the 1x frame has one surface or the other; the probe view draws into
 // the multisampled images and resolves them; counts the device lacks fail.
+#include "cornell_box_device.hpp"
 #include "render/renderer.hpp"
 #include "scene/camera.hpp"
 
@@ -18,23 +19,8 @@ namespace {
 
 constexpr glm::uvec2 image_size{200, 200};
 
-class Msaa : public ::testing::Test {
+class Msaa : public CornellBoxDevice {
 protected:
-    static void SetUpTestSuite() {
-        scene_ = std::make_unique<scene::Scene>(scene::load_gltf(XILIGHT_SOURCE_DIR "/scenes/cornell_box.gltf"));
-        try {
-            context_ = std::make_unique<gpu::Context>(gpu::ContextOptions{.validation = true});
-        } catch (const std::exception& e) {
-            skip_reason_ = e.what();
-        }
-    }
-    static void TearDownTestSuite() {
-        context_.reset();
-        scene_.reset();
-    }
-    void SetUp() override {
-        if (!context_) GTEST_SKIP() << "no Vulkan device: " << skip_reason_;
-    }
     void TearDown() override {
         if (context_) {
             EXPECT_EQ(context_->validation_messages(), 0u) << "the validation layers reported messages";
@@ -60,9 +46,6 @@ protected:
         return {f.rgba[i], f.rgba[i + 1], f.rgba[i + 2]};
     }
 
-    static inline std::unique_ptr<scene::Scene> scene_;
-    static inline std::unique_ptr<gpu::Context> context_;
-    static inline std::string skip_reason_;
 };
 
 // Green over red: near the corner the red wall's is about 0.04, the back

@@ -26,16 +26,23 @@ MARGIN = 2
 SHIFT = (20.0, 0.0, 0.0)  # scene units (mm): about 3 pixels at this size
 
 
-@pytest.fixture(scope="module")
-def setup(cornell_box, xilight, tmp_path_factory):
-    scene = gltf.load(cornell_box)
-    phong = xilight_runner.render(cornell_box, xilight_runner.Settings("phong", indirect="none"), SIZE, SIZE,
+def direct_renders(path, xilight):
+    """The scene, xilight's direct light (phong, no indirect light), the pixels' geometry, and the
+    mask of pixels where the light is fully visible and hard's shadow test agrees."""
+    scene = gltf.load(path)
+    phong = xilight_runner.render(path, xilight_runner.Settings("phong", indirect="none"), SIZE, SIZE,
                                   xilight=xilight).image
-    hard = xilight_runner.render(cornell_box, xilight_runner.Settings("hard", indirect="none"), SIZE, SIZE,
+    hard = xilight_runner.render(path, xilight_runner.Settings("hard", indirect="none"), SIZE, SIZE,
                                  xilight=xilight).image
     geometry = visibility.pixel_geometry(scene, mitsuba_scene.load(scene, SIZE, SIZE, references.DIRECT_ONLY),
                                          SIZE, SIZE)
     mask = visibility.fully_lit(geometry, scene, MARGIN) & (phong == hard).all(axis=-1)
+    return scene, phong, geometry, mask
+
+
+@pytest.fixture(scope="module")
+def setup(cornell_box, xilight, tmp_path_factory):
+    scene, phong, _, mask = direct_renders(cornell_box, xilight)
     return scene, phong, mask, tmp_path_factory.mktemp("references")
 
 
@@ -91,14 +98,7 @@ def punctual_setup(request, xilight, tmp_path_factory):
     folder = tmp_path_factory.mktemp(kind)
     path = folder / f"{kind}.gltf"
     path.write_text(json.dumps(writer.document(), indent=1) + "\n")
-    scene = gltf.load(path)
-    phong = xilight_runner.render(path, xilight_runner.Settings("phong", indirect="none"), SIZE, SIZE,
-                                  xilight=xilight).image
-    hard = xilight_runner.render(path, xilight_runner.Settings("hard", indirect="none"), SIZE, SIZE,
-                                 xilight=xilight).image
-    geometry = visibility.pixel_geometry(scene, mitsuba_scene.load(scene, SIZE, SIZE, references.DIRECT_ONLY),
-                                         SIZE, SIZE)
-    mask = visibility.fully_lit(geometry, scene, MARGIN) & (phong == hard).all(axis=-1)
+    scene, phong, geometry, mask = direct_renders(path, xilight)
     if kind == "spot":
         light = scene.lights[0]
         to_point = geometry.position - np.asarray(light.position)
