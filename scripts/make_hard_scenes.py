@@ -18,6 +18,9 @@ with the property tests/hard/ checks on each):
   light_in_box       a spot light inside a closed box standing on a floor
   light_touching     a point light on the top face of a box
   coplanar_receiver  a point light in the plane of the floor, lighting a wall
+  point_in_room      a point light in the middle of a closed room, six
+                     floating cubes around it, one between it and each
+                     wall, the floor and the ceiling
   penumbra_small/large  a square area light (0.5 and 2 units across) 4
                      units over a floor, half of which a plate at
                      height 2 hides from it: a straight penumbra whose
@@ -180,6 +183,21 @@ def coplanar_receiver():
     return scene
 
 
+def point_in_room():
+    scene = SceneWriter("a point light in the middle of a closed room 8 x 4 x 8; a floating cube between "
+                        "it and each wall, the floor and the ceiling shadows each of them")
+    white, grey = scene.material("white", WHITE), scene.material("grey", GREY)
+    names = ("wall_px", "wall_nx", "ceiling", "wall_pz", "wall_nz", "floor")
+    for name, face in zip(names, box_quads((-4.0, 0.0, -4.0), (4.0, 4.0, 4.0), inward=True), strict=True):
+        scene.mesh(name, white, [face])
+    for i, (x, y, z) in enumerate(((1.5, 2.0, 0.0), (-1.5, 2.0, 0.0), (0.0, 3.2, 0.0), (0.0, 2.0, 1.5),
+                                   (0.0, 2.0, -1.5), (0.0, 0.8, 0.0))):
+        scene.mesh(f"cube_{i}", grey, box_quads((x - 0.3, y - 0.3, z - 0.3), (x + 0.3, y + 0.3, z + 0.3)))
+    scene.light("point", 20.0, position=(0.0, 2.0, 0.0))
+    scene.camera(eye=(3.5, 3.5, 3.5), target=(-2.0, 1.5, -2.0), yfov_degrees=90.0)
+    return scene
+
+
 def penumbra(side):
     scene = SceneWriter(f"a square area light {side} units across, 4 units over a floor; a plate at height 2 "
                         "covers x < 0 and hides part of the light from the floor near x = 0")
@@ -280,7 +298,7 @@ def scenes():
         "grazing_point": grazing_point(), "depth_range": depth_range(), "thin_wall": thin_wall(),
         "lone_quad": lone_quad(), "light_in_box": light_in_box(), "light_touching": light_touching(),
         "coplanar_receiver": coplanar_receiver(), "several_lights": several_lights(),
-        "penumbra_small": penumbra(0.5), "penumbra_large": penumbra(2.0),
+        "penumbra_small": penumbra(0.5), "penumbra_large": penumbra(2.0), "point_in_room": point_in_room(),
         "no_light": no_light(), "no_camera": no_camera(),
         "degenerate": broken_geometry(clean=False), "degenerate_reference": broken_geometry(clean=True),
     })

@@ -17,6 +17,7 @@
 #include "scene/scene.hpp"
 #include "xilight/graph/debug.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <fstream>
@@ -139,6 +140,16 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--light-position", o.light_position,
                    "Move the scene's first light to X,Y,Z (an area light's emitter with it; a directional light "
                    "then shines from there towards the scene's centre)");
+    cmd.add_option("--exposure", o.exposure,
+                    "Exposure in EV for PNG and JPEG: radiance times 2^EV before the tone curve; EXR, TIFF and HDR "
+                    "stay linear radiance")
+        ->check(number_in(-64.0, 64.0, "from -64 to 64"))
+        ->capture_default_str();
+    cmd.add_option("--tonemap", o.tonemap,
+                    "Tone curve for PNG and JPEG: none (clip at 1), khr-neutral (Khronos PBR Neutral) or aces; "
+                    "default: khr-neutral for a scene that brings no light of its own, none for one that does "
+                    "(radiance in physical units stays comparable)")
+        ->check(CLI::IsMember({"none", "khr-neutral", "aces"}));
     cmd.add_option("--device", o.device,
                    "Vulkan device: index or part of its name (overrides XILIGHT_DEVICE); default: the first "
                    "discrete or integrated GPU, else the first device (lavapipe)");
@@ -201,6 +212,16 @@ int load_scene(const RenderOptions& o, scene::Scene& scene) {
     return exit_ok;
 }
 
+image::Display resolve_display(const RenderOptions& o, const scene::Scene& scene) {
+    // Scenes that bring their own lights are in physical units: their PNG
+    // stays the radiance, clipped. One lit only by the loader's default light
+    // is a model to look at, as a glTF viewer shows it.
+    const bool own_light = std::any_of(scene.lights.begin(), scene.lights.end(),
+                                       [](const scene::Light& light) { return !light.is_default; });
+    const image::ToneCurve fallback = own_light ? image::ToneCurve::none : image::ToneCurve::khr_neutral;
+    return {o.exposure, o.tonemap.empty() ? fallback : *image::parse_tone_curve(o.tonemap)};
+}
+
 int run_render(RenderOptions& o) {
     if (const auto error = parse_scene_options(o)) return fail(exit_usage, *error);
     const std::optional<image::Format> format = image::parse_format(o.format);
@@ -219,6 +240,7 @@ int run_render(RenderOptions& o) {
     Progress progress("loading " + o.scene.filename().string());
     scene::Scene scene;
     if (const int code = load_scene(o, scene); code != exit_ok) return code;
+    o.display = resolve_display(o, scene);
     try {
         complete_camera(o, scene);
     } catch (const std::invalid_argument& e) {
@@ -242,7 +264,7 @@ int run_render(RenderOptions& o) {
         report_render(renderer, frame);
         progress.step("writing " + image::describe(o.output));
         image::OutputFiles outputs;  // all of them, or none
-        outputs.add_image(o.output, frame.size, frame.rgba, format);
+        outputs.add_image(o.output, frame.size, frame.rgba, format, o.display);
         if (!o.stats.empty()) outputs.add_text(o.stats, stats_json(o, *context, renderer, frame));
         if (!o.dot.empty()) {
             outputs.add_text(o.dot, graph::to_dot(renderer.frame_graph().graph(), renderer.frame_graph().plan()));

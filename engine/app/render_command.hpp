@@ -1,6 +1,7 @@
 // `xilight render`: a scene file to an image, headless.
 #pragma once
 
+#include "image/display.hpp"
 #include "render/settings.hpp"
 #include "scene/scene.hpp"
 
@@ -35,6 +36,9 @@ struct RenderOptions {
     std::string device;
     bool validate = false;
     unsigned repeat = 1;
+    float exposure = 0.0f;  // EV, 8-bit outputs only
+    std::string tonemap;    // empty: khr-neutral for scenes without lights of their own, else none
+    image::Display display;  // the two resolved against the scene (run_render)
 };
 
 // Adds the subcommand and its options to `app`; `options` receives the values.
@@ -48,6 +52,10 @@ void add_scene_options(CLI::App& command, RenderOptions& options);
 // value (exit_usage) on failure. The camera options need the scene too:
 // complete_camera() (camera_options.hpp) turns them into settings.camera.
 std::optional<std::string> parse_scene_options(RenderOptions& options);
+
+// What 8-bit outputs (and the viewer's window) show: --exposure, and
+// --tonemap or the default curve for `scene`.
+image::Display resolve_display(const RenderOptions& options, const scene::Scene& scene);
 
 // Loads options.scene, printing its warnings; exit_ok or the exit code of the
 // failure (already reported on stderr).

@@ -38,6 +38,10 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
     }
     j["lights"] = lights;
     j["device"] = {{"name", context.device_name()}, {"driver", context.driver_info()}};
+    // What PNG and JPEG show (float formats store the radiance as it is).
+    j["display"] = {{"exposure", o.display.exposure},
+                    {"tonemap", image::tone_curve_name(o.display.curve)},
+                    {"clipped_fraction", image::clipped_fraction(frame.rgba, o.display)}};
     j["executions"] = frame.frame_ms.size();
     nlohmann::ordered_json passes = nlohmann::ordered_json::object();
     double total = 0.0;

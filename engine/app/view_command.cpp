@@ -95,6 +95,7 @@ int run_view(ViewOptions& o) {
     options.screenshot = o.screenshot;
     options.prefer_srgb = o.swapchain == "srgb";
     options.frames_in_flight = o.frames_in_flight;
+    options.display = resolve_display(r, scene);
 
     std::optional<view::Window> window;
     std::optional<gpu::Context> context;

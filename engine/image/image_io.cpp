@@ -21,7 +21,7 @@ namespace {
 
 // Writes the image to `out_file`'s temporary; errors name the target `file`.
 void write_image_to(const AtomicFile& out_file, const std::filesystem::path& file, Format format, glm::uvec2 size,
-                    const std::vector<float>& rgba) {
+                    const std::vector<float>& rgba, const Display& display) {
     const std::string temp = out_file.temporary().string();
     auto out = OIIO::ImageOutput::create(oiio_name(format));
     if (!out) throw ImageError(describe(file) + ": " + OIIO::geterror());
@@ -36,9 +36,11 @@ void write_image_to(const AtomicFile& out_file, const std::filesystem::path& fil
     } else {
         OIIO::ImageSpec spec(static_cast<int>(size.x), static_cast<int>(size.y), 3, OIIO::TypeDesc::UINT8);
         std::vector<std::uint8_t> rgb(pixels * 3);
-        for (std::size_t i = 0; i < pixels; ++i)
+        for (std::size_t i = 0; i < pixels; ++i) {
+            const glm::vec3 shown = display_linear({rgba[4 * i], rgba[4 * i + 1], rgba[4 * i + 2]}, display);
             for (int c = 0; c < 3; ++c)
-                rgb[3 * i + c] = static_cast<std::uint8_t>(std::lround(srgb_encode(rgba[4 * i + c]) * 255.0f));
+                rgb[3 * i + c] = static_cast<std::uint8_t>(std::lround(srgb_encode(shown[c]) * 255.0f));
+        }
         ok = out->open(temp, spec) && out->write_image(OIIO::TypeDesc::UINT8, rgb.data());
     }
     ok = out->close() && ok;
@@ -58,10 +60,10 @@ OutputFiles::OutputFiles() = default;
 OutputFiles::~OutputFiles() = default;
 
 void OutputFiles::add_image(const std::filesystem::path& file, glm::uvec2 size, const std::vector<float>& rgba,
-                            std::optional<Format> format) {
+                            std::optional<Format> format, const Display& display) {
     const Format chosen = format_for(file, format);
     pending_.push_back(std::make_unique<AtomicFile>(file, std::string(extension(chosen))));
-    write_image_to(*pending_.back(), file, chosen, size, rgba);
+    write_image_to(*pending_.back(), file, chosen, size, rgba, display);
 }
 
 void OutputFiles::add_text(const std::filesystem::path& file, const std::string& text) {

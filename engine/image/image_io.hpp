@@ -5,6 +5,7 @@
 // destroys an old one.
 #pragma once
 
+#include "image/display.hpp"
 #include "image/image_format.hpp"
 
 #include <glm/glm.hpp>
@@ -37,9 +38,10 @@ public:
     OutputFiles& operator=(const OutputFiles&) = delete;
 
     // `rgba`: width*height*4 linear floats, rows top to bottom. Alpha is
-    // dropped. The format is `format`, else format_for(file).
+    // dropped. The format is `format`, else format_for(file). 8-bit formats
+    // show it through `display`; float formats store it as it is.
     void add_image(const std::filesystem::path& file, glm::uvec2 size, const std::vector<float>& rgba,
-                   std::optional<Format> format = std::nullopt);
+                   std::optional<Format> format = std::nullopt, const Display& display = {});
     void add_text(const std::filesystem::path& file, const std::string& text);
     // Streams first, then the renames: a stream that cannot be written
     // leaves every file as it was. Throws ImageError.

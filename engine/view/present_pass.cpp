@@ -5,6 +5,7 @@
 #include "spirv/present_frag.h"
 #include "view/screen_pipeline.hpp"
 
+#include <cmath>
 #include <stdexcept>
 
 namespace xilight::view {
@@ -12,12 +13,25 @@ namespace xilight::view {
 using gpu::check;
 using graph::Usage;
 
-PresentPass::PresentPass(const gpu::Context& context, VkFormat swapchain_format, bool encode)
-    : device_(context.device()), format_(swapchain_format) {
+namespace {
+
+struct DisplayConstants {  // present.frag's push constants
+    float scale;
+    std::int32_t curve;
+};
+static_assert(static_cast<int>(image::ToneCurve::khr_neutral) == 1 && static_cast<int>(image::ToneCurve::aces) == 2,
+              "present.frag numbers the curves so");
+
+}  // namespace
+
+PresentPass::PresentPass(const gpu::Context& context, VkFormat swapchain_format, bool encode,
+                         const image::Display& display)
+    : device_(context.device()), format_(swapchain_format), display_(display) {
     try {
         // The layout of the set the graph makes from add()'s sampled_fragment use with a sampler.
         set_layout_ = gpu::create_set_layout(device_, {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER}, VK_SHADER_STAGE_FRAGMENT_BIT, "present");
-        layout_ = gpu::create_pipeline_layout(device_, set_layout_, 0, 0, "present");
+        layout_ = gpu::create_pipeline_layout(device_, set_layout_, VK_SHADER_STAGE_FRAGMENT_BIT,
+                                              sizeof(DisplayConstants), "present");
         pipeline_ = make_screen_pipeline(device_, {.layout = layout_,
                                                    .vertex = fullscreen_vert,
                                                    .fragment = present_frag,
@@ -73,6 +87,8 @@ void PresentPass::draw(const graph::PassContext& pass) const {
     vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipeline_);
     const VkDescriptorSet set = pass.descriptor_set();
     vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, layout_, 0, 1, &set, 0, nullptr);
+    const DisplayConstants constants{std::exp2(display_.exposure), static_cast<std::int32_t>(display_.curve)};
+    vkCmdPushConstants(pass.cmd, layout_, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof constants, &constants);
     vkCmdDraw(pass.cmd, 3, 1, 0, 0);
 }
 

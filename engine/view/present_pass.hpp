@@ -6,14 +6,16 @@
 #pragma once
 
 #include "gpu/context.hpp"
+#include "image/display.hpp"
 #include "xilight/graph/executable.hpp"
 
 namespace xilight::view {
 
 class PresentPass {
 public:
-    // encode: the swapchain is UNORM, so the shader applies the sRGB transfer function.
-    PresentPass(const gpu::Context& context, VkFormat swapchain_format, bool encode);
+    // encode: the swapchain is UNORM, so the shader applies the sRGB transfer
+    // function. `display`: what PNG output shows, the window shows too.
+    PresentPass(const gpu::Context& context, VkFormat swapchain_format, bool encode, const image::Display& display);
     ~PresentPass();
     PresentPass(const PresentPass&) = delete;
     PresentPass& operator=(const PresentPass&) = delete;
@@ -33,6 +35,7 @@ private:
 
     VkDevice device_;
     VkFormat format_;
+    image::Display display_;
     VkDescriptorSetLayout set_layout_ = VK_NULL_HANDLE;
     VkPipelineLayout layout_ = VK_NULL_HANDLE;
     VkPipeline pipeline_ = VK_NULL_HANDLE;

@@ -36,7 +36,8 @@ std::filesystem::path running_binary() {
 }
 
 std::string render_command_line(const std::filesystem::path& binary, const std::filesystem::path& scene,
-                                const std::filesystem::path& output, const render::RenderSettings& s) {
+                                const std::filesystem::path& output, const render::RenderSettings& s,
+                                const image::Display& display) {
     // Paths absolute, so the line works from any folder; values after '=', so
     // that a negative number is not taken for an option.
     std::string line = shell_quote(binary.string()) + " render " +
@@ -67,6 +68,8 @@ std::string render_command_line(const std::filesystem::path& binary, const std::
                 " --camera-up=" + triple(s.camera->up) + " --fov=" + exact(s.camera->yfov_degrees);
     }
     if (s.light_position) line += " --light-position=" + triple(*s.light_position);
+    if (display.exposure != 0.0f) line += " --exposure=" + exact(display.exposure);
+    line += " --tonemap=" + std::string(image::tone_curve_name(display.curve));
     return line;
 }
 

@@ -3,6 +3,7 @@
 // read back bit for bit, so the render is the same image.
 #pragma once
 
+#include "image/display.hpp"
 #include "render/settings.hpp"
 
 #include <filesystem>
@@ -11,9 +12,11 @@
 
 namespace xilight::view {
 
-// `binary` starts the line, so the script runs without xilight on PATH.
+// `binary` starts the line, so the script runs without xilight on PATH. The
+// display is spelled out (its default depends on the scene).
 std::string render_command_line(const std::filesystem::path& binary, const std::filesystem::path& scene,
-                                const std::filesystem::path& output, const render::RenderSettings& settings);
+                                const std::filesystem::path& output, const render::RenderSettings& settings,
+                                const image::Display& display = {});
 
 // The absolute path of the program running now (/proc/self/exe), or "xilight"
 // where it cannot be read.

@@ -8,7 +8,8 @@ namespace xilight::view {
 
 Screenshot save_screenshot(const gpu::Context& context, const scene::Scene& scene,
                            const std::filesystem::path& scene_file, const render::RenderSettings& settings,
-                           const render::ShaderCode& shaders, const std::filesystem::path& file) {
+                           const image::Display& display, const render::ShaderCode& shaders,
+                           const std::filesystem::path& file) {
     image::format_for(file);  // a bad extension fails before any work
     render::RenderSettings still = settings;
     still.probes.progressive = false;  // a still frame, converged as xilight render converges it
@@ -16,8 +17,8 @@ Screenshot save_screenshot(const gpu::Context& context, const scene::Scene& scen
     const render::FrameResult frame = renderer.render();
     Screenshot shot{file, std::filesystem::path(file).replace_extension(".sh")};
     image::OutputFiles outputs;
-    outputs.add_image(shot.image, frame.size, frame.rgba);
-    outputs.add_text(shot.command_file, render_command_line(running_binary(), scene_file, file, settings) + "\n");
+    outputs.add_image(shot.image, frame.size, frame.rgba, std::nullopt, display);
+    outputs.add_text(shot.command_file, render_command_line(running_binary(), scene_file, file, settings, display) + "\n");
     outputs.commit();
     return shot;
 }

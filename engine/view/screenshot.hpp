@@ -5,6 +5,7 @@
 #pragma once
 
 #include "gpu/context.hpp"
+#include "image/display.hpp"
 #include "render/pipelines.hpp"
 #include "render/settings.hpp"
 #include "scene/scene.hpp"
@@ -18,8 +19,10 @@ struct Screenshot {
     std::filesystem::path command_file;  // the same name with .sh: the `xilight render` line
 };
 
+// A PNG shows the frame through `display`, as the window does.
 Screenshot save_screenshot(const gpu::Context& context, const scene::Scene& scene,
                            const std::filesystem::path& scene_file, const render::RenderSettings& settings,
-                           const render::ShaderCode& shaders, const std::filesystem::path& file);
+                           const image::Display& display, const render::ShaderCode& shaders,
+                           const std::filesystem::path& file);
 
 }  // namespace xilight::view

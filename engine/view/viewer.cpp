@@ -54,7 +54,7 @@ Viewer::Viewer(Window& window, const gpu::Context& context, const scene::Scene& 
       sync_(context, options_.frames_in_flight),
       panel_(window.handle()),
       panel_renderer_(context, swapchain_.format(), swapchain_.is_srgb()),
-      present_(context, swapchain_.format(), !swapchain_.is_srgb()),
+      present_(context, swapchain_.format(), !swapchain_.is_srgb(), options_.display),
       camera_(scene, options_.settings.camera),
       light_(options_.settings.light_position),
       code_(render::ShaderCode::built_in()) {
@@ -305,7 +305,7 @@ bool Viewer::draw_frame() {
 void Viewer::take_screenshot(std::filesystem::path file) {
     render::RenderSettings settings = renderer_->settings();
     settings.camera = camera_.pose();
-    const Screenshot shot = save_screenshot(context_, scene_, options_.scene_file, settings, code_, file);
+    const Screenshot shot = save_screenshot(context_, scene_, options_.scene_file, settings, options_.display, code_, file);
     log("wrote " + shot.image.string() + " and " + shot.command_file.string() + " (its xilight render command line" +
         (code_ == render::ShaderCode::built_in() ? ")" : "; it renders with the built-in shaders, not the reloaded ones)"));
 }

@@ -37,6 +37,7 @@ struct ViewerOptions {
     std::filesystem::path shaders;          // the shaders/ folder to hot-reload from; empty: none
     bool prefer_srgb = true;                // an *_SRGB swapchain when the surface has one
     std::uint32_t frames_in_flight = 2;     // frames the GPU may work on while the next is recorded
+    image::Display display;                 // exposure and tone curve: the window's and the screenshots' PNG
 };
 
 // The window's Vulkan surface, destroyed after everything drawn on it.

@@ -54,6 +54,11 @@ def baselines(scene: dict) -> list[dict]:
     return [p for p in (baseline(scene, t) for t in ("phong", "hard", "seed")) if p is not None]
 
 
+def shadow_points(scene: dict) -> list[dict]:
+    """The constant-ambient points of the shadowing techniques beyond the thesis's (soft, pcf, pcss)."""
+    return [p for p in scene["points"] if p["technique"] in ("soft", "pcf", "pcss") and p["indirect"] == "constant"]
+
+
 def compared(scene: dict) -> list[dict]:
     """The points the scene's indirect-light table and plot show: the baselines and every probes point."""
     return baselines(scene) + probe_points(scene)

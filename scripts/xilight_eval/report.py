@@ -564,17 +564,25 @@ def _curve_table(scene: dict) -> str:
     return _table(header, rows)
 
 
+_DIRECT_ERRORS = ("flip_all", "flip_image", "rmse_image", "rmse_lit", "rmse_shadow", "rmse_penumbra")
+
+
 def _direct_table(scene: dict) -> str:
+    """Every shadowing technique's direct light (the baselines, soft, pcf, pcss), Mitsuba's direct-only
+    curve and the reference's own noise, with the frame time against hard's."""
+    hard = indirect.baseline(scene, "hard")
     rows = []
-    for p in indirect.baselines(scene):
-        rows.append([f"`{p['technique']}`", _f(p["direct_flip_all"]), _f(p["direct_rmse_image"]),
-                     _f(p["direct_rmse_lit"]) if "direct_rmse_lit" in p else "-",
-                     _f(p["direct_rmse_shadow"]) if "direct_rmse_shadow" in p else "-"])
+    for p in indirect.baselines(scene) + indirect.shadow_points(scene):
+        label = f"`{p['technique']}`" if p in indirect.baselines(scene) else f"`{p['label']}`"
+        ratio = f"{p['ms'] / hard['ms']:.2f}" if hard else "-"
+        rows.append([label, _ms(p["ms"]), ratio] +
+                    [_f(p[f"direct_{k}"]) if f"direct_{k}" in p else "-" for k in _DIRECT_ERRORS])
+    for m in indirect.curve(scene, "direct"):
+        rows.append([f"Mitsuba {m['spp']} spp", _ms(m["ms"]), "-"] + [_f(m[k]) if k in m else "-" for k in _DIRECT_ERRORS])
     noise = scene["references"]["direct"]["noise"]
-    rows.append(["reference's own noise", _f(noise["flip_all"]), _f(noise["rmse_image"]),
-                 _f(noise["rmse_lit"]) if "rmse_lit" in noise else "-",
-                 _f(noise["rmse_shadow"]) if "rmse_shadow" in noise else "-"])
-    return _table(["`--indirect none`", "FLIP all", "RMSE image", "RMSE lit", "RMSE shadow"], rows)
+    rows.append(["reference's own noise", "", ""] + [_f(noise[k]) if k in noise else "-" for k in _DIRECT_ERRORS])
+    return _table(["`--indirect none`", "frame ms", "/ hard", "FLIP all", "FLIP image", "RMSE image", "RMSE lit",
+                   "RMSE shadow", "RMSE penumbra"], rows)
 
 
 def _threshold_words(t: indirect.Threshold) -> str:
@@ -681,8 +689,9 @@ def _scene_section(scene: dict, figures: dict[str, str]) -> list[str]:
         "",
         *_scene_lines(scene),
         "",
-        "Direct light alone, against the direct-only reference (no sky): the shadowing each baseline gives the "
-        "probes' direct light.",
+        "Direct light alone, against the direct-only reference (no sky): the shadowing each technique gives, "
+        "soft and the filtering baselines pcf and pcss included (frame time with the constant ambient, and "
+        "against hard's).",
         "",
         _direct_table(scene),
         "",

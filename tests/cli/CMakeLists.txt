@@ -22,3 +22,7 @@ set_tests_properties(cli_console PROPERTIES LABELS cli TIMEOUT 300)
 # The default three-quarter view, --fit, --camera-position alone.
 add_test(NAME cli_framing COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_framing.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_framing PROPERTIES LABELS cli)
+
+# --exposure and --tonemap shape PNG and JPEG only; the default curve follows the scene's lights.
+add_test(NAME cli_display COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_display.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_display PROPERTIES LABELS cli)

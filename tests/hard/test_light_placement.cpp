@@ -37,6 +37,36 @@ TEST_F(LightPlacement, PointLightInsideAClosedBoxShadowsEverything) {
     box.expect_common_properties();
 }
 
+// A lamp in the middle of a closed room: a cube of six maps, and every wall,
+// the floor and the ceiling gets the shadow of the cube between it and the
+// light, where ray casting from the light puts it (seen from two corners).
+TEST_F(LightPlacement, PointLightInAClosedRoomShadowsEveryWall) {
+    const char* names[] = {"+x wall", "-x wall", "ceiling", "+z wall", "-z wall", "floor"};
+    std::size_t shadowed[6] = {};
+    for (const float corner : {1.0f, -1.0f}) {
+        scene::Scene scene = load_scene("scenes/hard/point_in_room.gltf");
+        scene.camera.position = glm::vec3(3.5f, 3.5f, 3.5f) * glm::vec3(corner, 1.0f, corner);
+        scene.camera.forward =
+            glm::normalize(glm::vec3(-2.0f * corner, 1.5f, -2.0f * corner) - scene.camera.position);
+        const glm::vec3 right = glm::normalize(glm::cross(scene.camera.forward, glm::vec3(0.0f, 1.0f, 0.0f)));
+        scene.camera.up = glm::cross(right, scene.camera.forward);
+        HardCase room(corner > 0 ? "point_in_room from +x+z" : "point_in_room from -x-z", std::move(scene));
+        EXPECT_EQ(room.light_view().layers(), 6u);
+        for (std::size_t surface = 0; surface < 6; ++surface) {
+            const ShadowErrors errors = room.shadow_errors(edge_band_texels, on_primitive(surface));
+            if (errors.lit + errors.shadowed == 0) continue;  // not in this view
+            room.report(std::string(names[surface]) + ": " + errors.describe(edge_band_texels) + " (limits 0 and 0)");
+            EXPECT_EQ(errors.acne, 0u) << names[surface];
+            EXPECT_EQ(errors.leaks, 0u) << names[surface];
+            shadowed[surface] += errors.shadowed;
+        }
+        room.expect_common_properties();
+    }
+    for (std::size_t surface = 0; surface < 6; ++surface) {
+        EXPECT_GT(shadowed[surface], 50u) << names[surface] << " has a shadow";
+    }
+}
+
 // One map when the light casts no shadow outside it (the Cornell box: its
 // walls reach up to the light's plane, with nothing behind them); a cube
 // when it does: a point light with geometry all around it (six faces), a spot

@@ -243,6 +243,9 @@ option --shadow-map --shadow-map 0
 option --shadow-map --shadow-map -1
 option --repeat --repeat 0
 option --technique --technique blurry
+option --tonemap --tonemap reinhard
+option --exposure --exposure 100
+option --pcf-size --pcf-size 4
 option --light-samples --light-samples 0
 option --light-samples --light-samples 65
 option --shadow-map --shadow-map 1.5

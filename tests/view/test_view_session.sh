@@ -122,6 +122,24 @@ for slots in 1 3; do
   check "the session with $slots in flight says so" grep -q "6 frames in .*, $slots in flight)" "$work/flight$slots.log"
 done
 
-if [ "$failures" -ne 0 ]; then sed 's/^/    /' "$work/log" "$work/gi.log" | tail -40; fi
+# A model without lights: the window and the screenshot show it through the
+# default Khronos PBR Neutral curve (present.frag's twin of the PNG writer's),
+# and the saved command line spells the curve out. Through both swapchains.
+model=$src/scenes/hard/no_light.gltf
+for chain in srgb unorm; do
+  printf '0 key H\n1 capture %s\n' "$work/model_$chain.window.png" >"$work/model.txt"
+  xvfb-run -a -s "-screen 0 640x480x24" "$xilight" view "$model" --technique hard --indirect constant --shadow-map 256 \
+    --size 100x80 --validate --no-hot-reload --swapchain "$chain" --script "$work/model.txt" --frames 3 \
+    --screenshot "$work/model_$chain.png" >"$work/out" 2>"$work/model.log"
+  code=$?
+  check "the model's session ($chain) exits 0 (got $code)" test "$code" -eq 0
+  check "the model's session ($chain) has no validation messages" test "$(grep -c 'vulkan validation' "$work/model.log")" -eq 0
+  check "the model's command line names its curve" grep -q -- "--tonemap=khr-neutral" "$work/model_$chain.sh"
+  check "the model's screenshot ($chain) is reproduced by its command line" reproduce "$work/model_$chain"
+  check "the model's window ($chain) shows the tone-mapped screenshot within 1/255" \
+    "$xilight" diff "$work/model_$chain.png" "$work/model_$chain.window.png" --fail 0.004
+done
+
+if [ "$failures" -ne 0 ]; then sed 's/^/    /' "$work/log" "$work/gi.log" "$work/model.log" | tail -40; fi
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]
