@@ -277,6 +277,28 @@ def _count(points: list[dict], key: str, seeds: list[dict]) -> int:
     return sum(p[key] < _by(points, technique="hard", shadow_map=p["shadow_map"])[0][key] for p in seeds)
 
 
+def _shadow_technique_lines(result: dict, hard: dict, best_seed: dict) -> list[str]:
+    """soft, pcf and pcss against hard, the best seed and Mitsuba, direct light only, each number quoted."""
+    others = [p for p in result["points"] if p["technique"] in ("soft", "pcf", "pcss")]
+    direct = {m["spp"]: m for m in result["mitsuba"] if m["reference"] == "direct"}
+    if not others or 16 not in direct:
+        return []
+    best = min(others, key=lambda p: p["direct_rmse_penumbra"])
+    m16 = direct[16]
+    words = ", ".join(f"{p['label']} {_f(p['direct_rmse_penumbra'])} ({p['ms'] / hard['ms']:.2f}x)" for p in others)
+    soft = [p for p in others if p["technique"] == "soft"]
+    line = (f"- **Shadows as the light casts them** (direct light only, penumbra RMSE, frame time against `hard`'s): "
+            f"{words}; `hard` {_f(hard['direct_rmse_penumbra'])}, the best `seed` "
+            f"{_f(best_seed['direct_rmse_penumbra'])}. The best, {best['label']}, has "
+            f"{best['direct_rmse_penumbra'] / best_seed['direct_rmse_penumbra']:.2f}x the best `seed`'s.")
+    if soft:
+        first = soft[0]
+        line += (f" `{first['label']}`'s mean FLIP in the image mask is {_f(first['direct_flip_image'])}, Mitsuba's "
+                 f"at 16 spp {_f(m16['flip_image'])} in {_ms(m16['ms'])} ms"
+                 + (": at most the path tracer's." if first["direct_flip_image"] <= m16["flip_image"] else "."))
+    return [line]
+
+
 def _summary(result: dict) -> list[str]:
     """The findings in a few sentences, each built from the numbers it quotes."""
     points = result["points"]
@@ -331,6 +353,7 @@ def _summary(result: dict) -> list[str]:
         f"{umbra_words}: hemisphere samples that reach out of the shadow "
         f"{'add' if best_dumbra['direct_bias_umbra'] > 0 else 'take away'} direct light there (best "
         f"{_f(best_dumbra['direct_rmse_umbra'])}, bias {_signed(best_dumbra['direct_bias_umbra'])}).")
+    lines += _shadow_technique_lines(result, hard, best_pen)
     hards = sorted(_by(points, technique="hard"), key=lambda p: p["shadow_map"])
     shadow_passes = [k for k in hards[0] if k.startswith("pass_ms_") and k not in phong]
     forward_gap = abs(hards[0]["pass_ms_forward"] - phong["pass_ms_forward"]) / phong["pass_ms_forward"]
