@@ -5,10 +5,18 @@
 // Output .r: the depth a point may reach and still be lit; .g: thickness.
 //  - both layers, back behind front: a closed occluder; test against the
 //    midpoint between entry and exit (Woo 1992), which needs no depth bias;
+//  - a surface seen from behind (a single-sided wall of a room lit from
+//    outside) and nothing facing the light before it: that surface, with
+//    .g = -1 so that the forward pass takes its bias off rather than adding
+//    it. Whatever is behind it is in its shadow, right up to where the two
+//    meet (the seams of a room built of quads, which an added bias lit); a
+//    surface facing the light is never in this layer itself, so it cannot
+//    shadow itself here;
 //  - one layer only (open, single-sided geometry such as the Cornell box's
-//    walls, or a surface seen from behind): that surface, with .g = 0 so the
-//    forward pass adds a bias. Taking the nearer of the two keeps single-sided
-//    occluders opaque from both sides: no light leaks through them.
+//    walls) or both at one depth (a double-sided surface): that surface,
+//    with .g = 0 so the forward pass adds a bias. Taking the nearer of the
+//    two keeps single-sided occluders opaque from both sides: no light leaks
+//    through them.
 //  - nothing: lit (+infinity).
 #extension GL_GOOGLE_include_directive : require
 #include "frame.glsl"
@@ -27,6 +35,22 @@ float linear_depth(vec4 shadow, float d) {
     return near * far / (near + d * (far - near));
 }
 
+// The nearest surface seen from behind, with nothing facing the light before
+// it, among the eight neighbours of `texel` (0: none).
+float nearest_from_behind(ivec3 texel) {
+    ivec2 last = imageSize(combined).xy - 1;
+    float nearest = 0.0;
+    for (int y = -1; y <= 1; ++y) {
+        for (int x = -1; x <= 1; ++x) {
+            ivec3 at = ivec3(clamp(texel.xy + ivec2(x, y), ivec2(0), last), texel.z);
+            float front = texelFetch(front_faces, at, 0).r;
+            float back = texelFetch(back_faces, at, 0).r;
+            if (back > front) nearest = max(nearest, back);
+        }
+    }
+    return nearest;
+}
+
 void main() {
     ivec3 texel = ivec3(gl_GlobalInvocationID);
     if (any(greaterThanEqual(texel, imageSize(combined)))) return;
@@ -40,8 +64,16 @@ void main() {
     if (has_front && has_back && back < front) {
         float entry = linear_depth(shadow, front), exit = linear_depth(shadow, back);
         result = vec2(0.5 * (entry + exit), exit - entry);
+    } else if (has_back && back > front) {
+        result = vec2(linear_depth(shadow, back), -1.0);
     } else if (has_front || has_back) {
         result = vec2(linear_depth(shadow, max(front, back)), 0.0);
+    } else {
+        // An empty texel beside a surface seen from behind: the rasterizer
+        // left that surface's edge out of it, and a receiver just behind the
+        // edge (a wall below a ceiling it meets) falls here.
+        float beside = nearest_from_behind(texel);
+        if (beside > 0.0) result = vec2(linear_depth(shadow, beside), -1.0);
     }
     imageStore(combined, texel, vec4(result, 0.0, 0.0));
 }

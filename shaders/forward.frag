@@ -63,8 +63,8 @@ float xi(int light, vec3 p, vec3 n) {
 }
 #endif
 
-layout(location = 0) in vec3 world_position;
-layout(location = 1) in vec3 world_normal;
+layout(location = 0) centroid in vec3 world_position;  // forward.vert says why centroid
+layout(location = 1) centroid in vec3 world_normal;
 layout(location = 0) out vec4 radiance;
 
 void main() {

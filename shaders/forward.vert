@@ -6,8 +6,11 @@
 
 layout(location = 0) in vec3 position;
 layout(location = 1) in vec3 normal;
-layout(location = 0) out vec3 world_position;
-layout(location = 1) out vec3 world_normal;
+// Centroid: with multisampling, a pixel that an edge crosses is shaded where
+// the primitive covers it, not at the pixel's centre beyond the primitive's
+// edge (there a floor's position lies inside the wall, in the sun).
+layout(location = 0) centroid out vec3 world_position;
+layout(location = 1) centroid out vec3 world_normal;
 
 void main() {
     world_position = position;

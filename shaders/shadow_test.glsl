@@ -44,12 +44,13 @@ vec4 shadow_coordinates(Light l, int e, vec3 x) {
 }
 
 // Whether depth z passes the combined texel: 1 lit, 0 in shadow. `bias` (a
-// depth) applies where the texel saw one surface only.
+// depth) is added where the texel saw one surface only, and taken off where
+// it saw a surface from behind before any facing the light (combine.comp).
 float texel_test(Light l, ivec2 texel, int layer, float z, float bias) {
     // A cube face holds all of its directions: only rounding reaches past its edge.
     texel = clamp(texel, ivec2(0), ivec2(l.layers.z - 1));
     vec2 stored = texelFetch(shadow_depth, ivec3(texel, layer), 0).rg;
-    float limit = stored.r + (stored.g > 0.0 ? 0.0 : bias);
+    float limit = stored.r + (stored.g > 0.0 ? 0.0 : stored.g < 0.0 ? -bias : bias);
     return z <= limit ? 1.0 : 0.0;
 }
 

@@ -8,8 +8,7 @@ set(driver_file ${golden_dir}/DRIVER)
 
 xilight_add_golden_driver_check(DRIVER_FILE ${driver_file})
 # The thesis's three techniques, with its constant ambient term; each with
-# the default 4x multisampling and without (the *_msaa1 goldens are the frames
-# from before multisampling, unchanged).
+# the default 4x multisampling and without (the *_msaa1 goldens).
 foreach(msaa 4 1)
   if(msaa EQUAL 4)
     set(suffix "")
