@@ -119,4 +119,14 @@ float triangle_list_form_factor(std::span<const glm::vec3> triangles, glm::vec3 
     return sum;
 }
 
+double triangle_area(glm::vec3 a, glm::vec3 b, glm::vec3 c) {
+    return 0.5 * glm::length(glm::cross(glm::dvec3(b) - glm::dvec3(a), glm::dvec3(c) - glm::dvec3(a)));
+}
+
+double triangle_list_area(std::span<const glm::vec3> triangles) {
+    double area = 0.0;
+    for (std::size_t t = 0; t + 2 < triangles.size(); t += 3) area += triangle_area(triangles[t], triangles[t + 1], triangles[t + 2]);
+    return area;
+}
+
 }  // namespace xilight::lighting

@@ -24,4 +24,9 @@ float polygon_form_factor(std::span<const glm::vec3> polygon, glm::vec3 p, glm::
 // vertex count is not a multiple of 3.
 float triangle_list_form_factor(std::span<const glm::vec3> triangles, glm::vec3 p, glm::vec3 n);
 
+// The area of one triangle, and of a triangle list (three corners each, as
+// scene::Light::triangles), in double.
+double triangle_area(glm::vec3 a, glm::vec3 b, glm::vec3 c);
+double triangle_list_area(std::span<const glm::vec3> triangles);
+
 }  // namespace xilight::lighting

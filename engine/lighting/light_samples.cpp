@@ -1,5 +1,7 @@
 #include "lighting/light_samples.hpp"
 
+#include "lighting/area_light.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
@@ -23,7 +25,7 @@ std::vector<glm::vec3> hammersley_points(std::span<const glm::vec3> corners, std
     std::vector<double> cumulative;  // area up to and including each triangle
     double total = 0.0;
     for (std::size_t t = 0; t + 2 < corners.size(); t += 3) {
-        total += 0.5 * glm::length(glm::cross(corners[t + 1] - corners[t], corners[t + 2] - corners[t]));
+        total += triangle_area(corners[t], corners[t + 1], corners[t + 2]);
         cumulative.push_back(total);
     }
     if (!(total > 0.0)) throw std::invalid_argument("an area light's emitter has no area to sample");

@@ -1,5 +1,6 @@
 #include "render/frame_uniforms.hpp"
 
+#include "lighting/area_light.hpp"
 #include "render/probe_volume.hpp"
 #include "scene/camera.hpp"
 
@@ -22,12 +23,7 @@ float light_type_code(scene::LightType type) {
 
 // The radius of a disc of the area light's area (PCSS's light size); 0 for punctual lights.
 float light_radius(const scene::Light& light) {
-    double area = 0.0;
-    for (std::size_t t = 0; t + 2 < light.triangles.size(); t += 3) {
-        area += 0.5 * glm::length(glm::cross(light.triangles[t + 1] - light.triangles[t],
-                                             light.triangles[t + 2] - light.triangles[t]));
-    }
-    return static_cast<float>(std::sqrt(area / 3.14159265358979));
+    return static_cast<float>(std::sqrt(lighting::triangle_list_area(light.triangles) / 3.14159265358979));
 }
 
 }  // namespace

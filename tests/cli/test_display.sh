@@ -10,7 +10,8 @@ src=$2
 # shellcheck source=lib.sh
 source "$(dirname "$0")/lib.sh"
 
-quick=(--technique phong --indirect constant --size 48x48)
+# --validate: the layers, synchronization validation included, must stay silent (exit 3 otherwise).
+quick=(--technique phong --indirect constant --size 48x48 --validate)
 model=$src/scenes/hard/no_light.gltf
 box=$src/scenes/cornell_box.gltf
 # stat FILE KEY: settings from the display block of a --stats file
