@@ -2,7 +2,7 @@
 # C header (uint32_t array) that the renderer compiles in, so the binary needs
 # no shader files at run time.
 set(XILIGHT_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/include)
-set(_includes frame.glsl irradiance.glsl shadow_test.glsl octahedral.glsl probe_layout.glsl probes.glsl gi_status.glsl gi_hits.glsl indirect_upsample.glsl)
+set(_includes brdf.glsl material.glsl frame.glsl irradiance.glsl shadow_test.glsl octahedral.glsl probe_layout.glsl probes.glsl gi_status.glsl gi_hits.glsl indirect_upsample.glsl)
 list(TRANSFORM _includes PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 
 # xilight_shader(SOURCE symbol [DEFINES ...]): shaders/SOURCE -> include/spirv/symbol.h
@@ -21,7 +21,10 @@ function(xilight_shader source symbol)
   set_property(GLOBAL APPEND PROPERTY XILIGHT_SPIRV_HEADERS ${header})
 endfunction()
 
-xilight_shader(shadow.vert shadow_vert)
+xilight_shader(shadow.vert shadow_vert DEFINES MASKED=0)
+# alphaMode MASK materials' shadows: the same vertices, and a fragment stage that cuts their holes.
+xilight_shader(shadow.vert shadow_masked_vert DEFINES MASKED=1)
+xilight_shader(shadow_mask.frag shadow_mask_frag)
 xilight_shader(combine.comp combine_comp)
 xilight_shader(forward.vert forward_vert)
 # One forward shader per technique (render::Technique order: TECHNIQUE is its

@@ -1,6 +1,8 @@
 #version 460
-// The forward lighting pass: linear radiance, Lambertian reflection
-// (albedo / pi times irradiance). TECHNIQUE is set when compiling:
+// The forward lighting pass: linear radiance. Lambertian materials reflect
+// albedo / pi times the irradiance; others the glTF metallic-roughness BRDF
+// (brdf.glsl) towards each light, and their ambient light through its
+// diffuse and split-sum specular parts. TECHNIQUE is set when compiling:
 //   0 phong: constant ambient + unshadowed direct light (thesis Fig. 4.2)
 //   1 hard:  plus the binary shadow-map test (Fig. 4.3)
 //   2 seed:  the thesis's model, eq. 3.15 and 3.16: for a point in shadow,
@@ -24,6 +26,8 @@
 #extension GL_GOOGLE_include_directive : require
 #include "frame.glsl"
 #include "irradiance.glsl"
+#include "brdf.glsl"
+#include "material.glsl"
 #if TECHNIQUE != 0
 #include "shadow_test.glsl"
 #endif
@@ -32,12 +36,6 @@
 #endif
 
 layout(constant_id = 0) const bool has_specular = false;  // only scenes with glossy materials pay for it
-
-layout(push_constant) uniform Material {
-    vec4 base_color;  // rgb albedo; a: 1 if double-sided
-    vec4 emission;    // rgb radiance
-    vec4 specular;    // rgb: k_s, a: Phong exponent
-} material;
 
 #if TECHNIQUE == 2
 layout(set = 0, binding = 2, std430) readonly buffer Hemisphere { vec4 directions[]; } hemisphere;
@@ -65,19 +63,35 @@ float xi(int light, vec3 p, vec3 n) {
 
 layout(location = 0) centroid in vec3 world_position;  // forward.vert says why centroid
 layout(location = 1) centroid in vec3 world_normal;
+layout(location = 2) centroid in vec2 world_uv0;
+layout(location = 3) centroid in vec2 world_uv1;
+layout(location = 4) centroid in vec4 vertex_color;
+layout(location = 5) centroid in vec4 world_tangent;
 layout(location = 0) out vec4 radiance;
 
 void main() {
     vec3 p = world_position;
-    vec3 n = normalize(world_normal);
-    if (!gl_FrontFacing) n = -n;  // only double-sided materials reach here from behind
-    vec3 albedo = material.base_color.rgb;
-#if PROBES
-    vec3 ambient = albedo / PI * indirect_irradiance(p, n, gl_FragCoord.xy);
-#else
-    vec3 ambient = albedo / PI * frame.ambient.rgb;   // i_a, eq. 3.13
-#endif
+    vec3 geometric_n = normalize(world_normal);
+    if (!gl_FrontFacing) geometric_n = -geometric_n;  // only double-sided materials reach here from behind
+    Surface surface = surface_at(p, geometric_n, world_uv0, world_uv1, vertex_color, world_tangent);
+    if (material.alpha.y == ALPHA_MASK && surface.alpha < material.alpha.x) discard;
+    // Shadows and irradiance use the geometric normal: a normal texture
+    // bends the reflection, not the surface the maps and probes saw.
+    vec3 n = geometric_n;
     vec3 v = normalize(frame.camera_position.xyz - p);
+    bool glossy = has_specular && !surface.lambertian;
+    vec3 albedo = glossy ? gltf_diffuse_color(surface.base_color, surface.metallic) : surface.base_color;
+#if PROBES
+    vec3 ambient_irradiance = indirect_irradiance(p, n, gl_FragCoord.xy);
+#else
+    vec3 ambient_irradiance = frame.ambient.rgb;  // i_a, eq. 3.13
+#endif
+    vec3 ambient = albedo / PI * ambient_irradiance;
+    if (glossy) {  // the lobe reflecting a uniform environment of the irradiance's radiance
+        vec3 f0 = gltf_f0(surface.base_color, surface.metallic);
+        ambient += gltf_ambient_specular(f0, surface.roughness, max(dot(surface.normal, v), 0.0)) * ambient_irradiance / PI;
+    }
+    ambient *= surface.occlusion;
     vec3 direct = vec3(0.0);
 #if TECHNIQUE == 2
     float ambient_weight = 0.0, ambient_lit = 0.0;  // the lights' xi, weighted by their irradiance
@@ -87,10 +101,12 @@ void main() {
         if (e == vec3(0.0)) continue;
         vec3 diffuse = albedo / PI * e;  // i_d, eq. 3.10
         vec3 specular = vec3(0.0);
-        if (has_specular) {  // normalised Phong lobe about the light's direction, eq. 3.11
-            vec3 r = reflect(-light_vector(light, p), n);
-            float exponent = material.specular.a;
-            specular = material.specular.rgb * (exponent + 2.0) / (2.0 * PI) * pow(max(dot(r, v), 0.0), exponent) * e;
+        if (glossy) {  // the whole BRDF at the shading normal, minus the diffuse part counted above
+            vec3 l = light_vector(light, p);
+            float n_dot_l = dot(n, l);
+            vec3 f = gltf_brdf(surface.base_color, surface.metallic, surface.roughness, surface.normal, l, v);
+            vec3 reflected = n_dot_l > 0.0 ? f * (e / n_dot_l) * max(dot(surface.normal, l), 0.0) : vec3(0.0);
+            specular = reflected - diffuse;
         }
 #if TECHNIQUE == 0
         direct += diffuse + specular;
@@ -106,7 +122,7 @@ void main() {
         if (lit) direct += diffuse + specular;
 #else
         float fraction = lit ? 1.0 : xi(light, p, n);
-        direct += fraction * diffuse + specular;  // eq. 3.16
+        direct += max(fraction * diffuse + specular, vec3(0.0));  // eq. 3.16 (glossy: specular may be < 0)
         float weight = dot(e, vec3(0.2126, 0.7152, 0.0722));
         ambient_weight += weight;
         ambient_lit += weight * fraction;
@@ -117,5 +133,6 @@ void main() {
     if (ambient_weight > 0.0) ambient *= ambient_lit / ambient_weight;
 #endif
     vec3 color = ambient + direct;
-    radiance = vec4(color + material.emission.rgb, 1.0);
+    float alpha = material.alpha.y == ALPHA_BLEND ? surface.alpha : 1.0;
+    radiance = vec4(color + surface.emission, alpha);
 }

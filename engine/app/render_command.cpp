@@ -81,7 +81,8 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
         ->capture_default_str();
     cmd.add_option("--sky", o.sky,
                    "Radiance, one value or R,G,B, of the sky that rays leaving the scene see: the background, and "
-                   "with --indirect probes light from every direction the scene leaves open; default 0");
+                   "with --indirect probes light from every direction the scene leaves open; default 0, or 0.25 for "
+                   "a scene without lights of its own (lit by the default sun and sky)");
     cmd.add_option("--probes", o.probes, "Probes in the grid, about (default 512), 8-32768")
         ->check(whole_number_in(8, 32768, "from 8 to 32768"));
     cmd.add_option("--probe-spacing", o.probe_spacing, "Distance between probes in scene units, instead of --probes")
@@ -241,6 +242,7 @@ int run_render(RenderOptions& o) {
     scene::Scene scene;
     if (const int code = load_scene(o, scene); code != exit_ok) return code;
     o.display = resolve_display(o, scene);
+    if (o.sky.empty()) o.settings.sky = scene.default_sky;
     try {
         complete_camera(o, scene);
     } catch (const std::invalid_argument& e) {

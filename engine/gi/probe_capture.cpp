@@ -83,6 +83,9 @@ std::vector<Triangle> scene_triangles(const scene::Scene& scene, const std::vect
         const scene::Primitive& prim = scene.primitives[p];
         const scene::Material& m = scene.materials.at(prim.material);
         const bool light = p < direct_lights.size() && direct_lights[p];
+        // The probes' rays see a surface's colours averaged over its textures.
+        const glm::vec3 albedo = scene::mean_base_color(scene, m) * (1.0f - m.metallic);
+        const glm::vec3 emission = scene::mean_emission(scene, m);
         for (std::size_t i = 0; i + 2 < prim.indices.size(); i += 3) {
             const scene::Vertex& a = prim.vertices[prim.indices[i]];
             const scene::Vertex& b = prim.vertices[prim.indices[i + 1]];
@@ -92,8 +95,9 @@ std::vector<Triangle> scene_triangles(const scene::Scene& scene, const std::vect
             if (m.is_emissive() && glm::length(face) > 0.0f) offset = lift * glm::normalize(face);
             triangles.push_back({a.position + offset, b.position + offset, c.position + offset,
                                  static_cast<std::uint32_t>(surfaces.size())});
-            surfaces.push_back({{a.normal, b.normal, c.normal}, m.base_color * (1.0f - m.metallic),
-                                light ? glm::vec3(0.0f) : m.emission, m.double_sided});
+            const glm::vec3 vertex_color = (glm::vec3(a.color) + glm::vec3(b.color) + glm::vec3(c.color)) / 3.0f;
+            surfaces.push_back({{a.normal, b.normal, c.normal}, albedo * vertex_color, light ? glm::vec3(0.0f) : emission,
+                                m.double_sided});
         }
     }
     return triangles;

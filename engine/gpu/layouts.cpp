@@ -29,10 +29,15 @@ VkDescriptorSetLayout create_set_layout(VkDevice device, const std::vector<VkDes
 
 VkPipelineLayout create_pipeline_layout(VkDevice device, VkDescriptorSetLayout set, VkShaderStageFlags push_stages,
                                         std::uint32_t push_bytes, const char* name) {
+    return create_pipeline_layout(device, std::vector<VkDescriptorSetLayout>{set}, push_stages, push_bytes, name);
+}
+
+VkPipelineLayout create_pipeline_layout(VkDevice device, const std::vector<VkDescriptorSetLayout>& sets,
+                                        VkShaderStageFlags push_stages, std::uint32_t push_bytes, const char* name) {
     const VkPushConstantRange push{push_stages, 0, push_bytes};
     const VkPipelineLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_PIPELINE_LAYOUT_CREATE_INFO,
-                                          .setLayoutCount = 1,
-                                          .pSetLayouts = &set,
+                                          .setLayoutCount = static_cast<std::uint32_t>(sets.size()),
+                                          .pSetLayouts = sets.data(),
                                           .pushConstantRangeCount = push_bytes ? 1u : 0u,
                                           .pPushConstantRanges = &push};
     VkPipelineLayout layout = VK_NULL_HANDLE;

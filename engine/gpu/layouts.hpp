@@ -1,6 +1,7 @@
 // Descriptor-set and pipeline layouts of the simple shape every pipeline
-// here uses: one set, from the bindings the render graph derived from a
-// pass's declared uses, and at most one push-constant range.
+// here uses: a set from the bindings the render graph derived from a pass's
+// declared uses (and, for the forward pass, its material's), and at most one
+// push-constant range.
 #pragma once
 
 #include <vulkan/vulkan.h>
@@ -20,5 +21,8 @@ VkDescriptorSetLayout create_set_layout(VkDevice device, const std::vector<VkDes
 // push_bytes 0: no push constants.
 VkPipelineLayout create_pipeline_layout(VkDevice device, VkDescriptorSetLayout set, VkShaderStageFlags push_stages,
                                         std::uint32_t push_bytes, const char* name);
+// Sets numbered in the order given (the forward pass: the graph's, then its material's).
+VkPipelineLayout create_pipeline_layout(VkDevice device, const std::vector<VkDescriptorSetLayout>& sets,
+                                        VkShaderStageFlags push_stages, std::uint32_t push_bytes, const char* name);
 
 }  // namespace xilight::gpu

@@ -46,7 +46,7 @@ glm::vec3 emitted_power(const scene::Scene& scene)
     glm::dvec3 power(0.0);
     for_each_triangle(scene, [&](const scene::Material& material, double area) {
         if (material.is_emissive())
-            power += pi * glm::dvec3(material.emission) * area;  // Lambertian: exitance π L
+            power += pi * glm::dvec3(scene::mean_emission(scene, material)) * area;  // Lambertian: exitance π L
     });
     for (const scene::Light& light : scene.lights) {
         const glm::dvec3 color(light.color);
@@ -74,7 +74,7 @@ glm::vec3 mean_reflectance(const scene::Scene& scene)
     double area_sum = 0.0;
     for_each_triangle(scene, [&](const scene::Material& material, double area) {
         if (!material.is_emissive()) {
-            weighted += glm::dvec3(material.base_color) * area;
+            weighted += glm::dvec3(scene::mean_base_color(scene, material)) * area;
             area_sum += area;
         }
     });

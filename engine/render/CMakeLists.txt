@@ -6,6 +6,7 @@ add_library(xilight_render STATIC
   gi_passes.cpp
   light_coverage.cpp
   light_view.cpp
+  material_set.cpp
   pipelines.cpp
   probe_state.cpp
   probe_volume.cpp

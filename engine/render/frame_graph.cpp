@@ -4,6 +4,8 @@
 #include "render/frame_uniforms.hpp"
 #include "render/renderer.hpp"
 
+#include <algorithm>
+
 namespace xilight::render {
 
 using graph::AttachmentOps;
@@ -144,9 +146,11 @@ graph::ImageHandle Renderer::add_probe_view_pass(graph::Graph& g, const FrameRes
     return resolved.value_or(radiance);
 }
 
-// The scene as the camera sees it, with `pipeline` (forward.vert's inputs and
-// the forward pass's push constants).
+// The scene as the camera sees it, with `pipeline` (forward.vert's inputs).
+// The forward pass binds each draw's material as set 1 and draws blended
+// materials last, farthest first; the gi_surface pass needs only the geometry.
 void Renderer::draw_geometry(const PassContext& pass, const FrameResources& f, const PassPipeline& p) const {
+    const bool forward = &p == &pipelines_->forward;
     const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
     const VkRect2D scissor{{0, 0}, pass.render_extent};
     vkCmdSetViewport(pass.cmd, 0, 1, &viewport);
@@ -158,15 +162,32 @@ void Renderer::draw_geometry(const PassContext& pass, const FrameResources& f, c
     const VkBuffer vertices = pass.buffer(f.vertices);
     vkCmdBindVertexBuffers(pass.cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(pass.cmd, pass.buffer(f.indices), 0, VK_INDEX_TYPE_UINT32);
-    for (const Draw& draw : buffers_.draws) {
-        vkCmdSetCullMode(pass.cmd, draw.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
+    auto draw = [&](const Draw& d) {
+        vkCmdSetCullMode(pass.cmd, d.double_sided ? VK_CULL_MODE_NONE : VK_CULL_MODE_BACK_BIT);
         // Emitters often lie in a surface (the Cornell box's light in its
         // ceiling): pull them forward so they win the depth test.
-        const bool emitter = draw.material.emission != glm::vec4(0.0f);
-        vkCmdSetDepthBias(pass.cmd, emitter ? -4.0f : 0.0f, 0.0f, emitter ? -4.0f : 0.0f);
-        vkCmdPushConstants(pass.cmd, p.layout, VK_SHADER_STAGE_FRAGMENT_BIT, 0, sizeof(MaterialConstants), &draw.material);
-        vkCmdDrawIndexed(pass.cmd, draw.index_count, 1, draw.first_index, 0, 0);
+        vkCmdSetDepthBias(pass.cmd, d.emitter ? -4.0f : 0.0f, 0.0f, d.emitter ? -4.0f : 0.0f);
+        if (forward) {
+            const VkDescriptorSet material = materials_.set(d.material);
+            vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 1, 1, &material, 0, nullptr);
+        }
+        vkCmdDrawIndexed(pass.cmd, d.index_count, 1, d.first_index, 0, 0);
+    };
+    std::vector<const Draw*> blended;
+    for (const Draw& d : buffers_.draws) {
+        if (d.blend && forward) {
+            blended.push_back(&d);
+        } else {
+            draw(d);
+        }
     }
+    if (blended.empty()) return;
+    const glm::vec3 eye = camera_for(scene_, settings_.camera).position;
+    std::stable_sort(blended.begin(), blended.end(), [&](const Draw* a, const Draw* b) {
+        return glm::distance(a->centroid, eye) > glm::distance(b->centroid, eye);
+    });
+    vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, pipelines_->forward_blend);
+    for (const Draw* d : blended) draw(*d);
 }
 
 void Renderer::add_readback_pass(graph::Graph& g, const FrameResources& f, graph::ImageHandle radiance) {

@@ -31,6 +31,8 @@
 #include "spirv/gi_surface_frag.h"
 #include "spirv/probe_view_frag.h"
 #include "spirv/probe_view_vert.h"
+#include "spirv/shadow_mask_frag.h"
+#include "spirv/shadow_masked_vert.h"
 #include "spirv/shadow_vert.h"
 
 #include <optional>
@@ -60,6 +62,10 @@ struct GraphicsDesc {
     bool scene_vertices = true;  // the scene's vertex buffer; else the shader makes its vertices
     bool depth_write = true;
     VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // the attachments' (the camera's passes: RenderSettings::msaa)
+    bool blend = false;  // alpha blending over what is drawn (glTF BLEND)
+    // Bit k: the vertex shader reads attribute location k (0: forward.vert's
+    // six with a fragment stage, else the position only).
+    std::uint32_t attributes = 0;
 };
 
 VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
@@ -75,14 +81,24 @@ VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
                           .pSpecializationInfo = &spec});
     }
     const VkVertexInputBindingDescription binding{0, sizeof(scene::Vertex), VK_VERTEX_INPUT_RATE_VERTEX};
+    // forward.vert's inputs; the depth-only passes read the position only.
     const VkVertexInputAttributeDescription attributes[] = {
         {0, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, position)},
-        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)}};
+        {1, 0, VK_FORMAT_R32G32B32_SFLOAT, offsetof(scene::Vertex, normal)},
+        {2, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv0)},
+        {3, 0, VK_FORMAT_R32G32_SFLOAT, offsetof(scene::Vertex, uv1)},
+        {4, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, color)},
+        {5, 0, VK_FORMAT_R32G32B32A32_SFLOAT, offsetof(scene::Vertex, tangent)}};
+    const std::uint32_t read = d.attributes ? d.attributes : d.fragment ? 0x3Fu : 0x1u;
+    std::vector<VkVertexInputAttributeDescription> used;
+    for (const VkVertexInputAttributeDescription& a : attributes) {
+        if (read & (1u << a.location)) used.push_back(a);
+    }
     const VkPipelineVertexInputStateCreateInfo vertex_input{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_VERTEX_INPUT_STATE_CREATE_INFO,
         .vertexBindingDescriptionCount = d.scene_vertices ? 1u : 0u, .pVertexBindingDescriptions = &binding,
-        .vertexAttributeDescriptionCount = d.scene_vertices ? (d.fragment ? 2u : 1u) : 0u,
-        .pVertexAttributeDescriptions = attributes};
+        .vertexAttributeDescriptionCount = d.scene_vertices ? static_cast<std::uint32_t>(used.size()) : 0u,
+        .pVertexAttributeDescriptions = used.data()};
     const VkPipelineInputAssemblyStateCreateInfo assembly{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_INPUT_ASSEMBLY_STATE_CREATE_INFO,
         .topology = VK_PRIMITIVE_TOPOLOGY_TRIANGLE_LIST};
@@ -103,7 +119,14 @@ VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
         .depthTestEnable = VK_TRUE, .depthWriteEnable = d.depth_write ? VK_TRUE : VK_FALSE,
         .depthCompareOp = d.depth_compare};
     const std::uint32_t colours = d.colour ? d.colours : 0u;
-    const std::vector<VkPipelineColorBlendAttachmentState> blend(colours, {.colorWriteMask = 0xF});
+    // Blending keeps the radiance's alpha (1) and mixes colour by the fragment's alpha.
+    const VkPipelineColorBlendAttachmentState blending{
+        .blendEnable = VK_TRUE, .srcColorBlendFactor = VK_BLEND_FACTOR_SRC_ALPHA,
+        .dstColorBlendFactor = VK_BLEND_FACTOR_ONE_MINUS_SRC_ALPHA, .colorBlendOp = VK_BLEND_OP_ADD,
+        .srcAlphaBlendFactor = VK_BLEND_FACTOR_ZERO, .dstAlphaBlendFactor = VK_BLEND_FACTOR_ONE,
+        .alphaBlendOp = VK_BLEND_OP_ADD, .colorWriteMask = 0xF};
+    const std::vector<VkPipelineColorBlendAttachmentState> blend(
+        colours, d.blend ? blending : VkPipelineColorBlendAttachmentState{.colorWriteMask = 0xF});
     const VkPipelineColorBlendStateCreateInfo colour{.sType = VK_STRUCTURE_TYPE_PIPELINE_COLOR_BLEND_STATE_CREATE_INFO,
                                                      .attachmentCount = colours,
                                                      .pAttachments = blend.data()};
@@ -175,6 +198,8 @@ const ShaderCode& ShaderCode::built_in() {
                                   {words(::forward_frag_pcf), words(::forward_frag_pcf_probes)},
                                   {words(::forward_frag_pcss), words(::forward_frag_pcss_probes)}},
                                  words(::shadow_vert),
+                                 words(::shadow_masked_vert),
+                                 words(::shadow_mask_frag),
                                  words(::combine_comp),
                                  {words(::gi_direct_comp), words(::gi_direct_shadowed_comp), words(::gi_direct_soft_comp)},
                                  {words(::gi_check_comp), words(::gi_check_extrapolated_comp)},
@@ -215,7 +240,7 @@ Samplers::~Samplers() {
 }
 
 Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, const RenderSettings& settings,
-                     bool has_specular, const ShaderCode& code)
+                     const SceneBuffers& buffers, VkDescriptorSetLayout material_layout, const ShaderCode& code)
     : device_(context.device()) {
     // A pass's set layout is the one the graph derives from its declared uses.
     auto layouts = [&](PassPipeline& p, const std::string& pass, VkShaderStageFlags push_stages, std::uint32_t push_bytes) {
@@ -225,20 +250,40 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
     const int technique = static_cast<int>(settings.technique);
     const bool probes = has_pass(frame, gi_relight_pass);
     try {
-        layouts(forward, forward_pass, VK_SHADER_STAGE_FRAGMENT_BIT, sizeof(MaterialConstants));
+        forward.set_layout = gpu::create_set_layout(device_, frame.set_layout_bindings(forward_pass), forward_pass);
+        forward.layout = gpu::create_pipeline_layout(device_, {forward.set_layout, material_layout}, 0, 0, forward_pass);
         const gpu::ShaderModule vert(device_, code.forward_vert, "forward.vert");
         const gpu::ShaderModule frag(device_, code.forward_frag[technique][probes ? 1 : 0], "forward.frag");
         const auto camera_samples = static_cast<VkSampleCountFlagBits>(settings.msaa);
-        forward.pipeline = make_graphics(device_, {.layout = forward.layout, .vertex = vert.handle(),
-                                                   .fragment = frag.handle(), .colour = true, .specular = has_specular,
-                                                   .cull = VK_CULL_MODE_NONE, .cull_is_dynamic = true,
-                                                   .depth_compare = VK_COMPARE_OP_LESS, .samples = camera_samples});
+        const GraphicsDesc forward_desc{.layout = forward.layout, .vertex = vert.handle(), .fragment = frag.handle(),
+                                        .colour = true, .specular = buffers.has_specular, .cull = VK_CULL_MODE_NONE,
+                                        .cull_is_dynamic = true, .depth_compare = VK_COMPARE_OP_LESS,
+                                        .samples = camera_samples};
+        forward.pipeline = make_graphics(device_, forward_desc);
+        if (buffers.has_blend) {
+            GraphicsDesc blended = forward_desc;
+            blended.depth_write = false;
+            blended.blend = true;
+            forward_blend = make_graphics(device_, blended);
+        }
         const std::optional<std::string> first_shadow_pass = pass_like(frame, shadow_pass);
         if (first_shadow_pass) {
             layouts(shadow, *first_shadow_pass, VK_SHADER_STAGE_VERTEX_BIT, sizeof(std::uint32_t));  // the layer
             const gpu::ShaderModule shadow_vert_module(device_, code.shadow_vert, "shadow.vert");
             shadow.pipeline = make_graphics(device_, {shadow.layout, shadow_vert_module.handle(), VK_NULL_HANDLE, false,
                                                       false, VK_CULL_MODE_NONE, true, VK_COMPARE_OP_GREATER});
+            if (buffers.has_mask) {
+                // Its own layout: the shadow pass's set, then the draw's material.
+                shadow_masked.layout = gpu::create_pipeline_layout(device_, {shadow.set_layout, material_layout},
+                                                                   VK_SHADER_STAGE_VERTEX_BIT, sizeof(std::uint32_t),
+                                                                   "masked shadow");
+                const gpu::ShaderModule masked_vert(device_, code.shadow_masked_vert, "shadow.vert (MASKED)");
+                const gpu::ShaderModule mask_frag(device_, code.shadow_mask_frag, "shadow_mask.frag");
+                shadow_masked.pipeline = make_graphics(
+                    device_, {.layout = shadow_masked.layout, .vertex = masked_vert.handle(), .fragment = mask_frag.handle(),
+                              .colour = false, .specular = false, .cull = VK_CULL_MODE_NONE, .cull_is_dynamic = true,
+                              .depth_compare = VK_COMPARE_OP_GREATER, .attributes = 0x1Du});  // position, uv0, uv1, colour
+            }
             layouts(combine, combine_pass, 0, 0);
             combine.pipeline = make_compute(device_, combine.layout, code.combine_comp, "combine.comp");
         }
@@ -262,7 +307,7 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
                 gi_extrapolate.pipeline = make_compute(device_, gi_extrapolate.layout, code.gi_extrapolate_comp,
                                                        "gi_extrapolate.comp");
             }
-            layouts(gi_surface, gi_surface_pass, VK_SHADER_STAGE_FRAGMENT_BIT, sizeof(MaterialConstants));
+            layouts(gi_surface, gi_surface_pass, 0, 0);
             const gpu::ShaderModule surface(device_, code.gi_surface_frag, "gi_surface.frag");
             gi_surface.pipeline = make_graphics(device_, {gi_surface.layout, vert.handle(), surface.handle(), true, false,
                                                           VK_CULL_MODE_NONE, true, VK_COMPARE_OP_LESS, 2});
@@ -293,7 +338,9 @@ void Pipelines::release(PassPipeline& p) {
 Pipelines::~Pipelines() { destroy(); }
 
 void Pipelines::destroy() {
-    for (PassPipeline* p : {&forward, &shadow, &combine, &gi_direct, &gi_check, &gi_relight, &gi_blend, &gi_extrapolate, &gi_surface,
+    if (forward_blend) vkDestroyPipeline(device_, forward_blend, nullptr);
+    forward_blend = VK_NULL_HANDLE;
+    for (PassPipeline* p : {&forward, &shadow, &shadow_masked, &combine, &gi_direct, &gi_check, &gi_relight, &gi_blend, &gi_extrapolate, &gi_surface,
                             &gi_gather, &probe_view}) {
         release(*p);
     }

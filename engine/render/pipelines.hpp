@@ -5,6 +5,7 @@
 #pragma once
 
 #include "gpu/context.hpp"
+#include "render/scene_buffers.hpp"
 #include "render/settings.hpp"
 #include "xilight/graph/graph.hpp"
 
@@ -31,6 +32,7 @@ struct ShaderCode {
     std::vector<std::uint32_t> forward_vert;
     std::vector<std::uint32_t> forward_frag[6][2];  // [Technique: TECHNIQUE=0 to 5][PROBES=0, 1]
     std::vector<std::uint32_t> shadow_vert;
+    std::vector<std::uint32_t> shadow_masked_vert, shadow_mask_frag;  // alphaMode MASK's shadows
     std::vector<std::uint32_t> combine_comp;
     std::vector<std::uint32_t> gi_direct_comp[3];  // [SHADOWS=0 none, 1 binary, 2 soft]
     std::vector<std::uint32_t> gi_check_comp[2];  // [EXTRAPOLATE=0, 1]
@@ -74,17 +76,20 @@ inline constexpr const char* probe_view_pass = "probe_view";
 
 class Pipelines {
 public:
+    // `material_layout`: the forward pass's set 1 (MaterialSet).
     Pipelines(const gpu::Context& context, const graph::Graph& frame, const RenderSettings& settings,
-              bool has_specular, const ShaderCode& code);
+              const SceneBuffers& buffers, VkDescriptorSetLayout material_layout, const ShaderCode& code);
     ~Pipelines();
     Pipelines(const Pipelines&) = delete;
     Pipelines& operator=(const Pipelines&) = delete;
 
-    PassPipeline forward;  // push constants: MaterialConstants
+    PassPipeline forward;  // set 0 the graph's, set 1 the draw's material
+    VkPipeline forward_blend = VK_NULL_HANDLE;  // forward's layout, alpha-blended, no depth writes; scenes with BLEND only
     PassPipeline shadow;   // cull mode is dynamic
+    PassPipeline shadow_masked;  // MASK materials: set 1 their material; no set layout of its own
     PassPipeline combine;
     PassPipeline gi_direct, gi_check, gi_relight, gi_blend, gi_extrapolate;
-    PassPipeline gi_surface;  // push constants: MaterialConstants (unused, as the forward pass draws)
+    PassPipeline gi_surface;
     PassPipeline gi_gather;
     PassPipeline probe_view;  // no vertex buffer; depth tested, not written
 

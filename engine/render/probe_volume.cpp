@@ -33,9 +33,19 @@ struct ProbeVolume::Captured {
 ProbeVolume::Captured ProbeVolume::capture(const scene::Scene& scene, const ProbeSettings& settings,
                                            const std::vector<bool>& direct_lights) {
     const auto start = std::chrono::steady_clock::now();
-    const gi::ProbeGrid grid = gi::fit_probe_grid(scene.bounds.min, scene.bounds.max,
-                                                  settings.budget.value_or(default_probe_budget), settings.spacing);
+    const std::uint32_t budget = settings.budget.value_or(default_probe_budget);
+    const gi::ProbeGrid grid = gi::fit_probe_grid(scene.bounds.min, scene.bounds.max, budget, settings.spacing);
     Captured c{gi::capture_probes(scene, grid, settings.rays, direct_lights), {}, {}, 0.0};
+    // A grid over a solid object's bounds lies mostly inside it, where probes
+    // are switched off: light reaches such a model from around it, so its
+    // grid reaches a cell beyond the bounds on every side.
+    if (2 * c.capture.active < grid.probe_count()) {
+        const glm::vec3 margin = grid.spacing;
+        const gi::ProbeGrid around =
+            gi::fit_probe_grid(scene.bounds.min - margin, scene.bounds.max + margin, budget, settings.spacing);
+        gi::ProbeCapture outside = gi::capture_probes(scene, around, settings.rays, direct_lights);
+        if (outside.active > c.capture.active) c.capture = std::move(outside);
+    }
     c.depth = gi::depth_moments(c.capture, depth_interior);
     c.weights = gi::hit_weights(c.capture, c.depth, probe_bias * grid.min_spacing());
     c.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
@@ -45,7 +55,7 @@ ProbeVolume::Captured ProbeVolume::capture(const scene::Scene& scene, const Prob
 std::uint32_t default_max_updates(const scene::Scene& scene, float tolerance) {
     float reflectance = 0.0f;
     for (const scene::Material& m : scene.materials) {
-        const glm::vec3 albedo = m.base_color * (1.0f - m.metallic);
+        const glm::vec3 albedo = scene::mean_base_color(scene, m) * (1.0f - m.metallic);
         reflectance = std::max({reflectance, albedo.r, albedo.g, albedo.b});
     }
     if (reflectance <= 0.0f) return 2;

@@ -195,6 +195,7 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
                    : glm::vec3(0.0f)),
       light_views_(fit_light_views(scene_, settings_, notes_)),
       buffers_(context, scene_),
+      materials_(context, scene_),
       samplers_(context) {
     if (scene_.lights.size() > light_views_.size()) {
         std::string left_out;
@@ -242,7 +243,7 @@ void Renderer::compile_frame(const ShaderCode& shaders) {
     }
     graph::Graph g = build_frame_graph();
     // The pipelines' layouts come from the passes' declared uses, which a new size does not change.
-    if (!pipelines_) pipelines_ = std::make_unique<Pipelines>(context_, g, settings_, buffers_.has_specular, shaders);
+    if (!pipelines_) pipelines_ = std::make_unique<Pipelines>(context_, g, settings_, buffers_, materials_.layout(), shaders);
     graph_ = std::make_unique<graph::ExecutableGraph>(context_.graph_device(), std::move(g),
                                                       graph::ExecutableOptions{.frames_in_flight = output_.frames_in_flight});
     write_uniforms();  // for a frame recorded once and submitted as often as wanted

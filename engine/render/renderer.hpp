@@ -7,6 +7,7 @@
 #include "gpu/buffer.hpp"
 #include "gpu/context.hpp"
 #include "render/light_view.hpp"
+#include "render/material_set.hpp"
 #include "render/pipelines.hpp"
 #include "render/probe_state.hpp"
 #include "render/probe_volume.hpp"
@@ -147,6 +148,7 @@ private:
     glm::vec3 ambient_{0.0f};
     std::vector<LightView> light_views_;  // one per rendered light
     SceneBuffers buffers_;
+    MaterialSet materials_;
     Samplers samplers_;
     std::optional<gpu::Buffer> hemisphere_;
     std::unique_ptr<ProbeVolume> probes_;  // Indirect::probes only

@@ -10,31 +10,26 @@
 
 namespace xilight::render {
 
-// Push constants of the forward pass (forward.frag's Material block).
-struct MaterialConstants {
-    glm::vec4 base_color;  // rgb diffuse albedo
-    glm::vec4 emission;    // rgb radiance
-    glm::vec4 specular;    // rgb k_s, a: Phong exponent
-};
-
 struct Draw {
     std::uint32_t first_index = 0;
     std::uint32_t index_count = 0;
+    std::uint32_t material = 0;  // index into the scene's materials: its set in MaterialSet
     bool double_sided = false;
-    MaterialConstants material{};
+    bool emitter = false;        // drawn with a depth bias towards the camera
+    bool blend = false;          // alphaMode BLEND: drawn after the others, back to front
+    bool mask = false;           // alphaMode MASK: its shadows have its holes
+    glm::vec3 centroid{0.0f};    // of its vertices, for that order
 };
 
 struct SceneBuffers {
     SceneBuffers(const gpu::Context& context, const scene::Scene& scene);
 
-    gpu::Buffer vertices;  // scene::Vertex, interleaved position and normal
+    gpu::Buffer vertices;  // scene::Vertex, interleaved
     gpu::Buffer indices;   // uint32
     std::vector<Draw> draws;
-    bool has_specular = false;  // some material is glossy or metallic
+    bool has_specular = false;  // some material is not Lambertian (scene::Material::is_lambertian)
+    bool has_blend = false;     // some material blends
+    bool has_mask = false;      // some material has alphaMode MASK
 };
-
-// Lambertian materials get no specular term; glossy ones a normalised Phong
-// lobe with k_s from the metal-rough model and exponent 2 / alpha^2 - 2.
-MaterialConstants material_constants(const scene::Material& material);
 
 }  // namespace xilight::render

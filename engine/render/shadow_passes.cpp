@@ -105,8 +105,22 @@ void Renderer::draw_shadow(const PassContext& pass, const FrameResources& f, VkC
     vkCmdBindVertexBuffers(pass.cmd, 0, 1, &vertices, &offset);
     vkCmdBindIndexBuffer(pass.cmd, pass.buffer(f.indices), 0, VK_INDEX_TYPE_UINT32);
     for (const Draw& draw : buffers_.draws) {
+        if (draw.mask) continue;
         // A double-sided surface has both orientations, so both maps see it.
         vkCmdSetCullMode(pass.cmd, draw.double_sided ? VkCullModeFlags{VK_CULL_MODE_NONE} : cull);
+        vkCmdDrawIndexed(pass.cmd, draw.index_count, 1, draw.first_index, 0, 0);
+    }
+    if (!buffers_.has_mask) return;
+    // MASK materials last, each with its material's texture to cut holes by.
+    const PassPipeline& masked = pipelines_->shadow_masked;
+    vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, masked.pipeline);
+    vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, masked.layout, 0, 1, &set, 0, nullptr);
+    vkCmdPushConstants(pass.cmd, masked.layout, VK_SHADER_STAGE_VERTEX_BIT, 0, sizeof(layer), &layer);
+    for (const Draw& draw : buffers_.draws) {
+        if (!draw.mask) continue;
+        vkCmdSetCullMode(pass.cmd, draw.double_sided ? VkCullModeFlags{VK_CULL_MODE_NONE} : cull);
+        const VkDescriptorSet material = materials_.set(draw.material);
+        vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, masked.layout, 1, 1, &material, 0, nullptr);
         vkCmdDrawIndexed(pass.cmd, draw.index_count, 1, draw.first_index, 0, 0);
     }
 }

@@ -3,7 +3,8 @@
 # tinygltf: Debian's libtinygltf-dev ships the implementation as a shared
 # library (imported target TinyGLTF::TinyGLTF, with stb_image built in), so no
 # source file here defines TINYGLTF_IMPLEMENTATION. The loader installs its own
-# image callback, so images are never decoded.
+# image callback, which keeps the encoded bytes: xilight::image decodes them
+# with OpenImageIO (gltf_textures.cpp).
 add_library(xilight_scene STATIC
   area_light.cpp
   camera.cpp
@@ -15,6 +16,7 @@ add_library(xilight_scene STATIC
   gltf_node_objects.cpp
   gltf_nodes.cpp
   gltf_schema.cpp
+  gltf_textures.cpp
   scene_defaults.cpp
   world_primitive.cpp
 )
@@ -25,5 +27,5 @@ target_include_directories(xilight_scene PUBLIC "${CMAKE_CURRENT_LIST_DIR}/..")
 target_compile_features(xilight_scene PUBLIC cxx_std_20)
 target_link_libraries(xilight_scene
   PUBLIC glm::glm
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json xilight::image
 )

@@ -46,8 +46,10 @@ struct ElementRange {
     int component_type = 0;
 };
 
+// `normalized_integers`: integer components must be normalized (texture
+// coordinates, colours); otherwise no component may be.
 ElementRange locate(const LoadContext& context, int index, std::string_view role,
-                    std::initializer_list<int> component_types, int type) {
+                    std::initializer_list<int> component_types, int type, bool normalized_integers = false) {
     const auto& model = context.model;
     if (index < 0 || std::size_t(index) >= model.accessors.size()) {
         context.fail(std::string(role) + " refers to accessor " + std::to_string(index) + ", but the file has " +
@@ -66,8 +68,15 @@ ElementRange locate(const LoadContext& context, int index, std::string_view role
         context.fail(name + " has component type " + component_type_name(accessor.componentType) + ", expected " +
                      expected);
     }
-    // The spec forbids normalized floats and normalized indices.
-    if (accessor.normalized) context.fail(name + " is normalized, which " + std::string(role) + " must not be");
+    // The spec forbids normalized floats and normalized indices, and wants
+    // integer texture coordinates and colours normalized.
+    const bool is_float = accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
+    if (accessor.normalized && (is_float || !normalized_integers)) {
+        context.fail(name + " is normalized, which " + std::string(role) + " must not be");
+    }
+    if (!accessor.normalized && !is_float && normalized_integers) {
+        context.fail(name + " has integer components that are not normalized (that needs KHR_mesh_quantization)");
+    }
     if (accessor.count == 0) context.fail(name + " has count 0");
     if (accessor.bufferView < 0) context.fail(name + " has no buffer view; accessors without data are not supported");
     if (std::size_t(accessor.bufferView) >= model.bufferViews.size()) {
@@ -130,6 +139,40 @@ std::vector<glm::vec3> read_float_vec3(const LoadContext& context, int accessor,
         float xyz[3];
         std::memcpy(xyz, range.first + i * range.stride, sizeof xyz);
         values[i] = glm::vec3(xyz[0], xyz[1], xyz[2]);
+    }
+    return values;
+}
+
+std::vector<glm::vec4> read_vertex_attribute(const LoadContext& context, int accessor, std::string_view role,
+                                            std::initializer_list<int> types, bool normalized_integers) {
+    const auto& accessors = context.model.accessors;
+    // The type decides the layout; locate() reports a bad index or any other type.
+    const int stored = accessor >= 0 && std::size_t(accessor) < accessors.size() ? accessors[std::size_t(accessor)].type : 0;
+    const int type = std::find(types.begin(), types.end(), stored) != types.end() ? stored : *types.begin();
+    const ElementRange range =
+        normalized_integers
+            ? locate(context, accessor, role,
+                     {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
+                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
+                     type, true)
+            : locate(context, accessor, role, {TINYGLTF_COMPONENT_TYPE_FLOAT}, type);
+    const auto components = std::size_t(tinygltf::GetNumComponentsInType(std::uint32_t(type)));
+    std::vector<glm::vec4> values(range.count, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
+    for (std::size_t i = 0; i < range.count; ++i) {
+        const unsigned char* element = range.first + i * range.stride;
+        for (std::size_t c = 0; c < components; ++c) {
+            float value = 0.0f;
+            if (range.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT) {
+                std::memcpy(&value, element + 4 * c, sizeof value);
+            } else if (range.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
+                value = float(element[c]) / 255.0f;
+            } else {
+                std::uint16_t v16;
+                std::memcpy(&v16, element + 2 * c, sizeof v16);
+                value = float(v16) / 65535.0f;
+            }
+            values[i][int(c)] = value;
+        }
     }
     return values;
 }

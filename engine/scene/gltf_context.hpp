@@ -20,7 +20,7 @@ std::vector<unsigned char> read_file(const std::filesystem::path& file);
 
 // Parses the contents of a .gltf or .glb file (told apart by the GLB magic,
 // not by the extension; at most 4 GiB, as tinygltf takes the length as
-// unsigned int). Images are never decoded: the renderer uses no textures.
+// unsigned int). Images are kept as their encoded bytes (gltf_textures.hpp decodes them).
 // External URIs are looked up beside `file`, and only regular files are read.
 // Any tinygltf error, and any required extension the loader does not read,
 // throws; tinygltf warnings are appended to `warnings`.

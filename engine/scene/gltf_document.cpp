@@ -1,6 +1,7 @@
 // Reading the file and handing it to tinygltf (the Debian shared library, so no
 // translation unit here defines TINYGLTF_IMPLEMENTATION).
 #include "scene/gltf_context.hpp"
+#include "scene/gltf_textures.hpp"
 #include "scene/scene.hpp"
 
 #include <fcntl.h>
@@ -178,20 +179,15 @@ void check_version(const std::filesystem::path& file, const tinygltf::Model& mod
     }
 }
 
-// Extensions a file may require: the loader reads these two. A file that
+// Extensions a file may require: the loader reads these three. A file that
 // requires any other (Draco, mesh quantization, ...) cannot be read correctly.
 void check_required_extensions(const std::filesystem::path& file, const tinygltf::Model& model) {
     for (const std::string& extension : model.extensionsRequired) {
-        if (extension != "KHR_lights_punctual" && extension != "KHR_materials_emissive_strength") {
+        if (extension != "KHR_lights_punctual" && extension != "KHR_materials_emissive_strength" &&
+            extension != "KHR_texture_transform") {
             throw_scene_error(file, "requires the glTF extension " + extension + ", which is not supported");
         }
     }
-}
-
-// Accepts every image without decoding it: textures are unused, and a file
-// that has them must still load.
-bool skip_image(tinygltf::Image*, const int, std::string*, std::string*, int, int, const unsigned char*, int, void*) {
-    return true;
 }
 
 }  // namespace
@@ -238,7 +234,7 @@ tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::
     }
 
     tinygltf::TinyGLTF parser;
-    parser.SetImageLoader(&skip_image, nullptr);
+    parser.SetImageLoader(&keep_image_bytes, nullptr);
     parser.SetFsCallbacks({&external_file_exists, &external_file_path, &read_external_file, &refuse_writing, nullptr});
     tinygltf::Model model;
     std::string error;

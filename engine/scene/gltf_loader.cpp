@@ -6,6 +6,7 @@
 #include "scene/gltf_material.hpp"
 #include "scene/gltf_node_objects.hpp"
 #include "scene/gltf_nodes.hpp"
+#include "scene/gltf_textures.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_defaults.hpp"
 #include "scene/world_primitive.hpp"
@@ -41,7 +42,9 @@ public:
     SceneAssembler(const gltf::LoadContext& context, Scene& scene) : context_(context), scene_(scene) {}
 
     void assemble() {
+        scene_.textures = gltf::convert_textures(context_);
         scene_.materials = gltf::convert_materials(context_);
+        scene_.images = gltf::convert_images(context_, scene_.textures, scene_.materials);
         std::optional<Camera> camera;
         std::vector<Light> punctual_lights;
         const std::vector<gltf::NodeInstance> instances = gltf::flatten_scene_nodes(context_);
@@ -124,7 +127,6 @@ private:
         }
         const std::uint32_t material = material_index(source.material, where);
         if (!source.targets.empty()) morph_targets_.add(1, where);
-        if (source.attributes.count("COLOR_0")) vertex_colors_.add(1, where);
 
         LocalTriangles local;
         const auto position = source.attributes.find("POSITION");
@@ -146,6 +148,8 @@ private:
         } else {
             missing_normals_.add(1, where);
         }
+
+        read_optional_attributes(source, where, local);
 
         if (source.indices >= 0) {
             local.indices = gltf::read_indices(context_, source.indices, "indices of " + where, local.positions.size());
@@ -170,8 +174,44 @@ private:
         if (primitive.indices.empty()) return;
 
         const Material& surface = scene_.materials[material];
-        if (surface.is_emissive()) area_lights_.push_back(make_area_light(primitive, surface, where));
+        // An emissive texture's surface glows but lights nothing: its pattern
+        // is not one emitter's radiance (glTF viewers light nothing by emission).
+        if (surface.is_emissive() && !surface.emissive_texture.present()) {
+            area_lights_.push_back(make_area_light(primitive, surface, where));
+        }
         scene_.primitives.push_back(std::move(primitive));
+    }
+
+    // TEXCOORD_0/1, COLOR_0 and TANGENT, each one per position when present.
+    void read_optional_attributes(const tinygltf::Primitive& source, const std::string& where,
+                                  LocalTriangles& local) const {
+        auto read = [&](const char* name, std::initializer_list<int> types, bool normalized_integers) {
+            const auto found = source.attributes.find(name);
+            if (found == source.attributes.end()) return std::vector<glm::vec4>();
+            auto values = gltf::read_vertex_attribute(context_, found->second, std::string(name) + " of " + where, types,
+                                                      normalized_integers);
+            if (values.size() != local.positions.size()) {
+                context_.fail(where + " has " + std::to_string(values.size()) + " " + name + " values for " +
+                              std::to_string(local.positions.size()) + " positions");
+            }
+            for (std::size_t v = 0; v < values.size(); ++v) {
+                const glm::vec4 x = values[v];
+                if (!std::isfinite(x.x) || !std::isfinite(x.y) || !std::isfinite(x.z) || !std::isfinite(x.w)) {
+                    context_.fail(std::string(name) + " of " + where + ": vertex " + std::to_string(v) + " is not finite");
+                }
+            }
+            return values;
+        };
+        auto uv = [](const std::vector<glm::vec4>& values) {
+            std::vector<glm::vec2> out(values.size());
+            for (std::size_t v = 0; v < values.size(); ++v) out[v] = glm::vec2(values[v]);
+            return out;
+        };
+        local.uv0 = uv(read("TEXCOORD_0", {TINYGLTF_TYPE_VEC2}, true));
+        local.uv1 = uv(read("TEXCOORD_1", {TINYGLTF_TYPE_VEC2}, true));
+        local.colors = read("COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, true);
+        for (glm::vec4& c : local.colors) c = glm::clamp(c, 0.0f, 1.0f);
+        local.tangents = read("TANGENT", {TINYGLTF_TYPE_VEC4}, false);
     }
 
     std::uint32_t material_index(int index, const std::string& where) {
@@ -206,8 +246,6 @@ private:
         degenerate_.warn(context_, "dropped ", " degenerate triangles, of zero area or with coincident corners");
         not_triangles_.warn(context_, "skipped ", " primitives that are not triangle lists");
         morph_targets_.warn(context_, "morph targets are ignored: ", " primitives are drawn in their base shape");
-        vertex_colors_.warn(context_, "vertex colours (COLOR_0) are ignored: ",
-                            " primitives use their material's colour only");
         skinned_nodes_.warn(context_, "skins are ignored: ", " nodes are placed by their node transforms only");
     }
 
@@ -231,8 +269,9 @@ private:
         scene_.lights = std::move(area_lights_);
         for (Light& light : punctual_lights) scene_.lights.push_back(std::move(light));
         if (scene_.lights.empty()) {
-            scene_.lights.push_back(default_light(scene_.bounds));
-            context_.warn("no light; using a default point light near the top of the scene");
+            scene_.lights.push_back(default_sun(scene_.camera));
+            scene_.default_sky = default_sky_radiance();
+            context_.warn("no light; using a default sun from behind the camera and a uniform sky");
         }
     }
 
@@ -240,8 +279,7 @@ private:
     Scene& scene_;
     std::optional<std::uint32_t> default_material_;
     std::vector<Light> area_lights_;
-    RepairTally missing_normals_, recomputed_normals_, degenerate_, not_triangles_, skinned_nodes_, morph_targets_,
-        vertex_colors_;
+    RepairTally missing_normals_, recomputed_normals_, degenerate_, not_triangles_, skinned_nodes_, morph_targets_;
 };
 
 }  // namespace

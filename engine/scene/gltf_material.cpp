@@ -1,5 +1,7 @@
 #include "scene/gltf_material.hpp"
 
+#include "scene/gltf_textures.hpp"
+
 #include <cmath>
 #include <string>
 
@@ -25,11 +27,11 @@ float emissive_strength(const LoadContext& context, const tinygltf::Material& ma
     return float(value);
 }
 
-bool uses_textures(const tinygltf::Material& material) {
-    return material.pbrMetallicRoughness.baseColorTexture.index >= 0 ||
-           material.pbrMetallicRoughness.metallicRoughnessTexture.index >= 0 ||
-           material.normalTexture.index >= 0 || material.occlusionTexture.index >= 0 ||
-           material.emissiveTexture.index >= 0;
+AlphaMode alpha_mode(const LoadContext& context, const tinygltf::Material& material, const std::string& name) {
+    if (material.alphaMode == "OPAQUE") return AlphaMode::opaque;
+    if (material.alphaMode == "MASK") return AlphaMode::mask;
+    if (material.alphaMode == "BLEND") return AlphaMode::blend;
+    context.fail(name + ": alphaMode '" + material.alphaMode + "' is not OPAQUE, MASK or BLEND");
 }
 
 Material convert(const LoadContext& context, int index) {
@@ -54,6 +56,22 @@ Material convert(const LoadContext& context, int index) {
     material.metallic = float(pbr.metallicFactor);
     material.roughness = float(pbr.roughnessFactor);
     material.double_sided = source.doubleSided;
+    material.alpha = float(pbr.baseColorFactor[3]);
+    material.alpha_mode = alpha_mode(context, source, name);
+    if (!(source.alphaCutoff >= 0.0)) context.fail(name + ": alphaCutoff must be a number of at least 0");
+    material.alpha_cutoff = float(source.alphaCutoff);
+    if (!std::isfinite(source.normalTexture.scale)) context.fail(name + ": normalTexture.scale is not finite");
+    material.normal_scale = float(source.normalTexture.scale);
+    if (!in_unit_range(source.occlusionTexture.strength)) {
+        context.fail(name + ": occlusionTexture.strength is outside [0, 1]");
+    }
+    material.occlusion_strength = float(source.occlusionTexture.strength);
+    material.base_color_texture = texture_ref(context, pbr.baseColorTexture, name + " baseColorTexture");
+    material.metallic_roughness_texture =
+        texture_ref(context, pbr.metallicRoughnessTexture, name + " metallicRoughnessTexture");
+    material.normal_texture = texture_ref(context, source.normalTexture, name + " normalTexture");
+    material.occlusion_texture = texture_ref(context, source.occlusionTexture, name + " occlusionTexture");
+    material.emissive_texture = texture_ref(context, source.emissiveTexture, name + " emissiveTexture");
     return material;
 }
 
@@ -61,20 +79,7 @@ Material convert(const LoadContext& context, int index) {
 
 std::vector<Material> convert_materials(const LoadContext& context) {
     std::vector<Material> materials;
-    std::size_t textured = 0, translucent = 0;
-    for (std::size_t i = 0; i < context.model.materials.size(); ++i) {
-        materials.push_back(convert(context, int(i)));
-        if (uses_textures(context.model.materials[i])) ++textured;
-        if (context.model.materials[i].alphaMode != "OPAQUE") ++translucent;
-    }
-    if (textured > 0) {
-        context.warn("textures are ignored (" + std::to_string(textured) +
-                     " materials use them); only the material factors are read");
-    }
-    if (translucent > 0) {
-        context.warn("alphaMode MASK and BLEND are ignored (" + std::to_string(translucent) +
-                     " materials use them); every surface is opaque");
-    }
+    for (std::size_t i = 0; i < context.model.materials.size(); ++i) materials.push_back(convert(context, int(i)));
     return materials;
 }
 

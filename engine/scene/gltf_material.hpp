@@ -1,4 +1,5 @@
-// Internal to the glTF loader: glTF materials as the renderer's Lambertian ones.
+// Internal to the glTF loader: glTF metallic-roughness materials, their
+// factors, alpha mode and texture references.
 #pragma once
 
 #include "scene/gltf_context.hpp"
@@ -10,7 +11,7 @@ namespace xilight::scene::gltf {
 
 // The file's materials in file order, so glTF material indices stay valid.
 // Emission is emissiveFactor * KHR_materials_emissive_strength. Values outside
-// the ranges the glTF spec allows throw; textures are ignored with a warning.
+// the ranges the glTF spec allows throw.
 std::vector<Material> convert_materials(const LoadContext& context);
 
 // Used by primitives that name no material.

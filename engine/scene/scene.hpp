@@ -1,5 +1,6 @@
-// The scene as the renderer sees it: world-space triangles, Lambertian
-// materials, one camera and the lights. Produced by load_gltf().
+// The scene as the renderer sees it: world-space triangles, glTF
+// metallic-roughness materials and their textures, one camera and the
+// lights. Produced by load_gltf().
 #pragma once
 
 #include <glm/glm.hpp>
@@ -20,19 +21,64 @@ public:
 };
 
 struct Vertex {
-    glm::vec3 position;  // world space (node transforms applied)
-    glm::vec3 normal;    // world space, unit length
+    glm::vec3 position;        // world space (node transforms applied)
+    glm::vec3 normal;          // world space, unit length
+    glm::vec2 uv0{0.0f};       // TEXCOORD_0 (0, 0 when the file has none)
+    glm::vec2 uv1{0.0f};       // TEXCOORD_1
+    glm::vec4 color{1.0f};     // COLOR_0, linear RGBA (white when the file has none)
+    glm::vec4 tangent{0.0f};   // world-space xyz, w: bitangent sign; all 0 when the file has no TANGENT
 };
+
+// A decoded image: 8-bit RGBA, rows top to bottom, as stored (sRGB-encoded
+// for colour textures, linear for data such as normals).
+struct Image {
+    std::string name;  // "image 2 'logo'", for messages
+    std::uint32_t width = 0, height = 0;
+    std::vector<std::uint8_t> rgba;
+    glm::vec3 mean_linear_color{1.0f};  // its pixels' average, sRGB decoded: what the probes' rays see of it
+};
+
+// A glTF texture: an image and how it is sampled (glTF sampler enums; -1:
+// unset, which means linear filtering with trilinear mipmaps).
+struct Texture {
+    std::uint32_t image = 0;  // index into Scene::images
+    int mag_filter = -1, min_filter = -1;
+    int wrap_s = 10497, wrap_t = 10497;  // REPEAT
+};
+
+// Where a material reads a texture: which one, with which texture coordinate
+// set, and KHR_texture_transform's matrix (uv' = transform * (uv, 1)).
+struct TextureRef {
+    int texture = -1;  // index into Scene::textures; -1: none
+    std::uint32_t texcoord = 0;  // 0 or 1
+    glm::mat3 transform{1.0f};
+    bool present() const { return texture >= 0; }
+};
+
+enum class AlphaMode { opaque, mask, blend };
 
 struct Material {
     std::string name;
     glm::vec3 base_color{1.0f};  // linear RGB reflectance (glTF baseColorFactor.rgb)
+    float alpha = 1.0f;          // baseColorFactor.a
     glm::vec3 emission{0.0f};    // linear radiance: emissiveFactor * KHR_materials_emissive_strength
     float metallic = 0.0f;       // glTF metallicFactor
     float roughness = 1.0f;      // glTF roughnessFactor
     bool double_sided = false;
+    AlphaMode alpha_mode = AlphaMode::opaque;
+    float alpha_cutoff = 0.5f;   // MASK only
+    float normal_scale = 1.0f;   // normalTexture.scale
+    float occlusion_strength = 1.0f;
+    TextureRef base_color_texture, metallic_roughness_texture, normal_texture, occlusion_texture, emissive_texture;
 
     bool is_emissive() const { return emission != glm::vec3(0.0f); }
+    bool is_textured() const {
+        return base_color_texture.present() || metallic_roughness_texture.present() || normal_texture.present() ||
+               occlusion_texture.present() || emissive_texture.present();
+    }
+    // Rough, non-metallic and without a metallic-roughness texture: the exact
+    // Lambertian reflection the thesis's scenes use, with no specular lobe.
+    bool is_lambertian() const { return roughness == 1.0f && metallic == 0.0f && !metallic_roughness_texture.present(); }
 };
 
 // One glTF primitive, triangles only, with its node transform baked in.
@@ -83,9 +129,28 @@ struct Scene {
     std::vector<Primitive> primitives;  // never empty
     Camera camera;
     std::vector<Light> lights;          // never empty; area lights first
+    std::vector<Image> images;          // those the materials' textures use (others are left empty)
+    std::vector<Texture> textures;
+    // The radiance of the sky that lights a scene which brings no lights of
+    // its own (with the default sun); zero otherwise. --sky overrides it.
+    glm::vec3 default_sky{0.0f};
     Bounds bounds;                      // of all primitives
     std::vector<std::string> warnings;  // things the loader fixed or ignored, one line each
 };
+
+// A material's colours averaged over its textures (the probes' rays see a
+// surface at that resolution): the factor times the texture's mean, decoded
+// from sRGB. Header-only, like the types: xilight::lighting uses them unlinked.
+inline glm::vec3 mean_texture_color(const Scene& scene, const TextureRef& ref) {
+    if (!ref.present()) return glm::vec3(1.0f);
+    return scene.images.at(scene.textures.at(std::size_t(ref.texture)).image).mean_linear_color;
+}
+inline glm::vec3 mean_base_color(const Scene& scene, const Material& material) {
+    return material.base_color * mean_texture_color(scene, material.base_color_texture);
+}
+inline glm::vec3 mean_emission(const Scene& scene, const Material& material) {
+    return material.emission * mean_texture_color(scene, material.emissive_texture);
+}
 
 // Reads a .gltf or .glb file. Throws SceneError naming the file and the problem.
 Scene load_gltf(const std::filesystem::path& file);

@@ -38,16 +38,26 @@ Camera default_camera(const Bounds& bounds) {
     return camera;
 }
 
-Light default_light(const Bounds& bounds) {
+Light default_sun(const Camera& camera) {
+    // glTF's up is +Y; "behind the camera" is its view direction's horizontal part.
+    const glm::vec3 up(0.0f, 1.0f, 0.0f);
+    glm::vec3 back = -camera.forward - glm::dot(-camera.forward, up) * up;
+    if (glm::length(back) < 1e-3f) back = camera.up - glm::dot(camera.up, up) * up;  // looking straight down or up
+    back = glm::normalize(back);
+    const glm::vec3 right = glm::cross(-back, up);
+    const float elevation = glm::radians(50.0f), around = glm::radians(15.0f);
+    const glm::vec3 towards_sun =
+        std::cos(elevation) * (std::cos(around) * back + std::sin(around) * right) + std::sin(elevation) * up;
     Light light;
-    light.name = "default point light";
-    light.type = LightType::point;
-    light.position = glm::vec3(bounds.center().x, bounds.max.y - 0.05f * bounds.extent().y, bounds.center().z);
-    const float radius = bounding_radius(bounds);
-    light.color = glm::vec3(radius * radius);
+    light.name = "default sun";
+    light.type = LightType::directional;
+    light.direction = -glm::normalize(towards_sun);
+    light.color = glm::vec3(2.0f);
     light.is_default = true;
     return light;
 }
+
+glm::vec3 default_sky_radiance() { return glm::vec3(0.25f); }
 
 float far_plane_for_bounds(const glm::vec3& position, float znear, const Bounds& bounds) {
     float farthest = 0.0f;

@@ -23,12 +23,20 @@ Camera framing_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, flo
 // is_default is set.
 Camera default_camera(const Bounds& bounds);
 
-// A white point light at (center.x, max.y - 0.05 * extent.y, center.z), just
-// under the top of the scene. Its intensity, in W/sr, is the bounding radius
-// squared, so the irradiance one bounding radius away is 1 W/m^2 whatever the
-// scene's scale (unlike a distance to the centre, which is zero for a flat
-// scene). is_default is set.
-Light default_light(const Bounds& bounds);
+// The lighting a glTF viewer gives a model that brings none: a white sun
+// from above and in front of `camera` (from behind its right shoulder: 50
+// degrees above the horizon, 15 degrees to the right of the camera's
+// horizontal view direction, glTF's +Y up), so that the faces it sees are
+// lit and differ, and a
+// uniform sky (default_sky_radiance). The sun's irradiance, 2 W/m^2, with the
+// sky's makes a white surface facing up reflect about 0.8 W/(sr m^2), which
+// the default tone curve shows bright without clipping. Scale-free, so any
+// model's size gets the same exposure. is_default is set.
+Light default_sun(const Camera& camera);
+
+// The default sky's radiance, W/(sr m^2): the indirect light's sky (and the
+// background) of a scene lit by default_sun.
+glm::vec3 default_sky_radiance();
 
 // 1.1 times the distance from `position` to the farthest corner of `bounds`,
 // and at least twice `znear`: every point of the scene lies before it.

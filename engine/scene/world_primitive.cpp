@@ -60,7 +60,27 @@ std::vector<Triangle> kept_triangles(const std::vector<glm::vec3>& positions, co
     return triangles;
 }
 
-Primitive flat_shaded(const std::vector<glm::vec3>& positions, const std::vector<Triangle>& triangles) {
+// The attributes besides position and normal of vertex `v`, tangents in world space.
+struct VertexAttributes {
+    const LocalTriangles& local;
+    glm::mat3 linear;
+
+    Vertex vertex(std::size_t v, const glm::vec3& position, const glm::vec3& normal) const {
+        Vertex out{position, normal};
+        if (!local.uv0.empty()) out.uv0 = local.uv0[v];
+        if (!local.uv1.empty()) out.uv1 = local.uv1[v];
+        if (!local.colors.empty()) out.color = local.colors[v];
+        if (!local.tangents.empty()) {
+            const glm::vec3 t = try_normalize(linear * glm::vec3(local.tangents[v]));
+            // A tangent that is not usable leaves the shader to derive one.
+            if (is_unit(t)) out.tangent = glm::vec4(t, local.tangents[v].w < 0.0f ? -1.0f : 1.0f);
+        }
+        return out;
+    }
+};
+
+Primitive flat_shaded(const std::vector<glm::vec3>& positions, const std::vector<Triangle>& triangles,
+                      const VertexAttributes& attributes) {
     Primitive primitive;
     primitive.vertices.reserve(triangles.size() * 3);
     primitive.indices.reserve(triangles.size() * 3);
@@ -68,7 +88,7 @@ Primitive flat_shaded(const std::vector<glm::vec3>& positions, const std::vector
         const glm::vec3 normal = glm::normalize(triangle.doubled_area_normal);
         for (std::uint32_t corner : triangle.corners) {
             primitive.indices.push_back(std::uint32_t(primitive.vertices.size()));
-            primitive.vertices.push_back({positions[corner], normal});
+            primitive.vertices.push_back(attributes.vertex(corner, positions[corner], normal));
         }
     }
     return primitive;
@@ -97,7 +117,7 @@ std::size_t recompute_bad_normals(std::vector<glm::vec3>& normals, const std::ve
 
 // Keeps the vertices the triangles use, in their original order.
 Primitive compacted(const std::vector<glm::vec3>& positions, const std::vector<glm::vec3>& normals,
-                    const std::vector<Triangle>& triangles) {
+                    const std::vector<Triangle>& triangles, const VertexAttributes& attributes) {
     std::vector<std::uint32_t> new_index(positions.size(), unused);
     for (const Triangle& triangle : triangles) {
         for (std::uint32_t corner : triangle.corners) new_index[corner] = 0;
@@ -106,7 +126,7 @@ Primitive compacted(const std::vector<glm::vec3>& positions, const std::vector<g
     for (std::size_t v = 0; v < positions.size(); ++v) {
         if (new_index[v] == unused) continue;
         new_index[v] = std::uint32_t(primitive.vertices.size());
-        primitive.vertices.push_back({positions[v], normals[v]});
+        primitive.vertices.push_back(attributes.vertex(v, positions[v], normals[v]));
     }
     primitive.indices.reserve(triangles.size() * 3);
     for (const Triangle& triangle : triangles) {
@@ -132,15 +152,16 @@ Primitive make_world_primitive(const LocalTriangles& local, const glm::mat4& wor
     const std::vector<Triangle> triangles =
         kept_triangles(positions, local.indices, glm::determinant(linear) < 0.0f, repairs.degenerate_triangles);
 
+    const VertexAttributes attributes{local, linear};
     Primitive primitive;
     if (local.normals.empty()) {
-        primitive = flat_shaded(positions, triangles);
+        primitive = flat_shaded(positions, triangles, attributes);
     } else {
         const glm::mat3 to_world_normal = normal_matrix(linear);
         std::vector<glm::vec3> normals(local.normals.size());
         for (std::size_t v = 0; v < normals.size(); ++v) normals[v] = try_normalize(to_world_normal * local.normals[v]);
         repairs.recomputed_normals += recompute_bad_normals(normals, triangles);
-        primitive = compacted(positions, normals, triangles);
+        primitive = compacted(positions, normals, triangles, attributes);
     }
     primitive.material = material;
     return primitive;

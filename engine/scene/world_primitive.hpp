@@ -17,6 +17,10 @@ namespace xilight::scene {
 struct LocalTriangles {
     std::vector<glm::vec3> positions;  // finite
     std::vector<glm::vec3> normals;    // one per position, or empty when the file has none
+    // Each one per position, or empty when the file has none.
+    std::vector<glm::vec2> uv0, uv1;   // TEXCOORD_0, TEXCOORD_1
+    std::vector<glm::vec4> colors;     // COLOR_0, RGBA
+    std::vector<glm::vec4> tangents;   // TANGENT: xyz, w the bitangent's sign
     std::vector<std::uint32_t> indices;  // three per triangle
 };
 

@@ -46,7 +46,9 @@ ShaderReload ShaderReloader::compile_all() const {
                   code.forward_frag[technique][probes]);
         }
     }
-    build("shadow.vert", {}, code.shadow_vert);
+    build("shadow.vert", {"MASKED=0"}, code.shadow_vert);
+    build("shadow.vert", {"MASKED=1"}, code.shadow_masked_vert);
+    build("shadow_mask.frag", {}, code.shadow_mask_frag);
     build("combine.comp", {}, code.combine_comp);
     for (int shadows = 0; shadows < 3; ++shadows) {
         build("gi_direct.comp", {"SHADOWS=" + std::to_string(shadows)}, code.gi_direct_comp[shadows]);

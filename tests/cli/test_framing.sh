@@ -11,7 +11,8 @@ source "$(dirname "$0")/lib.sh"
 
 scenes() { python3 "$(dirname "$0")/framing_scenes.py" "$@"; }
 scenes write "$work"
-light=(--technique phong --shadow-map 256 --indirect constant --ambient 0.5 --light-position 4,6,5)
+# --sky 0: a black background, so that the cube's pixels are the lit ones.
+light=(--technique phong --shadow-map 256 --indirect constant --ambient 0.5 --light-position 4,6,5 --sky 0)
 lit=("${light[@]}" --size 64x64)
 
 expect 0 "a cube without a camera" -- "$xilight" render "$work/cube.gltf" -o "$work/default.png" "${lit[@]}"

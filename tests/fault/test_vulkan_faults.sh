@@ -47,10 +47,11 @@ expect 0 "the layer with no fault" -- env VK_INSTANCE_LAYERS=VK_LAYER_XILIGHT_fa
   "$xilight" render "$box" "${small[@]}" --validate -o "$work/images/clean.png"
 
 echo "device lost"
-# The first submission uploads the probes' depth moments; then the frames.
+# The first submission uploads the materials' blank texture, the second the
+# probes' depth moments; then the frames.
 faulty 70 device-lost 0 "Vulkan error: " "submitting the frame failed: VK_ERROR_DEVICE_LOST" "the device was lost"
-faulty 70 device-lost 3 "submitting the frame failed: VK_ERROR_DEVICE_LOST"  # the third of --repeat 3
-faulty 0 device-lost 4
+faulty 70 device-lost 4 "submitting the frame failed: VK_ERROR_DEVICE_LOST"  # the third of --repeat 3
+faulty 0 device-lost 5
 
 echo "out of device memory, at each allocation in turn"
 sites=0

@@ -17,6 +17,7 @@ add_executable(test_hard
   test_scale.cpp
   test_several_lights.cpp
   test_soft_shadows.cpp
+  test_textures.cpp
 )
 target_link_libraries(test_hard PRIVATE xilight::render GTest::gtest_main)
 target_compile_definitions(test_hard PRIVATE XILIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -105,7 +105,7 @@ RayCaster::RayCaster(const scene::Scene& scene) {
             const glm::dvec3 a = primitive.vertices[primitive.indices[i]].position;
             const glm::dvec3 b = primitive.vertices[primitive.indices[i + 1]].position;
             const glm::dvec3 c = primitive.vertices[primitive.indices[i + 2]].position;
-            triangles_.push_back({a, b - a, c - a, p, double_sided});
+            triangles_.push_back({a, b - a, c - a, p, i, double_sided});
         }
     }
 }
@@ -116,7 +116,13 @@ std::optional<RayCaster::Hit> RayCaster::camera_hit(glm::dvec3 origin, glm::dvec
         if (!t.double_sided && glm::dot(glm::cross(t.edge1, t.edge2), direction) >= 0.0) continue;  // culled
         const auto distance = intersect(origin, direction, t.a, t.edge1, t.edge2);
         if (distance && *distance > 0.0 && (!nearest || *distance < nearest->distance)) {
-            nearest = Hit{*distance, t.primitive, glm::normalize(glm::cross(t.edge1, t.edge2))};
+            // The hit's offset from the first corner in the edges' basis.
+            const glm::dvec3 offset = origin + *distance * direction - t.a;
+            const double e11 = glm::dot(t.edge1, t.edge1), e12 = glm::dot(t.edge1, t.edge2), e22 = glm::dot(t.edge2, t.edge2);
+            const double o1 = glm::dot(offset, t.edge1), o2 = glm::dot(offset, t.edge2);
+            const double det = e11 * e22 - e12 * e12;
+            const glm::dvec2 weights((e22 * o1 - e12 * o2) / det, (e11 * o2 - e12 * o1) / det);
+            nearest = Hit{*distance, t.primitive, glm::normalize(glm::cross(t.edge1, t.edge2)), t.first_index, weights};
         }
     }
     return nearest;
@@ -132,20 +138,22 @@ bool RayCaster::occluded(glm::dvec3 from, glm::dvec3 to, std::size_t skip) const
     return false;
 }
 
+glm::dvec3 camera_ray(const scene::Scene& scene, glm::uvec2 size, double x, double y) {
+    const double aspect = double(size.x) / double(size.y);
+    const glm::dmat4 to_world = glm::inverse(glm::dmat4(scene::projection_matrix(scene.camera, float(aspect))) *
+                                             glm::dmat4(scene::view_matrix(scene.camera)));
+    const glm::dvec2 ndc(2.0 * x / size.x - 1.0, 2.0 * y / size.y - 1.0);
+    const glm::dvec4 far = to_world * glm::dvec4(ndc, 1.0, 1.0);
+    return glm::normalize(glm::dvec3(far) / far.w - glm::dvec3(scene.camera.position));
+}
+
 std::vector<PixelTruth> compute_ground_truth(const scene::Scene& scene, glm::uvec2 size,
                                              const render::LightView& light_view,
                                              const render::FrameResult& phong_without_ambient) {
     const RayCaster caster(scene);
     const LightFrame light = light_frame(scene, light_view);
-    const double aspect = double(size.x) / double(size.y);
-    const glm::dmat4 to_world = glm::inverse(glm::dmat4(scene::projection_matrix(scene.camera, float(aspect))) *
-                                             glm::dmat4(scene::view_matrix(scene.camera)));
     const glm::dvec3 eye = scene.camera.position;
-    auto ray_through = [&](double x, double y) {
-        const glm::dvec2 ndc(2.0 * x / size.x - 1.0, 2.0 * y / size.y - 1.0);
-        const glm::dvec4 far = to_world * glm::dvec4(ndc, 1.0, 1.0);
-        return glm::normalize(glm::dvec3(far) / far.w - eye);
-    };
+    auto ray_through = [&](double x, double y) { return camera_ray(scene, size, x, y); };
 
     std::vector<PixelTruth> truth(std::size_t(size.x) * size.y);
     for (std::uint32_t y = 0; y < size.y; ++y) {

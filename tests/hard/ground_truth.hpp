@@ -21,6 +21,8 @@ public:
         double distance = 0.0;
         std::size_t primitive = 0;
         glm::dvec3 normal{0.0};  // the triangle's, unit length
+        std::size_t first_index = 0;  // of the triangle's corners in the primitive's indices
+        glm::dvec2 barycentric{0.0};  // weights of its second and third corners at the hit
     };
     // The nearest surface the camera sees along the ray: single-sided
     // triangles are invisible from behind, as the forward pass culls them.
@@ -34,10 +36,15 @@ private:
     struct Triangle {
         glm::dvec3 a, edge1, edge2;
         std::size_t primitive;
+        std::size_t first_index;
         bool double_sided;
     };
     std::vector<Triangle> triangles_;
 };
+
+// The unit direction of the camera ray through image point (x, y) (pixels,
+// from the top-left corner) of an image of `size`, from the camera's position.
+glm::dvec3 camera_ray(const scene::Scene& scene, glm::uvec2 size, double x, double y);
 
 // Per pixel of an image of `size`, seen through the scene's camera. A pixel
 // is a receiver when `phong_without_ambient` shows direct light there.

@@ -140,7 +140,8 @@ TEST_F(LightPlacement, NoLightUsesTheDefaultLight) {
     ASSERT_TRUE(defaults.scene().lights.front().is_default);
     const ShadowErrors errors = defaults.shadow_errors();
     defaults.report("default light: " + errors.describe(edge_band_texels) + " (limits 0 and 0)");
-    EXPECT_GT(errors.shadowed, 50u) << "the default light casts the box's shadow";
+    // The default sun shines from behind the camera: the box's shadow falls mostly behind it.
+    EXPECT_GT(errors.shadowed, 20u) << "the default light casts the box's shadow";
     EXPECT_EQ(errors.leaks + errors.acne, 0u);
     defaults.expect_common_properties();
 }

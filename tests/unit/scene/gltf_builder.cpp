@@ -31,6 +31,21 @@ int GltfBuilder::add_accessor(const void* data, std::size_t size, int component_
     return int(json["accessors"].size() - 1);
 }
 
+int GltfBuilder::add_raw_accessor(const std::vector<unsigned char>& bytes, int component_type, const char* type,
+                                  std::size_t count, bool normalized) {
+    const int index = add_accessor(bytes.data(), bytes.size(), component_type, type, count);
+    if (normalized) json["accessors"][std::size_t(index)]["normalized"] = true;
+    return index;
+}
+
+int GltfBuilder::add_buffer_view(const std::vector<unsigned char>& bytes) {
+    while (binary_.size() % 4 != 0) binary_.push_back(0);
+    const std::size_t offset = binary_.size();
+    binary_.insert(binary_.end(), bytes.begin(), bytes.end());
+    json["bufferViews"].push_back({{"buffer", 0}, {"byteOffset", offset}, {"byteLength", bytes.size()}});
+    return int(json["bufferViews"].size() - 1);
+}
+
 int GltfBuilder::add_vec3(const std::vector<glm::vec3>& values) {
     return add_accessor(values.data(), values.size() * sizeof(glm::vec3), gl_float, "VEC3", values.size());
 }

@@ -27,6 +27,11 @@ public:
     int add_vec3(const std::vector<glm::vec3>& values);  // float VEC3 accessor
     int add_vec2(const std::vector<glm::vec2>& values);  // float VEC2 accessor
     int add_indices(const std::vector<std::uint32_t>& indices, int component_type);
+    // An accessor of raw little-endian bytes, e.g. normalized unsigned bytes.
+    int add_raw_accessor(const std::vector<unsigned char>& bytes, int component_type, const char* type,
+                         std::size_t count, bool normalized);
+    // A buffer view of `bytes` (an image in the binary buffer).
+    int add_buffer_view(const std::vector<unsigned char>& bytes);
 
     // A mesh of one triangle-list primitive; normals < 0 means none, indices < 0 none.
     int add_mesh(int positions, int normals = -1, int indices = -1, int material = -1);

@@ -232,17 +232,6 @@ TEST(LoaderFiles, RootNodesAreUsedWhenThereIsNoScene) {
     EXPECT_EQ(load(builder).primitives.size(), 2u);
 }
 
-TEST(LoaderFiles, ImagesAreNeverDecodedAndMissingOnesDoNotFail) {
-    GltfBuilder builder;
-    const int material = builder.add_material({{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", 0}}}}}});
-    builder.json["textures"] = {{{"source", 0}}};
-    builder.json["images"] = {{{"uri", "missing.png"}}, {{"uri", "data:image/png;base64,bm90IGEgcG5n"}}};
-    builder.add_node({{"mesh", builder.add_triangle_mesh(material)}});
-    const Scene scene = load(builder);
-    EXPECT_EQ(scene.primitives.size(), 1u);
-    EXPECT_TRUE(test::has_warning(scene, "textures are ignored")) << test::all_warnings(scene);
-}
-
 // What the renderer does not model changes the image, so it is never ignored
 // silently: each of these loads with a warning that names it.
 TEST(LoaderFiles, FeaturesTheRendererIgnoresAreWarnedAbout) {
@@ -257,16 +246,6 @@ TEST(LoaderFiles, FeaturesTheRendererIgnoresAreWarnedAbout) {
              b.json["meshes"][mesh]["primitives"][0]["targets"] = {{{"POSITION", b.add_vec3({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}})}}};
          },
          "morph targets are ignored: 1 primitives"},
-        {"vertex colours",
-         [](GltfBuilder& b, int mesh) {
-             b.json["meshes"][mesh]["primitives"][0]["attributes"]["COLOR_0"] = b.add_vec3({{1, 0, 0}, {1, 0, 0}, {1, 0, 0}});
-         },
-         "vertex colours (COLOR_0) are ignored"},
-        {"a blended material",
-         [](GltfBuilder& b, int mesh) {
-             b.json["meshes"][mesh]["primitives"][0]["material"] = b.add_material({{"alphaMode", "BLEND"}});
-         },
-         "alphaMode MASK and BLEND are ignored (1 materials"},
         {"a light's range",
          [](GltfBuilder& b, int) {
              b.json["extensionsUsed"] = {"KHR_lights_punctual"};

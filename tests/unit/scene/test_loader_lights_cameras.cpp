@@ -95,7 +95,7 @@ TEST(LoaderLights, EmissivePrimitivesBecomeAreaLightsAheadOfPunctualOnes) {
     EXPECT_EQ(scene.primitives.size(), 2u);  // the emitter stays visible geometry
 }
 
-TEST(LoaderLights, NoLightGivesADefaultPointLightWithAWarning) {
+TEST(LoaderLights, NoLightGivesADefaultSunAndSkyWithAWarning) {
     GltfBuilder builder;
     const int positions = builder.add_vec3({{0, 0, 0}, {4, 0, 0}, {0, 2, 6}});
     builder.add_node({{"mesh", builder.add_mesh(positions)}});
@@ -103,11 +103,19 @@ TEST(LoaderLights, NoLightGivesADefaultPointLightWithAWarning) {
     ASSERT_EQ(scene.lights.size(), 1u);
     const Light& light = scene.lights[0];
     EXPECT_TRUE(light.is_default);
-    EXPECT_EQ(light.type, LightType::point);
-    expect_near(light.position, {2.0f, 2.0f - 0.1f, 3.0f});
-    const float radius = 0.5f * std::sqrt(16.0f + 4.0f + 36.0f);
-    expect_near(light.color, glm::vec3(radius * radius), 1e-4f);
-    EXPECT_TRUE(test::has_warning(scene, "no light; using a default point light")) << test::all_warnings(scene);
+    EXPECT_EQ(light.type, LightType::directional);
+    expect_near(light.color, glm::vec3(2.0f));
+    // From above and in front of the camera: it travels down and away from it.
+    EXPECT_NEAR(glm::dot(light.direction, glm::vec3(0, 1, 0)), -std::sin(glm::radians(50.0f)), 1e-5f);
+    EXPECT_GT(glm::dot(light.direction, scene.camera.forward), 0.5f);
+    expect_near(scene.default_sky, glm::vec3(0.25f));
+    EXPECT_TRUE(test::has_warning(scene, "no light; using a default sun")) << test::all_warnings(scene);
+}
+
+TEST(LoaderLights, SceneWithLightsHasNoDefaultSky) {
+    GltfBuilder builder;
+    builder.add_node({{"mesh", builder.add_triangle_mesh(builder.add_material({{"emissiveFactor", {1, 1, 1}}}))}});
+    EXPECT_EQ(load(builder).default_sky, glm::vec3(0.0f));
 }
 
 TEST(LoaderCameras, FirstPerspectiveCameraIsPlacedByItsNode) {

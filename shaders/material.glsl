@@ -1,0 +1,96 @@
+// The glTF material of the surface the forward pass shades: its factors and
+// textures, one descriptor set per material (set 1; the C++ twin is
+// engine/render/material_set.hpp), read at a point into a Surface.
+#define TEXTURE_BASE_COLOR 0
+#define TEXTURE_METALLIC_ROUGHNESS 1
+#define TEXTURE_NORMAL 2
+#define TEXTURE_OCCLUSION 3
+#define TEXTURE_EMISSIVE 4
+#define ALPHA_OPAQUE 0
+#define ALPHA_MASK 1
+#define ALPHA_BLEND 2
+
+// Absent textures are bound to a 1x1 texel that the flags keep unread.
+layout(set = 1, binding = 0) uniform sampler2D material_textures[5];
+layout(set = 1, binding = 1, std140) uniform MaterialBlock {
+    vec4 base_color;    // rgba factor (linear)
+    vec4 emission;      // rgb radiance factor
+    vec4 factors;       // x metallic, y roughness, z normal scale, w occlusion strength
+    vec4 alpha;         // x cutoff (MASK); y ALPHA_* mode; z 1 if double-sided
+    ivec4 flags;        // x bit t: texture t is present; y bit t: it reads TEXCOORD_1; z 1: Lambertian
+    vec4 transform[10]; // texture t: rows 2t, 2t+1 of its KHR_texture_transform (uv' = M (uv, 1))
+} material;
+
+struct Surface {
+    vec3 base_color;  // linear, times the vertex colour
+    float alpha;
+    float metallic;
+    float roughness;
+    vec3 emission;
+    float occlusion;  // of the ambient and indirect light, 1: none
+    vec3 normal;      // shading normal, unit, towards the viewer's side
+    bool lambertian;  // no specular lobe: albedo / pi
+};
+
+bool has_texture(int t) { return (material.flags.x & (1 << t)) != 0; }
+
+vec2 texture_uv(int t, vec2 uv0, vec2 uv1) {
+    vec3 uv = vec3((material.flags.y & (1 << t)) != 0 ? uv1 : uv0, 1.0);
+    return vec2(dot(material.transform[2 * t].xyz, uv), dot(material.transform[2 * t + 1].xyz, uv));
+}
+
+// Tangent space of the normal texture. With TANGENT: Gram-Schmidt against
+// n, the bitangent from its sign. Without: the cotangent frame of the
+// position and texture coordinates' screen-space derivatives (Schuler 2013),
+// its bitangent the direction in which the image's v decreases (glTF's +Y).
+mat3 tangent_space(vec3 n, vec3 p, vec2 uv, vec4 tangent) {
+    if (tangent.w != 0.0) {
+        vec3 t = normalize(tangent.xyz - n * dot(n, tangent.xyz));
+        return mat3(t, cross(n, t) * tangent.w, n);
+    }
+    vec3 dp_dx = dFdx(p), dp_dy = dFdy(p);
+    vec2 duv_dx = dFdx(uv), duv_dy = dFdy(uv);
+    vec3 dy_perp = cross(dp_dy, n), dx_perp = cross(n, dp_dx);
+    vec3 along_u = dy_perp * duv_dx.x + dx_perp * duv_dy.x;
+    vec3 along_v = dy_perp * duv_dx.y + dx_perp * duv_dy.y;
+    if (dot(along_u, along_u) < 1e-20) return mat3(vec3(0.0), vec3(0.0), n);  // uv constant here: no bump
+    vec3 t = normalize(along_u - n * dot(n, along_u));
+    vec3 b = cross(n, t);
+    return mat3(t, dot(b, along_v) < 0.0 ? b : -b, n);
+}
+
+Surface surface_at(vec3 p, vec3 n, vec2 uv0, vec2 uv1, vec4 color, vec4 tangent) {
+    Surface s;
+    vec4 base = material.base_color * color;
+    if (has_texture(TEXTURE_BASE_COLOR)) {
+        base *= texture(material_textures[TEXTURE_BASE_COLOR], texture_uv(TEXTURE_BASE_COLOR, uv0, uv1));
+    }
+    s.base_color = base.rgb;
+    s.alpha = base.a;
+    s.metallic = material.factors.x;
+    s.roughness = material.factors.y;
+    if (has_texture(TEXTURE_METALLIC_ROUGHNESS)) {  // glTF: roughness in G, metalness in B
+        vec4 mr = texture(material_textures[TEXTURE_METALLIC_ROUGHNESS], texture_uv(TEXTURE_METALLIC_ROUGHNESS, uv0, uv1));
+        s.roughness *= mr.g;
+        s.metallic *= mr.b;
+    }
+    s.emission = material.emission.rgb;
+    if (has_texture(TEXTURE_EMISSIVE)) {
+        s.emission *= texture(material_textures[TEXTURE_EMISSIVE], texture_uv(TEXTURE_EMISSIVE, uv0, uv1)).rgb;
+    }
+    s.occlusion = 1.0;
+    if (has_texture(TEXTURE_OCCLUSION)) {
+        float ao = texture(material_textures[TEXTURE_OCCLUSION], texture_uv(TEXTURE_OCCLUSION, uv0, uv1)).r;
+        s.occlusion = 1.0 + material.factors.w * (ao - 1.0);
+    }
+    s.normal = n;
+    if (has_texture(TEXTURE_NORMAL)) {
+        vec2 uv = texture_uv(TEXTURE_NORMAL, uv0, uv1);
+        vec3 texel = texture(material_textures[TEXTURE_NORMAL], uv).xyz * 2.0 - 1.0;
+        mat3 frame = tangent_space(n, p, uv, tangent);
+        vec3 bumped = frame * vec3(texel.xy * material.factors.z, texel.z);
+        if (dot(bumped, bumped) > 1e-12) s.normal = normalize(bumped);
+    }
+    s.lambertian = material.flags.z != 0;
+    return s;
+}
