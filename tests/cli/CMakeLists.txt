@@ -26,3 +26,7 @@ set_tests_properties(cli_framing PROPERTIES LABELS cli)
 # --exposure and --tonemap shape PNG and JPEG only; the default curve follows the scene's lights.
 add_test(NAME cli_display COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_display.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_display PROPERTIES LABELS cli)
+
+# glTF models at default options: textures, materials, the default light; a broken texture.
+add_test(NAME cli_models COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_models.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_models PROPERTIES LABELS cli)

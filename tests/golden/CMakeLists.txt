@@ -46,6 +46,16 @@ xilight_add_golden_test(NAME several_lights_hard
                         DRIVER_FILE ${driver_file}
                         ARGS --technique hard --indirect none --size 256x256 --shadow-map 1024)
 
+# glTF models as a viewer shows them (scenes/models/): textures, the
+# metallic-roughness BRDF, the default sun and sky, the default tone curve.
+foreach(model textured_box mr_spheres textured_pbr)
+  xilight_add_golden_test(NAME model_${model}
+                          SCENE ${PROJECT_SOURCE_DIR}/scenes/models/${model}.gltf
+                          GOLDEN ${golden_dir}/model_${model}.png
+                          DRIVER_FILE ${driver_file}
+                          ARGS --size 192x192 --shadow-map 1024)
+endforeach()
+
 # Goldens stay small: the folder must not grow past 2 MiB.
 add_test(NAME golden_budget
          COMMAND bash -c "size=$(du -sb '${golden_dir}' | cut -f1); echo \"goldens: $size bytes of 2097152\"; [ $size -le 2097152 ]")
