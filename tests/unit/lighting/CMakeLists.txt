@@ -5,5 +5,6 @@ xilight_add_unit_test(test_lighting
     test_hemisphere.cpp
     test_ambient.cpp
     test_light_samples.cpp
+    test_brdf.cpp
   LIBS xilight::lighting
 )

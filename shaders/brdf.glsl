@@ -1,0 +1,169 @@
+// The glTF 2.0 metallic-roughness BRDF (glTF 2.0 specification, Appendix B)
+// and its split-sum ambient specular term: one source that compiles both as
+// GLSL (#include "brdf.glsl" under GL_GOOGLE_include_directive) and as C++
+// with GLM (engine/lighting/brdf.hpp includes it inside a namespace that uses
+// glm), so that the forward shader evaluates exactly what the unit tests
+// check (tests/unit/lighting/test_brdf.cpp; formulas and measured numbers in
+// docs/brdf.md).
+//
+// It is written in the subset of the two languages that means the same in
+// both: vec3 and float, dot, cross, sqrt, min, max, mix on float or vec3
+// arguments, no parameter qualifiers, no swizzles, no #version. In C++ a
+// literal such as 1.0 is a double; GLM's function templates and vec3-scalar
+// operators do not accept a double beside a float, so every literal that
+// meets a vec3 or a GLM function is given its type first (vec3(1.0),
+// float(1.0)); plain float arithmetic with literals is fine in both.
+#ifndef XILIGHT_BRDF_GLSL
+#define XILIGHT_BRDF_GLSL
+
+// Pi for this file only. irradiance.glsl, probe_view.frag and gi_relight.comp
+// declare `const float PI`, which `#ifndef PI` cannot see: a PI macro defined
+// here would turn a later `const float PI = ...` into a syntax error, and in
+// C++ it would leak into every file that includes brdf.hpp. Hence a name of
+// its own, which also works whichever of these files is included first.
+#ifndef XILIGHT_BRDF_PI
+#define XILIGHT_BRDF_PI 3.14159265358979
+#endif
+
+// Empty in GLSL; brdf.hpp makes it `inline` so that C++ files including the
+// header share one definition of each function.
+#ifndef XILIGHT_BRDF_FUNCTION
+#define XILIGHT_BRDF_FUNCTION
+#endif
+
+// The smallest alpha (= roughness^2) the BRDF uses: roughness 0 would make D a
+// delta and divide by zero. alpha 1e-3 (roughness 0.032) keeps D finite,
+// D <= 1 / (pi alpha^2) = 3.2e5; every smaller roughness is shaded as 0.032.
+#ifndef XILIGHT_BRDF_MIN_ALPHA
+#define XILIGHT_BRDF_MIN_ALPHA 1e-3
+#endif
+
+XILIGHT_BRDF_FUNCTION float gltf_brdf_saturate(float x)
+{
+    return x < 0.0 ? 0.0 : (x > 1.0 ? 1.0 : x);
+}
+
+// c_diff = mix(base_color, black, metallic): metals have no diffuse part.
+XILIGHT_BRDF_FUNCTION vec3 gltf_diffuse_color(vec3 base_color, float metallic)
+{
+    return mix(base_color, vec3(0.0), metallic);
+}
+
+// f0 = mix(0.04, base_color, metallic): reflectance at normal incidence.
+XILIGHT_BRDF_FUNCTION vec3 gltf_f0(vec3 base_color, float metallic)
+{
+    return mix(vec3(0.04), base_color, metallic);
+}
+
+// alpha = roughness^2, at least XILIGHT_BRDF_MIN_ALPHA.
+XILIGHT_BRDF_FUNCTION float gltf_alpha(float roughness)
+{
+    float r = gltf_brdf_saturate(roughness);
+    return max(r * r, float(XILIGHT_BRDF_MIN_ALPHA));
+}
+
+// (1 - x)^5 for Schlick's Fresnel term, x in [0, 1].
+XILIGHT_BRDF_FUNCTION float gltf_schlick_weight(float x)
+{
+    float m = 1.0 - gltf_brdf_saturate(x);
+    float m2 = m * m;
+    return m2 * m2 * m;
+}
+
+// f(l, v) of glTF's metallic-roughness material, without the cosine n.l:
+//   F        = f0 + (1 - f0) (1 - |v.h|)^5
+//   f_diff   = (1 - F) c_diff / pi
+//   D        = alpha^2 / (pi ((n.h)^2 (alpha^2 - 1) + 1)^2)
+//   Vis      = 1 / ((|n.l| + sqrt(alpha^2 + (1 - alpha^2) (n.l)^2))
+//                   (|n.v| + sqrt(alpha^2 + (1 - alpha^2) (n.v)^2)))
+//   f        = f_diff + F D Vis
+// (Vis is Smith's separable masking-shadowing G divided by 4 |n.l| |n.v|).
+// n, l, v are unit vectors, l and v pointing away from the surface. Zero when
+// l or v is on or below the surface (n.l <= 0 or n.v <= 0).
+XILIGHT_BRDF_FUNCTION vec3 gltf_brdf(vec3 base_color, float metallic, float roughness, vec3 n, vec3 l, vec3 v)
+{
+    float n_dot_l = dot(n, l);
+    float n_dot_v = dot(n, v);
+    if (n_dot_l <= 0.0 || n_dot_v <= 0.0) return vec3(0.0);
+
+    // |l + v| >= n.(l + v) > 0 here, so l = -v has already returned; the test
+    // below keeps h finite even for inputs that are not quite unit vectors.
+    vec3 sum = l + v;
+    float sum_length_squared = dot(sum, sum);
+    if (sum_length_squared <= 1e-30) return vec3(0.0);
+    vec3 h = sum / sqrt(sum_length_squared);
+    float n_dot_h = gltf_brdf_saturate(dot(n, h));
+    float v_dot_h = gltf_brdf_saturate(dot(v, h));  // v.h = l.h >= 0 for the half vector
+
+    float alpha = gltf_alpha(roughness);
+    float alpha2 = alpha * alpha;
+    vec3 f0 = gltf_f0(base_color, metallic);
+    vec3 c_diff = gltf_diffuse_color(base_color, metallic);
+
+    vec3 fresnel = f0 + (vec3(1.0) - f0) * gltf_schlick_weight(v_dot_h);
+
+    // D's (n.h)^2 (alpha^2 - 1) + 1, written as |n x h|^2 + (n.h)^2 alpha^2
+    // (equal for unit n and h): near the lobe's peak 1 - (n.h)^2 is about
+    // alpha^2, and forming it from a float n.h loses most of its digits
+    // (roughness 0.05: several percent of D); the cross product keeps them.
+    // It is at least alpha^2 > 0.
+    vec3 n_cross_h = cross(n, h);
+    float d_denominator = dot(n_cross_h, n_cross_h) + n_dot_h * n_dot_h * alpha2;
+    float distribution = alpha2 / (XILIGHT_BRDF_PI * d_denominator * d_denominator);
+
+    // Both factors are at least alpha > 0, so grazing angles stay finite.
+    float visibility_l = n_dot_l + sqrt(alpha2 + (1.0 - alpha2) * n_dot_l * n_dot_l);
+    float visibility_v = n_dot_v + sqrt(alpha2 + (1.0 - alpha2) * n_dot_v * n_dot_v);
+    float visibility = 1.0 / (visibility_l * visibility_v);
+
+    float inv_pi = 1.0 / XILIGHT_BRDF_PI;
+    vec3 f_diffuse = (vec3(1.0) - fresnel) * c_diff * inv_pi;
+    vec3 f_specular = fresnel * (distribution * visibility);
+    return f_diffuse + f_specular;
+}
+
+// c0 + x c1 + x^2 c2 + x^3 c3 + x^4 c4, by Horner's rule.
+XILIGHT_BRDF_FUNCTION float gltf_brdf_polynomial(float x, float c0, float c1, float c2, float c3, float c4)
+{
+    return c0 + x * (c1 + x * (c2 + x * (c3 + x * c4)));
+}
+
+// The fraction of a uniform environment's radiance that the specular lobe
+// reflects towards v: the directional albedo of gltf_brdf's specular term,
+//   E(f0) = integral over l of F D Vis (n.l) = f0 E1 + (1 - f0) B,
+// the DFG term of the split-sum approximation (scale E1 - B, bias B), where
+// E1 is the albedo with F = 1 (what D and Vis keep) and B the albedo with
+// F = (1 - v.h)^5. Both are a fit of this file's own BRDF (Karis's
+// EnvBRDFApprox was made for another masking term and misses E1 by up to
+// 0.19): least-squares polynomials, driven to minimax, in the roughness r and
+//   y = n.v / (n.v + alpha),
+// which follows Smith's masking (a function of alpha / n.v) to grazing view;
+// B carries the mirror's Fresnel weight (1 - n.v)^5, to which it tends as
+// r -> 0. Fitted to the integrals on a 41 x 100 grid of r in [0, 1] and n.v
+// in [0.01, 1]: E1 within 0.004 and B within 0.0025 (absolute) everywhere
+// on it; test_brdf.cpp checks the bound on other points and docs/brdf.md
+// lists the errors.
+XILIGHT_BRDF_FUNCTION vec3 gltf_ambient_specular(vec3 f0, float roughness, float n_dot_v)
+{
+    float r = gltf_brdf_saturate(roughness);
+    float nv = gltf_brdf_saturate(n_dot_v);
+    float y = nv / (nv + gltf_alpha(r));  // the denominator is at least alpha > 0
+    float e1 = gltf_brdf_polynomial(y,
+        gltf_brdf_polynomial(r, 0.627357211, 1.53168997, -2.54952834, 1.16875126, -0.1593236),
+        gltf_brdf_polynomial(r, 2.57467875, -9.98000014, 11.4714939, -1.80054612, -3.02643783),
+        gltf_brdf_polynomial(r, -7.65158485, 13.4642355, 22.7135146, -65.3214356, 37.4916286),
+        gltf_brdf_polynomial(r, 9.17384641, -1.31950439, -73.6541228, 121.100619, -56.0555792),
+        gltf_brdf_polynomial(r, -3.72829355, -3.51354262, 39.3534663, -45.6859773, 13.3297708));
+    float b = gltf_brdf_polynomial(y,
+        gltf_brdf_polynomial(r, 0.997210938, -2.87870468, 2.97196382, -1.07146865, 0.0),
+        gltf_brdf_polynomial(r, 1.61047361, -7.81666342, 10.5239973, -4.41556393, 0.0),
+        gltf_brdf_polynomial(r, -7.64471422, 39.8302703, -42.2955569, 12.6075398, 0.0),
+        gltf_brdf_polynomial(r, 10.6812386, -42.010942, -7.34277532, 20.092185, 0.0),
+        gltf_brdf_polynomial(r, -4.65051589, 12.9367559, 33.1231612, 3.60384307, 0.0));
+    b = b * gltf_schlick_weight(nv);
+    e1 = gltf_brdf_saturate(e1);
+    b = min(gltf_brdf_saturate(b), e1);
+    return mix(vec3(b), vec3(e1), f0);
+}
+
+#endif  // XILIGHT_BRDF_GLSL
