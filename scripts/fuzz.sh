@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Builds the glTF loader's libFuzzer target with clang (build/fuzz) and runs it
-# for SECONDS (default 60), seeded with every scene and malformed file in the
-# repository. A crash, sanitizer report, timeout or out-of-memory input is
+# for SECONDS (default 60), seeded with every scene (textured models with
+# embedded images too) and malformed file in the repository. A crash, sanitizer report, timeout or out-of-memory input is
 # copied into tests/malformed/fuzz/, where tests/malformed/test_malformed.sh
 # replays it through `xilight render` from then on; the script then fails.
 # It installs what it needs (scripts/install-deps.sh fuzz: clang, libFuzzer).
@@ -21,7 +21,8 @@ mkdir -p "$corpus" "$artifacts" tests/malformed/fuzz
 rm -f "$artifacts"/*
 status=0
 # The first folder collects the corpus the fuzzer grows; the others are seeds.
-"$build/tests/fuzz/fuzz_load_gltf" "$corpus" scenes scenes/hard tests/data/gltf tests/malformed \
+# scenes/models holds files with embedded PNGs (data URIs and GLB buffers).
+"$build/tests/fuzz/fuzz_load_gltf" "$corpus" scenes scenes/hard scenes/models tests/data/gltf tests/malformed \
   -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
   -dict=tests/fuzz/gltf.dict -artifact_prefix="$artifacts/" -print_final_stats=1 || status=$?
 

@@ -179,7 +179,11 @@ std::vector<Image> convert_images(const LoadContext& context, const std::vector<
         if (!source.uri.empty() && source.uri.rfind("data:", 0) != 0) image.name += " (" + source.uri + ")";
         if (!used[i]) continue;
         const auto bytes = stored_bytes(source);
-        if (bytes.empty()) context.fail(image.name + ": no image data could be read");
+        if (bytes.empty()) {
+            const bool external = !source.uri.empty() && source.uri.rfind("data:", 0) != 0;
+            context.fail(image.name + (external ? ": the image file cannot be read (beside the scene file)"
+                                                : ": the image has no data"));
+        }
         try {
             image::DecodedTexture decoded = image::decode_texture(bytes);
             image.width = decoded.width;

@@ -18,6 +18,7 @@ add_executable(fuzz_load_gltf fuzz_load_gltf.cpp tinygltf_implementation.cpp ${s
 target_include_directories(fuzz_load_gltf PRIVATE "${scene_dir}/..")
 # Every file sees tinygltf the same way (its inline constructor depends on these).
 target_compile_definitions(fuzz_load_gltf PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
-target_link_libraries(fuzz_load_gltf PRIVATE glm::glm nlohmann_json::nlohmann_json)
+# Textures are decoded by xilight::image (OpenImageIO), linked as it is built.
+target_link_libraries(fuzz_load_gltf PRIVATE glm::glm nlohmann_json::nlohmann_json xilight::image)
 target_compile_options(fuzz_load_gltf PRIVATE ${fuzz_flags})
 target_link_options(fuzz_load_gltf PRIVATE ${fuzz_flags})
