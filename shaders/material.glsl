@@ -10,6 +10,12 @@
 #define ALPHA_MASK 1
 #define ALPHA_BLEND 2
 
+// Specialization constants: a scene without textures or vertex colours
+// compiles their reads away, so its surfaces interpolate and sample nothing
+// more than the thesis's Lambertian ones (engine/render/pipelines.cpp).
+layout(constant_id = 1) const bool has_textures = true;       // some material has a texture
+layout(constant_id = 2) const bool has_vertex_colors = true;  // some vertex has a colour other than white
+
 // Absent textures are bound to a 1x1 texel that the flags keep unread.
 layout(set = 1, binding = 0) uniform sampler2D material_textures[5];
 layout(set = 1, binding = 1, std140) uniform MaterialBlock {
@@ -32,7 +38,7 @@ struct Surface {
     bool lambertian;  // no specular lobe: albedo / pi
 };
 
-bool has_texture(int t) { return (material.flags.x & (1 << t)) != 0; }
+bool has_texture(int t) { return has_textures && (material.flags.x & (1 << t)) != 0; }
 
 vec2 texture_uv(int t, vec2 uv0, vec2 uv1) {
     vec3 uv = vec3((material.flags.y & (1 << t)) != 0 ? uv1 : uv0, 1.0);
@@ -61,7 +67,7 @@ mat3 tangent_space(vec3 n, vec3 p, vec2 uv, vec4 tangent) {
 
 Surface surface_at(vec3 p, vec3 n, vec2 uv0, vec2 uv1, vec4 color, vec4 tangent) {
     Surface s;
-    vec4 base = material.base_color * color;
+    vec4 base = has_vertex_colors ? material.base_color * color : material.base_color;
     if (has_texture(TEXTURE_BASE_COLOR)) {
         base *= texture(material_textures[TEXTURE_BASE_COLOR], texture_uv(TEXTURE_BASE_COLOR, uv0, uv1));
     }

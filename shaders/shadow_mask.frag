@@ -9,7 +9,7 @@ layout(location = 1) in vec2 mask_uv1;
 layout(location = 2) in float mask_alpha;
 
 void main() {
-    float alpha = material.base_color.a * mask_alpha;
+    float alpha = material.base_color.a * (has_vertex_colors ? mask_alpha : 1.0);
     if (has_texture(TEXTURE_BASE_COLOR)) {
         alpha *= texture(material_textures[TEXTURE_BASE_COLOR], texture_uv(TEXTURE_BASE_COLOR, mask_uv0, mask_uv1)).a;
     }

@@ -35,6 +35,7 @@
 #include "spirv/shadow_masked_vert.h"
 #include "spirv/shadow_vert.h"
 
+#include <array>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,12 +67,17 @@ struct GraphicsDesc {
     // Bit k: the vertex shader reads attribute location k (0: forward.vert's
     // six with a fragment stage, else the position only).
     std::uint32_t attributes = 0;
+    bool textures = false;       // some material has a texture
+    bool vertex_colors = false;  // some vertex is not white
 };
 
 VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
-    const VkBool32 specular = d.specular;
-    const VkSpecializationMapEntry entry{0, 0, sizeof(VkBool32)};
-    const VkSpecializationInfo spec{1, &entry, sizeof(VkBool32), &specular};
+    // forward.frag's and material.glsl's specialization constants, in constant_id order.
+    const std::array<VkBool32, 3> constants{d.specular, d.textures, d.vertex_colors};
+    const std::array<VkSpecializationMapEntry, 3> entries{{{0, 0, sizeof(VkBool32)},
+                                                           {1, sizeof(VkBool32), sizeof(VkBool32)},
+                                                           {2, 2 * sizeof(VkBool32), sizeof(VkBool32)}}};
+    const VkSpecializationInfo spec{std::uint32_t(entries.size()), entries.data(), sizeof(constants), constants.data()};
     std::vector<VkPipelineShaderStageCreateInfo> stages = {
         {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_VERTEX_BIT,
          .module = d.vertex, .pName = "main"}};
@@ -258,7 +264,8 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
         const GraphicsDesc forward_desc{.layout = forward.layout, .vertex = vert.handle(), .fragment = frag.handle(),
                                         .colour = true, .specular = buffers.has_specular, .cull = VK_CULL_MODE_NONE,
                                         .cull_is_dynamic = true, .depth_compare = VK_COMPARE_OP_LESS,
-                                        .samples = camera_samples};
+                                        .samples = camera_samples, .textures = buffers.has_textures,
+                                        .vertex_colors = buffers.has_vertex_colors};
         forward.pipeline = make_graphics(device_, forward_desc);
         if (buffers.has_blend) {
             GraphicsDesc blended = forward_desc;
@@ -282,7 +289,8 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
                 shadow_masked.pipeline = make_graphics(
                     device_, {.layout = shadow_masked.layout, .vertex = masked_vert.handle(), .fragment = mask_frag.handle(),
                               .colour = false, .specular = false, .cull = VK_CULL_MODE_NONE, .cull_is_dynamic = true,
-                              .depth_compare = VK_COMPARE_OP_GREATER, .attributes = 0x1Du});  // position, uv0, uv1, colour
+                              .depth_compare = VK_COMPARE_OP_GREATER, .attributes = 0x1Du,  // position, uv0, uv1, colour
+                              .textures = buffers.has_textures, .vertex_colors = buffers.has_vertex_colors});
             }
             layouts(combine, combine_pass, 0, 0);
             combine.pipeline = make_compute(device_, combine.layout, code.combine_comp, "combine.comp");

@@ -41,6 +41,8 @@ SceneBuffers::SceneBuffers(const gpu::Context& context, const scene::Scene& scen
         has_specular = has_specular || !material.is_lambertian();
         has_blend = has_blend || blend;
         has_mask = has_mask || mask;
+        has_textures = has_textures || material.is_textured();
+        for (const scene::Vertex& v : prim.vertices) has_vertex_colors = has_vertex_colors || v.color != glm::vec4(1.0f);
         vertex_offset += prim.vertices.size() * sizeof(scene::Vertex);
         index_offset += shifted.size() * sizeof(std::uint32_t);
         base_vertex += static_cast<std::uint32_t>(prim.vertices.size());

@@ -30,6 +30,8 @@ struct SceneBuffers {
     bool has_specular = false;  // some material is not Lambertian (scene::Material::is_lambertian)
     bool has_blend = false;     // some material blends
     bool has_mask = false;      // some material has alphaMode MASK
+    bool has_textures = false;  // some material has a texture
+    bool has_vertex_colors = false;  // some vertex's colour is not white
 };
 
 }  // namespace xilight::render

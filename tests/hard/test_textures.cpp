@@ -18,7 +18,7 @@ namespace {
 constexpr glm::uvec2 texture_image_size{160, 160};
 constexpr std::size_t min_face_pixels = 150;
 // texcoords_box's occlusion texture darkens its faces' borders in the
-// ambient light, which its base colour alone does not predict: 0.88 there,
+// ambient light, which its base colour alone does not predict: 0.875 there,
 // 0.93 and more elsewhere; a flipped mapping scores 0.3 or less.
 constexpr double min_correlation = 0.85;
 
