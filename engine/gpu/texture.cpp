@@ -107,8 +107,7 @@ void record_upload(VkCommandBuffer cmd, VkImage image, VkBuffer staging, VkExten
 }  // namespace
 
 Texture::Texture(const Context& context, const TexturePixels& pixels, bool srgb, const std::string& name)
-    : device_(context.device()),
-      format_(srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM),
+    : format_(srgb ? VK_FORMAT_R8G8B8A8_SRGB : VK_FORMAT_R8G8B8A8_UNORM),
       extent_{pixels.width, pixels.height} {
     const std::string size = size_text(pixels.width, pixels.height);
     if (pixels.width == 0 || pixels.height == 0) {
@@ -138,66 +137,16 @@ Texture::Texture(const Context& context, const TexturePixels& pixels, bool srgb,
     // Level count floor(log2(max(w, h))) + 1, or level 0 alone where blits cannot filter.
     mip_levels_ = (features & mipmaps) == mipmaps ? std::bit_width(std::max(pixels.width, pixels.height)) : 1u;
 
-    const std::string what = "creating texture '" + name + "' (" + size + ", " + std::to_string(mip_levels_) + " levels)";
-    const VkImageCreateInfo info{.sType = VK_STRUCTURE_TYPE_IMAGE_CREATE_INFO,
-                                 .imageType = VK_IMAGE_TYPE_2D,
-                                 .format = format_,
-                                 .extent = {pixels.width, pixels.height, 1},
-                                 .mipLevels = mip_levels_,
-                                 .arrayLayers = 1,
-                                 .samples = VK_SAMPLE_COUNT_1_BIT,
-                                 .tiling = VK_IMAGE_TILING_OPTIMAL,
-                                 .usage = VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT |
-                                          VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
-                                 .sharingMode = VK_SHARING_MODE_EXCLUSIVE,
-                                 .initialLayout = VK_IMAGE_LAYOUT_UNDEFINED};
-    try {
-        check(vkCreateImage(device_, &info, nullptr, &image_), what.c_str());
-        VkMemoryRequirements req;
-        vkGetImageMemoryRequirements(device_, image_, &req);
-        const VkMemoryAllocateInfo alloc{
-            .sType = VK_STRUCTURE_TYPE_MEMORY_ALLOCATE_INFO,
-            .allocationSize = req.size,
-            .memoryTypeIndex = context.memory_type(req.memoryTypeBits, VK_MEMORY_PROPERTY_DEVICE_LOCAL_BIT)};
-        check(vkAllocateMemory(device_, &alloc, nullptr, &memory_), what.c_str());
-        check(vkBindImageMemory(device_, image_, memory_, 0), what.c_str());
-        const VkImageViewCreateInfo view{.sType = VK_STRUCTURE_TYPE_IMAGE_VIEW_CREATE_INFO,
-                                         .image = image_,
-                                         .viewType = VK_IMAGE_VIEW_TYPE_2D,
-                                         .format = format_,
-                                         .subresourceRange = {VK_IMAGE_ASPECT_COLOR_BIT, 0, mip_levels_, 0, 1}};
-        check(vkCreateImageView(device_, &view, nullptr, &view_), what.c_str());
-        name_object(context, VK_OBJECT_TYPE_IMAGE, reinterpret_cast<std::uint64_t>(image_), "texture " + name);
-        name_object(context, VK_OBJECT_TYPE_IMAGE_VIEW, reinterpret_cast<std::uint64_t>(view_), "texture " + name);
+    image_.emplace(context, format_, extent_,
+                   VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT | VK_IMAGE_USAGE_TRANSFER_SRC_BIT,
+                   ("texture " + name).c_str(), mip_levels_);
+    name_object(context, VK_OBJECT_TYPE_IMAGE, reinterpret_cast<std::uint64_t>(image_->handle()), "texture " + name);
+    name_object(context, VK_OBJECT_TYPE_IMAGE_VIEW, reinterpret_cast<std::uint64_t>(image_->view()), "texture " + name);
 
-        Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, ("staging of texture " + name).c_str());
-        staging.upload(pixels.rgba);  // host writes before the submission are visible to it
-        context.submit_and_wait(
-            [&](VkCommandBuffer cmd) { record_upload(cmd, image_, staging.handle(), extent_, mip_levels_); });
-    } catch (...) {
-        release();
-        throw;
-    }
-}
-
-Texture::Texture(Texture&& other) noexcept
-    : device_(other.device_),
-      format_(other.format_),
-      extent_(other.extent_),
-      mip_levels_(other.mip_levels_),
-      image_(std::exchange(other.image_, VK_NULL_HANDLE)),
-      memory_(std::exchange(other.memory_, VK_NULL_HANDLE)),
-      view_(std::exchange(other.view_, VK_NULL_HANDLE)) {}
-
-Texture::~Texture() { release(); }
-
-void Texture::release() {
-    if (view_) vkDestroyImageView(device_, view_, nullptr);
-    if (image_) vkDestroyImage(device_, image_, nullptr);
-    if (memory_) vkFreeMemory(device_, memory_, nullptr);
-    view_ = VK_NULL_HANDLE;
-    image_ = VK_NULL_HANDLE;
-    memory_ = VK_NULL_HANDLE;
+    Buffer staging(context, bytes, VK_BUFFER_USAGE_TRANSFER_SRC_BIT, ("staging of texture " + name).c_str());
+    staging.upload(pixels.rgba);  // host writes before the submission are visible to it
+    context.submit_and_wait(
+        [&](VkCommandBuffer cmd) { record_upload(cmd, image_->handle(), staging.handle(), extent_, mip_levels_); });
 }
 
 }  // namespace xilight::gpu

@@ -3,8 +3,10 @@
 #pragma once
 
 #include "gpu/context.hpp"
+#include "gpu/image.hpp"
 
 #include <cstdint>
+#include <optional>
 #include <span>
 #include <string>
 
@@ -31,26 +33,21 @@ public:
     // bytes, or when the device cannot sample the format; VulkanError when a
     // Vulkan call fails.
     Texture(const Context& context, const TexturePixels& pixels, bool srgb, const std::string& name);
-    ~Texture();
-    Texture(Texture&& other) noexcept;
+    Texture(Texture&& other) noexcept = default;
     Texture& operator=(Texture&&) = delete;
     Texture(const Texture&) = delete;
 
-    VkImageView view() const { return view_; }  // all levels
-    VkImage handle() const { return image_; }
+    VkImageView view() const { return image_->view(); }  // all levels
+    VkImage handle() const { return image_->handle(); }
     VkFormat format() const { return format_; }
     std::uint32_t mip_levels() const { return mip_levels_; }
     VkExtent2D extent() const { return extent_; }  // of level 0
 
 private:
-    void release();
-    VkDevice device_ = VK_NULL_HANDLE;
     VkFormat format_ = VK_FORMAT_UNDEFINED;
     VkExtent2D extent_{};
     std::uint32_t mip_levels_ = 1;
-    VkImage image_ = VK_NULL_HANDLE;
-    VkDeviceMemory memory_ = VK_NULL_HANDLE;
-    VkImageView view_ = VK_NULL_HANDLE;
+    std::optional<Image> image_;  // made once the checks pass
 };
 
 }  // namespace xilight::gpu
