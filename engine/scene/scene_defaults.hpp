@@ -25,9 +25,8 @@ Camera default_camera(const Bounds& bounds);
 
 // The lighting a glTF viewer gives a model that brings none: a white sun
 // from above and in front of `camera` (from behind its right shoulder: 50
-// degrees above the horizon, 15 degrees to the right of the camera's
-// horizontal view direction, glTF's +Y up), so that the faces it sees are
-// lit and differ, and a
+// degrees above the horizon, 15 degrees to the right of straight behind the
+// camera, glTF's +Y up), so that the faces it sees are lit and differ, and a
 // uniform sky (default_sky_radiance). The sun's irradiance, 2 W/m^2, with the
 // sky's makes a white surface facing up reflect about 0.8 W/(sr m^2), which
 // the default tone curve shows bright without clipping. Scale-free, so any
