@@ -22,7 +22,8 @@ rm -f "$artifacts"/*
 status=0
 # The first folder collects the corpus the fuzzer grows; the others are seeds.
 # scenes/models holds files with embedded PNGs (data URIs and GLB buffers).
-"$build/tests/fuzz/fuzz_load_gltf" "$corpus" scenes scenes/hard scenes/models tests/data/gltf tests/malformed \
+# The image libraries' own leaks on corrupt images are suppressed (tests/fuzz/lsan.supp says why).
+LSAN_OPTIONS=suppressions=tests/fuzz/lsan.supp "$build/tests/fuzz/fuzz_load_gltf" "$corpus" scenes scenes/hard scenes/models tests/data/gltf tests/malformed \
   -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=65536 \
   -dict=tests/fuzz/gltf.dict -artifact_prefix="$artifacts/" -print_final_stats=1 || status=$?
 

@@ -26,6 +26,34 @@ const char* format_of(std::span<const std::uint8_t> bytes) {
     return nullptr;
 }
 
+std::uint32_t read_u32_be(std::span<const std::uint8_t> bytes, std::size_t offset) {
+    return std::uint32_t(bytes[offset]) << 24 | std::uint32_t(bytes[offset + 1]) << 16 |
+           std::uint32_t(bytes[offset + 2]) << 8 | std::uint32_t(bytes[offset + 3]);
+}
+
+// A PNG's chunks must all lie within its bytes, up to IEND. Checked before
+// libpng reads it: a truncated file is then named precisely, and libpng never
+// runs out of data (its error path leaks what OpenImageIO's read callback
+// holds, since it leaves by longjmp).
+void check_png_chunks(std::span<const std::uint8_t> bytes) {
+    std::size_t offset = 8;  // after the signature
+    while (true) {
+        if (bytes.size() - offset < 12) {
+            throw TextureDecodeError("truncated PNG: it ends at byte " + std::to_string(bytes.size()) +
+                                     " without its IEND chunk");
+        }
+        const std::uint32_t length = read_u32_be(bytes, offset);
+        const std::string type(reinterpret_cast<const char*>(bytes.data() + offset + 4), 4);
+        if (length > bytes.size() - offset - 12) {
+            throw TextureDecodeError("truncated PNG: its " + type + " chunk at byte " + std::to_string(offset) +
+                                     " holds " + std::to_string(length) + " bytes, but " +
+                                     std::to_string(bytes.size() - offset - 12) + " remain");
+        }
+        if (type == "IEND") return;
+        offset += 12 + std::size_t(length);
+    }
+}
+
 std::string first_line(std::string text) {
     if (const auto end = text.find('\n'); end != std::string::npos) text.resize(end);
     return text.empty() ? "unknown error" : text;
@@ -54,6 +82,7 @@ DecodedTexture decode_texture(std::span<const std::uint8_t> bytes) {
     const char* format = format_of(bytes);
     if (!format) throw TextureDecodeError("not a PNG or JPEG image (glTF allows no other without an extension)");
     const std::string kind = std::strcmp(format, "png") == 0 ? "PNG" : "JPEG";
+    if (kind == "PNG") check_png_chunks(bytes);
 
     CapturedStderr quiet;  // libpng and libjpeg print their own warnings
     OIIO::Filesystem::IOMemReader reader(const_cast<std::uint8_t*>(bytes.data()), bytes.size());
