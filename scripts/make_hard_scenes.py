@@ -28,6 +28,17 @@ with the property tests/hard/ checks on each):
                      units over a floor, half of which a plate at
                      height 2 hides from it: a straight penumbra whose
                      exact profile is known
+  penumbra_tiny      the same under a light 0.01 across, nearly a point:
+                     its penumbra is narrower than a shadow-map texel
+  area_light_huge    a ceiling-sized emitter, 20 units across, 3 units over
+                     a floor with a unit box: the light is much larger than
+                     the scene it lights
+  contact_directional, contact_point  a unit box standing on a floor and a
+                     thin plate (0.05 thick) lying flat on it, under a
+                     directional light and a point light: contact shadows
+  directional_large_ground  a unit box on a ground 200 units across, the
+                     camera close to the box, a sun at 45 degrees: one
+                     orthographic map for the whole ground
   several_lights     a floor with a box and a pillar under an area light, a
                      point light, a spot and a directional light at once
   no_light, no_camera  defaults apply
@@ -236,6 +247,56 @@ def penumbra(side):
     return scene
 
 
+def area_light_huge():
+    scene = SceneWriter("a square area light 20 units across, 3 units over a floor 24 units across with a "
+                        "unit box in its middle: the emitter fills most of the floor's sky")
+    white, grey = scene.material("white", WHITE), scene.material("grey", GREY)
+    lamp = scene.material("lamp", WHITE, emission=(1.0, 1.0, 1.0))
+    scene.mesh("floor", white, [floor_quad(-12.0, 12.0, -12.0, 12.0)])
+    scene.mesh("box", grey, box_quads((-0.5, 0.0, -0.5), (0.5, 1.0, 0.5)))
+    scene.mesh("lamp", lamp, [floor_quad(-10.0, 10.0, -10.0, 10.0, y=3.0, facing=(0, -1, 0))])
+    # Below the emitter, seeing the box, the floor around it and, at the
+    # bottom of the image, floor more than 6 units away that sees all of it.
+    scene.camera(eye=(1.5, 2.6, 8.5), target=(0.0, 0.0, 1.0), yfov_degrees=70.0)
+    return scene
+
+
+# The light of the contact scenes: it travels towards +x (and a little +z) at
+# 40 degrees elevation; the point light sits where the sun would come from.
+CONTACT_ELEVATION, CONTACT_AZIMUTH = math.radians(40.0), math.radians(20.0)
+CONTACT_TRAVEL = normalize((math.cos(CONTACT_ELEVATION) * math.cos(CONTACT_AZIMUTH), -math.sin(CONTACT_ELEVATION),
+                            math.cos(CONTACT_ELEVATION) * math.sin(CONTACT_AZIMUTH)))
+
+
+def contact(kind):
+    scene = SceneWriter("a unit box standing on a floor and a plate 2 x 0.05 x 1.5 lying flat on it, under a "
+                        f"{kind} light at about 40 degrees elevation: shadows that touch their occluder")
+    white, grey = scene.material("white", WHITE), scene.material("grey", GREY)
+    scene.mesh("floor", white, [floor_quad(-6.0, 6.0, -6.0, 6.0)])
+    scene.mesh("box", grey, box_quads((-0.5, 0.0, -0.5), (0.5, 1.0, 0.5)))
+    scene.mesh("plate", grey, box_quads((-1.0, 0.0, -3.0), (1.0, 0.05, -1.5)))
+    if kind == "directional":
+        scene.light("directional", 1.0, position=(-5.0, 5.0, -2.0), direction=CONTACT_TRAVEL)
+    else:
+        scene.light("point", 40.0, position=scale(CONTACT_TRAVEL, -7.0), direction=CONTACT_TRAVEL)
+    scene.camera(eye=(4.0, 4.5, 4.0), target=(0.3, 0.0, -0.8))
+    return scene
+
+
+def directional_large_ground():
+    scene = SceneWriter("a unit box on a ground 200 units across lit by a sun at 45 degrees elevation; the "
+                        "camera frames the box: the light's one orthographic map covers the whole ground")
+    white, grey = scene.material("white", WHITE), scene.material("grey", GREY)
+    scene.mesh("ground", white, [floor_quad(-100.0, 100.0, -100.0, 100.0)])
+    scene.mesh("box", grey, box_quads((-0.5, 0.0, -0.5), (0.5, 1.0, 0.5)))
+    elevation, azimuth = math.radians(45.0), math.radians(30.0)
+    scene.light("directional", 1.0, position=(-5.0, 5.0, -3.0),
+                direction=(math.cos(elevation) * math.cos(azimuth), -math.sin(elevation),
+                           math.cos(elevation) * math.sin(azimuth)))
+    scene.camera(eye=(-0.5, 2.6, 3.6), target=(0.7, 0.0, 0.5), yfov_degrees=50.0, znear=0.05, zfar=400.0)
+    return scene
+
+
 def several_lights():
     scene = SceneWriter("a floor with a box and a pillar lit by four lights of the four kinds at once: an "
                         "area light above the camera's view, a point light, a spot and a directional light")
@@ -321,7 +382,10 @@ def scenes():
         "grazing_point": grazing_point(), "depth_range": depth_range(), "thin_wall": thin_wall(),
         "lone_quad": lone_quad(), "light_in_box": light_in_box(), "light_touching": light_touching(),
         "coplanar_receiver": coplanar_receiver(), "several_lights": several_lights(),
-        "penumbra_small": penumbra(0.5), "penumbra_large": penumbra(2.0), "point_in_room": point_in_room(),
+        "penumbra_small": penumbra(0.5), "penumbra_large": penumbra(2.0), "penumbra_tiny": penumbra(0.01),
+        "area_light_huge": area_light_huge(), "contact_directional": contact("directional"),
+        "contact_point": contact("point"), "directional_large_ground": directional_large_ground(),
+        "point_in_room": point_in_room(),
         "quad_room": quad_room(),
         "no_light": no_light(), "no_camera": no_camera(),
         "degenerate": broken_geometry(clean=False), "degenerate_reference": broken_geometry(clean=True),

@@ -7,11 +7,14 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 add_executable(test_hard
   ground_truth.cpp
   hard_case.cpp
+  test_contact.cpp
   test_degenerate.cpp
   test_depth_range.cpp
   test_grazing.cpp
   test_indirect_light.cpp
+  test_large_scene.cpp
   test_light_placement.cpp
+  test_light_size.cpp
   test_occluders.cpp
   test_parameter_extremes.cpp
   test_scale.cpp
