@@ -12,5 +12,8 @@ The modules are small and reused by the scripts and the tests:
 - ``xilight_runner``: runs ``xilight render`` and reads its image and stats;
 - ``sweep``: the speed-against-error sweep over its scenes and points;
 - ``indirect``: a scene's indirect-light results read against their targets;
-- ``plots``, ``report``: the figures and ``docs/results.md``.
+- ``plots``, ``report``: the figures and ``docs/results.md``; the report's
+  sections are in ``report_scenes`` (indirect and direct light by scene),
+  ``report_thesis`` and ``report_thesis_tables`` (the thesis's Cornell-box
+  analysis), its formatting in ``report_format``.
 """

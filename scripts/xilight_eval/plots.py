@@ -228,7 +228,7 @@ def gi_strip(scene: dict, images: Path, masks: dict[str, np.ndarray], path: Path
 
 def all_figures(sweep_dir: Path, out: Path) -> list[Path]:
     """Every figure of the sweep in ``sweep_dir`` into ``out``; returns their paths."""
-    from .report import thesis_view
+    from .report_thesis import thesis_view
 
     result = json.loads((sweep_dir / "sweep.json").read_text())
     paths = []
