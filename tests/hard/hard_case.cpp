@@ -48,6 +48,17 @@ std::function<bool(const PixelTruth&)> on_primitive(std::size_t primitive) {
 gpu::Context* device() { return shared_device().context.get(); }
 const std::string& no_device_reason() { return shared_device().reason; }
 
+scene::Camera close_up_camera(glm::vec3 eye, glm::vec3 target) {
+    scene::Camera camera;
+    camera.position = eye;
+    camera.forward = glm::normalize(target - eye);
+    camera.up = glm::normalize(glm::vec3(0.0f, 1.0f, 0.0f) - camera.forward.y * camera.forward);
+    camera.yfov = glm::radians(40.0f);
+    camera.znear = 0.01f;
+    camera.zfar = 50.0f;
+    return camera;
+}
+
 scene::Scene load_scene(const std::string& relative_path) {
     return scene::load_gltf(std::filesystem::path(XILIGHT_SOURCE_DIR) / relative_path);
 }

@@ -45,6 +45,10 @@ std::string number(const char* format, double value);
 // A scene of the source tree, e.g. "scenes/hard/grazing_85.gltf".
 scene::Scene load_scene(const std::string& relative_path);
 
+// A camera at `eye` looking at `target` (y up, 40 degree field of view,
+// planes 0.01 and 50): the close-ups of shadow edges at contact lines.
+scene::Camera close_up_camera(glm::vec3 eye, glm::vec3 target);
+
 // Whether one of the loader's warnings contains `text`.
 bool has_warning(const scene::Scene& scene, const std::string& text);
 

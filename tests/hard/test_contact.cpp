@@ -41,23 +41,12 @@ float texels_from_contact(const Footprint& f, const scene::Light& light, const r
     return glm::length(offset - glm::dot(offset, ray) * ray) / texel_at(view, p);
 }
 
-scene::Camera close_up(glm::vec3 eye, glm::vec3 target) {
-    scene::Camera camera;
-    camera.position = eye;
-    camera.forward = glm::normalize(target - eye);
-    camera.up = glm::normalize(glm::vec3(0.0f, 1.0f, 0.0f) - camera.forward.y * camera.forward);
-    camera.yfov = glm::radians(40.0f);
-    camera.znear = 0.01f;
-    camera.zfar = 50.0f;
-    return camera;
-}
-
 // The floor next to one occluder's contact lines, seen from close by: the
 // judged pixels (beyond the edge band) must be right, and the report says
 // how far from the contact line the first wrong pixel of any kind lies.
 void check_contact(const std::string& file, const Footprint& occluder, glm::vec3 eye, glm::vec3 target) {
     scene::Scene scene = load_scene("scenes/hard/" + file + ".gltf");
-    scene.camera = close_up(eye, target);
+    scene.camera = close_up_camera(eye, target);
     HardCase close(file + " " + occluder.name, std::move(scene));
     const render::LightView view = close.light_view();
     const auto& truth = close.truth();

@@ -10,23 +10,11 @@ namespace {
 constexpr std::size_t floor_primitive = 0;  // scripts/make_hard_scenes.py writes the floor first
 constexpr float acne_limit = 0.001f;        // fraction of the lit floor away from shadow edges
 
-// Looks down at the floor just behind the box's shadow-side base.
-scene::Camera contact_close_up(glm::vec3 eye, glm::vec3 target) {
-    scene::Camera camera;
-    camera.position = eye;
-    camera.forward = glm::normalize(target - eye);
-    camera.up = glm::normalize(glm::vec3(0.0f, 1.0f, 0.0f) - camera.forward.y * camera.forward);
-    camera.yfov = glm::radians(40.0f);
-    camera.znear = 0.01f;
-    camera.zfar = 50.0f;
-    return camera;
-}
-
 // The floor behind an occluder's base, seen from close by: wrongly lit pixels
 // there are a peter-panning gap.
 void check_contact(const std::string& file, const std::string& occluder, glm::vec3 eye, glm::vec3 target) {
     scene::Scene scene = load_scene("scenes/hard/" + file + ".gltf");
-    scene.camera = contact_close_up(eye, target);
+    scene.camera = close_up_camera(eye, target);  // the floor just behind the box's shadow-side base
     HardCase close(file + " " + occluder, std::move(scene));
     const ShadowErrors contact = close.shadow_errors(edge_band_texels, on_primitive(floor_primitive));
     close.report("floor at the " + occluder + "'s base: " + contact.describe(edge_band_texels));
