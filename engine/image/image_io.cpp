@@ -17,6 +17,11 @@ float srgb_encode(float linear) {
     return x <= 0.0031308f ? 12.92f * x : 1.055f * std::pow(x, 1.0f / 2.4f) - 0.055f;
 }
 
+float srgb_decode(std::uint8_t code) {
+    const float x = float(code) / 255.0f;
+    return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
+}
+
 namespace {
 
 // Writes the image to `out_file`'s temporary; errors name the target `file`.

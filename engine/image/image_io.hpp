@@ -10,6 +10,7 @@
 
 #include <glm/glm.hpp>
 
+#include <cstdint>
 #include <filesystem>
 #include <memory>
 #include <optional>
@@ -57,5 +58,8 @@ void write_text_file(const std::filesystem::path& file, const std::string& text)
 
 // The sRGB transfer function (IEC 61966-2-1) of one linear value, clamped to [0, 1].
 float srgb_encode(float linear);
+// Its inverse for an 8-bit code: the linear value whose encoding, rounded to
+// 8 bits, is `code` (textures, window captures).
+float srgb_decode(std::uint8_t code);
 
 }  // namespace xilight::image

@@ -92,7 +92,7 @@ DecodedTexture decode_texture(std::span<const std::uint8_t> bytes) {
     config.attribute("oiio:UnassociatedAlpha", 1);
     void* proxy = &reader;
     config.attribute("oiio:ioproxy", OIIO::TypeDesc::PTR, &proxy);
-    auto input = OIIO::ImageInput::open(std::string("texture.") + format, &config, &reader);
+    auto input = OIIO::ImageInput::open(std::string("texture.") + format, &config);
     if (!input) throw TextureDecodeError("corrupt " + kind + ": " + first_line(OIIO::geterror()));
     const OIIO::ImageSpec spec = input->spec();
     if (spec.width <= 0 || spec.height <= 0 || spec.nchannels <= 0) {

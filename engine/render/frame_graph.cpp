@@ -105,7 +105,7 @@ Renderer::Shaded Renderer::add_forward_pass(graph::Graph& g, const FrameResource
                    depth = b.depth_attachment(depth, depth_ops);
                    if (resolved) resolved = b.resolve_attachment(*resolved, radiance);
                },
-               [this, f](const PassContext& pass) { draw_geometry(pass, f, pipelines_->forward); });
+               [this, f](const PassContext& pass) { draw_geometry(pass, f, pipelines_->forward, true); });
     return {resolved.value_or(radiance), depth};
 }
 
@@ -149,8 +149,8 @@ graph::ImageHandle Renderer::add_probe_view_pass(graph::Graph& g, const FrameRes
 // The scene as the camera sees it, with `pipeline` (forward.vert's inputs).
 // The forward pass binds each draw's material as set 1 and draws blended
 // materials last, farthest first; the gi_surface pass needs only the geometry.
-void Renderer::draw_geometry(const PassContext& pass, const FrameResources& f, const PassPipeline& p) const {
-    const bool forward = &p == &pipelines_->forward;
+void Renderer::draw_geometry(const PassContext& pass, const FrameResources& f, const PassPipeline& p,
+                             bool materials) const {
     const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
     const VkRect2D scissor{{0, 0}, pass.render_extent};
     vkCmdSetViewport(pass.cmd, 0, 1, &viewport);
@@ -167,7 +167,7 @@ void Renderer::draw_geometry(const PassContext& pass, const FrameResources& f, c
         // Emitters often lie in a surface (the Cornell box's light in its
         // ceiling): pull them forward so they win the depth test.
         vkCmdSetDepthBias(pass.cmd, d.emitter ? -4.0f : 0.0f, 0.0f, d.emitter ? -4.0f : 0.0f);
-        if (forward) {
+        if (materials) {
             const VkDescriptorSet material = materials_.set(d.material);
             vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 1, 1, &material, 0, nullptr);
         }
@@ -175,7 +175,7 @@ void Renderer::draw_geometry(const PassContext& pass, const FrameResources& f, c
     };
     std::vector<const Draw*> blended;
     for (const Draw& d : buffers_.draws) {
-        if (d.blend && forward) {
+        if (d.blend && materials) {
             blended.push_back(&d);
         } else {
             draw(d);

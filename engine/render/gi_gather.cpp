@@ -36,7 +36,7 @@ Renderer::IndirectLight Renderer::add_gather_passes(graph::Graph& g, const Frame
                    normal = b.color_attachment(normal, AttachmentOps::clear_color(0, 0, 0, 0));
                    depth = b.depth_attachment(depth, AttachmentOps::clear_depth(1.0f));
                },
-               [this, f](const PassContext& pass) { draw_geometry(pass, f, pipelines_->gi_surface); });
+               [this, f](const PassContext& pass) { draw_geometry(pass, f, pipelines_->gi_surface, false); });
     IndirectLight out{g.create_image({"gi_gathered", radiance_format, low}),
                       g.create_image({"gi_gathered_plane", radiance_format, low})};
     g.add_pass("gi_gather", PassKind::compute,

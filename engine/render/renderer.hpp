@@ -130,7 +130,9 @@ private:
     graph::ImageHandle resolve_target(graph::Graph& g) const;
     graph::ImageHandle add_probe_view_pass(graph::Graph& g, const FrameResources& f, graph::ImageHandle probe_irradiance,
                                            const Shaded& shaded);
-    void draw_geometry(const graph::PassContext& pass, const FrameResources& f, const PassPipeline& pipeline) const;
+    // `materials`: bind each draw's material as set 1 and blend BLEND ones last (the forward pass).
+    void draw_geometry(const graph::PassContext& pass, const FrameResources& f, const PassPipeline& pipeline,
+                       bool materials) const;
     void add_readback_pass(graph::Graph& g, const FrameResources& f, graph::ImageHandle radiance);
     // One layer of the shadow maps, `size` texels across.
     void draw_shadow(const graph::PassContext& pass, const FrameResources& f, VkCullModeFlags cull,

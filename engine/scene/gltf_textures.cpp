@@ -1,5 +1,6 @@
 #include "scene/gltf_textures.hpp"
 
+#include "image/image_io.hpp"
 #include "image/texture_decode.hpp"
 
 #include <algorithm>
@@ -68,23 +69,15 @@ void check_sampler(const LoadContext& context, const tinygltf::Sampler& sampler,
     }
 }
 
-float srgb_to_linear(std::uint8_t encoded) {
-    const float x = float(encoded) / 255.0f;
-    return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
-}
-
 glm::vec3 mean_linear_color(const image::DecodedTexture& decoded) {
     glm::dvec3 sum(0.0);
     float table[256];
-    for (int i = 0; i < 256; ++i) table[i] = srgb_to_linear(std::uint8_t(i));
+    for (int i = 0; i < 256; ++i) table[i] = image::srgb_decode(std::uint8_t(i));
     for (std::size_t i = 0; i < decoded.rgba.size(); i += 4) {
         sum += glm::dvec3(table[decoded.rgba[i]], table[decoded.rgba[i + 1]], table[decoded.rgba[i + 2]]);
     }
     return glm::vec3(sum / double(std::max<std::size_t>(1, decoded.rgba.size() / 4)));
 }
-
-// The bytes an image's data came in: kept by keep_image_bytes.
-std::span<const std::uint8_t> stored_bytes(const tinygltf::Image& image) { return image.image; }
 
 }  // namespace
 
@@ -178,7 +171,7 @@ std::vector<Image> convert_images(const LoadContext& context, const std::vector<
         image.name = describe("image", int(i), source.name);
         if (!source.uri.empty() && source.uri.rfind("data:", 0) != 0) image.name += " (" + source.uri + ")";
         if (!used[i]) continue;
-        const auto bytes = stored_bytes(source);
+        const std::span<const std::uint8_t> bytes = source.image;  // as keep_image_bytes kept them
         if (bytes.empty()) {
             const bool external = !source.uri.empty() && source.uri.rfind("data:", 0) != 0;
             context.fail(image.name + (external ? ": the image file cannot be read (beside the scene file)"

@@ -2,15 +2,9 @@
 
 #include "image/image_io.hpp"
 
-#include <cmath>
 #include <vector>
 
 namespace xilight::view {
-
-float srgb_decode(std::uint8_t code) {
-    const float x = float(code) / 255.0f;
-    return x <= 0.04045f ? x / 12.92f : std::pow((x + 0.055f) / 1.055f, 2.4f);
-}
 
 WindowCapture::WindowCapture(const gpu::Context& context, glm::uvec2 size, VkFormat format)
     : size_(size),
@@ -38,7 +32,7 @@ void WindowCapture::write(const std::filesystem::path& file) const {
     const auto* bytes = static_cast<const std::uint8_t*>(buffer_.mapped());
     std::vector<float> rgba(std::size_t{size_.x} * size_.y * 4);
     for (std::size_t i = 0; i < rgba.size(); i += 4) {
-        for (int c = 0; c < 3; ++c) rgba[i + c] = srgb_decode(bytes[i + (bgra_ ? 2 - c : c)]);
+        for (int c = 0; c < 3; ++c) rgba[i + c] = image::srgb_decode(bytes[i + (bgra_ ? 2 - c : c)]);
         rgba[i + 3] = 1.0f;
     }
     image::write_image(file, size_, rgba);

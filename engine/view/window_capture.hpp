@@ -30,8 +30,4 @@ private:
     gpu::Buffer buffer_;
 };
 
-// The linear value whose sRGB encoding, rounded to 8 bits, is `code`: what
-// image::write_image needs to write that code back.
-float srgb_decode(std::uint8_t code);
-
 }  // namespace xilight::view

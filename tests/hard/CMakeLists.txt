@@ -22,7 +22,7 @@ add_executable(test_hard
   test_soft_shadows.cpp
   test_textures.cpp
 )
-target_link_libraries(test_hard PRIVATE xilight::render GTest::gtest_main)
+target_link_libraries(test_hard PRIVATE xilight::render xilight::image GTest::gtest_main)
 target_compile_definitions(test_hard PRIVATE XILIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_hard PROPERTIES LABELS hard DISCOVERY_TIMEOUT 60)
 

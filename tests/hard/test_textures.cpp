@@ -6,6 +6,7 @@
 // sun and sky, indirect light on.
 #include "ground_truth.hpp"
 #include "hard_case.hpp"
+#include "image/image_io.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,11 +25,6 @@ constexpr double min_correlation = 0.85;
 
 double luminance(glm::dvec3 c) { return 0.2126 * c.r + 0.7152 * c.g + 0.0722 * c.b; }
 
-double srgb_decode(std::uint8_t encoded) {
-    const double x = encoded / 255.0;
-    return x <= 0.04045 ? x / 12.92 : std::pow((x + 0.055) / 1.055, 2.4);
-}
-
 double wrap(double t, int mode) {
     if (mode == 33071) return std::clamp(t, 0.0, 1.0);  // CLAMP_TO_EDGE
     if (mode == 33648) {                                 // MIRRORED_REPEAT
@@ -46,7 +42,7 @@ double texture_luminance(const scene::Scene& scene, const scene::Texture& textur
         const auto ix = std::size_t(std::clamp(tx, 0.0, double(image.width - 1)));
         const auto iy = std::size_t(std::clamp(ty, 0.0, double(image.height - 1)));
         const std::uint8_t* p = &image.rgba[4 * (iy * image.width + ix)];
-        return luminance({srgb_decode(p[0]), srgb_decode(p[1]), srgb_decode(p[2])});
+        return luminance({image::srgb_decode(p[0]), image::srgb_decode(p[1]), image::srgb_decode(p[2])});
     };
     const double fx = x - std::floor(x), fy = y - std::floor(y), x0 = std::floor(x), y0 = std::floor(y);
     return (1 - fy) * ((1 - fx) * texel(x0, y0) + fx * texel(x0 + 1, y0)) +

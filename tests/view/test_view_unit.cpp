@@ -194,7 +194,7 @@ TEST(RenderCommandLine, NamesTheRunningBinaryByItsAbsolutePath) {
 
 TEST(WindowCapture, DecodedCodesEncodeBackToThemselves) {
     for (int code = 0; code < 256; ++code) {
-        const float linear = srgb_decode(std::uint8_t(code));
+        const float linear = image::srgb_decode(std::uint8_t(code));
         EXPECT_EQ(std::lround(image::srgb_encode(linear) * 255.0f), code);
     }
 }
