@@ -41,6 +41,9 @@ with the property tests/hard/ checks on each):
                      orthographic map for the whole ground
   several_lights     a floor with a box and a pillar under an area light, a
                      point light, a spot and a directional light at once
+  unshadowed_light   two cubes with no floor, a point light between them,
+                     which shadows nothing (no maps), and one beside them,
+                     for which the first cube shadows the second
   no_light, no_camera  defaults apply
   degenerate         degenerate triangles, zero-length and NaN normals,
                      coincident vertices; degenerate_reference is the same
@@ -315,6 +318,18 @@ def several_lights():
     return scene
 
 
+def unshadowed_light():
+    scene = SceneWriter("two cubes 2 units apart with no floor: the point light between them shadows nothing (the "
+                        "faces it lights face each other), the one beside them casts the first cube's shadow on the second")
+    grey = scene.material("grey", GREY)
+    scene.mesh("left_cube", grey, box_quads((-3.0, -1.0, -1.0), (-1.0, 1.0, 1.0)))
+    scene.mesh("right_cube", grey, box_quads((1.0, -1.0, -1.0), (3.0, 1.0, 1.0)))
+    scene.light("point", 4.0, position=(0.0, 0.0, 0.0))
+    scene.light("point", 30.0, position=(-6.0, 3.0, 2.0))
+    scene.camera(eye=(-1.5, 3.0, 7.0), target=(1.0, 0.0, 0.0))
+    return scene
+
+
 def corner_room(description):
     """A floor, a back wall and a box: the default light hangs just under the wall's top."""
     scene = SceneWriter(description)
@@ -382,6 +397,7 @@ def scenes():
         "grazing_point": grazing_point(), "depth_range": depth_range(), "thin_wall": thin_wall(),
         "lone_quad": lone_quad(), "light_in_box": light_in_box(), "light_touching": light_touching(),
         "coplanar_receiver": coplanar_receiver(), "several_lights": several_lights(),
+        "unshadowed_light": unshadowed_light(),
         "penumbra_small": penumbra(0.5), "penumbra_large": penumbra(2.0), "penumbra_tiny": penumbra(0.01),
         "area_light_huge": area_light_huge(), "contact_directional": contact("directional"),
         "contact_point": contact("point"), "directional_large_ground": directional_large_ground(),

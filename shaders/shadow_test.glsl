@@ -28,9 +28,14 @@ float light_depth(Light l, int e, vec3 x) {
     return -(frame.light_views[layer < 0 ? l.layers.x + e * l.layers.y : layer] * vec4(x, 1.0)).z;
 }
 
+// Whether the light has shadow maps: one that shadows nothing has no eyes
+// (lighting/shadow_casting.hpp), and every point is lit by it.
+bool has_maps(Light l) { return l.layers.w > 0; }
+
 // Where x falls in its layer of eye e's maps: xy the texel coordinates, z the
 // depth along the layer's axis, w the layer; w < 0 where no layer holds x.
 vec4 shadow_coordinates(Light l, int e, vec3 x) {
+    if (!has_maps(l)) return vec4(-1.0);
     int layer = shadow_layer(l, e, x);
     if (layer < 0) return vec4(-1.0);
     vec4 view = frame.light_views[layer] * vec4(x, 1.0);
@@ -94,6 +99,7 @@ vec3 eye_vector(int light, int e, vec3 p) {
 // moves p.
 float surface_offset(int light, int e, inout vec3 p, vec3 n) {
     Light l = frame.lights[light];
+    if (!has_maps(l)) return 1.0;  // no test follows
     float cos_theta = clamp(dot(n, eye_vector(light, e, p)), 0.05, 1.0);
     float slope = min(sqrt(1.0 - cos_theta * cos_theta) / cos_theta, 8.0);
     float texel = texel_size(l, max(light_depth(l, e, p), l.shadow.x));

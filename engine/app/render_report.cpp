@@ -41,8 +41,9 @@ void report_render(const render::Renderer& renderer, const render::FrameResult& 
         const render::LightView& view = views[l];
         if (!maps.empty()) maps += "; ";
         if (views.size() > 1) maps += format("light %zu: ", l);
-        maps += view.cube() ? format("shadow maps: a cube of %u faces %u across", view.layers(), view.map_size)
-                            : format("shadow map %u", view.map_size);
+        if (!view.has_maps()) maps += s.technique == render::Technique::phong ? "no shadow map" : "no shadow map (it shadows nothing)";
+        else if (view.cube()) maps += format("shadow maps: a cube of %u faces %u across", view.layers(), view.map_size);
+        else maps += format("shadow map %u", view.map_size);
     }
     detail("settings: " + rendering_summary(renderer, unsigned(frame.frame_ms.size())) +
            format(", r = %g, ", double(renderer.radius())) + maps + indirect +

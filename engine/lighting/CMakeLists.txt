@@ -1,11 +1,12 @@
 # Physically based CPU reference for the lighting formulas the shaders use:
 # polygon form factors, hemisphere sample sets, points over area lights, the
-# default ambient term.
+# default ambient term, whether a light can cast a shadow.
 add_library(xilight_lighting STATIC
   area_light.cpp
   hemisphere.cpp
   ambient.cpp
   light_samples.cpp
+  shadow_casting.cpp
 )
 add_library(xilight::lighting ALIAS xilight_lighting)
 

@@ -19,7 +19,10 @@ graph::Graph Renderer::build_frame_graph() {
     const FrameResources f = frame_resources(g);
     std::optional<graph::ImageHandle> shadow, probe_irradiance;
     std::optional<IndirectLight> indirect;
-    if (settings_.technique != Technique::phong) shadow = add_shadow_passes(g, f);
+    // No light with maps (phong, or nothing to shadow): no shadow passes.
+    if (std::any_of(light_views_.begin(), light_views_.end(), [](const LightView& v) { return v.has_maps(); })) {
+        shadow = add_shadow_passes(g, f);
+    }
     if (probes_) {
         probe_irradiance = add_gi_passes(g, f, shadow);
         indirect = add_gather_passes(g, f, *probe_irradiance);

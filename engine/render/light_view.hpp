@@ -37,6 +37,9 @@ struct LightView {
 
     std::uint32_t layers() const { return static_cast<std::uint32_t>(views.size()); }
     bool cube() const { return faces > 1; }
+    // A light that shadows nothing (lighting/shadow_casting.hpp), or any
+    // light under phong, has no views and no eyes: no maps, no passes.
+    bool has_maps() const { return !views.empty(); }
 };
 
 // Orthographic for directional lights. Otherwise one perspective map from the

@@ -253,8 +253,11 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
         p.set_layout = gpu::create_set_layout(device_, frame.set_layout_bindings(pass), pass.c_str());
         p.layout = gpu::create_pipeline_layout(device_, p.set_layout, push_stages, push_bytes, pass.c_str());
     };
-    const int technique = static_cast<int>(settings.technique);
     const bool probes = has_pass(frame, gi_relight_pass);
+    // Without shadow passes (no light with something to shadow) every
+    // technique lights every point as phong does: its shader declares no maps.
+    const std::optional<std::string> first_shadow_pass = pass_like(frame, shadow_pass);
+    const int technique = static_cast<int>(first_shadow_pass ? settings.technique : Technique::phong);
     try {
         forward.set_layout = gpu::create_set_layout(device_, frame.set_layout_bindings(forward_pass), forward_pass);
         forward.layout = gpu::create_pipeline_layout(device_, {forward.set_layout, material_layout}, 0, 0, forward_pass);
@@ -273,7 +276,6 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
             blended.blend = true;
             forward_blend = make_graphics(device_, blended);
         }
-        const std::optional<std::string> first_shadow_pass = pass_like(frame, shadow_pass);
         if (first_shadow_pass) {
             layouts(shadow, *first_shadow_pass, VK_SHADER_STAGE_VERTEX_BIT, sizeof(std::uint32_t));  // the layer
             const gpu::ShaderModule shadow_vert_module(device_, code.shadow_vert, "shadow.vert");

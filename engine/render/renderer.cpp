@@ -3,6 +3,7 @@
 #include "lighting/ambient.hpp"
 #include "lighting/hemisphere.hpp"
 #include "lighting/light_samples.hpp"
+#include "lighting/shadow_casting.hpp"
 #include "render/frame_uniforms.hpp"
 #include "render/gi_status.hpp"
 
@@ -137,7 +138,8 @@ std::vector<glm::vec3> outermost_first(std::vector<glm::vec3> points) {
 }
 
 // The shadow maps' views of each light the frame renders: the scene's first
-// max_lights. With soft, an area light's maps look from points over its
+// max_lights. A light gets none under phong, or where it shadows nothing.
+// With soft, an area light's maps look from points over its
 // emitter, as many as the frame's layers leave room for (a note says when
 // that is fewer than asked), each map smaller so that the light's maps hold
 // about as many texels as one.
@@ -148,6 +150,11 @@ std::vector<LightView> fit_light_views(const scene::Scene& scene, const RenderSe
     std::uint32_t layers = 0;
     for (std::size_t l = 0; l < count; ++l) {
         const scene::Light& light = scene.lights[l];
+        if (settings.technique == Technique::phong ||
+            lighting::shadow_casting(scene, light) == lighting::ShadowCasting::none) {
+            views.emplace_back();
+            continue;
+        }
         LightView view = fit_light_view(scene, light, settings.shadow_map);
         if (settings.technique == Technique::soft && light.type == scene::LightType::area && settings.light_samples > 1) {
             // Room left after keeping a cube's worth for each light after this one.
@@ -208,7 +215,8 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
         notes_.push_back("--ambient is the constant indirect light; with --indirect " +
                          std::string(indirect_name(settings_.indirect)) + " it is not used");
     }
-    if (settings_.technique == Technique::seed) {
+    const bool shadowed = std::any_of(light_views_.begin(), light_views_.end(), [](const LightView& v) { return v.has_maps(); });
+    if (settings_.technique == Technique::seed && shadowed) {
         std::vector<glm::vec4> directions;
         for (const glm::vec3& d : lighting::hemisphere_points(settings_.samples)) directions.emplace_back(d, 0.0f);
         hemisphere_.emplace(context, directions.size() * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,

@@ -19,6 +19,7 @@ add_executable(test_hard
   test_parameter_extremes.cpp
   test_scale.cpp
   test_several_lights.cpp
+  test_shadow_casting.cpp
   test_soft_shadows.cpp
   test_textures.cpp
 )

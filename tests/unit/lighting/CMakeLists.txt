@@ -6,5 +6,6 @@ xilight_add_unit_test(test_lighting
     test_ambient.cpp
     test_light_samples.cpp
     test_brdf.cpp
+    test_shadow_casting.cpp
   LIBS xilight::lighting
 )
