@@ -14,15 +14,15 @@ struct Light {
     vec4 direction;    // xyz: where the light travels (area: the emitter's normal)
     vec4 color;        // area: radiance; point/spot: intensity (W/sr); directional: irradiance
     vec4 cones;        // spot: x cos(outer), y cos(inner); z: the light's radius (area: of a disc of its area)
-    vec4 shadow;       // x near, y far, z 1 if orthographic, w texel size at unit depth (or absolute)
-    ivec4 layers;      // x: its first shadow-map layer; y: layers per eye (1, or 5 or 6 cube faces);
+    vec4 shadow;       // x near, y far, z 1 if orthographic, w texel size at unit depth (or absolute), in view units
+    ivec4 layers;      // x: its first shadow-map layer; y: layers per eye (1, 5 or 6 cube faces, or the cascades);
                        // z: texels per side; w: eyes (1, or points over an area light: soft)
     ivec4 emitter;     // area: x its first triangle in Frame.emitter, y how many
 };
 
 layout(set = 0, binding = 0, std140) uniform Frame {
     mat4 camera_view_proj;
-    mat4 light_views[MAX_SHADOW_LAYERS];  // world -> view space (looks down -z) of each shadow-map layer (light_view.hpp)
+    mat4 light_views[MAX_SHADOW_LAYERS];  // world -> view space (looks down -z) of each shadow-map layer (light_view.hpp; a cascade's is zoomed across)
     vec4 layer_eye[MAX_SHADOW_LAYERS];     // xyz: where each layer looks from; w: its light
     vec4 camera_position;  // xyz
     vec4 ambient;          // rgb: constant ambient irradiance

@@ -4,15 +4,32 @@
 // which then needs a depth bias).
 layout(set = 0, binding = 1) uniform sampler2DArray shadow_depth;  // every light's maps or cube faces, one per layer
 
-// World size of one of the light's shadow-map texels at its depth z.
-float texel_size(Light l, float z) { return l.shadow.w * (l.shadow.z > 0.5 ? 1.0 : z); }
+// How much a layer's view is scaled across the light's axis: a cascade's
+// zoom, the length of its first row (render/cascades.hpp); 1 for any other layer.
+float layer_zoom(int layer) {
+    mat4 v = frame.light_views[layer];
+    return length(vec3(v[0][0], v[1][0], v[2][0]));
+}
+
+// World size of one of the light's shadow-map texels in `layer` at its depth z.
+float texel_size(Light l, int layer, float z) { return l.shadow.z > 0.5 ? l.shadow.w / layer_zoom(layer) : l.shadow.w * z; }
 
 // The layer of eye e's maps whose frustum holds x, -1 where none does
-// (render/light_view.cpp, shadow_layer): its one map, or the cube face of x's
-// largest coordinate in the light's frame (front, right, left, up, down, back).
+// (render/light_view.cpp, shadow_layer): its one map; a directional light's
+// first cascade that holds x two texels inside its border, else the whole
+// scene's; or the cube face of x's largest coordinate in the light's frame
+// (front, right, left, up, down, back).
 int shadow_layer(Light l, int e, vec3 x) {
     int first = l.layers.x + e * l.layers.y;
     if (l.layers.y == 1) return first;
+    if (l.shadow.z > 0.5) {
+        float inside = 1.0 - 4.0 / float(l.layers.z);
+        for (int c = 0; c < l.layers.y - 1; ++c) {
+            vec2 clip = (l.proj * (frame.light_views[first + c] * vec4(x, 1.0))).xy;  // orthographic: w = 1
+            if (max(abs(clip.x), abs(clip.y)) <= inside) return first + c;
+        }
+        return first + l.layers.y - 1;
+    }
     vec3 v = (frame.light_views[first] * vec4(x, 1.0)).xyz;
     vec3 a = abs(v);
     int face;
@@ -21,11 +38,6 @@ int shadow_layer(Light l, int e, vec3 x) {
     else if (a.x >= a.y) face = v.x > 0.0 ? 1 : 2;
     else face = v.y > 0.0 ? 3 : 4;
     return face < l.layers.y ? first + face : -1;
-}
-
-float light_depth(Light l, int e, vec3 x) {
-    int layer = shadow_layer(l, e, x);
-    return -(frame.light_views[layer < 0 ? l.layers.x + e * l.layers.y : layer] * vec4(x, 1.0)).z;
 }
 
 // Whether the light has shadow maps: one that shadows nothing has no eyes
@@ -43,7 +55,8 @@ vec4 shadow_coordinates(Light l, int e, vec3 x) {
     if (z < l.shadow.x || z > l.shadow.y) return vec4(-1.0);
     vec4 clip = l.proj * view;
     vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
-    if (l.layers.y == 1 && (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0))))) return vec4(-1.0);
+    bool cube = l.layers.y > 1 && l.shadow.z < 0.5;  // a cube's faces hold every direction
+    if (!cube && (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0))))) return vec4(-1.0);
     // The light's layers use the first texels of the array's (render/shadow_passes.cpp).
     return vec4(uv * float(l.layers.z), z, float(layer));
 }
@@ -65,7 +78,7 @@ float visibility(int light, int e, vec3 x, float bias_texels) {
     Light l = frame.lights[light];
     vec4 c = shadow_coordinates(l, e, x);
     if (c.w < 0.0) return 1.0;
-    return texel_test(l, ivec2(c.xy), int(c.w), c.z, bias_texels * texel_size(l, c.z));
+    return texel_test(l, ivec2(c.xy), int(c.w), c.z, bias_texels * texel_size(l, int(c.w), c.z));
 }
 
 // The same, filtered: the four nearest texels' tests, blended bilinearly
@@ -79,7 +92,7 @@ float filtered_visibility(int light, int e, vec3 x, float bias_texels) {
     ivec2 base = ivec2(floor(t));
     vec2 f = t - vec2(base);
     int layer = int(c.w);
-    float bias = bias_texels * texel_size(l, c.z);
+    float bias = bias_texels * texel_size(l, layer, c.z);
     float a = texel_test(l, base, layer, c.z, bias);
     float b = texel_test(l, base + ivec2(1, 0), layer, c.z, bias);
     float d = texel_test(l, base + ivec2(0, 1), layer, c.z, bias);
@@ -102,7 +115,10 @@ float surface_offset(int light, int e, inout vec3 p, vec3 n) {
     if (!has_maps(l)) return 1.0;  // no test follows
     float cos_theta = clamp(dot(n, eye_vector(light, e, p)), 0.05, 1.0);
     float slope = min(sqrt(1.0 - cos_theta * cos_theta) / cos_theta, 8.0);
-    float texel = texel_size(l, max(light_depth(l, e, p), l.shadow.x));
+    int layer = shadow_layer(l, e, p);
+    if (layer < 0) layer = l.layers.x + e * l.layers.y;
+    float depth = -(frame.light_views[layer] * vec4(p, 1.0)).z;
+    float texel = texel_size(l, layer, max(depth, l.shadow.x));
     p += n * (1.5 * texel);
     return 1.0 + slope;
 }
@@ -159,7 +175,7 @@ float pcf_visibility(int light, vec3 p, vec3 n, int k) {
     float bias_texels = surface_offset(light, 0, p, n);
     vec4 c = shadow_coordinates(l, 0, p);
     if (c.w < 0.0) return 1.0;
-    float texel = texel_size(l, c.z);
+    float texel = texel_size(l, int(c.w), c.z);
     float slope = (bias_texels - 1.0) * texel;  // depth per texel across the surface
     ivec2 centre = ivec2(c.xy);
     float lit = 0.0;
@@ -186,7 +202,7 @@ float pcss_visibility(int light, vec3 p, vec3 n) {
     if (c.w < 0.0) return 1.0;
     int layer = int(c.w);
     float z = c.z;
-    float texel = texel_size(l, z);  // world size of one texel at p's depth
+    float texel = texel_size(l, layer, z);  // world size of one texel at p's depth
     float bias = bias_texels * texel;
     float slope = (bias_texels - 1.0) * texel;  // depth per texel across the surface, as in pcf
     float radius = l.cones.z;

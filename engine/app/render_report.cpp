@@ -43,6 +43,7 @@ void report_render(const render::Renderer& renderer, const render::FrameResult& 
         if (views.size() > 1) maps += format("light %zu: ", l);
         if (!view.has_maps()) maps += s.technique == render::Technique::phong ? "no shadow map" : "no shadow map (it shadows nothing)";
         else if (view.cube()) maps += format("shadow maps: a cube of %u faces %u across", view.layers(), view.map_size);
+        else if (view.cascaded()) maps += format("shadow maps: %u cascades and the whole scene, %u across", view.layers() - 1, view.map_size);
         else maps += format("shadow map %u", view.map_size);
     }
     detail("settings: " + rendering_summary(renderer, unsigned(frame.frame_ms.size())) +

@@ -1,5 +1,6 @@
 #include "render/light_view.hpp"
 
+#include "render/convex_polygon.hpp"
 #include "render/light_coverage.hpp"
 
 #include <glm/gtc/matrix_transform.hpp>
@@ -40,25 +41,6 @@ glm::mat4 reversed_orthographic(float half, float near, float far) {
     return flip_y(glm::orthoRH_ZO(-half, half, -half, half, far, near));
 }
 
-// A convex polygon in light view space, x and y across the axis, z the depth
-// along it (at most 3 + 5 corners once clipped by five planes).
-struct Polygon {
-    std::array<glm::vec3, 8> corners;
-    int count = 0;
-};
-
-// Keeps the part where dot(plane, (x, y, z, 1)) >= 0 (Sutherland-Hodgman).
-Polygon clipped(const Polygon& in, glm::vec4 plane) {
-    Polygon out;
-    for (int i = 0; i < in.count; ++i) {
-        const glm::vec3 a = in.corners[i], b = in.corners[(i + 1) % in.count];
-        const float da = glm::dot(plane, glm::vec4(a, 1.0f)), db = glm::dot(plane, glm::vec4(b, 1.0f));
-        if (da >= 0.0f) out.corners[out.count++] = a;
-        if ((da >= 0.0f) != (db >= 0.0f)) out.corners[out.count++] = a + (b - a) * (da / (da - db));
-    }
-    return out;
-}
-
 // The smallest depth of any surface inside the pyramid |x|, |y| <= tan_half * z
 // seen through `view`, deeper than min_depth and on the positive side of
 // every plane of `also` (in the same x, y, depth coordinates). Surfaces reach
@@ -73,7 +55,7 @@ float nearest_surface_depth(const scene::Scene& scene, const glm::mat4& view, fl
     float nearest = none;
     for (const auto& prim : scene.primitives) {
         for (std::size_t i = 0; i + 2 < prim.indices.size(); i += 3) {
-            Polygon polygon;
+            ConvexPolygon polygon;  // in light view space: x and y across the axis, z the depth along it
             for (std::size_t c = 0; c < 3; ++c) {
                 const glm::vec3 p = glm::vec3(view * glm::vec4(prim.vertices[prim.indices[i + c]].position, 1.0f));
                 polygon.corners[polygon.count++] = glm::vec3(p.x, p.y, -p.z);
@@ -218,9 +200,20 @@ LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, s
 }
 
 std::optional<std::uint32_t> shadow_layer(const LightView& lv, glm::vec3 p) {
+    if (!lv.has_maps()) return std::nullopt;
     const glm::vec3 v = glm::vec3(lv.views.front() * glm::vec4(p, 1.0f));
     std::uint32_t layer = 0;
-    if (lv.cube()) {
+    if (lv.cascaded()) {
+        const float inside = 1.0f - 4.0f / static_cast<float>(lv.map_size);  // two texels from the border, in clip units
+        layer = lv.layers() - 1;
+        for (std::uint32_t c = 0; c + 1 < lv.layers(); ++c) {
+            const glm::vec4 clip = lv.proj * lv.views[c] * glm::vec4(p, 1.0f);
+            if (std::max(std::abs(clip.x), std::abs(clip.y)) <= inside * clip.w) {
+                layer = c;
+                break;
+            }
+        }
+    } else if (lv.cube()) {
         const float x = std::abs(v.x), y = std::abs(v.y);
         CubeFace face = CubeFace::front;
         if (-v.z >= x && -v.z >= y) face = CubeFace::front;
@@ -235,6 +228,18 @@ std::optional<std::uint32_t> shadow_layer(const LightView& lv, glm::vec3 p) {
     if (z < lv.near || z > lv.far) return std::nullopt;
     if (!lv.cube() && (std::abs(clip.x) > clip.w || std::abs(clip.y) > clip.w)) return std::nullopt;
     return layer;
+}
+
+float layer_zoom(const LightView& lv, std::uint32_t layer) {
+    if (!lv.cascaded()) return 1.0f;
+    const glm::mat4& v = lv.views.at(layer);
+    return glm::length(glm::vec3(v[0][0], v[1][0], v[2][0]));  // the length of its first row
+}
+
+float world_texel_size(const LightView& lv, glm::vec3 p) {
+    const std::uint32_t layer = shadow_layer(lv, p).value_or(0);
+    if (lv.orthographic) return lv.texel_size / layer_zoom(lv, layer);
+    return lv.texel_size * -(lv.views[layer] * glm::vec4(p, 1.0f)).z;
 }
 
 }  // namespace xilight::render

@@ -20,23 +20,30 @@ inline constexpr const char* cube_face_names[] = {"front", "right", "left", "up"
 
 struct LightView {
     // World -> view space (looking down -z) of each layer of the shadow maps:
-    // for each eye, one map or the faces of a cube around it (CubeFace order).
+    // for each eye, one map or the faces of a cube around it (CubeFace order),
+    // or a directional light's cascades (render/cascades.hpp), the last the
+    // whole scene's. A cascade's view is scaled across the axis by its zoom
+    // (how much smaller than the whole scene's its square is), so that every
+    // layer shares `proj`.
     std::vector<glm::mat4> views;
     // Where the maps look from: the light's position, or (the soft technique)
     // points spread over an area light's emitter, each with `faces` layers.
     // A directional light's one eye lies outside the scene.
     std::vector<glm::vec3> eyes;
-    std::uint32_t faces = 1;  // layers per eye: 1, or 5 or 6 cube faces
+    std::uint32_t faces = 1;  // layers per eye: 1, 5 or 6 cube faces, or the cascades
     glm::mat4 proj{1.0f};  // every layer's: view -> Vulkan clip space (y down, reversed depth: 1 at near, 0 at far)
     float near = 0.0f;     // depth range along each layer's axis
     float far = 1.0f;
     bool orthographic = false;
     std::uint32_t map_size = 1;  // texels per side of each layer
-    // World size of one shadow-map texel: at unit depth (perspective) or anywhere (orthographic).
+    // Size of one shadow-map texel in a layer's view units: at unit depth
+    // (perspective) or anywhere (orthographic). These are world units except
+    // in a zoomed cascade (world_texel_size).
     float texel_size = 0.0f;
 
     std::uint32_t layers() const { return static_cast<std::uint32_t>(views.size()); }
-    bool cube() const { return faces > 1; }
+    bool cube() const { return faces > 1 && !orthographic; }
+    bool cascaded() const { return faces > 1 && orthographic; }
     // A light that shadows nothing (lighting/shadow_casting.hpp), or any
     // light under phong, has no views and no eyes: no maps, no passes.
     bool has_maps() const { return !views.empty(); }
@@ -64,8 +71,17 @@ LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, s
                          std::span<const glm::vec3> eyes);
 
 // The layer of the first eye's shadow maps whose frustum holds p (the cube
-// face by p's largest coordinate in the light's frame), none where no layer
-// does: there nothing casts a shadow. shaders/shadow_test.glsl is the GPU's twin.
+// face by p's largest coordinate in the light's frame; the first cascade
+// that holds p two texels inside its border, else the whole scene's), none
+// where no layer does: there nothing casts a shadow.
+// shaders/shadow_test.glsl is the GPU's twin.
 std::optional<std::uint32_t> shadow_layer(const LightView& view, glm::vec3 p);
+
+// How much a layer's view is scaled across the light's axis: a cascade's
+// zoom, 1 for every other layer.
+float layer_zoom(const LightView& view, std::uint32_t layer);
+
+// World size of one texel of the layer that tests p (the first layer where none does).
+float world_texel_size(const LightView& view, glm::vec3 p);
 
 }  // namespace xilight::render

@@ -4,6 +4,7 @@
 #include "lighting/hemisphere.hpp"
 #include "lighting/light_samples.hpp"
 #include "lighting/shadow_casting.hpp"
+#include "render/cascades.hpp"
 #include "render/frame_uniforms.hpp"
 #include "render/gi_status.hpp"
 
@@ -73,6 +74,10 @@ RenderSettings checked(RenderSettings s, const gpu::Context& context, std::vecto
     return s;
 }
 
+float aspect_of(const RenderSettings& settings) {
+    return static_cast<float>(settings.size.x) / static_cast<float>(settings.size.y);
+}
+
 // make_area_light copies its primitive's triangles in index order.
 bool is_emitter_of(const scene::Primitive& primitive, const scene::Light& light, const scene::Scene& scene) {
     if (!scene.materials.at(primitive.material).is_emissive() || primitive.indices.size() != light.triangles.size()) {
@@ -139,7 +144,8 @@ std::vector<glm::vec3> outermost_first(std::vector<glm::vec3> points) {
 
 // The shadow maps' views of each light the frame renders: the scene's first
 // max_lights. A light gets none under phong, or where it shadows nothing.
-// With soft, an area light's maps look from points over its
+// A directional light's map is cut into cascades where the camera sees a
+// small part of the scene. With soft, an area light's maps look from points over its
 // emitter, as many as the frame's layers leave room for (a note says when
 // that is fewer than asked), each map smaller so that the light's maps hold
 // about as many texels as one.
@@ -156,6 +162,9 @@ std::vector<LightView> fit_light_views(const scene::Scene& scene, const RenderSe
             continue;
         }
         LightView view = fit_light_view(scene, light, settings.shadow_map);
+        if (light.type == scene::LightType::directional) {
+            view = cascaded(std::move(view), scene, camera_for(scene, settings.camera), aspect_of(settings));
+        }
         if (settings.technique == Technique::soft && light.type == scene::LightType::area && settings.light_samples > 1) {
             // Room left after keeping a cube's worth for each light after this one.
             const int spare = max_shadow_layers - static_cast<int>(layers) - 6 * static_cast<int>(count - l - 1);
@@ -262,13 +271,22 @@ void Renderer::record(VkCommandBuffer cmd) {
     write_uniforms();  // into the copy the frame just recorded reads
 }
 
-void Renderer::set_camera(const std::optional<CameraPose>& camera) { settings_.camera = camera; }
+void Renderer::set_camera(const std::optional<CameraPose>& camera) {
+    settings_.camera = camera;
+    fit_cascades_to_camera();
+}
+
+void Renderer::fit_cascades_to_camera() {
+    for (LightView& view : light_views_)
+        if (view.cascaded()) fit_cascades(view, scene_, camera_for(scene_, settings_.camera), aspect_of(settings_));
+}
 
 void Renderer::resize(glm::uvec2 size) {
     RenderSettings resized = settings_;
     resized.size = size;
     std::vector<std::string> ignored;
     settings_ = checked(resized, context_, ignored);
+    fit_cascades_to_camera();
     compile_frame(ShaderCode::built_in());  // the pipelines are kept: only their shaders' code was needed
 }
 

@@ -138,6 +138,8 @@ private:
     void draw_shadow(const graph::PassContext& pass, const FrameResources& f, VkCullModeFlags cull,
                      std::uint32_t layer, std::uint32_t size) const;
     void compile_frame(const ShaderCode& shaders);
+    // A directional light's cascades follow the camera (render/cascades.hpp).
+    void fit_cascades_to_camera();
     void write_uniforms();
 
     const gpu::Context& context_;

@@ -16,14 +16,15 @@ using graph::Usage;
 namespace {
 
 // The passes of one layer are called after its light, when the frame has
-// several, its eye, when the light has several (soft), and its cube face:
-// shadow_back_faces_culled_light1_eye3_front, ...
+// several, its eye, when the light has several (soft), and its cube face or
+// cascade: shadow_back_faces_culled_light1_eye3_front, ..._cascade0, ..._whole
 std::string layer_pass(const char* pass, std::size_t light, std::size_t lights, const LightView& view,
                        std::uint32_t layer) {
     std::string name = pass;
     if (lights > 1) name += "_light" + std::to_string(light);
     if (view.eyes.size() > 1) name += "_eye" + std::to_string(layer / view.faces);
     if (view.cube()) name += std::string("_") + cube_face_names[layer % view.faces];
+    if (view.cascaded()) name += layer + 1 < view.layers() ? "_cascade" + std::to_string(layer) : std::string("_whole");
     return name;
 }
 

@@ -34,18 +34,16 @@ struct LightFrame {
     glm::dmat4 view_at(glm::dvec3 p) const {
         return glm::dmat4(shadow.views[render::shadow_layer(shadow, glm::vec3(p)).value_or(0)]);
     }
-    // The shadow map's axes in world space there.
+    // The shadow map's axes in world space there (a cascade's view is zoomed: unit length again).
     glm::dvec3 right_at(glm::dvec3 p) const {
         const glm::dmat4 v = view_at(p);
-        return {v[0][0], v[1][0], v[2][0]};
+        return glm::normalize(glm::dvec3(v[0][0], v[1][0], v[2][0]));
     }
     glm::dvec3 up_at(glm::dvec3 p) const {
         const glm::dmat4 v = view_at(p);
-        return {v[0][1], v[1][1], v[2][1]};
+        return glm::normalize(glm::dvec3(v[0][1], v[1][1], v[2][1]));
     }
-    double texel_at(glm::dvec3 p) const {
-        return shadow.orthographic ? shadow.texel_size : shadow.texel_size * -(view_at(p) * glm::dvec4(p, 1.0)).z;
-    }
+    double texel_at(glm::dvec3 p) const { return render::world_texel_size(shadow, glm::vec3(p)); }
     glm::dvec3 towards_light(glm::dvec3 p) const { return directional ? p - travel * reach : position; }
 
     // The point of the plane through p (normal n) that the shadow map sees

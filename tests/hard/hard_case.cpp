@@ -132,7 +132,9 @@ const render::FrameResult& HardCase::seed_without_radius() {
 }
 
 render::LightView HardCase::light_view() const {
-    return render::fit_light_view(scene_, scene_.lights.front(), std::min(shadow_map_, device()->max_image_dimension()));
+    // As the renderer fits it: with cascades where the camera calls for them.
+    const render::Renderer renderer(*device(), scene_, settings(render::Technique::hard));
+    return renderer.light_views().front();
 }
 
 const std::vector<PixelTruth>& HardCase::truth() {

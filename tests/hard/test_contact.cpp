@@ -23,13 +23,6 @@ struct Footprint {
 constexpr Footprint box{"box", box_primitive, -0.5f, 0.5f, -0.5f, 0.5f};
 constexpr Footprint plate{"plate", plate_primitive, -1.0f, 1.0f, -3.0f, -1.5f};
 
-// One shadow-map texel across the light's view, in world units, at p.
-float texel_at(const render::LightView& view, glm::vec3 p) {
-    if (view.orthographic) return view.texel_size;
-    const std::uint32_t layer = render::shadow_layer(view, p).value_or(0);
-    return view.texel_size * -(view.views[layer] * glm::vec4(p, 1.0f)).z;
-}
-
 // How far floor point p lies from the footprint's edge (its contact line),
 // in texels across the light's view, as the edge band measures: the offset
 // from the footprint's nearest point less its part along the light's ray.
@@ -38,7 +31,7 @@ float texels_from_contact(const Footprint& f, const scene::Light& light, const r
     const glm::vec3 ray = glm::normalize(light.type == scene::LightType::directional ? light.direction
                                                                                       : p - light.position);
     const glm::vec3 offset = p - nearest;
-    return glm::length(offset - glm::dot(offset, ray) * ray) / texel_at(view, p);
+    return glm::length(offset - glm::dot(offset, ray) * ray) / render::world_texel_size(view, p);
 }
 
 // The floor next to one occluder's contact lines, seen from close by: the
@@ -60,17 +53,23 @@ void check_contact(const std::string& file, const Footprint& occluder, glm::vec3
     // Floor pixels by distance from the contact line, in texels across the
     // light's view; those in shadow within a texel of it, all of them and
     // those beyond the edge band (judged).
+    // A cascade's texels can be finer than the close-up's pixels: there "a
+    // texel" is one of the whole scene's layer, whose size is world units.
+    const auto within_1 = [&view](float from_contact, glm::vec3 p) {
+        if (!view.cascaded()) return from_contact <= 1.0f;
+        return from_contact * render::world_texel_size(view, p) <= view.texel_size;
+    };
     std::size_t shadowed_within_1 = 0, rendered_within_1 = 0, judged_within_1 = 0, judged_rendered_within_1 = 0;
     float first_leak = INFINITY, first_acne = INFINITY, first_leak_edge = 0.0f, first_acne_edge = 0.0f;
     float texel = 0.0f;
     const scene::Light& light = close.scene().lights.front();
     for (std::size_t i = 0; i < truth.size(); ++i) {
         if (truth[i].kind != PixelKind::receiver || truth[i].primitive != floor_primitive) continue;
-        texel = std::max(texel, texel_at(view, truth[i].position));
+        texel = std::max(texel, render::world_texel_size(view, truth[i].position));
         const float from_contact = texels_from_contact(occluder, light, view, truth[i].position);
         if (from_contact > 16.0f) continue;
         const bool in_shadow = rgb(close.hard(), i) != rgb(close.phong(), i);
-        if (!truth[i].lit && from_contact <= 1.0f) {
+        if (!truth[i].lit && within_1(from_contact, truth[i].position)) {
             ++shadowed_within_1;
             rendered_within_1 += in_shadow;
             if (truth[i].edge_texels > edge_band_texels) {
@@ -92,7 +91,9 @@ void check_contact(const std::string& file, const Footprint& occluder, glm::vec3
     close.report("floor in shadow within 1 texel of the contact line: " + std::to_string(rendered_within_1) + " of " +
                  std::to_string(shadowed_within_1) + " rendered in shadow; of those more than " +
                  texels(edge_band_texels) + " texels from a shadow edge " + std::to_string(judged_rendered_within_1) +
-                 " of " + std::to_string(judged_within_1) + " (1 texel = up to " + number("%.3g", texel) + " units)");
+                 " of " + std::to_string(judged_within_1) + " (1 texel = up to " + number("%.3g", texel) + " units" +
+                 (view.cascaded() ? ", a cascade's; of the whole scene's layer " + number("%.3g", view.texel_size) : "") +
+                 ")");
     close.report("first wrong floor pixel from the contact line: wrongly lit (peter-panning) " +
                  first(first_leak, first_leak_edge) + ", wrongly shadowed (acne) " +
                  first(first_acne, first_acne_edge));

@@ -1,10 +1,9 @@
 // A directional light over a scene 100 times larger than the view (issue 13,
 // scenes/hard/directional_large_ground.gltf): a unit box on a ground 200
-// units across, the camera framing the box. A directional light gets one
-// orthographic map fitted to the whole scene (render/light_view.cpp), so the
-// box's shadow covers only a few of its texels. Cascaded maps would fix it
-// and are not implemented: this test measures the limit (docs/robustness.md,
-// known limits) and asserts only what holds today.
+// units across, the camera framing the box. One orthographic map fitted to
+// the whole scene would give the box's shadow a few texels (5 x 6 at 1024,
+// 45.7% of the shadow rendered lit); the light's cascades
+// (render/cascades.hpp) give the slice of the view around the box its own.
 #include "hard_case.hpp"
 
 #include "ground_truth.hpp"
@@ -27,12 +26,14 @@ struct ShadowFootprint {
 // The box's shadow as the map sees it: a texel holds it when the light's ray
 // through the texel's centre meets the box before the ground.
 ShadowFootprint shadow_footprint(const scene::Scene& scene, const render::LightView& view) {
-    const glm::mat4 to_world = glm::inverse(view.views.front());
+    // The layer that tests the box (a cascade's view is zoomed: its units are the map's texels times texel_size).
+    const glm::mat4& layer = view.views.at(render::shadow_layer(view, glm::vec3(0.0f, 0.5f, 0.0f)).value());
+    const glm::mat4 to_world = glm::inverse(layer);
     glm::vec2 lo(INFINITY), hi(-INFINITY);
     const glm::vec3 box_lo(-0.5f, 0.0f, -0.5f), box_hi(0.5f, 1.0f, 0.5f);
     for (int i = 0; i < 8; ++i) {
         const glm::vec3 corner(i & 1 ? box_hi.x : box_lo.x, i & 2 ? box_hi.y : box_lo.y, i & 4 ? box_hi.z : box_lo.z);
-        const glm::vec2 p = glm::vec2(view.views.front() * glm::vec4(corner, 1.0f));
+        const glm::vec2 p = glm::vec2(layer * glm::vec4(corner, 1.0f));
         lo = glm::min(lo, p);
         hi = glm::max(hi, p);
     }
@@ -61,11 +62,14 @@ void check_large_ground(std::uint32_t shadow_map) {
     HardCase ground("directional_large_ground map " + std::to_string(shadow_map),
                     load_scene("scenes/hard/directional_large_ground.gltf"), shadow_map);
     const render::LightView view = ground.light_view();
-    ASSERT_TRUE(view.orthographic);
+    ASSERT_TRUE(view.cascaded());
     const ShadowFootprint footprint = shadow_footprint(ground.scene(), view);
-    ground.report("one orthographic map, " + std::to_string(view.map_size) + " texels across " +
-                  number("%.1f", view.texel_size * float(view.map_size)) + " units: 1 texel = " +
-                  number("%.3g", view.texel_size) + " units; the unit box's shadow spans " +
+    const glm::vec3 box_centre(0.0f, 0.5f, 0.0f);
+    ground.report(std::to_string(view.layers() - 1) + " cascades and the whole scene, " + std::to_string(view.map_size) +
+                  " texels across; the box is tested in layer " +
+                  std::to_string(render::shadow_layer(view, box_centre).value()) + ", 1 texel = " +
+                  number("%.3g", render::world_texel_size(view, box_centre)) + " units (the whole scene's: " +
+                  number("%.3g", view.texel_size) + "); the unit box's shadow spans " +
                   number("%.1f", footprint.across) + " x " + number("%.1f", footprint.along) + " texels, " +
                   std::to_string(footprint.texels) + " texels in all");
 
@@ -93,10 +97,10 @@ void check_large_ground(std::uint32_t shadow_map) {
                   "% of the shadow); " + std::to_string(rendered_shadowed) + " of the " + std::to_string(shadowed) +
                   " shadowed receiver pixels are rendered in shadow");
 
-    // What holds today: the shadow exists, and the images are finite (below).
     EXPECT_GT(shadowed, 500u) << "the camera sees the box's shadow";
-    EXPECT_GT(rendered_shadowed, 0u) << "the shadow map casts some of it";
-    EXPECT_GT(footprint.texels, 0u);
+    EXPECT_GT(std::min(footprint.across, footprint.along), 25.0f) << "the box's cascade resolves its shadow";
+    EXPECT_LT(double(wrong - acne), 0.05 * double(shadowed)) << "at most 5% of the shadow rendered lit";
+    EXPECT_EQ(errors.acne + errors.leaks, 0u) << "away from the shadow's edges every pixel is right";
     // No NaN, Inf or negative value; xi within [0, 1] (seed's default radius,
     // 5% of the ground, is 10 units: every sample of the box's shadow lands
     // in the light, xi = 1); seed with r = 0 is hard.

@@ -1,0 +1,6 @@
+# Unit tests of xilight::render's CPU fitting: no Vulkan device is created.
+xilight_add_unit_test(test_render_unit
+  SOURCES
+    test_cascades.cpp
+  LIBS xilight::render
+)
