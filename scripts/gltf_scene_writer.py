@@ -162,10 +162,13 @@ class SceneWriter:
                            "rotation": rotation_towards(sub(target, eye))})
 
     def light(self, kind, intensity, position=(0.0, 0.0, 0.0), direction=(0.0, -1.0, 0.0), outer_cone=None,
-              inner_cone=0.0):
+              inner_cone=0.0, radius=None):
+        """A KHR_lights_punctual light; `radius` (extras, read by xilight) makes a point or spot light a ball."""
         light = {"name": f"{kind} light", "type": kind, "color": [1.0, 1.0, 1.0], "intensity": intensity}
         if outer_cone is not None:
             light["spot"] = {"innerConeAngle": inner_cone, "outerConeAngle": outer_cone}
+        if radius is not None:
+            light["extras"] = {"radius": radius}
         self.lights.append(light)
         self.nodes.append({"name": light["name"], "translation": list(position),
                            "rotation": rotation_towards(direction),

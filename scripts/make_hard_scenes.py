@@ -30,6 +30,8 @@ with the property tests/hard/ checks on each):
                      exact profile is known
   penumbra_tiny      the same under a light 0.01 across, nearly a point:
                      its penumbra is narrower than a shadow-map texel
+  penumbra_ball      the same floor and plate under a spot light of radius
+                     0.5 (KHR_lights_punctual extras) at height 4, pointing down
   area_light_huge    a ceiling-sized emitter, 20 units across, 3 units over
                      a floor with a unit box: the light is much larger than
                      the scene it lights
@@ -250,6 +252,18 @@ def penumbra(side):
     return scene
 
 
+def penumbra_ball():
+    scene = SceneWriter("a spot light of radius 0.5 (extras.radius) 4 units over a floor, pointing down; a plate at "
+                        "height 2 covers x < 0 and hides part of the ball from the floor near x = 0")
+    white, grey = scene.material("white", WHITE), scene.material("grey", GREY)
+    scene.mesh("floor", white, [floor_quad(-6.0, 6.0, -6.0, 6.0)])
+    scene.mesh("plate", grey, [floor_quad(-8.0, 0.0, -8.0, 8.0, y=2.0, facing=(0, 1, 0)),
+                               floor_quad(-8.0, 0.0, -8.0, 8.0, y=2.0, facing=(0, -1, 0))])
+    scene.light("spot", 40.0, position=(0.0, 4.0, 0.0), direction=(0.0, -1.0, 0.0), outer_cone=1.4, radius=0.5)
+    scene.camera(eye=(1.0, 1.8, 0.0), target=(1.0, 0.0, 0.0), yfov_degrees=100.0)
+    return scene
+
+
 def area_light_huge():
     scene = SceneWriter("a square area light 20 units across, 3 units over a floor 24 units across with a "
                         "unit box in its middle: the emitter fills most of the floor's sky")
@@ -399,6 +413,7 @@ def scenes():
         "coplanar_receiver": coplanar_receiver(), "several_lights": several_lights(),
         "unshadowed_light": unshadowed_light(),
         "penumbra_small": penumbra(0.5), "penumbra_large": penumbra(2.0), "penumbra_tiny": penumbra(0.01),
+        "penumbra_ball": penumbra_ball(),
         "area_light_huge": area_light_huge(), "contact_directional": contact("directional"),
         "contact_point": contact("point"), "directional_large_ground": directional_large_ground(),
         "point_in_room": point_in_room(),

@@ -154,8 +154,10 @@ float light_visibility(int light, vec3 p, vec3 n) {
         vec3 to_eye = frame.layer_eye[l.layers.x + e * l.layers.y].xyz - p;
         float d2 = max(dot(to_eye, to_eye), 1e-30);
         vec3 w = to_eye * inversesqrt(d2);
-        // The small floor keeps an average where no eye is above p's horizon.
-        float weight = (max(dot(n, w), 0.0) * max(dot(-w, l.direction.xyz), 0.0) + 1e-6) / d2;
+        // An area light's patch is seen at its cosine; a ball's faces p. The
+        // small floor keeps an average where no eye is above p's horizon.
+        float emitted = int(l.position.w) == LIGHT_AREA ? max(dot(-w, l.direction.xyz), 0.0) : 1.0;
+        float weight = (max(dot(n, w), 0.0) * emitted + 1e-6) / d2;
         float v = filtered_visibility(light, e, x, bias);
         all_lit = all_lit && v == 1.0;
         all_dark = all_dark && v == 0.0;

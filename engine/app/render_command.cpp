@@ -141,6 +141,10 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--light-position", o.light_position,
                    "Move the scene's first light to X,Y,Z (an area light's emitter with it; a directional light "
                    "then shines from there towards the scene's centre)");
+    cmd.add_option("--light-radius", o.light_radius,
+                   "Radius of every point and spot light, in scene units: soft casts the penumbrae of a ball this "
+                   "large (default: the file's KHR_lights_punctual extras.radius, else 0)")
+        ->check(number_in(0.0, 1e18, "from 0 to 1e18"));
     cmd.add_option("--exposure", o.exposure,
                     "Exposure in EV for PNG and JPEG: radiance times 2^EV before the tone curve; EXR, TIFF and HDR "
                     "stay linear radiance")
@@ -181,6 +185,7 @@ std::optional<std::string> parse_scene_options(RenderOptions& o) {
     o.settings.size = *size;
     o.settings.technique = *render::parse_technique(o.technique);
     if (!(o.radius < 0.0f)) o.settings.radius = o.radius;  // NaN too: the renderer rejects it
+    if (!(o.light_radius < 0.0f)) o.settings.light_radius = o.light_radius;
     if (!o.ambient.empty()) {
         o.settings.ambient = parse_ambient(o.ambient);
         if (!o.settings.ambient) return "--ambient: expected a number or R,G,B, got '" + o.ambient + "'";

@@ -33,6 +33,7 @@ struct RenderOptions {
     std::string light_position;                             // "x,y,z"; empty: the scene's
     render::RenderSettings settings;
     float radius = -1.0f;  // < 0: default
+    float light_radius = -1.0f;  // < 0: the scene's
     std::string device;
     bool validate = false;
     unsigned repeat = 1;

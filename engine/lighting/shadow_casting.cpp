@@ -48,7 +48,14 @@ std::vector<LightPoint> light_points(const scene::Light& light) {
     case scene::LightType::point:
     case scene::LightType::spot: break;
     }
-    return {LightPoint(light.position, 1.0f)};
+    if (!(light.radius > 0.0f)) return {LightPoint(light.position, 1.0f)};
+    // A ball: the corners of the cube around it, whose hull holds it.
+    std::vector<LightPoint> corners;
+    for (int i = 0; i < 8; ++i) {
+        const glm::vec3 sign(i & 1 ? 1.0f : -1.0f, i & 2 ? 1.0f : -1.0f, i & 4 ? 1.0f : -1.0f);
+        corners.emplace_back(light.position + light.radius * sign, 1.0f);
+    }
+    return corners;
 }
 
 // Whether any point of the light lies above the triangle's horizon, by its

@@ -25,8 +25,9 @@ inline constexpr std::uint64_t max_shadow_pair_tests = std::uint64_t(1) << 24;
 //   - A lies on the side of B's plane away from the light (the segment stays
 //     on the light's side).
 // The light's points are an area light's emitter corners (the segment's end
-// on the emitter then lies in their hull), a punctual light's position, or a
-// directional light's direction as a point at infinity. A single-sided B
+// on the emitter then lies in their hull), a punctual light's position (the
+// corners of the cube around its ball, with a radius), or a directional
+// light's direction as a point at infinity. A single-sided B
 // that faces away from every point of the light, by its plane and its vertex
 // normals, receives no direct light and is no receiver. Points within 1e-5
 // of the scene's size of a plane count as on it, so that a mesh's

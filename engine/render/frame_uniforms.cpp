@@ -21,8 +21,10 @@ float light_type_code(scene::LightType type) {
     return 0.0f;
 }
 
-// The radius of a disc of the area light's area (PCSS's light size); 0 for punctual lights.
+// The light's size for PCSS and soft: an area light's is the radius of a
+// disc of its area; a point or spot light's its radius (0: a point).
 float light_radius(const scene::Light& light) {
+    if (light.type != scene::LightType::area) return light.radius;
     return static_cast<float>(std::sqrt(lighting::triangle_list_area(light.triangles) / 3.14159265358979));
 }
 

@@ -12,13 +12,14 @@
 #include <stdexcept>
 
 namespace xilight::render {
-namespace {
 
 glm::vec3 light_axis(const scene::Scene& scene, const scene::Light& light) {
     if (light.type != scene::LightType::point) return glm::normalize(light.direction);
     const glm::vec3 to_center = scene.bounds.center() - light.position;
     return glm::length(to_center) > 0.0f ? glm::normalize(to_center) : glm::vec3(0.0f, -1.0f, 0.0f);
 }
+
+namespace {
 
 glm::vec3 up_for(glm::vec3 axis) {
     return std::abs(axis.y) < 0.99f ? glm::vec3(0.0f, 1.0f, 0.0f) : glm::vec3(0.0f, 0.0f, 1.0f);

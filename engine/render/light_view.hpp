@@ -49,6 +49,10 @@ struct LightView {
     bool has_maps() const { return !views.empty(); }
 };
 
+// Where the light's maps look: the emitter's normal (area lights), the spot's
+// or sun's direction, or towards the scene's centre (point lights).
+glm::vec3 light_axis(const scene::Scene& scene, const scene::Light& light);
+
 // Orthographic for directional lights. Otherwise one perspective map from the
 // light's position along its axis (the emitter's normal for area lights,
 // towards the scene's centre for point lights), `map_size` texels across,

@@ -38,6 +38,9 @@ RenderSettings checked(RenderSettings s, const gpu::Context& context, std::vecto
                                     std::to_string(max_dim) + " on " + context.device_name());
     }
     if (s.shadow_map < 1) throw std::invalid_argument("--shadow-map must be at least 1");
+    if (s.light_radius && !(std::isfinite(*s.light_radius) && *s.light_radius >= 0.0f)) {
+        throw std::invalid_argument("--light-radius must be a finite number >= 0");
+    }
     if (!(glm::all(glm::greaterThanEqual(s.sky, glm::vec3(0.0f))) &&
           glm::all(glm::lessThan(s.sky, glm::vec3(std::numeric_limits<float>::infinity()))))) {
         throw std::invalid_argument("--sky must be finite and >= 0");
@@ -109,6 +112,18 @@ scene::Scene with_light_at(const scene::Scene& scene, glm::vec3 position) {
     return moved;
 }
 
+// The scene as the settings change it (a moved first light, a radius for the
+// point and spot lights); none where they change nothing.
+std::optional<scene::Scene> adjusted(const scene::Scene& scene, const RenderSettings& settings) {
+    if (!settings.light_position && !settings.light_radius) return std::nullopt;
+    scene::Scene result = settings.light_position ? with_light_at(scene, *settings.light_position) : scene;
+    if (settings.light_radius) {
+        for (scene::Light& light : result.lights)
+            if (light.type == scene::LightType::point || light.type == scene::LightType::spot) light.radius = *settings.light_radius;
+    }
+    return result;
+}
+
 // The primitives whose emission is the frame's direct light: the emitters of
 // its first `lights` lights that are area lights.
 std::vector<bool> direct_light_primitives(const scene::Scene& scene, std::size_t lights) {
@@ -142,6 +157,26 @@ std::vector<glm::vec3> outermost_first(std::vector<glm::vec3> points) {
     return points;
 }
 
+// What soft spreads a light's eyes over, as triangles: an area light's
+// emitter; for a point or spot light with a radius, the disc of that radius
+// across its axis (the ball's outline seen along the axis); none for others.
+std::vector<glm::vec3> sampled_emitter(const scene::Scene& scene, const scene::Light& light) {
+    if (light.type == scene::LightType::area) return light.triangles;
+    if (light.type == scene::LightType::directional || !(light.radius > 0.0f)) return {};
+    const glm::vec3 axis = light_axis(scene, light);
+    const glm::vec3 u = glm::normalize(glm::cross(axis, std::abs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+    const glm::vec3 v = glm::cross(axis, u);
+    constexpr int sides = 32;
+    std::vector<glm::vec3> triangles;
+    for (int i = 0; i < sides; ++i) {
+        const float a0 = 6.2831853f * float(i) / sides, a1 = 6.2831853f * float(i + 1) / sides;
+        triangles.insert(triangles.end(), {light.position,
+                                           light.position + light.radius * (std::cos(a0) * u + std::sin(a0) * v),
+                                           light.position + light.radius * (std::cos(a1) * u + std::sin(a1) * v)});
+    }
+    return triangles;
+}
+
 // The shadow maps' views of each light the frame renders: the scene's first
 // max_lights. A light gets none under phong, or where it shadows nothing.
 // A directional light's map is cut into cascades where the camera sees a
@@ -165,13 +200,14 @@ std::vector<LightView> fit_light_views(const scene::Scene& scene, const RenderSe
         if (light.type == scene::LightType::directional) {
             view = cascaded(std::move(view), scene, camera_for(scene, settings.camera), aspect_of(settings));
         }
-        if (settings.technique == Technique::soft && light.type == scene::LightType::area && settings.light_samples > 1) {
+        const std::vector<glm::vec3> emitter = sampled_emitter(scene, light);
+        if (settings.technique == Technique::soft && !emitter.empty() && settings.light_samples > 1) {
             // Room left after keeping a cube's worth for each light after this one.
             const int spare = max_shadow_layers - static_cast<int>(layers) - 6 * static_cast<int>(count - l - 1);
             const auto samples = static_cast<std::uint32_t>(
                 std::clamp(spare / static_cast<int>(view.faces), 1, static_cast<int>(settings.light_samples)));
             if (samples < settings.light_samples) {
-                notes.push_back("the area light '" + light.name + "' gets " + std::to_string(samples) +
+                notes.push_back("the light '" + light.name + "' gets " + std::to_string(samples) +
                                 " light samples, not " + std::to_string(settings.light_samples) +
                                 ": the frame holds " + std::to_string(max_shadow_layers) + " shadow-map layers");
             }
@@ -181,7 +217,7 @@ std::vector<LightView> fit_light_views(const scene::Scene& scene, const RenderSe
                 continue;
             }
             const auto side = static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(samples))));
-            const std::vector<glm::vec3> eyes = outermost_first(lighting::area_light_samples(light.triangles, samples));
+            const std::vector<glm::vec3> eyes = outermost_first(lighting::area_light_samples(emitter, samples));
             view = fit_light_view(scene, light, std::max(settings.shadow_map / side, 16u), eyes);
         }
         layers += view.layers();
@@ -201,9 +237,8 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
                    FrameOutput output, const ShaderCode& shaders)
     : context_(context),
       settings_(checked(settings, context, notes_)),
-      moved_light_scene_(settings_.light_position ? std::optional(with_light_at(scene, *settings_.light_position))
-                                                  : std::nullopt),
-      scene_(moved_light_scene_ ? *moved_light_scene_ : scene),
+      adjusted_scene_(adjusted(scene, settings_)),
+      scene_(adjusted_scene_ ? *adjusted_scene_ : scene),
       output_(std::move(output)),
       radius_(settings_.radius.value_or(default_radius(scene_))),
       ambient_(settings_.indirect == Indirect::constant

@@ -145,8 +145,9 @@ private:
     const gpu::Context& context_;
     std::vector<std::string> notes_;  // before settings_: checking the settings adds to it
     RenderSettings settings_;
-    std::optional<scene::Scene> moved_light_scene_;  // the scene with settings_.light_position applied
-    const scene::Scene& scene_;                     // the caller's scene or moved_light_scene_
+    // The scene with settings_.light_position and light_radius applied.
+    std::optional<scene::Scene> adjusted_scene_;
+    const scene::Scene& scene_;  // the caller's scene or adjusted_scene_
     FrameOutput output_;
     float radius_ = 0.0f;
     glm::vec3 ambient_{0.0f};

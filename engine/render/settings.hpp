@@ -79,6 +79,8 @@ struct RenderSettings {
     // Moves the scene's first light (lights[0]) here; an area light's emitter
     // moves with it, its centroid landing on this point. Default: where the scene puts it.
     std::optional<glm::vec3> light_position;
+    // The radius of every point and spot light (Light::radius); default: the scene's.
+    std::optional<float> light_radius;
     friend bool operator==(const RenderSettings&, const RenderSettings&) = default;
 };
 

@@ -30,6 +30,22 @@ glm::vec3 node_forward(const LoadContext& context, const NodeInstance& instance)
 
 glm::vec3 node_position(const NodeInstance& instance) { return glm::vec3(instance.world[3]); }
 
+// KHR_lights_punctual gives a light no size; extras.radius gives a point or
+// spot light the radius of the ball it emits from.
+float punctual_radius(const LoadContext& context, const std::string& name, const tinygltf::Light& source,
+                      LightType type) {
+    if (!source.extras.IsObject() || !source.extras.Has("radius")) return 0.0f;
+    const tinygltf::Value& radius = source.extras.Get("radius");
+    if (!radius.IsNumber() || !(radius.GetNumberAsDouble() >= 0.0 && radius.GetNumberAsDouble() <= max_scene_value)) {
+        context.fail(name + ": extras.radius must be a number from 0 to 1e18");
+    }
+    if (type == LightType::directional) {
+        context.warn(name + ": extras.radius is ignored on a directional light");
+        return 0.0f;
+    }
+    return static_cast<float>(radius.GetNumberAsDouble());
+}
+
 LightType light_type(const LoadContext& context, const std::string& name, const std::string& type) {
     if (type == "point") return LightType::point;
     if (type == "spot") return LightType::spot;
@@ -111,6 +127,7 @@ std::optional<Light> node_punctual_light(const LoadContext& context, const NodeI
         context.warn(name + ": range is ignored; the light falls off with the inverse square at every distance");
     }
     light.color = glm::vec3(color * source.intensity);
+    light.radius = punctual_radius(context, name, source, light.type);
     light.position = node_position(instance);
     light.direction = node_forward(context, instance);
     if (light.type == LightType::spot) {

@@ -110,6 +110,10 @@ struct Light {
     glm::vec3 color{1.0f};
     float inner_cone = 0.0f;  // spot, radians
     float outer_cone = 0.785398f;
+    // point, spot: the radius of the ball that emits (KHR_lights_punctual's
+    // extras "radius", or --light-radius); 0: a point. The soft technique's
+    // penumbrae follow it; the irradiance stays the point's.
+    float radius = 0.0f;
     // area only: world-space triangles of the emitter, three corners each,
     // wound counter-clockwise seen from the emitting side.
     std::vector<glm::vec3> triangles;

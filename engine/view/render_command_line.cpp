@@ -68,6 +68,7 @@ std::string render_command_line(const std::filesystem::path& binary, const std::
                 " --camera-up=" + triple(s.camera->up) + " --fov=" + exact(s.camera->yfov_degrees);
     }
     if (s.light_position) line += " --light-position=" + triple(*s.light_position);
+    if (s.light_radius) line += " --light-radius=" + exact(*s.light_radius);
     if (display.exposure != 0.0f) line += " --exposure=" + exact(display.exposure);
     line += " --tonemap=" + std::string(image::tone_curve_name(display.curve));
     return line;

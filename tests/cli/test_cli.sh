@@ -14,7 +14,7 @@ small=(--size 64x64 --shadow-map 256)
 expect 0 "--help" -- "$xilight" --help
 check "--help names the render subcommand" grep -q "render" "$work/out"
 expect 0 "render --help" -- "$xilight" render --help
-for option in --technique --samples --radius --shadow-map --size --stats --ambient --device --validate; do
+for option in --technique --samples --radius --shadow-map --size --stats --ambient --device --validate --light-radius; do
   check "render --help explains $option" grep -q -- "$option" "$work/out"
 done
 expect 64 "no subcommand" -- "$xilight"
@@ -22,6 +22,8 @@ expect 64 "unknown option" -- "$xilight" render "$box" -o "$work/a.png" --no-suc
 expect 64 "unknown technique" -- "$xilight" render "$box" -o "$work/a.png" --technique foo
 expect 64 "zero samples" -- "$xilight" render "$box" -o "$work/a.png" --samples 0
 expect 64 "bad size" -- "$xilight" render "$box" -o "$work/a.png" --size 10
+expect 64 "negative light radius" -- "$xilight" render "$box" -o "$work/a.png" --light-radius -1
+has "$work/err" "--light-radius" "the bad light radius is named"
 expect 64 "unsupported output type" -- "$xilight" render "$box" -o "$work/a.bmp"
 has "$work/err" "a.bmp" "the bad output names the file"
 

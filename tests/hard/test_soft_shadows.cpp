@@ -50,9 +50,9 @@ struct ProfileError {
 };
 
 // How far frame / phong (the rendered share of the light) is from the exact
-// share, over the floor's pixels in the penumbra and a band around it.
-ProfileError profile_error(HardCase& penumbra, const render::FrameResult& frame) {
-    const scene::Light& light = penumbra.scene().lights.front();
+// share of `light`'s emitter, over the floor's pixels in the penumbra and a
+// band around it.
+ProfileError profile_error(HardCase& penumbra, const render::FrameResult& frame, const scene::Light& light) {
     const std::vector<PixelTruth>& pixels = penumbra.truth();
     ProfileError error;
     double sum = 0.0;
@@ -70,6 +70,10 @@ ProfileError profile_error(HardCase& penumbra, const render::FrameResult& frame)
     }
     error.mean = error.pixels ? static_cast<float>(sum / error.pixels) : 0.0f;
     return error;
+}
+
+ProfileError profile_error(HardCase& penumbra, const render::FrameResult& frame) {
+    return profile_error(penumbra, frame, penumbra.scene().lights.front());
 }
 
 // soft's penumbra follows the exact profile where hard's is a step from 0 to
@@ -97,6 +101,40 @@ TEST_F(SoftShadows, PenumbraFollowsTheExactShareOfTheLightThatEachPointSees) {
             EXPECT_GT(soft.pixels, 2 * small_width) << "a larger light casts a wider penumbra";
         }
     }
+}
+
+// A spot light with a radius (extras.radius, scenes/hard/penumbra_ball.gltf)
+// casts the penumbra of a ball: soft spreads its eyes over the ball's
+// outline seen along its axis, a disc across it, and its profile follows the
+// share of that disc each floor point sees past the plate's edge. Without a
+// radius the same light casts a hard shadow.
+TEST_F(SoftShadows, ABallLightCastsThePenumbraOfItsRadius) {
+    scene::Scene scene = load_scene("scenes/hard/penumbra_ball.gltf");
+    ASSERT_EQ(scene.lights.front().radius, 0.5f) << "the loader reads extras.radius";
+    HardCase ball("penumbra_ball", scene, 2048);
+    // The exact share is that of a disc of the ball's radius at its height,
+    // facing down (a 256-gon, as triangles from its centre).
+    scene::Light disc = scene.lights.front();
+    for (int i = 0; i < 256; ++i) {
+        const float a0 = 6.2831853f * float(i) / 256.0f, a1 = 6.2831853f * float(i + 1) / 256.0f;
+        const glm::vec3 c = disc.position;
+        disc.triangles.insert(disc.triangles.end(), {c, c + disc.radius * glm::vec3(std::cos(a0), 0.0f, std::sin(a0)),
+                                                     c + disc.radius * glm::vec3(std::cos(a1), 0.0f, std::sin(a1))});
+    }
+    const ProfileError soft = profile_error(ball, ball.soft(), disc);
+    const ProfileError hard = profile_error(ball, ball.hard(), disc);
+    ball.report("share of the ball in the penumbra, against the exact share of its disc over " +
+                std::to_string(soft.pixels) + " pixels: soft mean error " + number("%.3f", soft.mean) + ", worst " +
+                number("%.3f", soft.worst) + " (limits 0.05, 0.15); hard mean " + number("%.3f", hard.mean));
+    EXPECT_GT(soft.pixels, 500u) << "the camera sees the penumbra";
+    EXPECT_LT(soft.mean, 0.05f);
+    EXPECT_LT(soft.worst, 0.15f);
+    EXPECT_GT(hard.mean, 4.0f * soft.mean);
+    scene.lights.front().radius = 0.0f;
+    HardCase point("penumbra_ball without its radius", scene, 2048);
+    const ProfileError sharp = profile_error(point, point.soft(), disc);
+    point.report("without its radius, soft's mean error against the disc's share " + number("%.3f", sharp.mean));
+    EXPECT_GT(sharp.mean, 4.0f * soft.mean) << "a point casts a hard shadow";
 }
 
 }  // namespace

@@ -70,6 +70,31 @@ TEST(LoaderLights, PunctualLightsOfEachTypeAreReadFromTheirNodes) {
     EXPECT_FALSE(test::has_warning(scene, "no light"));
 }
 
+// KHR_lights_punctual has no size; extras.radius makes a point or spot light a ball.
+TEST(LoaderLights, ExtrasRadiusMakesAPointOrSpotLightABall) {
+    GltfBuilder builder = builder_with_punctual_lights();
+    auto& lights = builder.json["extensions"]["KHR_lights_punctual"]["lights"];
+    lights[0]["extras"] = {{"radius", 0.25}};
+    lights[1]["extras"] = {{"radius", 0.5}, {"other", "kept"}};
+    lights[2]["extras"] = {{"radius", 1.0}};
+    const Scene scene = load(builder);
+    EXPECT_FLOAT_EQ(scene.lights[0].radius, 0.25f);
+    EXPECT_FLOAT_EQ(scene.lights[1].radius, 0.5f);
+    EXPECT_FLOAT_EQ(scene.lights[2].radius, 0.0f);
+    EXPECT_TRUE(test::has_warning(scene, "light 2 'sun': extras.radius is ignored on a directional light"));
+    EXPECT_FLOAT_EQ(load(builder_with_punctual_lights()).lights[0].radius, 0.0f) << "no radius: a point";
+}
+
+TEST(LoaderLights, ARadiusThatIsNotANumberFromZeroIsAnErrorNamingTheLight) {
+    for (const nlohmann::json& radius : {nlohmann::json(-1.0), nlohmann::json("wide"), nlohmann::json(1e30)}) {
+        SCOPED_TRACE(radius.dump());
+        GltfBuilder builder = builder_with_punctual_lights();
+        builder.json["extensions"]["KHR_lights_punctual"]["lights"][0]["extras"] = {{"radius", radius}};
+        test::expect_scene_error(builder.write_gltf(test::fresh_test_directory() / "scene.gltf"),
+                                 {"scene.gltf", "light 0 'bulb': extras.radius must be a number from 0 to 1e18"});
+    }
+}
+
 TEST(LoaderLights, EmissivePrimitivesBecomeAreaLightsAheadOfPunctualOnes) {
     GltfBuilder builder = builder_with_punctual_lights();
     const int glow = builder.add_material({{"emissiveFactor", {1.0, 1.0, 0.5}},
