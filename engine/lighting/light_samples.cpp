@@ -84,4 +84,16 @@ std::vector<glm::vec3> area_light_samples(std::span<const glm::vec3> corners, st
     return points;
 }
 
+std::vector<glm::vec3> disc_triangles(glm::vec3 centre, glm::vec3 axis, float radius, int sides) {
+    const glm::vec3 u = glm::normalize(glm::cross(axis, std::abs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
+    const glm::vec3 v = glm::cross(axis, u);
+    auto rim = [&](int i) {
+        const float angle = 6.28318531f * static_cast<float>(i) / static_cast<float>(sides);
+        return centre + radius * (std::cos(angle) * u + std::sin(angle) * v);
+    };
+    std::vector<glm::vec3> triangles;
+    for (int i = 0; i < sides; ++i) triangles.insert(triangles.end(), {centre, rim(i), rim(i + 1)});
+    return triangles;
+}
+
 }  // namespace xilight::lighting

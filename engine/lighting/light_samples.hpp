@@ -24,4 +24,9 @@ constexpr std::uint32_t max_light_samples = 64;
 // emitter of no area.
 std::vector<glm::vec3> area_light_samples(std::span<const glm::vec3> corners, std::uint32_t count);
 
+// A disc of `radius` around `centre` across `axis` (unit), as a fan of
+// `sides` triangles: the outline of a ball light seen along its axis, which
+// area_light_samples spreads points over.
+std::vector<glm::vec3> disc_triangles(glm::vec3 centre, glm::vec3 axis, float radius, int sides = 32);
+
 }  // namespace xilight::lighting

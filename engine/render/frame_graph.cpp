@@ -20,9 +20,7 @@ graph::Graph Renderer::build_frame_graph() {
     std::optional<graph::ImageHandle> shadow, probe_irradiance;
     std::optional<IndirectLight> indirect;
     // No light with maps (phong, or nothing to shadow): no shadow passes.
-    if (std::any_of(light_views_.begin(), light_views_.end(), [](const LightView& v) { return v.has_maps(); })) {
-        shadow = add_shadow_passes(g, f);
-    }
+    if (has_shadow_maps()) shadow = add_shadow_passes(g, f);
     if (probes_) {
         probe_irradiance = add_gi_passes(g, f, shadow);
         indirect = add_gather_passes(g, f, *probe_irradiance);

@@ -163,18 +163,7 @@ std::vector<glm::vec3> outermost_first(std::vector<glm::vec3> points) {
 std::vector<glm::vec3> sampled_emitter(const scene::Scene& scene, const scene::Light& light) {
     if (light.type == scene::LightType::area) return light.triangles;
     if (light.type == scene::LightType::directional || !(light.radius > 0.0f)) return {};
-    const glm::vec3 axis = light_axis(scene, light);
-    const glm::vec3 u = glm::normalize(glm::cross(axis, std::abs(axis.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0)));
-    const glm::vec3 v = glm::cross(axis, u);
-    constexpr int sides = 32;
-    std::vector<glm::vec3> triangles;
-    for (int i = 0; i < sides; ++i) {
-        const float a0 = 6.2831853f * float(i) / sides, a1 = 6.2831853f * float(i + 1) / sides;
-        triangles.insert(triangles.end(), {light.position,
-                                           light.position + light.radius * (std::cos(a0) * u + std::sin(a0) * v),
-                                           light.position + light.radius * (std::cos(a1) * u + std::sin(a1) * v)});
-    }
-    return triangles;
+    return lighting::disc_triangles(light.position, light_axis(scene, light), light.radius);
 }
 
 // The shadow maps' views of each light the frame renders: the scene's first
@@ -259,8 +248,7 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
         notes_.push_back("--ambient is the constant indirect light; with --indirect " +
                          std::string(indirect_name(settings_.indirect)) + " it is not used");
     }
-    const bool shadowed = std::any_of(light_views_.begin(), light_views_.end(), [](const LightView& v) { return v.has_maps(); });
-    if (settings_.technique == Technique::seed && shadowed) {
+    if (settings_.technique == Technique::seed && has_shadow_maps()) {
         std::vector<glm::vec4> directions;
         for (const glm::vec3& d : lighting::hemisphere_points(settings_.samples)) directions.emplace_back(d, 0.0f);
         hemisphere_.emplace(context, directions.size() * sizeof(glm::vec4), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
@@ -304,6 +292,10 @@ void Renderer::compile_frame(const ShaderCode& shaders) {
 void Renderer::record(VkCommandBuffer cmd) {
     graph_->record(cmd);
     write_uniforms();  // into the copy the frame just recorded reads
+}
+
+bool Renderer::has_shadow_maps() const {
+    return std::any_of(light_views_.begin(), light_views_.end(), [](const LightView& v) { return v.has_maps(); });
 }
 
 void Renderer::set_camera(const std::optional<CameraPose>& camera) {

@@ -96,6 +96,8 @@ public:
     // a cube of faces (phong renders none). The frame renders at most
     // max_lights lights.
     const std::vector<LightView>& light_views() const { return light_views_; }
+    // Whether any light has shadow maps: without, the frame has no shadow passes.
+    bool has_shadow_maps() const;
     const std::vector<std::string>& notes() const { return notes_; }  // what was adjusted, one line each
 
 private:

@@ -5,6 +5,7 @@
 #include "hard_case.hpp"
 
 #include "lighting/area_light.hpp"
+#include "lighting/light_samples.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -113,14 +114,9 @@ TEST_F(SoftShadows, ABallLightCastsThePenumbraOfItsRadius) {
     ASSERT_EQ(scene.lights.front().radius, 0.5f) << "the loader reads extras.radius";
     HardCase ball("penumbra_ball", scene, 2048);
     // The exact share is that of a disc of the ball's radius at its height,
-    // facing down (a 256-gon, as triangles from its centre).
+    // facing down (a 256-gon, wound counter-clockwise seen from below).
     scene::Light disc = scene.lights.front();
-    for (int i = 0; i < 256; ++i) {
-        const float a0 = 6.2831853f * float(i) / 256.0f, a1 = 6.2831853f * float(i + 1) / 256.0f;
-        const glm::vec3 c = disc.position;
-        disc.triangles.insert(disc.triangles.end(), {c, c + disc.radius * glm::vec3(std::cos(a0), 0.0f, std::sin(a0)),
-                                                     c + disc.radius * glm::vec3(std::cos(a1), 0.0f, std::sin(a1))});
-    }
+    disc.triangles = lighting::disc_triangles(disc.position, glm::vec3(0.0f, -1.0f, 0.0f), disc.radius, 256);
     const ProfileError soft = profile_error(ball, ball.soft(), disc);
     const ProfileError hard = profile_error(ball, ball.hard(), disc);
     ball.report("share of the ball in the penumbra, against the exact share of its disc over " +

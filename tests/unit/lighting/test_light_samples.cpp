@@ -68,5 +68,22 @@ TEST(AreaLightSamples, RefusesNoPointsTooManyAndNoArea)
     EXPECT_THROW(area_light_samples(line, 4), std::invalid_argument);
 }
 
+// A ball light's outline: a fan around the centre, across the axis, wound
+// counter-clockwise seen from where the axis points, of about the disc's area.
+TEST(DiscTriangles, AFanAcrossTheAxisOfTheDiscsArea) {
+    const glm::vec3 centre(1.0f, 2.0f, 3.0f), axis = glm::normalize(glm::vec3(0.2f, -1.0f, 0.3f));
+    const std::vector<glm::vec3> fan = disc_triangles(centre, axis, 0.5f, 64);
+    ASSERT_EQ(fan.size(), 3u * 64u);
+    float area = 0.0f;
+    for (std::size_t t = 0; t < fan.size(); t += 3) {
+        const glm::vec3 n = glm::cross(fan[t + 1] - fan[t], fan[t + 2] - fan[t]);
+        EXPECT_GT(glm::dot(n, axis), 0.0f);
+        EXPECT_NEAR(glm::dot(fan[t + 1] - centre, axis), 0.0f, 1e-6f);
+        EXPECT_NEAR(glm::length(fan[t + 1] - centre), 0.5f, 1e-5f);
+        area += 0.5f * glm::length(n);
+    }
+    EXPECT_NEAR(area, 3.14159265f * 0.25f, 0.002f * 3.14159265f * 0.25f);  // 64 sides: 0.16% short
+}
+
 }  // namespace
 }  // namespace xilight::lighting
