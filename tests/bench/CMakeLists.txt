@@ -8,3 +8,9 @@ if(NOT TARGET xilight::gpu)
 endif()
 add_executable(bench_graph bench_graph.cpp)
 target_link_libraries(bench_graph PRIVATE xilight::gpu)
+
+# bench_shadow_casting: the start-up cost of proving a light shadows nothing
+# (engine/lighting/shadow_casting.cpp), worst case, 256 to 4096 triangles:
+#   bench_shadow_casting [--repeats N]
+add_executable(bench_shadow_casting bench_shadow_casting.cpp)
+target_link_libraries(bench_shadow_casting PRIVATE xilight::lighting)
