@@ -237,30 +237,37 @@ def point_in_room():
     return scene
 
 
-def penumbra(side):
-    scene = SceneWriter(f"a square area light {side} units across, 4 units over a floor; a plate at height 2 "
-                        "covers x < 0 and hides part of the light from the floor near x = 0")
+# Under the plate, looking down at the floor across the penumbra.
+PENUMBRA_CAMERA = {"eye": (1.0, 1.8, 0.0), "target": (1.0, 0.0, 0.0), "yfov_degrees": 100.0}
+
+
+def floor_under_half_plate(description):
+    """The penumbra scenes' floor and the double-sided plate at height 2 over its x < 0 half; the light 4 units
+    up, and then the camera (PENUMBRA_CAMERA), are the caller's."""
+    scene = SceneWriter(description)
     white, grey = scene.material("white", WHITE), scene.material("grey", GREY)
-    lamp = scene.material("lamp", WHITE, emission=(10.0, 10.0, 10.0))
-    half = side / 2.0
     scene.mesh("floor", white, [floor_quad(-6.0, 6.0, -6.0, 6.0)])
     scene.mesh("plate", grey, [floor_quad(-8.0, 0.0, -8.0, 8.0, y=2.0, facing=(0, 1, 0)),
                                floor_quad(-8.0, 0.0, -8.0, 8.0, y=2.0, facing=(0, -1, 0))])
+    return scene
+
+
+def penumbra(side):
+    scene = floor_under_half_plate(f"a square area light {side} units across, 4 units over a floor; a plate at "
+                                   "height 2 covers x < 0 and hides part of the light from the floor near x = 0")
+    lamp = scene.material("lamp", WHITE, emission=(10.0, 10.0, 10.0))
+    half = side / 2.0
     scene.mesh("lamp", lamp, [floor_quad(-half, half, -half, half, y=4.0, facing=(0, -1, 0))])
-    # Under the plate, looking down at the floor across the penumbra.
-    scene.camera(eye=(1.0, 1.8, 0.0), target=(1.0, 0.0, 0.0), yfov_degrees=100.0)
+    scene.camera(**PENUMBRA_CAMERA)
     return scene
 
 
 def penumbra_ball():
-    scene = SceneWriter("a spot light of radius 0.5 (extras.radius) 4 units over a floor, pointing down; a plate at "
-                        "height 2 covers x < 0 and hides part of the ball from the floor near x = 0")
-    white, grey = scene.material("white", WHITE), scene.material("grey", GREY)
-    scene.mesh("floor", white, [floor_quad(-6.0, 6.0, -6.0, 6.0)])
-    scene.mesh("plate", grey, [floor_quad(-8.0, 0.0, -8.0, 8.0, y=2.0, facing=(0, 1, 0)),
-                               floor_quad(-8.0, 0.0, -8.0, 8.0, y=2.0, facing=(0, -1, 0))])
+    scene = floor_under_half_plate("a spot light of radius 0.5 (extras.radius) 4 units over a floor, pointing "
+                                   "down; a plate at height 2 covers x < 0 and hides part of the ball from the "
+                                   "floor near x = 0")
     scene.light("spot", 40.0, position=(0.0, 4.0, 0.0), direction=(0.0, -1.0, 0.0), outer_cone=1.4, radius=0.5)
-    scene.camera(eye=(1.0, 1.8, 0.0), target=(1.0, 0.0, 0.0), yfov_degrees=100.0)
+    scene.camera(**PENUMBRA_CAMERA)
     return scene
 
 

@@ -7,6 +7,7 @@ add_library(xilight_render STATIC
   gi_passes.cpp
   light_coverage.cpp
   light_view.cpp
+  light_views.cpp
   material_set.cpp
   pipelines.cpp
   probe_state.cpp

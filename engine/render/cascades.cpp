@@ -10,6 +10,7 @@
 #include <limits>
 #include <optional>
 #include <stdexcept>
+#include <vector>
 
 namespace xilight::render {
 namespace {
@@ -25,15 +26,18 @@ struct Rectangle {
     bool empty() const { return lo.x > hi.x; }
 };
 
+// The planes "depth >= near" and "depth <= far" in camera view space, which looks down -z.
+glm::vec4 nearer_than_depth(float far) { return {0, 0, 1, far}; }
+glm::vec4 deeper_than_depth(float near) { return {0, 0, -1, -near}; }
+
 // Every triangle clipped to the camera's frustum between depths `near` and
-// `far`, and `visit` called with each clipped corner in camera view space.
+// `far`, and `visit` called with each clipped polygon in camera view space.
 template <typename Visit>
-void visible_corners(const scene::Scene& scene, const glm::mat4& camera_view, glm::vec2 tan_half, float near, float far,
-                     Visit visit) {
-    // In camera view space the camera looks down -z; the depth is -z.
-    const glm::vec4 planes[] = {{0, 0, -1, -near}, {0, 0, 1, far},
-                                {-1, 0, -tan_half.x, 0}, {1, 0, -tan_half.x, 0},
-                                {0, -1, -tan_half.y, 0}, {0, 1, -tan_half.y, 0}};
+void visible_polygons(const scene::Scene& scene, const glm::mat4& camera_view, glm::vec2 tan_half, float near,
+                      float far, Visit visit) {
+    const glm::vec4 planes[] = {deeper_than_depth(near),   nearer_than_depth(far),
+                                {-1, 0, -tan_half.x, 0},   {1, 0, -tan_half.x, 0},
+                                {0, -1, -tan_half.y, 0},   {0, 1, -tan_half.y, 0}};
     for (const auto& prim : scene.primitives) {
         for (std::size_t i = 0; i + 2 < prim.indices.size(); i += 3) {
             ConvexPolygon polygon;
@@ -42,7 +46,7 @@ void visible_corners(const scene::Scene& scene, const glm::mat4& camera_view, gl
                     glm::vec3(camera_view * glm::vec4(prim.vertices[prim.indices[i + c]].position, 1.0f));
             }
             for (const glm::vec4& plane : planes) polygon = clipped(polygon, plane);
-            for (int c = 0; c < polygon.count; ++c) visit(polygon.corners[c]);
+            if (polygon.count > 0) visit(polygon);
         }
     }
 }
@@ -59,24 +63,34 @@ CameraFrame camera_frame(const scene::Camera& camera, float aspect) {
     return {view, glm::inverse(view), {tan_y * aspect, tan_y}};
 }
 
-Rectangle seen_from_light(const scene::Scene& scene, const CameraFrame& camera, const glm::mat4& light_view, float near,
-                          float far) {
-    Rectangle r;
+// For each slice between consecutive `depths`, what the camera sees in it as
+// the light sees it. One pass over the scene: each triangle is clipped to the
+// whole range once, then to each slice.
+std::vector<Rectangle> seen_from_light(const scene::Scene& scene, const CameraFrame& camera, const glm::mat4& light_view,
+                                       const std::vector<float>& depths) {
+    std::vector<Rectangle> slices(depths.size() - 1);
     const glm::mat4 to_light = light_view * camera.to_world;
-    visible_corners(scene, camera.view, camera.tan_half, near, far, [&](glm::vec3 p) {
-        const glm::vec2 q = glm::vec2(to_light * glm::vec4(p, 1.0f));
-        r.lo = glm::min(r.lo, q);
-        r.hi = glm::max(r.hi, q);
+    visible_polygons(scene, camera.view, camera.tan_half, depths.front(), depths.back(), [&](const ConvexPolygon& seen) {
+        for (std::size_t s = 0; s < slices.size(); ++s) {
+            const ConvexPolygon part = clipped(clipped(seen, deeper_than_depth(depths[s])), nearer_than_depth(depths[s + 1]));
+            for (int c = 0; c < part.count; ++c) {
+                const glm::vec2 q = glm::vec2(to_light * glm::vec4(part.corners[c], 1.0f));
+                slices[s].lo = glm::min(slices[s].lo, q);
+                slices[s].hi = glm::max(slices[s].hi, q);
+            }
+        }
     });
-    return r;
+    return slices;
 }
 
 // The nearest and farthest depth at which the camera sees a surface.
 std::optional<glm::vec2> visible_depths(const scene::Scene& scene, const scene::Camera& camera, const CameraFrame& frame) {
     float lo = std::numeric_limits<float>::max(), hi = 0.0f;
-    visible_corners(scene, frame.view, frame.tan_half, camera.znear, camera.zfar, [&](glm::vec3 p) {
-        lo = std::min(lo, -p.z);
-        hi = std::max(hi, -p.z);
+    visible_polygons(scene, frame.view, frame.tan_half, camera.znear, camera.zfar, [&](const ConvexPolygon& seen) {
+        for (int c = 0; c < seen.count; ++c) {
+            lo = std::min(lo, -seen.corners[c].z);
+            hi = std::max(hi, -seen.corners[c].z);
+        }
     });
     if (lo > hi) return std::nullopt;
     return glm::vec2(lo, hi);
@@ -118,15 +132,17 @@ void fit_cascades(LightView& lv, const scene::Scene& scene, const scene::Camera&
     const CameraFrame frame = camera_frame(camera, aspect);
     const std::optional<glm::vec2> depths = visible_depths(scene, camera, frame);
     const auto cascades = static_cast<std::uint32_t>(lv.layers() - 1);
-    float near = depths ? depths->x : 0.0f;
+    for (std::uint32_t c = 0; c < cascades; ++c) lv.views[c] = whole;  // where the camera sees nothing in a slice
+    if (!depths) return;
+    std::vector<float> splits = {depths->x};
+    for (std::uint32_t c = 1; c <= cascades; ++c) {
+        const float t = static_cast<float>(c) / static_cast<float>(cascades);
+        splits.push_back(log_weight * depths->x * std::pow(depths->y / depths->x, t) +
+                         (1.0f - log_weight) * (depths->x + (depths->y - depths->x) * t));
+    }
+    const std::vector<Rectangle> slices = seen_from_light(scene, frame, whole, splits);
     for (std::uint32_t c = 0; c < cascades; ++c) {
-        lv.views[c] = whole;  // the whole scene's, where the camera sees nothing in the slice
-        if (!depths) continue;
-        const float t = static_cast<float>(c + 1) / static_cast<float>(cascades);
-        const float far = log_weight * depths->x * std::pow(depths->y / depths->x, t) +
-                          (1.0f - log_weight) * (depths->x + (depths->y - depths->x) * t);
-        const Rectangle seen = seen_from_light(scene, frame, whole, near, far);
-        near = far;
+        const Rectangle& seen = slices[c];
         if (seen.empty()) continue;
         // Square, four texels wider on every side than what it holds: a point
         // is tested in it from two texels inside its border (shadow_layer),

@@ -81,6 +81,7 @@ struct RenderSettings {
     std::optional<glm::vec3> light_position;
     // The radius of every point and spot light (Light::radius); default: the scene's.
     std::optional<float> light_radius;
+    float aspect() const { return static_cast<float>(size.x) / static_cast<float>(size.y); }
     friend bool operator==(const RenderSettings&, const RenderSettings&) = default;
 };
 

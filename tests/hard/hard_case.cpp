@@ -1,6 +1,7 @@
 #include "hard_case.hpp"
 
 #include "ground_truth.hpp"
+#include "render/light_views.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -133,8 +134,10 @@ const render::FrameResult& HardCase::seed_without_radius() {
 
 render::LightView HardCase::light_view() const {
     // As the renderer fits it: with cascades where the camera calls for them.
-    const render::Renderer renderer(*device(), scene_, settings(render::Technique::hard));
-    return renderer.light_views().front();
+    render::RenderSettings fitted = settings(render::Technique::hard);
+    fitted.shadow_map = std::min(fitted.shadow_map, device()->max_image_dimension());
+    std::vector<std::string> notes;
+    return render::fit_light_views(scene_, fitted, notes).front();
 }
 
 const std::vector<PixelTruth>& HardCase::truth() {
