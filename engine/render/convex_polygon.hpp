@@ -10,8 +10,9 @@
 namespace xilight::render {
 
 struct ConvexPolygon {
-    // A triangle clipped by up to six planes has at most 3 + 6 corners.
-    std::array<glm::vec3, 9> corners;
+    // Each plane adds at most one corner: a triangle clipped by up to nine
+    // planes (a frustum's six, then a cascade's slice) has at most 3 + 9.
+    std::array<glm::vec3, 12> corners;
     int count = 0;
 };
 
