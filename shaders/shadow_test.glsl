@@ -81,23 +81,27 @@ float visibility(int light, int e, vec3 x, float bias_texels) {
     return texel_test(l, ivec2(c.xy), int(c.w), c.z, bias_texels * texel_size(l, int(c.w), c.z));
 }
 
-// The same, filtered: the four nearest texels' tests, blended bilinearly
-// (percentage-closer filtering), so that a shadow's edge is a ramp one texel
-// wide rather than a staircase.
-float filtered_visibility(int light, int e, vec3 x, float bias_texels) {
-    Light l = frame.lights[light];
-    vec4 c = shadow_coordinates(l, e, x);
-    if (c.w < 0.0) return 1.0;
+// The test at coordinates c (shadow_coordinates), filtered: the four
+// nearest texels' tests, blended bilinearly (percentage-closer filtering), so
+// that a shadow's edge is a ramp one texel wide rather than a staircase.
+float filtered_test(Light l, vec4 c, float bias) {
     vec2 t = c.xy - 0.5;
     ivec2 base = ivec2(floor(t));
     vec2 f = t - vec2(base);
     int layer = int(c.w);
-    float bias = bias_texels * texel_size(l, layer, c.z);
     float a = texel_test(l, base, layer, c.z, bias);
     float b = texel_test(l, base + ivec2(1, 0), layer, c.z, bias);
     float d = texel_test(l, base + ivec2(0, 1), layer, c.z, bias);
     float g = texel_test(l, base + ivec2(1, 1), layer, c.z, bias);
     return mix(mix(a, b, f.x), mix(d, g, f.x), f.y);
+}
+
+// filtered_test from eye e of the light at surface point x (1 where no layer holds x).
+float filtered_visibility(int light, int e, vec3 x, float bias_texels) {
+    Light l = frame.lights[light];
+    vec4 c = shadow_coordinates(l, e, x);
+    if (c.w < 0.0) return 1.0;
+    return filtered_test(l, c, bias_texels * texel_size(l, int(c.w), c.z));
 }
 
 // Unit direction from p towards eye e of the light.
@@ -130,41 +134,113 @@ float surface_visibility(int light, vec3 p, vec3 n) {
 }
 
 
+// Eye e's test of x averaged over a box `width` (at least one) texels
+// across: the texel tests at the centres of its four quarters, the depth
+// bias grown with their distance by the surface's slope, as in pcf_visibility.
+float box_visibility(Light l, int e, vec3 x, float bias_texels, float width) {
+    vec4 c = shadow_coordinates(l, e, x);
+    if (c.w < 0.0) return 1.0;
+    float texel = texel_size(l, int(c.w), c.z);
+    float slope = (bias_texels - 1.0) * texel;  // depth per texel across the surface
+    float bias = bias_texels * texel + 0.35355 * width * slope;  // each tap lies width / sqrt(8) from x
+    float lit = 0.0;
+    for (int y = 0; y < 2; ++y) {
+        for (int x = 0; x < 2; ++x) {
+            vec2 offset = (vec2(x, y) - 0.5) * (width / 2.0);
+            lit += texel_test(l, ivec2(c.xy + offset), int(c.w), c.z, bias);
+        }
+    }
+    return lit / 4.0;
+}
+
+// Where soft tests surface point p (normal n) from the eye in direction w:
+// moved by `shift` towards that eye, so that every eye sees past the surface
+// along its own ray, and the shadows fall where that eye casts them. (The
+// normal offset of surface_offset moves the point across the rays: at
+// 512-texel maps it displaced whole penumbrae by several percent of the
+// light.) A surface seen at a grazing angle is also lifted along n, by up to
+// half the shift as the angle grows, so that it clears its own texels.
+vec3 eye_test_point(vec3 p, vec3 n, vec3 w, float shift) {
+    return p + shift * (w + 0.5 * (1.0 - max(dot(n, w), 0.0)) * n);
+}
+
+// How much of the light's irradiance at p (normal n) the part of the
+// emitter around eye e brings, up to a common factor: cosines at both ends
+// over the squared distance. An area light's patch is seen at its cosine; a
+// ball's faces p. The small floor keeps an average where no eye is above p's
+// horizon. Sets w, the unit direction from p to the eye.
+float eye_weight(Light l, int e, vec3 p, vec3 n, out vec3 w) {
+    vec3 to_eye = frame.layer_eye[l.layers.x + e * l.layers.y].xyz - p;
+    float d2 = max(dot(to_eye, to_eye), 1e-30);
+    w = to_eye * inversesqrt(d2);
+    float emitted = int(l.position.w) == LIGHT_AREA ? max(dot(-w, l.direction.xyz), 0.0) : 1.0;
+    return (max(dot(n, w), 0.0) * emitted + 1e-6) / d2;
+}
+
 // How much of the light reaches a surface point, 0 to 1 (the soft
-// technique): each eye's filtered test, weighted by how much of the light's
-// irradiance at p the part of the emitter around that eye brings (cosines at
-// both ends over the squared distance; each eye stands for an equal share of
-// the area). With one eye, that eye's filtered test. The first four eyes are
-// the emitter's outermost (render/renderer.cpp): where they agree that p is
-// wholly lit or wholly shadowed, so is it taken to be, and the others are
-// not asked. Only an occluder that hides part of the light's middle and none
-// of its rim escapes this (a thin pole's faint shadow far from it).
+// technique): each eye's test, weighted by eye_weight (each eye stands for
+// an equal share of the area). With one eye, that eye's filtered test.
+// The first four eyes are the emitter's outermost (render/light_views.cpp,
+// near its corners): where they agree that p is wholly lit or wholly
+// shadowed, so is it taken to be, and the others are not asked. Only an
+// occluder that hides part of the light's middle and none of its rim
+// escapes this (a thin pole's faint shadow far from it).
+// In a penumbra, where they disagree, every eye is asked, each test averaged
+// over a box as wide as the gaps between the eyes' shadows: eyes about
+// side / sqrt(N) apart (lighting/light_samples.hpp) cast shadows that far
+// apart times (z - z_blocker) / z_blocker, by similar triangles, so that the
+// N eyes' edges join into one ramp instead of N steps. z_blocker is the mean
+// depth of what the eyes that see p shadowed found in front of it.
 float light_visibility(int light, vec3 p, vec3 n) {
     Light l = frame.lights[light];
     int eyes = l.layers.w;
-    // One offset and bias for all eyes: they share the projection, and see p
-    // at about the same depth and angle.
     vec3 x = p;
     float bias = surface_offset(light, 0, x, n);
     if (eyes == 1) return filtered_visibility(light, 0, x, bias);
-    float lit = 0.0, total = 0.0;
+    // One shift and bias for all eyes: they share the projection, and see p
+    // at about the same depth and angle.
+    float shift = distance(x, p);
     bool all_lit = true, all_dark = true;
+    float blocker_depth = 0.0, depth = 0.0, blockers = 0.0;
+    float lit = 0.0, total = 0.0;
     for (int e = 0; e < eyes; ++e) {
         if (e == 4 && (all_lit || all_dark)) break;
-        vec3 to_eye = frame.layer_eye[l.layers.x + e * l.layers.y].xyz - p;
-        float d2 = max(dot(to_eye, to_eye), 1e-30);
-        vec3 w = to_eye * inversesqrt(d2);
-        // An area light's patch is seen at its cosine; a ball's faces p. The
-        // small floor keeps an average where no eye is above p's horizon.
-        float emitted = int(l.position.w) == LIGHT_AREA ? max(dot(-w, l.direction.xyz), 0.0) : 1.0;
-        float weight = (max(dot(n, w), 0.0) * emitted + 1e-6) / d2;
-        float v = filtered_visibility(light, e, x, bias);
+        vec3 w;
+        float weight = eye_weight(l, e, p, n, w);
+        vec4 c = shadow_coordinates(l, e, eye_test_point(p, n, w, shift));
+        float v = 1.0;
+        if (c.w >= 0.0) {
+            v = filtered_test(l, c, bias * texel_size(l, int(c.w), c.z));
+            ivec2 texel = clamp(ivec2(c.xy), ivec2(0), ivec2(l.layers.z - 1));
+            float stored = texelFetch(shadow_depth, ivec3(texel, int(c.w)), 0).r;
+            if (v < 1.0 && stored < c.z) {
+                blocker_depth += stored;
+                depth += c.z;
+                blockers += 1.0;
+            }
+        }
         all_lit = all_lit && v == 1.0;
         all_dark = all_dark && v == 0.0;
         lit += weight * v;
         total += weight;
     }
-    return all_lit ? 1.0 : all_dark ? 0.0 : lit / total;
+    if (all_lit) return 1.0;
+    if (all_dark) return 0.0;
+    if (blockers == 0.0) return lit / total;
+    blocker_depth /= blockers;
+    depth /= blockers;
+    float gap = 1.7724539 * l.cones.z / sqrt(float(eyes));  // the emitter's side, sqrt(area), over sqrt(N)
+    float width = gap * (depth - blocker_depth) / max(blocker_depth, 1e-6) / texel_size(l, l.layers.x, depth);
+    // Steps no wider than a texel are already joined by the filtered test's own ramp.
+    if (width < 1.0) return lit / total;
+    width = min(width, 32.0);
+    lit = 0.0;
+    for (int e = 0; e < eyes; ++e) {
+        vec3 w;
+        float weight = eye_weight(l, e, p, n, w);
+        lit += weight * box_visibility(l, e, eye_test_point(p, n, w, shift), bias, width);
+    }
+    return lit / total;
 }
 
 // Percentage-closer filtering (Reeves et al. 1987): the share of a k x k

@@ -19,7 +19,7 @@ struct RenderOptions {
     std::filesystem::path stats;  // empty: none
     std::filesystem::path dot;    // empty: none
     std::string format;           // of the image; empty: the output's extension
-    std::string technique = "hard";
+    std::string technique = "soft";
     std::string indirect = "probes";
     std::string sky;        // "R,G,B" or one value; empty: black
     unsigned probes = 0;    // budget; 0: default

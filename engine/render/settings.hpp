@@ -57,7 +57,7 @@ struct CameraPose {
 };
 
 struct RenderSettings {
-    Technique technique = Technique::hard;
+    Technique technique = Technique::soft;
     std::uint32_t samples = 36;          // N, points on the hemisphere
     std::optional<float> radius;         // r in scene units; default: 5% of the scene's largest extent
     std::uint32_t shadow_map = 2048;     // texels per side of each shadow map

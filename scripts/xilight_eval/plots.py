@@ -21,6 +21,7 @@ import numpy as np  # noqa: E402
 from PIL import Image  # noqa: E402
 
 from . import compare, indirect, metrics, mitsuba_scene  # noqa: E402
+from .sweep import DEFAULT  # noqa: E402
 
 PANELS = [("rmse_image", "RMSE, image"), ("flip_image", "mean FLIP, image"), ("rmse_shadow", "RMSE, shadow")]
 TITLES = {"global": "against the global-illumination reference (xilight with the constant ambient)",
@@ -182,7 +183,7 @@ def gi_error_vs_time(scene: dict, path: Path) -> None:
         _log_axes(ax)
         ax.set_xlabel("ms per still image (frame + probe capture)")
         ax.set_title(title)
-    handles = [plt.Line2D([], [], ls="", marker="*", c="gold", mec="black", ms=14, label="default (hard probes)")]
+    handles = [plt.Line2D([], [], ls="", marker="*", c="gold", mec="black", ms=14, label=f"default ({DEFAULT.label})")]
     handles += [plt.Line2D([], [], ls="", marker="o", c=c, label=f"{o} ({_AXIS_LETTERS[o]})")
                 for o, c in _AXIS_COLOURS.items()]
     handles += [plt.Line2D([], [], ls="", marker="D", c="tab:orange", label="seed probes")]

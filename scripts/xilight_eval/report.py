@@ -37,7 +37,7 @@ def _machine(result: dict) -> str:
 
 def _grid_words(scenes: list[dict]) -> str:
     """The GI grid as measured: the default's settings (from --stats) and the options varied around it."""
-    from .sweep import GI_OPTIONS
+    from .sweep import DEFAULT, GI_OPTIONS
 
     defaults = [p for p in (indirect.default(s) for s in scenes) if p is not None]
     if not defaults:
@@ -49,10 +49,10 @@ def _grid_words(scenes: list[dict]) -> str:
     for s in scenes:
         for p in indirect.probe_points(s):
             words = p["extra"].split()
-            if p["technique"] == "hard" and len(words) == 2 and words[0] in GI_OPTIONS:
+            if p["technique"] == DEFAULT.technique and len(words) == 2 and words[0] in GI_OPTIONS:
                 varied.setdefault(words[0], set()).add(float(words[1]))
     seeds = any(p["technique"] == "seed" for s in scenes for p in indirect.probe_points(s))
-    return ("- The GI grid: the default (`hard probes`: `xilight render` without options, here "
+    return (f"- The GI grid: the default (`{DEFAULT.label}`: `xilight render` without options, here "
             f"{_span_numbers(probes)} probes as fitted to each scene, {_span_numbers(rays)} rays each, tolerance "
             f"{_span_numbers([round(t, 6) for t in tolerances])})"
             + (", then one option at a time around it: " + "; ".join(

@@ -100,7 +100,7 @@ class Point:
     @property
     def label(self) -> str:
         """'phong', 'hard SM1024', 'seed N36 SM512 r30' (constant ambient, the thesis's names);
-        'hard probes', 'hard probes (64 probes)', 'seed probes'; 'hard none'."""
+        'soft probes', 'soft probes (64 probes)', 'seed probes'; 'hard none'."""
         words = [self.technique]
         if self.technique == "seed" and self.samples is not None:
             words.append(f"N{self.samples}")
@@ -123,7 +123,7 @@ class Point:
 
 
 # xilight's default: what `xilight render SCENE` does.
-DEFAULT = Point("hard", "probes")
+DEFAULT = Point("soft", "probes")
 
 
 @dataclass(frozen=True)
@@ -194,9 +194,9 @@ def gi_grid(probes=(64, 216, 1000), rays=(64, 256), tolerances=(0.05, 0.005)) ->
     """The default, then one probe option at a time around it (the default's values are left out: they are
     the default point), and seed's shadows with the probes."""
     points = [DEFAULT]
-    points += [Point("hard", "probes", extra=("--probes", str(n))) for n in probes]
-    points += [Point("hard", "probes", extra=("--probe-rays", str(n))) for n in rays]
-    points += [Point("hard", "probes", extra=("--gi-tolerance", f"{t:g}")) for t in tolerances]
+    points += [Point(DEFAULT.technique, "probes", extra=("--probes", str(n))) for n in probes]
+    points += [Point(DEFAULT.technique, "probes", extra=("--probe-rays", str(n))) for n in rays]
+    points += [Point(DEFAULT.technique, "probes", extra=("--gi-tolerance", f"{t:g}")) for t in tolerances]
     points.append(Point("seed", "probes"))
     return tuple(points)
 
@@ -253,7 +253,8 @@ CI = Config(
                          Point("seed", samples=36, shadow_map=512, radius=30.0)), thesis=True),
         SceneSpec("two_rooms", "scenes/gi/two_rooms.gltf", 48, {"global": 32, "direct": 8},
                   {"global": (1, 4, 9), "direct": (1, 4)},
-                  (Point("hard"), DEFAULT, Point("hard", "probes", extra=("--probes", "64")), Point("seed", "probes")),
+                  (Point("hard"), DEFAULT, Point(DEFAULT.technique, "probes", extra=("--probes", "64")),
+                   Point("seed", "probes")),
                   region=DARK_ROOM),
     ),
     rounds=2,

@@ -47,9 +47,10 @@ check "the stats are valid JSON with per-pass times" python3 -c "
 import json, sys
 s = json.load(open(sys.argv[1]))
 passes = set(s['pass_ms'])
-assert {'shadow_back_faces_culled', 'shadow_front_faces_culled', 'combine', 'gi_direct', 'gi_relight_1', 'gi_gather',
-        'forward', 'readback'} <= passes, s['pass_ms']
-assert s['settings']['technique'] == 'hard' and s['settings']['indirect'] == 'probes' and s['device']['name']
+# The default, soft: a pair of shadow passes from each of the area light's 16 points.
+eyes = {f'shadow_{faces}_faces_culled_eye{e}' for faces in ('back', 'front') for e in range(16)}
+assert eyes | {'combine', 'gi_direct', 'gi_relight_1', 'gi_gather', 'forward', 'readback'} <= passes, s['pass_ms']
+assert s['settings']['technique'] == 'soft' and s['settings']['indirect'] == 'probes' and s['device']['name']
 assert s['gi']['updates'] >= 1 and s['gi']['probes'] >= 8 and s['gi']['active_probes'] <= s['gi']['probes'], s['gi']
 " "$work/stats.json"
 expect 0 "render EXR" -- "$xilight" render "$box" -o "$work/box.exr" --technique phong "${small[@]}"

@@ -27,17 +27,17 @@ check "-q before the command prints nothing" test ! -s "$work/err"
 expect 66 "-q keeps the errors" -- "$xilight" render "$work/missing.gltf" -o "$work/q.png" -q
 has "$work/err" "missing.gltf: cannot open the file" "the error under -q"
 expect 0 "render -v" -- "$xilight" render "$box" -o "$work/v.png" "${small[@]}" -v
-has "$work/err" "xilight: settings: 32x32, hard, probes" "-v prints the completed settings"
+has "$work/err" "xilight: settings: 32x32, soft, 16 light samples, probes" "-v prints the completed settings"
 has "$work/err" "xilight: probes: " "-v prints what the probes did"
 has "$work/err" "xilight: GPU forward" "-v prints the pass timings"
 expect 64 "-q and -v together" -- "$xilight" render "$box" -o "$work/v.png" -q -v
 
 # Progress: a render of about 3 s (lavapipe, two cores).
-long=(--size 512x512 --shadow-map 1024 --samples 256 --repeat 20)
+long=(--size 512x512 --shadow-map 1024 --repeat 20)
 expect 0 "a long render into a log" -- "$xilight" render "$box" -o "$work/long.png" "${long[@]}"
 check "a log gets no progress line unless asked" bash -c "! grep -q 'xilight: rendering' '$work/err'"
 expect 0 "a long render with --progress" -- "$xilight" render "$box" -o "$work/long.png" "${long[@]}" --progress
-has "$work/err" "xilight: rendering 512x512, hard, probes, x20, " "--progress names the step and the time"
+has "$work/err" "xilight: rendering 512x512, soft, 16 light samples, probes, x20, " "--progress names the step and the time"
 # Direct light only: the probes' capture alone takes seconds in a sanitizer build.
 expect 0 "a short render with --progress" -- "$xilight" render "$box" -o "$work/short.png" "${small[@]}" --indirect none \
   --progress

@@ -36,7 +36,7 @@ def test_make_results_ci_preset(tmp_path, xilight):
     assert [s["name"] for s in result["scenes"]] == [s.name for s in sweep.CI.scenes]
     assert result["device"]["name"] and result["device"]["driver"] and result["machine"]["commit"]
     points = [p for s in result["scenes"] for p in s["points"]]
-    assert {p["technique"] for p in points} == {"phong", "hard", "seed"}
+    assert {p["technique"] for p in points} == {"phong", "hard", "seed", sweep.DEFAULT.technique}
     assert {p["indirect"] for p in points} == {"constant", "probes"}
     for s in result["scenes"]:
         assert {m["reference"] for m in s["mitsuba"]} == {"global", "direct"}

@@ -64,8 +64,8 @@ def test_every_scene_has_the_baselines_the_shadow_techniques_the_default_and_the
 
 
 def test_the_default_is_xilight_render_without_options():
-    assert sweep.DEFAULT.settings().args() == ["--technique", "hard", "--indirect", "probes"]
-    assert sweep.DEFAULT.label == "hard probes"
+    assert sweep.DEFAULT.settings().args() == ["--technique", "soft", "--indirect", "probes"]
+    assert sweep.DEFAULT.label == "soft probes"
     point = sweep.Point("hard", "probes", extra=("--gi-tolerance", "0.005"))
     assert point.label == "hard probes (tolerance 0.005)" and point.file_name == "hard_probes_tolerance_0.005"
     assert point.settings().args()[-2:] == ["--gi-tolerance", "0.005"]

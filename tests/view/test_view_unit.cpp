@@ -156,17 +156,17 @@ TEST(RenderCommandLine, QuotesForTheShellAndNamesEveryChangedSetting) {
     render::RenderSettings s;
     s.size = {320, 200};
     const std::string plain = render_command_line("/opt/x light/bin/xilight", "/s.gltf", "/o.png", s);
-    EXPECT_EQ(plain, "'/opt/x light/bin/xilight' render /s.gltf -o /o.png --technique=hard --samples=36 "
+    EXPECT_EQ(plain, "'/opt/x light/bin/xilight' render /s.gltf -o /o.png --technique=soft --samples=36 "
                      "--shadow-map=2048 --size=320x200 --msaa=4 --indirect=probes --tonemap=none");
     // The display is spelled out: its default depends on the scene.
     const image::Display bright{.exposure = 1.5f, .curve = image::ToneCurve::khr_neutral};
     EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", s, bright).find(" --exposure=1.5 --tonemap=khr-neutral"),
               std::string::npos);
-    render::RenderSettings soft = s;
-    soft.technique = render::Technique::soft;
-    soft.light_samples = 36;
-    EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", soft).find(" --technique=soft "), std::string::npos);
-    EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", soft).find(" --light-samples=36 "), std::string::npos);
+    render::RenderSettings tuned = s;
+    tuned.technique = render::Technique::pcss;
+    tuned.light_samples = 36;
+    EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", tuned).find(" --technique=pcss "), std::string::npos);
+    EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", tuned).find(" --light-samples=36 "), std::string::npos);
     render::RenderSettings aliased = s;
     aliased.msaa = 1;
     EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", aliased).find(" --size=320x200 --msaa=1 "), std::string::npos);

@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -50,6 +52,44 @@ TEST(AreaLightSamples, PartsOfTheEmitterGetPointsInProportionToTheirArea)
     EXPECT_NEAR(left_half, 8, 1);
     EXPECT_NEAR(mean.x, 1.0f, 0.1f);
     EXPECT_NEAR(mean.z, 0.5f, 0.05f);
+}
+
+// Occluders' edges tend to run along the light's sides: cut a square light
+// into `count` equal strips along either side, and each strip holds exactly
+// one point, so that an edge along a side never flips two points at once.
+TEST(AreaLightSamples, EachStripAlongEitherSideHoldsOnePoint)
+{
+    const std::vector<glm::vec3> square = {{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 1.0f},
+                                           {0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 1.0f}};
+    for (const std::uint32_t count : {4u, 9u, 16u, 25u, max_light_samples}) {
+        SCOPED_TRACE(count);
+        std::vector<int> along_x(count, 0), along_z(count, 0);
+        for (const glm::vec3& p : area_light_samples(square, count)) {
+            ++along_x[std::min<std::uint32_t>(count - 1, static_cast<std::uint32_t>(p.x * count))];
+            ++along_z[std::min<std::uint32_t>(count - 1, static_cast<std::uint32_t>(p.z * count))];
+        }
+        for (std::uint32_t s = 0; s < count; ++s) {
+            EXPECT_EQ(along_x[s], 1) << "strip " << s << " across x";
+            EXPECT_EQ(along_z[s], 1) << "strip " << s << " across z";
+        }
+    }
+}
+
+// The soft test asks the four outermost points first and trusts them when
+// they agree: from 5 points on, one lies within 2/count of each corner.
+TEST(AreaLightSamples, APointNearEachCorner)
+{
+    const std::vector<glm::vec3> square = {{0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 1.0f},
+                                           {0.0f, 0.0f, 0.0f}, {1.0f, 0.0f, 1.0f}, {0.0f, 0.0f, 1.0f}};
+    for (const std::uint32_t count : {5u, 16u, max_light_samples}) {
+        SCOPED_TRACE(count);
+        const std::vector<glm::vec3> points = area_light_samples(square, count);
+        for (const glm::vec3 corner : {glm::vec3(0, 0, 0), glm::vec3(1, 0, 0), glm::vec3(0, 0, 1), glm::vec3(1, 0, 1)}) {
+            float nearest = 2.0f;
+            for (const glm::vec3& p : points) nearest = std::min(nearest, std::max(std::abs(p.x - corner.x), std::abs(p.z - corner.z)));
+            EXPECT_LE(nearest, 2.0f / static_cast<float>(count)) << corner.x << ", " << corner.z;
+        }
+    }
 }
 
 TEST(AreaLightSamples, DeterministicAndDistinct)
