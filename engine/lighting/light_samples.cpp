@@ -83,7 +83,7 @@ EmitterAxes emitter_axes(std::span<const glm::vec3> corners) {
         for (int e = 0; e < 3; ++e) {
             const glm::vec3 a = corners[t + e], b = corners[t + (e + 1) % 3];
             const glm::vec3 across = (b - a) - glm::dot(b - a, n) * n;
-            if (edges[key(a, b)] == 1 && glm::length(across) > glm::length(longest)) longest = across;
+            if (edges.at(key(a, b)) == 1 && glm::length(across) > glm::length(longest)) longest = across;
         }
     }
     if (!(glm::length(longest) > 0.0f)) longest = glm::cross(n, std::abs(n.x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0));
@@ -108,10 +108,9 @@ std::vector<std::uint32_t> stratum_ranks(std::uint32_t count) {
         rank[count - 2] = 1;
         rank[count - 1] = count - 2;
     }
-    std::vector<std::uint32_t> middle;
-    for (std::uint32_t i = ends; i + ends < count; ++i) middle.push_back(i);
+    std::vector<std::uint32_t> order;  // the strips between, by their golden key
+    for (std::uint32_t i = ends; i + ends < count; ++i) order.push_back(i);
     auto key = [](std::uint32_t i) { return std::fmod((i + 0.5) * 0.6180339887498949, 1.0); };
-    std::vector<std::uint32_t> order = middle;
     std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) { return key(a) < key(b); });
     for (std::size_t r = 0; r < order.size(); ++r) rank[order[r]] = ends + static_cast<std::uint32_t>(r);
     return rank;

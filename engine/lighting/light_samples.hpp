@@ -14,14 +14,13 @@ namespace xilight::lighting {
 constexpr std::uint32_t max_light_samples = 64;
 
 // `count` points on the emitter whose triangles are `corners` (three per
-// triangle), each standing for about an equal share of its area, spread so
-// that a straight line splits them about as it splits the area.
-// Deterministic: Lloyd's relaxation of a Hammersley set (i + 0.5 over count
-// along the triangles' cumulative area, the base-2 radical inverse of i
-// across it, mapped onto each triangle by the square-root warp, which keeps
-// area uniform) over a dense Hammersley set of the emitter. Throws
-// std::invalid_argument for count 0, count above max_light_samples, or an
-// emitter of no area.
+// triangle), each standing for an equal share of its area, stratified along
+// both of its sides (N rooks: cut into `count` strips of equal area along
+// either side, each strip holds one point), so that an occluder's edge
+// running along a side passes over them one at a time. From 5 points on, four
+// of them lie near the corners. Deterministic; the areas are counted over a
+// dense Hammersley set of the emitter. Throws std::invalid_argument for
+// count 0, count above max_light_samples, or an emitter of no area.
 std::vector<glm::vec3> area_light_samples(std::span<const glm::vec3> corners, std::uint32_t count);
 
 // A disc of `radius` around `centre` across `axis` (unit), as a fan of
