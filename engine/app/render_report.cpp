@@ -15,6 +15,21 @@ std::string format(const char* pattern, auto... values) {
 
 std::string triple(glm::vec3 v) { return format("%g, %g, %g", double(v.x), double(v.y), double(v.z)); }
 
+// What shadow maps a light got, for -v.
+std::string shadow_maps_words(const render::LightView& view, render::Technique technique) {
+    if (!view.has_maps()) return technique == render::Technique::phong ? "no shadow map" : "no shadow map (it shadows nothing)";
+    std::string words;
+    if (view.eyes.size() > 1 && view.cube())
+        words = format("shadow maps: a cube of %u faces %u across from each of %zu light points", view.faces,
+                       view.map_size, view.eyes.size());
+    else if (view.eyes.size() > 1) words = format("shadow maps: %u across from each of %zu light points", view.map_size, view.eyes.size());
+    else if (view.cube()) words = format("shadow maps: a cube of %u faces %u across", view.layers(), view.map_size);
+    else if (view.cascaded()) words = format("shadow maps: %u cascades and the whole scene, %u across", view.layers() - 1, view.map_size);
+    else words = format("shadow map %u", view.map_size);
+    if (view.shadowing_unchecked) words += " (not checked for shadowing nothing: too many triangles)";
+    return words;
+}
+
 }  // namespace
 
 std::string rendering_summary(const render::Renderer& renderer, unsigned repeat) {
@@ -41,13 +56,11 @@ void report_render(const render::Renderer& renderer, const render::FrameResult& 
         const render::LightView& view = views[l];
         if (!maps.empty()) maps += "; ";
         if (views.size() > 1) maps += format("light %zu: ", l);
-        if (!view.has_maps()) maps += s.technique == render::Technique::phong ? "no shadow map" : "no shadow map (it shadows nothing)";
-        else if (view.cube()) maps += format("shadow maps: a cube of %u faces %u across", view.layers(), view.map_size);
-        else if (view.cascaded()) maps += format("shadow maps: %u cascades and the whole scene, %u across", view.layers() - 1, view.map_size);
-        else maps += format("shadow map %u", view.map_size);
+        maps += shadow_maps_words(view, s.technique);
     }
-    detail("settings: " + rendering_summary(renderer, unsigned(frame.frame_ms.size())) +
-           format(", r = %g, ", double(renderer.radius())) + maps + indirect +
+    // r is seed's hemisphere radius; no other technique has one.
+    const std::string radius = s.technique == render::Technique::seed ? format("r = %g, ", double(renderer.radius())) : "";
+    detail("settings: " + rendering_summary(renderer, unsigned(frame.frame_ms.size())) + ", " + radius + maps + indirect +
            format(", %u sample%s per pixel", s.msaa, s.msaa == 1 ? "" : "s"));
     if (frame.gi) {
         const render::GiReport& gi = *frame.gi;

@@ -40,6 +40,10 @@ struct LightView {
     // (perspective) or anywhere (orthographic). These are world units except
     // in a zoomed cascade (world_texel_size).
     float texel_size = 0.0f;
+    // The maps were kept without trying to prove that the light shadows
+    // nothing: the scene has too many triangle pairs for the test
+    // (lighting::ShadowCasting::unchecked).
+    bool shadowing_unchecked = false;
 
     std::uint32_t layers() const { return static_cast<std::uint32_t>(views.size()); }
     bool cube() const { return faces > 1 && !orthographic; }

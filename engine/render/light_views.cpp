@@ -49,8 +49,10 @@ std::vector<LightView> fit_light_views(const scene::Scene& scene, const RenderSe
     std::uint32_t layers = 0;
     for (std::size_t l = 0; l < count; ++l) {
         const scene::Light& light = scene.lights[l];
-        if (settings.technique == Technique::phong ||
-            lighting::shadow_casting(scene, light) == lighting::ShadowCasting::none) {
+        const lighting::ShadowCasting casting = settings.technique == Technique::phong
+                                                    ? lighting::ShadowCasting::none
+                                                    : lighting::shadow_casting(scene, light);
+        if (casting == lighting::ShadowCasting::none) {
             views.emplace_back();
             continue;
         }
@@ -69,15 +71,13 @@ std::vector<LightView> fit_light_views(const scene::Scene& scene, const RenderSe
                                 " light samples, not " + std::to_string(settings.light_samples) +
                                 ": the frame holds " + std::to_string(max_shadow_layers) + " shadow-map layers");
             }
-            if (samples == 1) {
-                layers += view.layers();
-                views.push_back(std::move(view));
-                continue;
+            if (samples > 1) {
+                const auto side = static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(samples))));
+                const std::vector<glm::vec3> eyes = outermost_first(lighting::area_light_samples(emitter, samples));
+                view = fit_light_view(scene, light, std::max(settings.shadow_map / side, 16u), eyes);
             }
-            const auto side = static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(samples))));
-            const std::vector<glm::vec3> eyes = outermost_first(lighting::area_light_samples(emitter, samples));
-            view = fit_light_view(scene, light, std::max(settings.shadow_map / side, 16u), eyes);
         }
+        view.shadowing_unchecked = casting == lighting::ShadowCasting::unchecked;
         layers += view.layers();
         views.push_back(std::move(view));
     }

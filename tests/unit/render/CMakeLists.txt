@@ -2,5 +2,6 @@
 xilight_add_unit_test(test_render_unit
   SOURCES
     test_cascades.cpp
+    test_light_views.cpp
   LIBS xilight::render
 )
