@@ -72,6 +72,7 @@ const std::vector<Field> buffer_view = {{"buffer", Kind::index},
                                         {"byteStride", Kind::size},
                                         {"target", Kind::integer}};
 const std::vector<Field> buffer = {{"uri", Kind::string}, {"byteLength", Kind::size}};
+const std::vector<Field> image = {{"uri", Kind::string}, {"mimeType", Kind::string}, {"bufferView", Kind::index}};
 const std::vector<Field> pbr = {{"baseColorFactor", Kind::numbers, nullptr, 4},
                                 {"metallicFactor", Kind::number},
                                 {"roughnessFactor", Kind::number}};
@@ -96,6 +97,7 @@ const std::vector<Field> root = {{"asset", Kind::object, &asset},
                                  {"accessors", Kind::objects, &accessor},
                                  {"bufferViews", Kind::objects, &buffer_view},
                                  {"buffers", Kind::objects, &buffer},
+                                 {"images", Kind::objects, &image},
                                  {"materials", Kind::objects, &material},
                                  {"cameras", Kind::objects, &camera},
                                  {"extensionsUsed", Kind::strings},
@@ -208,6 +210,44 @@ private:
     const std::filesystem::path& file_;
 };
 
+// tinygltf hands an image stored in a buffer view to the image loader as a
+// pointer into the buffer without checking that the view lies inside it: a
+// view past the buffer's end would be read out of bounds. The types are
+// checked by now (indices and sizes are non-negative integers).
+void check_image_views(const std::filesystem::path& file, const json& document) {
+    const auto images = document.find("images");
+    if (images == document.end()) return;
+    const json no_array = json::array();
+    const json& views = document.contains("bufferViews") ? document["bufferViews"] : no_array;
+    const json& buffers = document.contains("buffers") ? document["buffers"] : no_array;
+    for (std::size_t i = 0; i < images->size(); ++i) {
+        const json& image = (*images)[i];
+        if (!image.contains("bufferView")) continue;
+        const std::string name = "images[" + std::to_string(i) + "]";
+        const auto v = image["bufferView"].get<std::uint64_t>();
+        if (v >= views.size()) {
+            throw_scene_error(file, name + " refers to buffer view " + std::to_string(v) + ", but the file has " +
+                                        std::to_string(views.size()) + " buffer views");
+        }
+        const json& view = views[v];
+        const auto b = view.value("buffer", std::uint64_t(0));
+        if (!view.contains("buffer") || b >= buffers.size()) {
+            throw_scene_error(file, "buffer view " + std::to_string(v) + " of " + name + " refers to buffer " +
+                                        std::to_string(b) + ", but the file has " + std::to_string(buffers.size()) +
+                                        " buffers");
+        }
+        const auto offset = view.value("byteOffset", std::uint64_t(0));
+        const auto length = view.value("byteLength", std::uint64_t(0));
+        const auto size = buffers[b].value("byteLength", std::uint64_t(0));
+        if (offset > size || length > size - offset) {
+            throw_scene_error(file, "buffer view " + std::to_string(v) + " of " + name + " (bytes " +
+                                        std::to_string(offset) + " + " + std::to_string(length) +
+                                        ") extends past the end of buffer " + std::to_string(b) + " (" +
+                                        std::to_string(size) + " bytes)");
+        }
+    }
+}
+
 }  // namespace
 
 void check_property_types(const std::filesystem::path& file, std::span<const unsigned char> json_text) {
@@ -215,6 +255,7 @@ void check_property_types(const std::filesystem::path& file, std::span<const uns
     const json document = json::parse(json_text.begin(), json_text.end(), nullptr, false);
     if (!document.is_object()) return;
     TypeChecker(file).check_fields(document, root, "");
+    check_image_views(file, document);
     // tinygltf keeps the matrix and drops the rest without a word.
     const auto nodes = document.find("nodes");
     for (std::size_t i = 0; nodes != document.end() && i < nodes->size(); ++i) {
