@@ -2,6 +2,8 @@
 // light gets them, which layer tests a point, and how they follow the camera.
 #include "render/cascades.hpp"
 
+#include "flat_quad.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -9,21 +11,16 @@
 namespace xilight::render {
 namespace {
 
+using test_scenes::flat_quad;
+
 // A ground `size` across at y = 0 and a unit box on it, under a sun.
 scene::Scene ground_and_box(float size) {
     scene::Scene s;
     s.materials = {scene::Material{}};
-    auto quad = [](glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
-        const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
-        scene::Primitive p;
-        for (const glm::vec3& corner : {a, b, c, d}) p.vertices.push_back({.position = corner, .normal = n});
-        p.indices = {0, 1, 2, 0, 2, 3};
-        return p;
-    };
     const float h = 0.5f * size;
-    s.primitives.push_back(quad({-h, 0, h}, {h, 0, h}, {h, 0, -h}, {-h, 0, -h}));
-    s.primitives.push_back(quad({-0.5f, 1, 0.5f}, {0.5f, 1, 0.5f}, {0.5f, 1, -0.5f}, {-0.5f, 1, -0.5f}));
-    s.primitives.push_back(quad({-0.5f, 0, 0.5f}, {0.5f, 0, 0.5f}, {0.5f, 1, 0.5f}, {-0.5f, 1, 0.5f}));
+    s.primitives.push_back(flat_quad({-h, 0, h}, {h, 0, h}, {h, 0, -h}, {-h, 0, -h}));
+    s.primitives.push_back(flat_quad({-0.5f, 1, 0.5f}, {0.5f, 1, 0.5f}, {0.5f, 1, -0.5f}, {-0.5f, 1, -0.5f}));
+    s.primitives.push_back(flat_quad({-0.5f, 0, 0.5f}, {0.5f, 0, 0.5f}, {0.5f, 1, 0.5f}, {-0.5f, 1, 0.5f}));
     s.bounds = {{-h, 0, -h}, {h, 1, h}};
     scene::Light sun;
     sun.type = scene::LightType::directional;

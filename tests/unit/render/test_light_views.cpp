@@ -3,6 +3,8 @@
 #include "lighting/shadow_casting.hpp"
 #include "render/light_views.hpp"
 
+#include "flat_quad.hpp"
+
 #include <gtest/gtest.h>
 
 #include <string>
@@ -11,23 +13,18 @@
 namespace xilight::render {
 namespace {
 
+using test_scenes::flat_quad;
+
 // A flat ground of `columns` x `rows` unit tiles at y = 0 (two triangles
 // each), with a unit box standing on it if `box`, under a sun.
 scene::Scene tiled_ground(int columns, int rows, bool box) {
     scene::Scene s;
     s.materials = {scene::Material{}};
-    auto quad = [](glm::vec3 a, glm::vec3 b, glm::vec3 c, glm::vec3 d) {
-        const glm::vec3 n = glm::normalize(glm::cross(b - a, c - a));
-        scene::Primitive p;
-        for (const glm::vec3& corner : {a, b, c, d}) p.vertices.push_back({.position = corner, .normal = n});
-        p.indices = {0, 1, 2, 0, 2, 3};
-        return p;
-    };
     for (int x = 0; x < columns; ++x)
         for (int z = 0; z < rows; ++z)
-            s.primitives.push_back(quad({float(x), 0, float(z + 1)}, {float(x + 1), 0, float(z + 1)},
+            s.primitives.push_back(flat_quad({float(x), 0, float(z + 1)}, {float(x + 1), 0, float(z + 1)},
                                         {float(x + 1), 0, float(z)}, {float(x), 0, float(z)}));
-    if (box) s.primitives.push_back(quad({0, 0, 0.5f}, {1, 0, 0.5f}, {1, 1, 0.5f}, {0, 1, 0.5f}));
+    if (box) s.primitives.push_back(flat_quad({0, 0, 0.5f}, {1, 0, 0.5f}, {1, 1, 0.5f}, {0, 1, 0.5f}));
     s.bounds = {{0, 0, 0}, {float(columns), 1, float(rows)}};
     scene::Light sun;
     sun.type = scene::LightType::directional;
