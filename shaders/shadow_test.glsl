@@ -182,15 +182,17 @@ float eye_weight(Light l, int e, vec3 p, vec3 n, out vec3 w) {
 // an equal share of the area). With one eye, that eye's filtered test.
 // The first four eyes are the emitter's outermost (render/light_views.cpp,
 // near its corners): where they agree that p is wholly lit or wholly
-// shadowed, so is it taken to be, and the others are not asked. Only an
-// occluder that hides part of the light's middle and none of its rim
-// escapes this (a thin pole's faint shadow far from it).
+// shadowed, so is it taken to be, and the others are not asked. An occluder
+// that hides part of the light's middle and none of those four escapes this
+// (a thin pole's faint shadow far from it; docs/method.md lists the cases).
 // In a penumbra, where they disagree, every eye is asked, each test averaged
-// over a box as wide as the gaps between the eyes' shadows: eyes about
-// side / sqrt(N) apart (lighting/light_samples.hpp) cast shadows that far
-// apart times (z - z_blocker) / z_blocker, by similar triangles, so that the
-// N eyes' edges join into one ramp instead of N steps. z_blocker is the mean
-// depth of what the eyes that see p shadowed found in front of it.
+// over a box as wide as the widest gaps between the eyes' shadows: the N
+// eyes' projections across the light leave gaps up to about side / sqrt(N)
+// (side / N along the light's sides, lighting/light_samples.hpp), and eyes
+// that far apart cast shadows that far apart times (z - z_blocker) /
+// z_blocker, by similar triangles; the N edges then join into one ramp
+// instead of N steps. z_blocker is the mean of the combined map's depth
+// where the eyes that see p shadowed found an occluder.
 float light_visibility(int light, vec3 p, vec3 n) {
     Light l = frame.lights[light];
     int eyes = l.layers.w;

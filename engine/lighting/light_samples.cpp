@@ -57,8 +57,8 @@ std::size_t nearest(const std::vector<glm::vec3>& points, glm::vec3 p) {
     return best;
 }
 
-// The emitter's plane, for ordering points across it: the normal of its
-// area-weighted mean, and as first axis its longest outline edge (an edge
+// The emitter's plane, for ordering points across it: the area-weighted
+// mean of its triangles' normals, and as first axis its longest outline edge (an edge
 // that only one triangle has), which for a rectangle is one of its sides.
 struct EmitterAxes {
     glm::vec3 u, v;

@@ -14,10 +14,12 @@ namespace xilight::lighting {
 constexpr std::uint32_t max_light_samples = 64;
 
 // `count` points on the emitter whose triangles are `corners` (three per
-// triangle), each standing for an equal share of its area, stratified along
-// both of its sides (N rooks: cut into `count` strips of equal area along
-// either side, each strip holds one point), so that an occluder's edge
-// running along a side passes over them one at a time. From 5 points on, four
+// triangle), each standing for an equal share of its area, stratified ("N
+// rooks"): cut into `count` strips of equal area across its first axis (its
+// longest outline edge), each strip holds one point, and each in a
+// different one of `count` equal parts along the strip. On a rectangle that
+// is one point in each of `count` equal strips along either side, so that an
+// occluder's edge running along a side passes over them one at a time. From 5 points on, four
 // of them lie near the corners. Deterministic; the areas are counted over a
 // dense Hammersley set of the emitter. Throws std::invalid_argument for
 // count 0, count above max_light_samples, or an emitter of no area.

@@ -62,7 +62,8 @@ struct RenderSettings {
     std::optional<float> radius;         // r in scene units; default: 5% of the scene's largest extent
     std::uint32_t shadow_map = 2048;     // texels per side of each shadow map
     // soft: points over each area light that shadow maps look from (1-64); each
-    // map has shadow_map / ceil(sqrt(light_samples)) texels per side.
+    // map has shadow_map / ceil(sqrt(light_samples)) texels per side (a cube's
+    // faces half that).
     std::uint32_t light_samples = 16;
     std::uint32_t pcf_size = 3;          // pcf: texels across the block, odd, 1-15
     glm::uvec2 size{800, 800};           // image width and height

@@ -79,9 +79,8 @@ ProfileError profile_error(HardCase& penumbra, const render::FrameResult& frame)
 
 // soft's penumbra follows the exact profile where hard's is a step from 0 to
 // 1; the larger light's penumbra is wider, as the truth's is. What is left
-// is the light samples' own staircase: with 16 points, a straight edge sees
-// a handful of them pass at a time (measured: mean error 0.03 and 0.04 of the
-// light's share, worst 0.07 and 0.11).
+// of the 16 points' own staircase, after the smoothing between them, is
+// printed (docs/method.md quotes it).
 TEST_F(SoftShadows, PenumbraFollowsTheExactShareOfTheLightThatEachPointSees) {
     std::size_t small_width = 0;
     for (const char* name : {"penumbra_small", "penumbra_large"}) {
