@@ -17,4 +17,13 @@ void warning(const std::string& line);  // "xilight: warning: LINE", unless quie
 void note(const std::string& line);     // "xilight: note: LINE", unless quiet
 void detail(const std::string& line);   // "xilight: LINE", only when verbose
 
+// Writes "xilight: LINE" and a newline on stderr, whatever the verbosity.
+// Every line written through here (errors too, failure.hpp) first clears a
+// progress line drawn on a terminal, so that no line runs into it.
+void write_line(const std::string& line);
+// The progress line on a terminal: TEXT drawn in place of the last one, with
+// no newline; the next write_line or clear_status_line clears it.
+void draw_status_line(const std::string& text);
+void clear_status_line();
+
 }  // namespace xilight::app

@@ -1,5 +1,6 @@
 #include "app/failure.hpp"
 
+#include "app/console.hpp"
 #include "app/exit_codes.hpp"
 #include "image/image_io.hpp"
 #include "xilight/graph/executable.hpp"
@@ -25,7 +26,7 @@ std::string vulkan_hint(VkResult result) {
 }  // namespace
 
 int fail(int code, const std::string& message) {
-    std::fprintf(stderr, "xilight: %s\n", one_line(message).c_str());
+    write_line(message);
     return code;
 }
 

@@ -5,6 +5,7 @@
 #include "app/exit_codes.hpp"
 #include "app/failure.hpp"
 #include "app/idiff_spellings.hpp"
+#include "app/option_checks.hpp"
 #include "app/progress.hpp"
 #include "app/render_command.hpp"
 #include "app/view_command.hpp"
@@ -12,6 +13,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -22,7 +24,12 @@ namespace {
 // spellings after "diff".
 std::vector<std::string> arguments(int argc, char** argv) {
     std::vector<std::string> words(argv + 1, argv + argc);
-    const auto command = std::find_if(words.begin(), words.end(), [](const std::string& w) { return w[0] != '-'; });
+    // The command is the first word that is neither an option nor the value of
+    // the one global option that takes a value.
+    auto command = words.begin();
+    while (command != words.end() && (*command)[0] == '-') {
+        command += (*command == "--progress-after" && command + 1 != words.end()) ? 2 : 1;
+    }
     if (command != words.end() && *command == "diff") {
         const auto rewritten = xilight::app::with_idiff_spellings({command + 1, words.end()});
         words.erase(command + 1, words.end());
@@ -42,6 +49,10 @@ int main(int argc, char** argv) {
     app.add_flag("-v,--verbose", verbose, "Print details too: the settings as completed, timings, all metrics");
     app.add_flag("--progress", progress,
                  "Show what a long run is doing on stderr even when it is not a terminal (a terminal gets it anyway)");
+    double progress_after = std::chrono::duration<double>(xilight::app::default_progress_delay).count();
+    app.add_option("--progress-after", progress_after,
+                   "Seconds a run goes before it shows the progress line (default 2; 0: at once)")
+        ->check(xilight::app::number_in(0.0, 86400.0, "from 0 to 86400"));
     app.fallthrough();  // the options above may come after the command too: xilight diff a.png b.png -q
     app.require_subcommand(1);
     xilight::app::RenderOptions render_options;
@@ -69,7 +80,8 @@ int main(int argc, char** argv) {
     xilight::app::set_verbosity(quiet     ? xilight::app::Verbosity::quiet
                                 : verbose ? xilight::app::Verbosity::verbose
                                           : xilight::app::Verbosity::normal);
-    xilight::app::force_progress(progress);
+    xilight::app::configure_progress(progress, std::chrono::round<std::chrono::milliseconds>(
+                                                   std::chrono::duration<double>(progress_after)));
     int code = xilight::app::exit_usage;
     try {
         if (render->parsed()) code = xilight::app::run_render(render_options);

@@ -32,6 +32,15 @@ check() {  # check DESCRIPTION COMMAND...: a condition that must hold
   if "$@"; then passes=$((passes + 1)); else failures=$((failures + 1)); echo "FAIL: $what"; fi
 }
 
+# require_tool COMMAND WHAT: a tool the rest of the script needs. The install
+# script installs it (scripts/install-deps.sh), so its absence is a failure,
+# not a skip: a check that silently did not run would read as a pass.
+require_tool() {
+  command -v "$1" >/dev/null && return 0
+  echo "FAIL: the test needs $2 ('$1' is not on PATH); bash scripts/install-deps.sh installs it"
+  exit 1
+}
+
 # Ends the script with the closing line CTest logs show.
 finish() {
   echo "$passes passed, $failures failed"

@@ -32,21 +32,31 @@ has "$work/err" "xilight: probes: " "-v prints what the probes did"
 has "$work/err" "xilight: GPU forward" "-v prints the pass timings"
 expect 64 "-q and -v together" -- "$xilight" render "$box" -o "$work/v.png" -q -v
 
-# Progress: a render of about 3 s (lavapipe, two cores).
-long=(--size 512x512 --shadow-map 1024 --repeat 20)
-expect 0 "a long render into a log" -- "$xilight" render "$box" -o "$work/long.png" "${long[@]}"
-check "a log gets no progress line unless asked" bash -c "! grep -q 'xilight: rendering' '$work/err'"
-expect 0 "a long render with --progress" -- "$xilight" render "$box" -o "$work/long.png" "${long[@]}" --progress
-has "$work/err" "xilight: rendering 512x512, soft, 16 light samples, probes, x20, " "--progress names the step and the time"
-# Direct light only: the probes' capture alone takes seconds in a sanitizer build.
-expect 0 "a short render with --progress" -- "$xilight" render "$box" -o "$work/short.png" "${small[@]}" --indirect none \
-  --progress
-check "a run shorter than the delay shows no progress" bash -c "! grep -q 'xilight: rendering' '$work/err'"
-if command -v script >/dev/null; then
-  # A terminal: the line is redrawn in place and cleared at the end.
-  script -qec "'$xilight' render '$box' -o '$work/tty.png' ${long[*]}" /dev/null >"$work/tty" 2>&1
-  check "a terminal gets the progress line, redrawn in place" grep -q $'\r\x1b\\[Kxilight: rendering' "$work/tty"
-fi
+# Progress. The test sets the delay (--progress-after), so what is shown
+# depends on the steps of the run, never on how fast the machine renders.
+expect 0 "a log, even with no delay" -- "$xilight" render "$box" -o "$work/log.png" "${small[@]}" --progress-after 0
+check "a log gets no progress line unless asked" bash -c "! grep -q 'xilight: \(loading\|rendering\)' '$work/err'"
+expect 0 "--progress with no delay" -- "$xilight" render "$box" -o "$work/log.png" "${small[@]}" --repeat 2 \
+  --progress --progress-after 0
+has "$work/err" "xilight: loading cornell_box.gltf, " "--progress names the first step"
+has "$work/err" "xilight: rendering 32x32, soft, 16 light samples, probes, x2, " "--progress names each step and the time"
+expect 0 "--progress before the command" -- "$xilight" --progress --progress-after 0 render "$box" -o "$work/log.png" \
+  "${small[@]}"
+has "$work/err" "xilight: rendering 32x32" "the global options before the command"
+expect 0 "a run shorter than the delay" -- "$xilight" render "$box" -o "$work/log.png" "${small[@]}" --progress \
+  --progress-after 86400
+check "a run shorter than the delay shows no progress" bash -c "! grep -q 'xilight: \(loading\|rendering\)' '$work/err'"
+expect 64 "--progress-after below 0" -- "$xilight" render "$box" -o "$work/log.png" --progress-after -1
+has "$work/err" "--progress-after" "the bad delay's error names the option"
+# A terminal (script(1), bsdutils): the line is redrawn in place, and
+# cleared before the run's own lines.
+require_tool script "script(1), from bsdutils"
+script -qec "'$xilight' render '$box' -o '$work/tty.png' ${small[*]} --progress-after 0" /dev/null >"$work/tty" 2>&1
+check "a terminal gets the progress line, redrawn in place" grep -q $'\r\x1b\\[Kxilight: rendering' "$work/tty"
+check "a line written while it is shown starts clean" grep -q $'s\r\x1b\\[Kxilight: device: ' "$work/tty"
+check "the terminal's line is cleared before the last line" grep -q $'s\r\x1b\\[Kxilight: wrote ' "$work/tty"
+script -qec "'$xilight' render '$box' -o '$work/tty.png' ${small[*]} --progress-after 86400" /dev/null >"$work/tty" 2>&1
+check "a terminal run shorter than the delay shows no line" bash -c "! grep -q 'xilight: rendering' '$work/tty'"
 
 # diff --html DIR: one self-contained page.
 "$xilight" render "$box" -o "$work/phong.png" "${small[@]}" --technique phong 2>/dev/null
