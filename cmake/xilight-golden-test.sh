@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # One golden-image test (see XilightGoldenTest.cmake). Exit 0 pass, 1 fail, 77 skip.
-# Usage: xilight-golden-test.sh NAME XILIGHT SCENE GOLDEN OUT_ROOT DRIVER_FILE TOLERANCE -- RENDER_ARGS...
+# Usage: xilight-golden-test.sh NAME XILIGHT SCENE GOLDEN OUT_ROOT DRIVER_FILE TOLERANCE CPU_CAPS -- RENDER_ARGS...
 #        xilight-golden-test.sh --driver-check XILIGHT DRIVER_FILE
 set -u
 
@@ -17,9 +17,13 @@ if [ "$1" = "--driver-check" ]; then
   echo "PASS: goldens and device share the driver '$current'"
   exit 0
 fi
-name=$1 xilight=$2 scene=$3 golden=$4 root=$5 driver_file=$6 tolerance=$7
-shift 7
+name=$1 xilight=$2 scene=$3 golden=$4 root=$5 driver_file=$6 tolerance=$7 cpu_caps=$8
+shift 8
 [ "${1:-}" = "--" ] && shift
+# The code lavapipe compiles for (XilightGoldenTest.cmake): the same on every
+# x86-64 CPU, unless the environment already chose.
+export GALLIUM_OVERRIDE_CPU_CAPS=${GALLIUM_OVERRIDE_CPU_CAPS-$cpu_caps}
+render_line="GALLIUM_OVERRIDE_CPU_CAPS=$GALLIUM_OVERRIDE_CPU_CAPS $xilight render $scene -o $root/$name/actual.png $*"
 out=$root/$name
 mkdir -p "$out" "$root/fragments"
 rm -f "$out"/actual.png "$out"/golden.png "$out"/difference.png "$out"/heatmap.png "$out"/diff.json "$out"/report.html
@@ -66,6 +70,7 @@ fail() {
   echo "FAIL golden.$name: $1"
   echo "  artifacts: $out/ (actual.png golden.png difference.png heatmap.png diff.json report.html)"
   echo "  report:    $root/report.html"
+  echo "  render:    $render_line"
   echo "  re-bless:  $bless"
   exit 1
 }

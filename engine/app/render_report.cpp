@@ -26,6 +26,11 @@ std::string shadow_maps_words(const render::LightView& view, render::Technique t
     else if (view.cube()) words = format("shadow maps: a cube of %u faces %u across", view.layers(), view.map_size);
     else if (view.cascaded()) words = format("shadow maps: %u cascades and the whole scene, %u across", view.layers() - 1, view.map_size);
     else words = format("shadow map %u", view.map_size);
+    // A texel's size says how fine the shadows can be; a cascade's differs per slice.
+    if (!view.cascaded()) {
+        words += view.orthographic ? format(", texels %.3g across", double(view.texel_size))
+                                   : format(", texels %.3g across at unit distance", double(view.texel_size));
+    }
     if (view.shadowing_unchecked) words += " (not checked for shadowing nothing: too many triangles)";
     return words;
 }

@@ -1,7 +1,8 @@
 # Golden-image tests: each scene in scenes/ with each technique, rendered on
-# the Vulkan device and compared with tests/golden/*.png by `xilight diff`.
-# The default tolerance is exact: lavapipe renders these bit-identically run
-# after run and whatever LP_NUM_THREADS is (test_determinism.sh measures it).
+# the Vulkan device and compared with tests/golden/*.png by `xilight diff`,
+# with the default tolerance of xilight_add_golden_test (docs/ci.md: what
+# lavapipe's code for other CPUs differs by, scripts/golden-variance.sh
+# measures it; golden_tolerance shows that it still catches regressions).
 include(${PROJECT_SOURCE_DIR}/cmake/XilightGoldenTest.cmake)
 set(golden_dir ${CMAKE_CURRENT_SOURCE_DIR})
 set(driver_file ${golden_dir}/DRIVER)
@@ -66,6 +67,15 @@ add_test(NAME golden_selftest
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_golden_selftest.sh $<TARGET_FILE:xilight>
                  ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/cmake/xilight-golden-test.sh)
 set_tests_properties(golden_selftest PROPERTIES LABELS golden SKIP_RETURN_CODE 77)
+
+# The default tolerance fails on a shadow moved by one texel, a flipped
+# texture and a colour 2/255 off over 1% of the image.
+string(JOIN " " golden_tolerance ${XILIGHT_GOLDEN_TOLERANCE})
+add_test(NAME golden_tolerance
+         COMMAND bash -c "python=$(bash \"$1/scripts/python-env.sh\") && export GALLIUM_OVERRIDE_CPU_CAPS=\${GALLIUM_OVERRIDE_CPU_CAPS-$2} && shift 2 && exec \"$python\" \"$@\""
+                 golden_tolerance ${PROJECT_SOURCE_DIR} ${XILIGHT_GOLDEN_CPU_CAPS} ${CMAKE_CURRENT_SOURCE_DIR}/test_tolerance.py
+                 $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/golden-tolerance "${golden_tolerance}")
+set_tests_properties(golden_tolerance PROPERTIES LABELS "golden;python" FIXTURES_REQUIRED python_env TIMEOUT 300)
 
 add_test(NAME golden_determinism
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_determinism.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})

@@ -17,7 +17,7 @@ golden=$work/golden/box.png
 mkdir -p "$work/golden" "$work/build"
 run() {  # run TECHNIQUE: the golden test of box.png rendered with TECHNIQUE (bless=1: bless it)
   XILIGHT_BLESS=${bless:-0} bash "$driver" selftest "$xilight" "$src/scenes/cornell_box.gltf" "$golden" "$work/build/golden" \
-    "$work/golden/DRIVER" "" -- --technique "$1" --size 48x48 --shadow-map 256 >"$work/log" 2>&1
+    "$work/golden/DRIVER" "" sse4.1 -- --technique "$1" --size 48x48 --shadow-map 256 >"$work/log" 2>&1
 }
 
 bless=1 run hard
@@ -39,6 +39,8 @@ check "the report exists" test -s "$report"
 check "the report names the test" grep -q "<h2>selftest</h2>" "$report"
 check "the report inlines its images" grep -q "data:image/png;base64," "$report"
 check "the failure prints the bless command" grep -q "XILIGHT_BLESS=1 ctest" "$work/log"
+check "the failure prints the render, with the code it was compiled for" \
+  grep -q "render: *GALLIUM_OVERRIDE_CPU_CAPS=sse4.1 $xilight render " "$work/log"
 
 bless=1 run phong
 check "re-blessing succeeds" test $? -eq 0
