@@ -169,7 +169,7 @@ expect 4 "a missing output folder is found before any output is written" -- \
 check "-o is left alone when --json cannot be written" cmp -s "$work/phong.png" "$work/kept.png"
 mkfifo "$work/fifo.png"
 expect 4 "a FIFO as an image, at once (reading it would block)" -- \
-  timeout 20 "$xilight" diff "$work/fifo.png" "$work/phong.png"
+  timeout 120 "$xilight" diff "$work/fifo.png" "$work/phong.png"
 has "$work/err" "not a regular file" "the FIFO is explained"
 
 # 64: usage

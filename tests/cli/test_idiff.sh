@@ -2,9 +2,9 @@
 # `xilight diff` as a drop-in for OpenImageIO's idiff: the command lines of
 # idiff's documentation (src/doc/idiff.rst of OpenImageIO 2.4), in idiff's
 # own spellings, give idiff's exit codes. The expected codes were recorded
-# with idiff 2.4.7; where idiff is installed (Debian's openimageio-tools) it
-# runs every line too and must still give them, so a change on either side
-# shows. The lines marked "differs" are the documented differences
+# with idiff 2.4.7, which runs every line too (Debian's openimageio-tools,
+# which scripts/install-deps.sh installs) and must still give them, so a
+# change on either side shows. The lines marked "differs" are the documented differences
 # (docs/diff.md, "Differences from idiff").
 # Usage: test_idiff.sh XILIGHT_BINARY SOURCE_DIR
 set -u
@@ -25,8 +25,8 @@ render b.jpg hard 200
 render phong.png phong 256
 render hard.png hard 256
 render small.png phong 64 16x16
-idiff=$(command -v idiff || true)
-[ -n "$idiff" ] || echo "note: idiff is not installed; checking the recorded codes only"
+require_tool idiff "OpenImageIO's idiff (Debian: openimageio-tools)"
+idiff=$(command -v idiff)
 
 # same CODE [differs IDIFF_CODE] -- ARGS...: xilight diff ARGS exits CODE,
 # and so does idiff (or IDIFF_CODE, for a documented difference).
@@ -38,11 +38,9 @@ same() {
   (cd "$work" && "$xilight" diff "$@" >"$work/out" 2>"$work/err")
   local got=$?
   check "xilight diff $* exits $want (got $got)" test "$got" -eq "$want"
-  if [ -n "$idiff" ]; then
-    (cd "$work" && "$idiff" "$@" >/dev/null 2>&1)
-    got=$?
-    check "idiff $* exits $idiff_want (got $got)" test "$got" -eq "$idiff_want"
-  fi
+  (cd "$work" && "$idiff" "$@" >/dev/null 2>&1)
+  got=$?
+  check "idiff $* exits $idiff_want (got $got)" test "$got" -eq "$idiff_want"
 }
 
 # Using idiff: "idiff a.jpg b.jpg"

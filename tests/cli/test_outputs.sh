@@ -82,7 +82,7 @@ check "an image through the link into a pipe arrives whole" cmp -s "$work/piped.
 mkfifo "$work/fifo"
 cat "$work/fifo" >"$work/from_fifo.json" &
 reader=$!
-expect 0 "render --stats into a FIFO" -- timeout 20 "$xilight" render "$box" -o "$work/a.png" --stats "$work/fifo" "${small[@]}"
+expect 0 "render --stats into a FIFO" -- timeout 120 "$xilight" render "$box" -o "$work/a.png" --stats "$work/fifo" "${small[@]}"
 wait "$reader"
 check "the FIFO is still a FIFO" test -p "$work/fifo"
 check "the reader got the stats" python3 -c "

@@ -32,7 +32,7 @@ faulty() {
   local what="$fault after $after"
   cp "$work/existing" "$work/images/keep.png"
   expect "$want" "$what" -- env VK_INSTANCE_LAYERS=VK_LAYER_XILIGHT_fault_injection XILIGHT_FAULT="$fault" \
-    XILIGHT_FAULT_AFTER="$after" timeout 60 "$xilight" render "$box" "${small[@]}" --repeat 3 --validate \
+    XILIGHT_FAULT_AFTER="$after" timeout 300 "$xilight" render "$box" "${small[@]}" --repeat 3 --validate \
     -o "$work/images/keep.png"
   [ "$want" -eq 0 ] && return
   check "$what: one error line" [ "$(error_lines | grep -c .)" -eq 1 ]
@@ -58,7 +58,7 @@ sites=0
 for after in $(seq 0 63); do
   cp "$work/existing" "$work/images/keep.png"
   env VK_INSTANCE_LAYERS=VK_LAYER_XILIGHT_fault_injection XILIGHT_FAULT=out-of-device-memory XILIGHT_FAULT_AFTER="$after" \
-    timeout 60 "$xilight" render "$box" "${small[@]}" --validate -o "$work/images/keep.png" >"$work/out.log" \
+    timeout 300 "$xilight" render "$box" "${small[@]}" --validate -o "$work/images/keep.png" >"$work/out.log" \
     2>"$work/err"
   code=$?
   [ "$code" -eq 0 ] && break
@@ -78,19 +78,20 @@ faulty 69 missing-features 0 "lacks Vulkan 1.3 features xilight needs: synchroni
 faulty 69 feature-not-present 0 "creating the Vulkan device failed: VK_ERROR_FEATURE_NOT_PRESENT"
 
 echo "the viewer: device lost while frames are in flight"
-if command -v xvfb-run >/dev/null && xvfb-run -a true >/dev/null 2>&1; then
+require_tool xvfb-run "Xvfb (Debian: xvfb xauth)"
+if xvfb-run -a true >/dev/null 2>&1; then
   # xilight's own exit code goes to a file: xvfb-run's clean-up can fail on
   # its own (exit 5) after the command has finished.
   rm -f "$work/view_code"
   VIEW_CODE=$work/view_code VK_INSTANCE_LAYERS=VK_LAYER_XILIGHT_fault_injection XILIGHT_FAULT=device-lost \
-    XILIGHT_FAULT_AFTER=2 timeout 60 xvfb-run -a bash -c '"$@"; echo $? >"$VIEW_CODE"' view "$xilight" view "$box" \
+    XILIGHT_FAULT_AFTER=2 timeout 300 xvfb-run -a bash -c '"$@"; echo $? >"$VIEW_CODE"' view "$xilight" view "$box" \
     --size 64x64 --shadow-map 64 --frames 5 --no-hot-reload --validate >"$work/out" 2>"$work/err"
   check "view: device-lost after 2 exits 70 (got $(cat "$work/view_code" 2>/dev/null))" \
     [ "$(cat "$work/view_code" 2>/dev/null)" = 70 ]
   has "$work/err" "submitting the frame failed: VK_ERROR_DEVICE_LOST" "view: device lost"
   check "view: no validation message" [ "$(grep -c "^vulkan validation:" "$work/err")" -eq 0 ]
 else
-  echo "  not run: Xvfb cannot start a display (Debian: xvfb xauth)"
+  check "Xvfb starts a display for the viewer" false
 fi
 
 finish

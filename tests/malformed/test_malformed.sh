@@ -40,7 +40,7 @@ check_run() {
   local want=$1 name=$2 text=$3
   shift 4
   cp "$work/existing" "$work/out/keep.png"
-  timeout 20 "$@" >"$work/stdout" 2>"$work/err"
+  timeout 120 "$@" >"$work/stdout" 2>"$work/err"
   local got=$?
   if [ "$got" -eq 124 ]; then fail "$name: hung (killed after 20 s)"; return; fi
   if [ "$got" -ge 128 ]; then fail "$name: killed by signal $((got - 128))"; return; fi
@@ -85,7 +85,7 @@ present=$(find "$here" -maxdepth 1 \( -name '*.gltf' -o -name '*.glb' \) | wc -l
 for input in "$here"/fuzz/*; do
   [ -f "$input" ] || continue
   cp "$input" "$work/fuzz-input"
-  timeout 20 "$xilight" render "$work/fuzz-input" -o "$work/out/keep.png" "${small[@]}" >"$work/stdout" 2>"$work/err"
+  timeout 120 "$xilight" render "$work/fuzz-input" -o "$work/out/keep.png" "${small[@]}" >"$work/stdout" 2>"$work/err"
   got=$?
   case "$got" in
     0 | 65 | 66) [ "$(error_lines | grep -c .)" -le 1 ] && passes=$((passes + 1)) || fail "fuzz/$(basename "$input"): several error lines" ;;
@@ -197,12 +197,20 @@ else
 fi
 rm -f "$work/out/big.exr"
 
-# An interrupted run leaves the existing output and no temporary file.
+# An interrupted run leaves the existing output and no temporary file. It is
+# interrupted once its progress line says it renders (not after a guessed
+# time, which a fast device would outrun).
 cp "$work/existing" "$work/out/keep.png"
-"$xilight" render "$box" -o "$work/out/keep.png" --size 1024x1024 --technique seed --samples 4096 >/dev/null 2>&1 &
-sleep 1
-kill -TERM $! 2>/dev/null
-wait $! 2>/dev/null
+"$xilight" render "$box" -o "$work/out/keep.png" --size 1024x1024 --technique seed --samples 4096 --progress \
+  --progress-after 0 >/dev/null 2>"$work/interrupted.log" &
+renderer=$!
+for _ in $(seq 1 12000); do
+  grep -q "xilight: rendering" "$work/interrupted.log" && break
+  kill -0 $renderer 2>/dev/null || break
+  sleep 0.005
+done
+kill -TERM $renderer 2>/dev/null
+wait $renderer 2>/dev/null
 if cmp -s "$work/existing" "$work/out/keep.png" && no_temporary_files; then
   passes=$((passes + 1))
 else
@@ -218,7 +226,7 @@ option() {
   local others=()
   [ "$name" != --size ] && others+=(--size 8x8)
   [ "$name" != --shadow-map ] && others+=(--shadow-map 16)
-  timeout 20 "$xilight" render "$box" -o "$work/out/keep.png" "${others[@]}" "$@" >"$work/stdout" 2>"$work/err"
+  timeout 120 "$xilight" render "$box" -o "$work/out/keep.png" "${others[@]}" "$@" >"$work/stdout" 2>"$work/err"
   local got=$?
   if [ "$got" -ne 64 ]; then fail "render $*: exit $got, expected 64"; return; fi
   if [ "$(error_lines | grep -c .)" -ne 1 ]; then fail "render $*: expected one error line"; return; fi

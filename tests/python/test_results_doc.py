@@ -26,7 +26,7 @@ def renderer_choices(xilight, option: str) -> set[str]:
 def result() -> dict:
     result = json.loads((DATA / "sweep.json").read_text())
     if result.get("format") != sweep.FORMAT:
-        pytest.skip(f"docs/results/sweep.json has format {result.get('format')}, older than the sweep's "
+        pytest.fail(f"docs/results/sweep.json has format {result.get('format')}, older than the sweep's "
                     f"{sweep.FORMAT}: regenerate it with bash scripts/make-results.sh")
     return result
 
