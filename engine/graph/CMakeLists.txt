@@ -26,7 +26,11 @@ add_library(xilight::graph ALIAS xilight_graph)
 set_target_properties(xilight_graph PROPERTIES EXPORT_NAME graph OUTPUT_NAME xilight_graph
                       POSITION_INDEPENDENT_CODE ON)
 target_compile_features(xilight_graph PUBLIC cxx_std_20)
-target_compile_definitions(xilight_graph PRIVATE VK_NO_PROTOTYPES)
+# What ExecutableOptions::checked_access defaults to, set here and not by the
+# NDEBUG of whoever includes the headers: a release engine keeps the check.
+option(XILIGHT_GRAPH_CHECKED_ACCESS "PassContext refuses handles a pass did not declare, unless the options say otherwise" ON)
+target_compile_definitions(xilight_graph PRIVATE VK_NO_PROTOTYPES
+                           XILIGHT_GRAPH_CHECKED_ACCESS=$<IF:$<BOOL:${XILIGHT_GRAPH_CHECKED_ACCESS}>,true,false>)
 target_include_directories(xilight_graph PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

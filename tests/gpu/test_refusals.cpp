@@ -76,7 +76,7 @@ TEST_F(GraphGpuTest, CheckedAccessRefusesHandlesThePassDidNotDeclare) {
 }
 
 TEST_F(GraphGpuTest, WithoutCheckedAccessAKnownHandleIsHandedOut) {
-    // Release builds skip the check (ExecutableOptions::checked_access off):
+    // With the check off (ExecutableOptions::checked_access = false):
     // the undeclared image is returned, and gets no barrier.
     const Image other(context(), VK_FORMAT_R32_SFLOAT, extent, VK_IMAGE_USAGE_SAMPLED_BIT);
     VkImage seen = VK_NULL_HANDLE;

@@ -130,6 +130,8 @@ ExecutableGraph::ExecutableGraph(const DeviceContext& device, Graph graph, Execu
     }
 }
 
+bool checked_access_by_default() noexcept { return XILIGHT_GRAPH_CHECKED_ACCESS; }
+
 ExecutableGraph::~ExecutableGraph() = default;
 
 // Persistent copies that hold nothing yet start as zeros, so that a pass
@@ -253,6 +255,18 @@ void ExecutableGraph::begin_rendering(VkCommandBuffer cmd, const PassDecl& pass,
 }
 
 void ExecutableGraph::record(VkCommandBuffer cmd) {
+    // The engine throws away a command buffer whose recording failed, so the
+    // clears and barriers already in it never run: the states go back.
+    const std::vector<TrackedState> before = physical_->tracked_states();
+    try {
+        record_frame(cmd);
+    } catch (...) {
+        physical_->restore_tracked_states(before);
+        throw;
+    }
+}
+
+void ExecutableGraph::record_frame(VkCommandBuffer cmd) {
     const std::uint32_t slot = next_slot();
     const bool timed = timestamps_ && timestamps_->enabled();
     if (timed) {

@@ -33,11 +33,10 @@ struct DeviceContext {
     MemoryAllocator* allocator = nullptr;
 };
 
-#ifdef NDEBUG
-inline constexpr bool checked_access_by_default = false;
-#else
-inline constexpr bool checked_access_by_default = true;
-#endif
+// Whether PassContext checks the handles a pass asks for, unless the options
+// say: chosen when the library is built (the CMake option
+// XILIGHT_GRAPH_CHECKED_ACCESS, on by default), never by the engine's NDEBUG.
+bool checked_access_by_default() noexcept;
 
 struct ExecutableOptions {
     bool alias_memory = true;  // transients with disjoint lifetimes share memory
@@ -45,7 +44,7 @@ struct ExecutableOptions {
     // buffers, query pools and descriptor sets exist this many times.
     std::uint32_t frames_in_flight = 1;
     bool timestamps = true;  // per-pass GPU timestamps (when the queue has them)
-    bool checked_access = checked_access_by_default;  // PassContext refuses undeclared handles
+    bool checked_access = checked_access_by_default();  // PassContext refuses undeclared handles
 };
 
 struct PassTiming {
@@ -92,7 +91,10 @@ public:
     // n - frames_in_flight before it is recorded. Frames must be submitted in
     // the order they were recorded. A recording may be submitted more than
     // once only when the graph has no persistent or tracked resources (their
-    // barriers depend on what the previous frame left).
+    // barriers depend on what the previous frame left). When it throws (a
+    // pass callback, or the access check refusing a handle), the graph is as
+    // it was before the call: throw the command buffer away and record the
+    // frame again.
     void record(VkCommandBuffer cmd);
 
     std::uint64_t frames_recorded() const { return frames_; }
@@ -135,6 +137,7 @@ public:
 
 private:
     friend class PassContext;
+    void record_frame(VkCommandBuffer cmd);
     void clear_new_persistent(VkCommandBuffer cmd);
     void issue(VkCommandBuffer cmd, const BarrierBatch& batch, std::uint32_t slot);
     void begin_rendering(VkCommandBuffer cmd, const PassDecl& pass, std::uint32_t slot, VkExtent2D& extent);
