@@ -4,9 +4,20 @@
 #        xilight-golden-test.sh --driver-check XILIGHT DRIVER_FILE
 set -u
 
+# No Vulkan device: a skip, or a failure where XILIGHT_REQUIRE_DEVICE is set
+# (a CI machine that installed one: there a skip would read as a pass).
+no_device() {
+  if [ -n "${XILIGHT_REQUIRE_DEVICE:-}" ] && [ "$XILIGHT_REQUIRE_DEVICE" != 0 ]; then
+    echo "FAIL: $1, and XILIGHT_REQUIRE_DEVICE is set"
+    exit 1
+  fi
+  echo "SKIP: $1"
+  exit 77
+}
+
 # The one test that fails, with one message, when the goldens' driver differs.
 if [ "$1" = "--driver-check" ]; then
-  current=$("$2" devices --driver 2>&1) || { echo "SKIP: no Vulkan device: $current"; exit 77; }
+  current=$("$2" devices --driver 2>&1) || no_device "no Vulkan device: $current"
   recorded=$(cat "$3" 2>/dev/null) || { echo "FAIL: no driver file $3; bless the goldens to record it"; exit 1; }
   if [ "$current" != "$recorded" ]; then
     echo "FAIL: the golden images were recorded with '$recorded', this device runs '$current'."
@@ -84,10 +95,7 @@ pass() {
 
 "$xilight" render "$scene" -o "$out/actual.png" --stats "$out/stats.json" "$@" >"$out/render.log" 2>&1
 rc=$?
-if [ $rc -eq 69 ]; then
-  echo "SKIP golden.$name: no Vulkan device: $(tail -n 1 "$out/render.log")"
-  exit 77
-fi
+[ $rc -eq 69 ] && no_device "golden.$name: no Vulkan device: $(tail -n 1 "$out/render.log")"
 [ $rc -eq 0 ] || fail "xilight render exited $rc: $(tail -n 1 "$out/render.log")"
 driver=$(sed -n 's/^ *"driver": "\(.*\)",\{0,1\}$/\1/p' "$out/stats.json" | head -n 1)
 

@@ -1,5 +1,6 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+include_directories(${CMAKE_CURRENT_SOURCE_DIR})  # no_device.hpp, shared by every test folder
 
 # xilight_add_unit_test(NAME SOURCES... LIBS libs...): a GoogleTest binary
 # whose cases are registered with CTest one by one (label "unit").

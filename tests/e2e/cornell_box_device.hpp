@@ -4,6 +4,7 @@
 #pragma once
 
 #include "gpu/context.hpp"
+#include "no_device.hpp"
 #include "scene/scene.hpp"
 
 #include <gtest/gtest.h>
@@ -28,7 +29,7 @@ protected:
         scene_.reset();
     }
     void SetUp() override {
-        if (!context_) GTEST_SKIP() << "no Vulkan device: " << skip_reason_;
+        if (!context_) XILIGHT_NO_DEVICE(skip_reason_);
     }
 
     static inline std::unique_ptr<scene::Scene> scene_;

@@ -4,6 +4,7 @@
 // writes them anew: review the diff). docs/rendergraph.md
 // shows the thesis's frame, and must show it as it is.
 #include "gpu/context.hpp"
+#include "no_device.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 #include "xilight/graph/debug.hpp"
@@ -47,7 +48,7 @@ protected:
     }
     static void TearDownTestSuite() { context_.reset(); }
     void SetUp() override {
-        if (!context_) GTEST_SKIP() << "no Vulkan device: " << skip_;
+        if (!context_) XILIGHT_NO_DEVICE(skip_);
     }
     static std::string plan_of(const Case& c) {
         const scene::Scene scene = scene::load_gltf(source / "scenes/cornell_box.gltf");

@@ -17,7 +17,11 @@ render() {  # render NAME [ENV...]
 }
 render first
 status=$?
-if [ $status -eq 69 ]; then echo "SKIP: no Vulkan device"; exit 77; fi
+if [ $status -eq 69 ]; then
+  [ "${XILIGHT_REQUIRE_DEVICE:-0}" != 0 ] && { echo "FAIL: no Vulkan device, and XILIGHT_REQUIRE_DEVICE is set"; exit 1; }
+  echo "SKIP: no Vulkan device"
+  exit 77
+fi
 [ $status -eq 0 ] || { echo "FAIL: render exited $status"; cat "$work/first.log"; exit 1; }
 render second
 render third

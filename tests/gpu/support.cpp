@@ -1,6 +1,7 @@
 #include "support.hpp"
 
 #include "gpu/shader.hpp"
+#include "no_device.hpp"
 
 #include <cstdint>
 #include <cstring>
@@ -45,7 +46,7 @@ void GraphGpuTest::SetUp() {
     try {
         context_ = std::make_unique<gpu::Context>(gpu::ContextOptions{.validation = true});
     } catch (const std::exception& e) {
-        GTEST_SKIP() << "no Vulkan 1.3 device with validation could be created: " << e.what();
+        XILIGHT_NO_DEVICE("no Vulkan 1.3 device with validation could be created: " << e.what());
     }
     std::cout << "device: " << context_->device_name() << " (" << context_->driver_info() << ")\n";
 }

@@ -7,6 +7,7 @@
 #include "support.hpp"
 
 #include "xilight/graph/graph.hpp"
+#include "no_device.hpp"
 
 #include <cstdint>
 #include <memory>
@@ -28,7 +29,7 @@ TEST(RebindReuse, ARecreatedImageWithTheSameHandleGetsViewsAndDescriptorsOfItsOw
     try {
         context = std::make_unique<gpu::Context>(gpu::ContextOptions{});
     } catch (const std::exception& e) {
-        GTEST_SKIP() << "no Vulkan 1.3 device: " << e.what();
+        XILIGHT_NO_DEVICE(e.what());
     }
     gpu::Buffer host = readback_buffer(*context, 2 * texels * sizeof(float), "readback");
     auto image = std::make_unique<Image>(*context, VK_FORMAT_R32_SFLOAT, extent, usage, 2);

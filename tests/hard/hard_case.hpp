@@ -9,6 +9,7 @@
 #pragma once
 
 #include "gpu/context.hpp"
+#include "no_device.hpp"
 #include "render/light_view.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
@@ -136,7 +137,7 @@ private:
 class HardCaseTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!device()) GTEST_SKIP() << "no Vulkan device: " << no_device_reason();
+        if (!device()) XILIGHT_NO_DEVICE(no_device_reason());
     }
 };
 

@@ -1,6 +1,7 @@
 // Indirect light from the probes on hard cases: finite everywhere, exact
 // where the answer is known, and never through a wall.
 #include "hard_case.hpp"
+#include "no_device.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -12,7 +13,7 @@ namespace {
 class IndirectLight : public ::testing::Test {
 protected:
     void SetUp() override {
-        if (!device()) GTEST_SKIP() << "no Vulkan device: " << no_device_reason();
+        if (!device()) XILIGHT_NO_DEVICE(no_device_reason());
     }
 };
 

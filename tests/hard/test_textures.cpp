@@ -7,6 +7,7 @@
 #include "ground_truth.hpp"
 #include "hard_case.hpp"
 #include "image/image_io.hpp"
+#include "no_device.hpp"
 
 #include <gtest/gtest.h>
 
@@ -125,7 +126,7 @@ std::vector<FaceCorrelation> face_correlations(const std::string& model) {
 class Textures : public ::testing::TestWithParam<const char*> {
 protected:
     void SetUp() override {
-        if (!device()) GTEST_SKIP() << no_device_reason();
+        if (!device()) XILIGHT_NO_DEVICE(no_device_reason());
     }
 };
 

@@ -9,13 +9,18 @@
 # `xilight render` makes of the same camera and settings; the window's own
 # pixels (sRGB-encoded by the swapchain or by present.frag) must match them
 # to one 8-bit step.
-# Usage: test_view_session.sh XILIGHT_BINARY SOURCE_DIR; exit 77 = skipped.
+# Usage: test_view_session.sh XILIGHT_BINARY SOURCE_DIR; exit 77 = skipped
+# (no Vulkan device, unless XILIGHT_REQUIRE_DEVICE is set).
 set -u
 xilight=$1
 src=$2
-command -v xvfb-run >/dev/null || { echo "SKIP: xvfb-run is missing (Debian: xvfb xauth)"; exit 77; }
-"$xilight" devices >/dev/null 2>&1 || { echo "SKIP: no Vulkan device"; exit 77; }
-xvfb-run -a true >/dev/null 2>&1 || { echo "SKIP: Xvfb cannot start a display"; exit 77; }
+command -v xvfb-run >/dev/null || { echo "FAIL: xvfb-run is missing (Debian: xvfb xauth; scripts/install-deps.sh)"; exit 1; }
+if ! "$xilight" devices >/dev/null 2>&1; then
+  [ "${XILIGHT_REQUIRE_DEVICE:-0}" != 0 ] && { echo "FAIL: no Vulkan device, and XILIGHT_REQUIRE_DEVICE is set"; exit 1; }
+  echo "SKIP: no Vulkan device"
+  exit 77
+fi
+xvfb-run -a true >/dev/null 2>&1 || { echo "FAIL: Xvfb cannot start a display"; exit 1; }
 
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
