@@ -112,7 +112,7 @@ ExecutableGraph::ExecutableGraph(const DeviceContext& device, Graph graph, Execu
       vk_(VulkanFunctions::load(device.get_instance_proc_addr, device.instance, device.device, device.debug_utils)),
       options_(options),
       graph_(std::move(graph)) {
-    if (options_.frames_in_flight == 0) throw std::invalid_argument("ExecutableOptions::frames_in_flight must be >= 1");
+    if (options_.frames_in_flight == 0) throw GraphError({"ExecutableOptions::frames_in_flight must be >= 1"});
     plan_ = compile(graph_, {.alias_memory = options_.alias_memory,
                              .memory = device_oracle(vk_, device_.device),
                              .formats = device_formats(vk_, device_.physical_device)});
@@ -326,7 +326,7 @@ void ExecutableGraph::record_frame(VkCommandBuffer cmd) {
 void ExecutableGraph::rebind(ImageHandle image, VkImage vk_image, VkImageView view) {
     if (image.graph != graph_.id() || image.index >= graph_.resources().size() ||
         !graph_.resources()[image.index].imported() || !graph_.resources()[image.index].is_image) {
-        throw std::invalid_argument("rebind: not an imported image of this graph");
+        throw GraphError({"rebind: not an imported image of this graph"});
     }
     physical_->rebind(image.index, vk_image, view, frames_);
     descriptors_->forget(image.index);
@@ -335,7 +335,7 @@ void ExecutableGraph::rebind(ImageHandle image, VkImage vk_image, VkImageView vi
 void ExecutableGraph::rebind(BufferHandle buffer, VkBuffer vk_buffer) {
     if (buffer.graph != graph_.id() || buffer.index >= graph_.resources().size() ||
         !graph_.resources()[buffer.index].imported() || graph_.resources()[buffer.index].is_image) {
-        throw std::invalid_argument("rebind: not an imported buffer of this graph");
+        throw GraphError({"rebind: not an imported buffer of this graph"});
     }
     physical_->rebind(buffer.index, vk_buffer);
     descriptors_->forget(buffer.index);
@@ -343,7 +343,7 @@ void ExecutableGraph::rebind(BufferHandle buffer, VkBuffer vk_buffer) {
 
 void* ExecutableGraph::host_memory(BufferHandle buffer) const {
     if (buffer.graph != graph_.id() || buffer.index >= graph_.resources().size()) {
-        throw std::invalid_argument("host_memory: not a buffer of this graph");
+        throw GraphError({"host_memory: not a buffer of this graph"});
     }
     const std::uint32_t slot = frames_ == 0 ? 0 : static_cast<std::uint32_t>((frames_ - 1) % options_.frames_in_flight);
     return physical_->copy(buffer.index, slot, frames_ == 0 ? 0 : frames_ - 1).mapped;
@@ -362,21 +362,21 @@ std::vector<PassTiming> ExecutableGraph::timings() const {
 
 VkImage ExecutableGraph::image(ImageHandle handle, std::uint32_t slot) const {
     if (handle.graph != graph_.id() || handle.index >= graph_.resources().size()) {
-        throw std::invalid_argument("image: not an image of this graph");
+        throw GraphError({"image: not an image of this graph"});
     }
     return physical_->copy(handle.index, slot % options_.frames_in_flight, frames_).image;
 }
 
 VkImageView ExecutableGraph::view(ImageHandle handle, const Subresources& range, std::uint32_t slot) const {
     if (handle.graph != graph_.id() || handle.index >= graph_.resources().size()) {
-        throw std::invalid_argument("view: not an image of this graph");
+        throw GraphError({"view: not an image of this graph"});
     }
     return physical_->view(handle.index, range, slot % options_.frames_in_flight, frames_);
 }
 
 VkBuffer ExecutableGraph::buffer(BufferHandle handle, std::uint32_t slot) const {
     if (handle.graph != graph_.id() || handle.index >= graph_.resources().size()) {
-        throw std::invalid_argument("buffer: not a buffer of this graph");
+        throw GraphError({"buffer: not a buffer of this graph"});
     }
     return physical_->copy(handle.index, slot % options_.frames_in_flight, frames_).buffer;
 }
@@ -384,7 +384,7 @@ VkBuffer ExecutableGraph::buffer(BufferHandle handle, std::uint32_t slot) const 
 VkDescriptorSetLayout ExecutableGraph::set_layout(const std::string& pass) const {
     for (std::uint32_t p = 0; p < graph_.passes().size(); ++p)
         if (graph_.passes()[p].name == pass) return descriptors_->layout(p);
-    throw std::invalid_argument("set_layout: the graph has no pass '" + pass + "'");
+    throw GraphError({"set_layout: the graph has no pass '" + pass + "'"});
 }
 
 // PassContext ---------------------------------------------------------------

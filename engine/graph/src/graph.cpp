@@ -1,10 +1,10 @@
 #include "xilight/graph/graph.hpp"
 
 #include "bindings.hpp"
+#include "xilight/graph/plan.hpp"
 
 #include <atomic>
 #include <sstream>
-#include <stdexcept>
 #include <utility>
 
 namespace xilight::graph {
@@ -191,10 +191,10 @@ BufferHandle Graph::create_persistent_buffer(const BufferDesc& desc) {
 std::uint32_t Graph::history_of(std::uint32_t persistent, bool is_image) {
     if (persistent >= resources_.size() || resources_[persistent].is_image != is_image ||
         resources_[persistent].lifetime != Lifetime::persistent) {
-        throw std::invalid_argument("history: " +
+        throw GraphError({"history: " +
                                     (persistent < resources_.size() ? "'" + resources_[persistent].name() + "'"
                                                                     : "resource #" + std::to_string(persistent)) +
-                                    " is not a persistent " + (is_image ? "image" : "buffer"));
+                                    " is not a persistent " + (is_image ? "image" : "buffer")});
     }
     if (resources_[persistent].history != invalid_index) return resources_[persistent].history;
     ResourceDecl decl = resources_[persistent];
@@ -209,12 +209,12 @@ std::uint32_t Graph::history_of(std::uint32_t persistent, bool is_image) {
 }
 
 ImageHandle Graph::history(ImageHandle persistent) {
-    if (persistent.graph != id_) throw std::invalid_argument("history: the handle is from another graph");
+    if (persistent.graph != id_) throw GraphError({"history: the handle is from another graph"});
     return {history_of(persistent.index, true), 0, id_};
 }
 
 BufferHandle Graph::history(BufferHandle persistent) {
-    if (persistent.graph != id_) throw std::invalid_argument("history: the handle is from another graph");
+    if (persistent.graph != id_) throw GraphError({"history: the handle is from another graph"});
     return {history_of(persistent.index, false), 0, id_};
 }
 
@@ -244,7 +244,7 @@ BufferHandle Graph::import_buffer(const ImportedBuffer& buffer) {
 
 void Graph::export_image(ImageHandle image, Usage usage) {
     if (image.graph != id_ || image.index >= resources_.size() || !resources_[image.index].is_image) {
-        throw std::invalid_argument("export_image: not an image of this graph");
+        throw GraphError({"export_image: not an image of this graph"});
     }
     resources_[image.index].exported = true;
     resources_[image.index].export_usage = usage;
@@ -253,7 +253,7 @@ void Graph::export_image(ImageHandle image, Usage usage) {
 
 void Graph::export_buffer(BufferHandle buffer, Usage usage) {
     if (buffer.graph != id_ || buffer.index >= resources_.size() || resources_[buffer.index].is_image) {
-        throw std::invalid_argument("export_buffer: not a buffer of this graph");
+        throw GraphError({"export_buffer: not a buffer of this graph"});
     }
     resources_[buffer.index].exported = true;
     resources_[buffer.index].export_usage = usage;
@@ -287,7 +287,7 @@ std::vector<VkDescriptorSetLayoutBinding> layout_bindings(const PassDecl& pass) 
 std::vector<VkDescriptorSetLayoutBinding> Graph::set_layout_bindings(const std::string& pass) const {
     for (const PassDecl& p : passes_)
         if (p.name == pass) return detail::layout_bindings(p);
-    throw std::invalid_argument("set_layout_bindings: the graph has no pass '" + pass + "'");
+    throw GraphError({"set_layout_bindings: the graph has no pass '" + pass + "'"});
 }
 
 std::string Graph::signature() const {

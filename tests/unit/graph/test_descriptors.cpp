@@ -5,7 +5,6 @@
 
 #include <gtest/gtest.h>
 
-#include <stdexcept>
 
 namespace xilight::graph {
 namespace {
@@ -89,7 +88,7 @@ TEST(Descriptors, ComputePassesAndCustomUsages) {
     try {
         g.set_layout_bindings("nope");
         FAIL() << "an unknown pass has no layout";
-    } catch (const std::invalid_argument& e) {
+    } catch (const GraphError& e) {
         EXPECT_STREQ(e.what(), "set_layout_bindings: the graph has no pass 'nope'");
     }
 }

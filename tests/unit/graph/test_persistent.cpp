@@ -7,7 +7,6 @@
 
 #include <gtest/gtest.h>
 
-#include <stdexcept>
 
 namespace xilight::graph {
 namespace {
@@ -167,7 +166,7 @@ TEST(History, OnlyPersistentResourcesOfThisGraphHaveOne) {
     auto message = [](const auto& call) {
         try {
             call();
-        } catch (const std::invalid_argument& e) {
+        } catch (const GraphError& e) {
             return std::string(e.what());
         }
         return std::string("no exception");

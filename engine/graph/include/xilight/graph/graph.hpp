@@ -194,7 +194,7 @@ public:
 
     // The descriptor-set layout of a pass: one binding per use declared with
     // a binding number, its descriptor type and shader stages from the usage.
-    // Throws std::invalid_argument for an unknown pass.
+    // Throws GraphError for an unknown pass.
     std::vector<VkDescriptorSetLayoutBinding> set_layout_bindings(const std::string& pass) const;
 
     // Everything that decides the compiled plan (descriptions, passes, uses),
