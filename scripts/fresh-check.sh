@@ -79,7 +79,7 @@ step() {  # step NAME COMMAND
   local begin=$SECONDS code=0
   in_root "$2" >"$root/root/$1.log" 2>&1 || code=$?
   local summary
-  summary=$(grep -E 'tests passed|tests failed' "$root/root/$1.log" | tail -n 1)
+  summary=$(grep -E 'tests passed|tests failed' "$root/root/$1.log" | tail -n 1 || true)
   echo "fresh-check: $2: exit $code, $((SECONDS - begin)) s${summary:+ ($summary)}"
   if [ $code -ne 0 ]; then
     status=1
