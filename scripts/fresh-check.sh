@@ -50,12 +50,24 @@ debootstrap --variant=minbase bookworm "$root" "$mirror" >"$root.debootstrap.log
 rm -f "$root.debootstrap.log"
 echo "fresh-check: minimal bookworm root in $root ($((SECONDS - start)) s, $(chroot "$root" dpkg-query -W | wc -l) packages)"
 
-# This machine's apt sources and fetch settings, as the brief's chroot has them.
+# This machine's own network settings, as a fresh machine on its network
+# would have them: apt's sources and fetch settings, pip's configuration, and
+# the certificate authorities it adds (a proxy's, say), which the root's
+# ca-certificates keeps in its bundle when it is installed.
 cp -a /etc/apt/sources.list* "$root/etc/apt/" 2>/dev/null || true
 find "$root/etc/apt/sources.list.d" -name '*.disabled*' -delete 2>/dev/null || true
 for conf in /etc/apt/apt.conf.d/*; do
   grep -q '^Acquire::' "$conf" 2>/dev/null && cp "$conf" "$root/etc/apt/apt.conf.d/"
 done
+[ -f /etc/pip.conf ] && cp /etc/pip.conf "$root/etc/"
+if [ -d /usr/local/share/ca-certificates ]; then
+  mkdir -p "$root/usr/local/share/ca-certificates"
+  cp -a /usr/local/share/ca-certificates/. "$root/usr/local/share/ca-certificates/"
+fi
+if [ -f /etc/ssl/certs/ca-certificates.crt ]; then
+  mkdir -p "$root/etc/ssl/certs"
+  cp /etc/ssl/certs/ca-certificates.crt "$root/etc/ssl/certs/"
+fi
 
 # The checkout's files as a clone would have them: what git tracks or would
 # track, without build/ or .venv/.
