@@ -12,6 +12,7 @@ packages=(
   libglfw3-dev glslang-dev libimgui-dev xvfb xauth
   python3-venv libllvm19
   openimageio-tools  # idiff: tests/cli/test_idiff.sh runs the same command lines through it
+  git                # the evaluation's clean-tree check and the docs test read the checkout with it
 )
 case "${1:-}" in
   "") ;;
