@@ -5,9 +5,11 @@
 set -u
 
 # No Vulkan device: a skip, or a failure where XILIGHT_REQUIRE_DEVICE is set
-# (a CI machine that installed one: there a skip would read as a pass).
+# (a CI machine that installed one: there a skip would read as a pass). The
+# tree's own shell tests share tests/no_device.sh; this script is installed
+# alone, so it has its own.
 no_device() {
-  if [ -n "${XILIGHT_REQUIRE_DEVICE:-}" ] && [ "$XILIGHT_REQUIRE_DEVICE" != 0 ]; then
+  if [ "${XILIGHT_REQUIRE_DEVICE:-0}" != 0 ]; then
     echo "FAIL: $1, and XILIGHT_REQUIRE_DEVICE is set"
     exit 1
   fi

@@ -22,14 +22,13 @@ namespace {
 
 // The command line as CLI11 takes it (last word first), with idiff's
 // spellings after "diff".
-std::vector<std::string> arguments(int argc, char** argv) {
+std::vector<std::string> arguments(CLI::App& app, int argc, char** argv) {
     std::vector<std::string> words(argv + 1, argv + argc);
-    // The command is the first word that is neither an option nor the value of
-    // the one global option that takes a value.
-    auto command = words.begin();
-    while (command != words.end() && (*command)[0] == '-') {
-        command += (*command == "--progress-after" && command + 1 != words.end()) ? 2 : 1;
-    }
+    // The command is the first word that names one (an option's value, such
+    // as --progress-after's, never does).
+    const auto command = std::find_if(words.begin(), words.end(), [&](const std::string& w) {
+        return !app.get_subcommands([&](CLI::App* c) { return c->check_name(w); }).empty();
+    });
     if (command != words.end() && *command == "diff") {
         const auto rewritten = xilight::app::with_idiff_spellings({command + 1, words.end()});
         words.erase(command + 1, words.end());
@@ -64,7 +63,7 @@ int main(int argc, char** argv) {
     xilight::app::ViewOptions view_options;
     CLI::App* view = xilight::app::add_view_command(app, view_options);
     try {
-        std::vector<std::string> words = arguments(argc, argv);
+        std::vector<std::string> words = arguments(app, argc, argv);
         app.parse(words);
     } catch (const CLI::Success& e) {  // --help, --version
         return app.exit(e);

@@ -6,6 +6,8 @@
 # Usage: test_determinism.sh XILIGHT SOURCE_DIR
 set -u
 xilight=$1 src=$2
+# shellcheck source=../no_device.sh
+source "$src/tests/no_device.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 passes=0 failures=0
@@ -17,11 +19,7 @@ render() {  # render NAME [ENV...]
 }
 render first
 status=$?
-if [ $status -eq 69 ]; then
-  [ "${XILIGHT_REQUIRE_DEVICE:-0}" != 0 ] && { echo "FAIL: no Vulkan device, and XILIGHT_REQUIRE_DEVICE is set"; exit 1; }
-  echo "SKIP: no Vulkan device"
-  exit 77
-fi
+[ $status -eq 69 ] && no_device "no Vulkan device"
 [ $status -eq 0 ] || { echo "FAIL: render exited $status"; cat "$work/first.log"; exit 1; }
 render second
 render third

@@ -15,11 +15,9 @@ set -u
 xilight=$1
 src=$2
 command -v xvfb-run >/dev/null || { echo "FAIL: xvfb-run is missing (Debian: xvfb xauth; scripts/install-deps.sh)"; exit 1; }
-if ! "$xilight" devices >/dev/null 2>&1; then
-  [ "${XILIGHT_REQUIRE_DEVICE:-0}" != 0 ] && { echo "FAIL: no Vulkan device, and XILIGHT_REQUIRE_DEVICE is set"; exit 1; }
-  echo "SKIP: no Vulkan device"
-  exit 77
-fi
+# shellcheck source=../no_device.sh
+source "$src/tests/no_device.sh"
+"$xilight" devices >/dev/null 2>&1 || no_device "no Vulkan device"
 xvfb-run -a true >/dev/null 2>&1 || { echo "FAIL: Xvfb cannot start a display"; exit 1; }
 
 work=$(mktemp -d)

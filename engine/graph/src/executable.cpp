@@ -135,10 +135,11 @@ bool checked_access_by_default() noexcept { return XILIGHT_GRAPH_CHECKED_ACCESS;
 ExecutableGraph::~ExecutableGraph() = default;
 
 // Persistent copies that hold nothing yet start as zeros, so that a pass
-// may read and update them from the first frame on.
-void ExecutableGraph::clear_new_persistent(VkCommandBuffer cmd) {
+// may read and update them from the first frame on. Returns them.
+std::vector<detail::Copy*> ExecutableGraph::clear_new_persistent(VkCommandBuffer cmd) {
     const auto fresh = physical_->unused_persistent_copies();
-    if (fresh.empty()) return;
+    std::vector<detail::Copy*> cleared;
+    if (fresh.empty()) return cleared;
     std::vector<VkImageMemoryBarrier2> to_transfer;
     for (const auto& [r, copy] : fresh) {
         if (!graph_.resources()[r].is_image) continue;
@@ -149,6 +150,7 @@ void ExecutableGraph::clear_new_persistent(VkCommandBuffer cmd) {
                                       .pImageMemoryBarriers = to_transfer.data()};
     if (!to_transfer.empty()) vk_.vkCmdPipelineBarrier2(cmd, &dependency);
     for (const auto& [r, copy] : fresh) {
+        cleared.push_back(copy);
         const ResourceDecl& res = graph_.resources()[r];
         if (!res.is_image) {
             vk_.vkCmdFillBuffer(cmd, copy->buffer, 0, VK_WHOLE_SIZE, 0);
@@ -165,6 +167,7 @@ void ExecutableGraph::clear_new_persistent(VkCommandBuffer cmd) {
         }
         copy->state.subresources.assign(detail::cell_count(res), cleared_image);
     }
+    return cleared;
 }
 
 void ExecutableGraph::issue(VkCommandBuffer cmd, const BarrierBatch& batch, std::uint32_t slot) {
@@ -255,18 +258,6 @@ void ExecutableGraph::begin_rendering(VkCommandBuffer cmd, const PassDecl& pass,
 }
 
 void ExecutableGraph::record(VkCommandBuffer cmd) {
-    // The engine throws away a command buffer whose recording failed, so the
-    // clears and barriers already in it never run: the states go back.
-    const std::vector<TrackedState> before = physical_->tracked_states();
-    try {
-        record_frame(cmd);
-    } catch (...) {
-        physical_->restore_tracked_states(before);
-        throw;
-    }
-}
-
-void ExecutableGraph::record_frame(VkCommandBuffer cmd) {
     const std::uint32_t slot = next_slot();
     const bool timed = timestamps_ && timestamps_->enabled();
     if (timed) {
@@ -284,30 +275,38 @@ void ExecutableGraph::record_frame(VkCommandBuffer cmd) {
         timestamps_->reset(cmd, slot);
     }
     physical_->collect(frames_);
-    clear_new_persistent(cmd);
-    for (std::uint32_t i = 0; i < plan_.passes.size(); ++i) {
-        const ScheduledPass& scheduled = plan_.passes[i];
-        const PassDecl& pass = graph_.passes()[scheduled.pass];
-        if (vk_.vkCmdBeginDebugUtilsLabelEXT) {
-            const VkDebugUtilsLabelEXT label{.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT,
-                                             .pLabelName = pass.name.c_str()};
-            vk_.vkCmdBeginDebugUtilsLabelEXT(cmd, &label);
+    // Until the passes have recorded, the only tracked state that changes is
+    // the mark of the persistent copies cleared here. The engine throws away
+    // a command buffer whose recording failed, so those hold nothing again.
+    const std::vector<detail::Copy*> cleared = clear_new_persistent(cmd);
+    try {
+        for (std::uint32_t i = 0; i < plan_.passes.size(); ++i) {
+            const ScheduledPass& scheduled = plan_.passes[i];
+            const PassDecl& pass = graph_.passes()[scheduled.pass];
+            if (vk_.vkCmdBeginDebugUtilsLabelEXT) {
+                const VkDebugUtilsLabelEXT label{.sType = VK_STRUCTURE_TYPE_DEBUG_UTILS_LABEL_EXT,
+                                                 .pLabelName = pass.name.c_str()};
+                vk_.vkCmdBeginDebugUtilsLabelEXT(cmd, &label);
+            }
+            if (timed) timestamps_->write(cmd, slot, 2 * i, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
+            issue(cmd, scheduled.before, slot);
+            PassContext context;
+            context.cmd = cmd;
+            context.frame = frames_;
+            context.slot = slot;
+            context.executable_ = this;
+            context.pass_ = &pass;
+            context.set_ = descriptors_->prepare(scheduled.pass, slot, frames_, *physical_);
+            context.checked_ = options_.checked_access;
+            if (pass.kind == PassKind::graphics) begin_rendering(cmd, pass, slot, context.render_extent);
+            if (pass.record) pass.record(context);
+            if (pass.kind == PassKind::graphics) vk_.vkCmdEndRendering(cmd);
+            if (timed) timestamps_->write(cmd, slot, 2 * i + 1, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
+            if (vk_.vkCmdEndDebugUtilsLabelEXT) vk_.vkCmdEndDebugUtilsLabelEXT(cmd);
         }
-        if (timed) timestamps_->write(cmd, slot, 2 * i, VK_PIPELINE_STAGE_2_TOP_OF_PIPE_BIT);
-        issue(cmd, scheduled.before, slot);
-        PassContext context;
-        context.cmd = cmd;
-        context.frame = frames_;
-        context.slot = slot;
-        context.executable_ = this;
-        context.pass_ = &pass;
-        context.set_ = descriptors_->prepare(scheduled.pass, slot, frames_, *physical_);
-        context.checked_ = options_.checked_access;
-        if (pass.kind == PassKind::graphics) begin_rendering(cmd, pass, slot, context.render_extent);
-        if (pass.record) pass.record(context);
-        if (pass.kind == PassKind::graphics) vk_.vkCmdEndRendering(cmd);
-        if (timed) timestamps_->write(cmd, slot, 2 * i + 1, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
-        if (vk_.vkCmdEndDebugUtilsLabelEXT) vk_.vkCmdEndDebugUtilsLabelEXT(cmd);
+    } catch (...) {
+        for (detail::Copy* copy : cleared) copy->state.subresources.clear();
+        throw;
     }
     issue(cmd, plan_.final_barriers, slot);
     // What the next frame (or another graph) starts from.

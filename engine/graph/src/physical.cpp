@@ -225,19 +225,6 @@ std::vector<std::pair<std::uint32_t, Copy*>> Physical::unused_persistent_copies(
     return result;
 }
 
-std::vector<TrackedState> Physical::tracked_states() const {
-    std::vector<TrackedState> states;
-    for (const std::vector<Copy>& copies : copies_)
-        for (const Copy& c : copies) states.push_back(c.state);
-    return states;
-}
-
-void Physical::restore_tracked_states(const std::vector<TrackedState>& states) {
-    std::size_t next = 0;
-    for (std::vector<Copy>& copies : copies_)
-        for (Copy& c : copies) c.state = states.at(next++);
-}
-
 void Physical::rebind(std::uint32_t resource, VkImage image, VkImageView view, std::uint64_t frame) {
     Copy& copy = copies_.at(resource).at(0);
     // Every view of the image bound until now, even when the new handle is

@@ -42,10 +42,6 @@ public:
     TrackedState* tracked(std::uint32_t resource, std::uint32_t slot, std::uint64_t frame);
     // The persistent copies that have never been used, and so hold nothing yet.
     std::vector<std::pair<std::uint32_t, Copy*>> unused_persistent_copies();
-    // Every copy's synchronization state, and putting it back: a frame whose
-    // recording failed leaves them as they were, since its commands never run.
-    std::vector<TrackedState> tracked_states() const;
-    void restore_tracked_states(const std::vector<TrackedState>& states);
 
     // Swap the engine's handle behind an import before frame `frame` is
     // recorded. The views made of the old image are retired, not reused: the

@@ -73,6 +73,7 @@ namespace detail {
 class Physical;
 class Descriptors;
 class Timestamps;
+struct Copy;
 }  // namespace detail
 
 class ExecutableGraph {
@@ -137,8 +138,7 @@ public:
 
 private:
     friend class PassContext;
-    void record_frame(VkCommandBuffer cmd);
-    void clear_new_persistent(VkCommandBuffer cmd);
+    std::vector<detail::Copy*> clear_new_persistent(VkCommandBuffer cmd);
     void issue(VkCommandBuffer cmd, const BarrierBatch& batch, std::uint32_t slot);
     void begin_rendering(VkCommandBuffer cmd, const PassDecl& pass, std::uint32_t slot, VkExtent2D& extent);
 
