@@ -5,7 +5,8 @@ runs `xilight diff` with the tolerance that xilight_add_golden_test applies by
 default; every regression must fail (exit 2), and the differences the policy
 is meant to let through must pass. The renders use the goldens' own settings
 and the golden tests' code generation (GALLIUM_OVERRIDE_CPU_CAPS, set by the
-caller as the golden tests set it).
+caller as the golden tests set it), under the validation layers with
+synchronization validation (--validate: any message fails the render).
 
 Usage: test_tolerance.py XILIGHT SOURCE_DIR WORK_DIR TOLERANCE
 """
@@ -42,7 +43,7 @@ def check(what, ok, detail=""):
 
 def render(name, *args, scene=box):
     out = work / f"{name}.png"
-    run = subprocess.run([xilight, "render", str(scene), "-o", str(out), *golden_args, *args, "-v"],
+    run = subprocess.run([xilight, "render", str(scene), "-o", str(out), *golden_args, *args, "-v", "--validate"],
                          capture_output=True, text=True)
     if run.returncode != 0:
         sys.exit(f"FAIL: rendering {name} exited {run.returncode}: {run.stderr.strip()[-400:]}")
