@@ -32,10 +32,10 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     vec4 emitter[3 * MAX_EMITTER_TRIANGLES];  // area lights' corners, CCW seen from the lit side
     // Indirect light from probes (shaders/probes.glsl); zero without them.
     vec4 sky;              // rgb: the radiance rays that leave the scene see
-    vec4 probe_origin;     // xyz: the first probe's grid position; w: the longest distance the depth moments hold
+    vec4 probe_origin;     // xyz: the first probe's grid position; w: 0
     vec4 probe_spacing;    // xyz: between probes; w: how far shading points are moved off their surface
     uvec4 probe_counts;    // xyz: probes per axis; w: rays per probe
-    uvec4 probe_atlas;     // x: tile columns; y, z: interior texels per side of irradiance, depth tiles; w: probes
-    vec4 probe_atlas_size; // xy: irradiance atlas, zw: depth atlas, in texels
+    uvec4 probe_atlas;     // x: tile columns; y: interior texels per side of a tile; z: 0; w: probes
+    vec4 probe_atlas_size; // xy: the irradiance atlas in texels; zw: 0
     vec4 gi;               // x: convergence tolerance; y: most updates a still frame runs; zw: image size
 } frame;

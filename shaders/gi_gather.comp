@@ -8,6 +8,7 @@
 #include "frame.glsl"
 #include "octahedral.glsl"
 #include "probe_layout.glsl"
+#include "bvh.glsl"
 #include "probes.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
@@ -26,7 +27,9 @@ void main() {
         imageStore(gathered_plane, texel, vec4(0.0));
         return;
     }
-    vec3 e = probe_irradiance_at(p.xyz, n, normalize(frame.camera_position.xyz - p.xyz));
+    vec3 to_camera = frame.camera_position.xyz - p.xyz;
+    float reach = length(to_camera);
+    vec3 e = probe_irradiance_at(p.xyz, n, to_camera / reach, reach);
     imageStore(gathered_irradiance, texel, vec4(e, dot(n, p.xyz)));
     imageStore(gathered_plane, texel, vec4(n, 1.0));
 }

@@ -1,17 +1,19 @@
 # xilight::gi: what indirect light needs that does not need a GPU: the probe
-# grid fitted to the scene, the fixed ray directions, a triangle BVH, the
-# one-time capture of what every probe sees (relocation and classification
-# included), the probes' filtered depth moments and the fixed weights that
-# blend their rays into irradiance. The passes that relight
+# grid fitted to the scene, the fixed ray directions, the scene's triangle BVH,
+# the one-time capture of what every probe sees (relocation and
+# classification included), the probes around each hit that see it, the
+# triangles of each probe cell for the frame's visibility tests, and the fixed
+# weights that blend the rays into irradiance. The passes that relight
 # and blend the probes every update are in engine/render (gi_passes.cpp).
 add_library(xilight_gi STATIC
   bvh.cpp
-  depth_moments.cpp
+  cell_bvhs.cpp
   octahedral.cpp
   probe_blend.cpp
   probe_capture.cpp
   probe_grid.cpp
   probe_weights.cpp
+  scene_bvh.cpp
 )
 add_library(xilight::gi ALIAS xilight_gi)
 target_include_directories(xilight_gi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <utility>
 #include <cmath>
 
 namespace xilight::gi {
@@ -43,6 +44,22 @@ float enter(glm::vec3 lo, glm::vec3 hi, glm::vec3 origin, glm::vec3 inverse, flo
     const float t_near = std::max({near.x, near.y, near.z, min_t});
     const float t_far = std::min({far.x, far.y, far.z, max_t});
     return t_near <= t_far ? t_near : std::numeric_limits<float>::infinity();
+}
+
+// Möller-Trumbore, both sides: the distance along origin + t * direction, or a negative value for a miss.
+float intersect(const Triangle& tri, glm::vec3 origin, glm::vec3 direction, float& u, float& v, float& det) {
+    const glm::vec3 e1 = tri.b - tri.a, e2 = tri.c - tri.a;
+    const glm::vec3 p = glm::cross(direction, e2);
+    det = glm::dot(e1, p);
+    if (det == 0.0f || !std::isfinite(det)) return -1.0f;
+    const float inv = 1.0f / det;
+    const glm::vec3 s = origin - tri.a;
+    u = glm::dot(s, p) * inv;
+    if (u < 0.0f || u > 1.0f) return -1.0f;
+    const glm::vec3 q = glm::cross(s, e1);
+    v = glm::dot(direction, q) * inv;
+    if (v < 0.0f || u + v > 1.0f) return -1.0f;
+    return glm::dot(e2, q) * inv;
 }
 
 }  // namespace
@@ -149,20 +166,10 @@ Hit Bvh::closest(glm::vec3 origin, glm::vec3 direction, float min_t, float max_t
             continue;
         }
         for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-            // Möller-Trumbore, both sides; ties keep the lower id, so results do not depend on the tree.
+            // Ties keep the lower id, so results do not depend on the tree.
             const Triangle& tri = triangles_[i];
-            const glm::vec3 e1 = tri.b - tri.a, e2 = tri.c - tri.a;
-            const glm::vec3 p = glm::cross(direction, e2);
-            const float det = glm::dot(e1, p);
-            if (det == 0.0f || !std::isfinite(det)) continue;
-            const float inv = 1.0f / det;
-            const glm::vec3 s = origin - tri.a;
-            const float u = glm::dot(s, p) * inv;
-            if (u < 0.0f || u > 1.0f) continue;
-            const glm::vec3 q = glm::cross(s, e1);
-            const float v = glm::dot(direction, q) * inv;
-            if (v < 0.0f || u + v > 1.0f) continue;
-            const float t = glm::dot(e2, q) * inv;
+            float u = 0.0f, v = 0.0f, det = 0.0f;
+            const float t = intersect(tri, origin, direction, u, v, det);
             if (!(t > min_t && t < max_t)) continue;
             if (t < best.distance || (t == best.distance && tri.id < best.id)) {
                 best = {t, tri.id, u, v, det > 0.0f};  // det > 0: the ray runs against the normal
@@ -170,6 +177,59 @@ Hit Bvh::closest(glm::vec3 origin, glm::vec3 direction, float min_t, float max_t
         }
     }
     return best;
+}
+
+bool Bvh::blocked(glm::vec3 from, glm::vec3 to) const {
+    if (nodes_.empty()) return false;
+    // t runs from 0 at `from` to 1 at `to`; the ends themselves do not count.
+    const glm::vec3 direction = to - from;
+    const glm::vec3 inverse = 1.0f / direction;
+    std::array<std::uint32_t, 2 * max_depth + 2> stack;
+    int top = 0;
+    stack[top++] = 0;
+    while (top > 0) {
+        const std::uint32_t index = stack[--top];
+        const Node& node = nodes_[index];
+        if (enter(node.lo, node.hi, from, inverse, 0.0f, 1.0f) == std::numeric_limits<float>::infinity()) continue;
+        if (node.count == 0) {
+            stack[top++] = node.first;
+            stack[top++] = index + 1;
+            continue;
+        }
+        for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
+            float u = 0.0f, v = 0.0f, det = 0.0f;
+            const float t = intersect(triangles_[i], from, direction, u, v, det);
+            if (t > 0.0f && t < 1.0f) return true;
+        }
+    }
+    return false;
+}
+
+PackedBvh Bvh::packed() const {
+    PackedBvh out;
+    out.nodes.resize(nodes_.size());
+    // Depth first, each node's miss link is where its parent's would lead, or for a left child its sibling.
+    std::vector<std::pair<std::uint32_t, std::uint32_t>> todo;  // node, its miss link
+    if (!nodes_.empty()) todo.emplace_back(0, static_cast<std::uint32_t>(nodes_.size()));
+    while (!todo.empty()) {
+        const auto [index, miss] = todo.back();
+        todo.pop_back();
+        const Node& n = nodes_[index];
+        out.nodes[index] = {.lo = n.lo, .miss = miss, .hi = n.hi, .first = n.count > 0 ? n.first : 0, .count = n.count};
+        if (n.count == 0) {
+            todo.emplace_back(index + 1, n.first);
+            todo.emplace_back(n.first, miss);
+        }
+    }
+    // An empty tree still gets a root for the shader to read: an inner node whose only way on is the end.
+    if (out.nodes.empty()) out.nodes.push_back({.miss = 1});
+    out.triangles.reserve(3 * triangles_.size());
+    for (const Triangle& t : triangles_) {
+        out.triangles.emplace_back(t.a, 0.0f);
+        out.triangles.emplace_back(t.b - t.a, 0.0f);
+        out.triangles.emplace_back(t.c - t.a, 0.0f);
+    }
+    return out;
 }
 
 }  // namespace xilight::gi

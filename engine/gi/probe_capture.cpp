@@ -1,6 +1,5 @@
 #include "gi/probe_capture.hpp"
 
-#include "gi/bvh.hpp"
 #include "gi/octahedral.hpp"
 
 #include <algorithm>
@@ -17,14 +16,6 @@ constexpr float inside_fraction = 0.25f;
 constexpr float too_close = 0.05f;
 constexpr int relocation_steps = 4;
 
-// What the rays need to know about the triangle they hit.
-struct Surface {
-    glm::vec3 normals[3];
-    glm::vec3 albedo;
-    glm::vec3 emission;
-    bool double_sided;
-};
-
 struct Traced {
     std::vector<ProbeRayHit> hits;
     std::uint32_t back_faces = 0;
@@ -34,8 +25,8 @@ struct Traced {
 };
 
 struct Tracer {
-    Bvh bvh;
-    std::vector<Surface> surfaces;
+    const Bvh& bvh;
+    const std::vector<SurfaceInfo>& surfaces;
     const std::vector<glm::vec3>& directions;
     float max_distance;
 
@@ -50,7 +41,7 @@ struct Tracer {
                 out = {glm::vec4(from + d * max_distance, -1.0f), glm::vec4(-d, 1.0f), glm::vec4(0.0f), glm::vec4(0.0f)};
                 continue;
             }
-            const Surface& s = surfaces[hit.id];
+            const SurfaceInfo& s = surfaces[hit.id];
             glm::vec3 n = (1.0f - hit.u - hit.v) * s.normals[0] + hit.u * s.normals[1] + hit.v * s.normals[2];
             n = glm::length(n) > 0.0f ? glm::normalize(n) : -d;
             const bool seen = hit.front || s.double_sided;
@@ -72,36 +63,6 @@ struct Tracer {
         return t;
     }
 };
-
-// Emitters sit in other surfaces (the Cornell box's light in its ceiling):
-// as a path tracer is given them, a hair in front, so that rays find them.
-std::vector<Triangle> scene_triangles(const scene::Scene& scene, const std::vector<bool>& direct_lights,
-                                      std::vector<Surface>& surfaces) {
-    const float lift = 1e-4f * glm::length(scene.bounds.extent());
-    std::vector<Triangle> triangles;
-    for (std::size_t p = 0; p < scene.primitives.size(); ++p) {
-        const scene::Primitive& prim = scene.primitives[p];
-        const scene::Material& m = scene.materials.at(prim.material);
-        const bool light = p < direct_lights.size() && direct_lights[p];
-        // The probes' rays see a surface's colours averaged over its textures.
-        const glm::vec3 albedo = scene::mean_base_color(scene, m) * (1.0f - m.metallic);
-        const glm::vec3 emission = scene::mean_emission(scene, m);
-        for (std::size_t i = 0; i + 2 < prim.indices.size(); i += 3) {
-            const scene::Vertex& a = prim.vertices[prim.indices[i]];
-            const scene::Vertex& b = prim.vertices[prim.indices[i + 1]];
-            const scene::Vertex& c = prim.vertices[prim.indices[i + 2]];
-            glm::vec3 offset(0.0f);
-            const glm::vec3 face = glm::cross(b.position - a.position, c.position - a.position);
-            if (m.is_emissive() && glm::length(face) > 0.0f) offset = lift * glm::normalize(face);
-            triangles.push_back({a.position + offset, b.position + offset, c.position + offset,
-                                 static_cast<std::uint32_t>(surfaces.size())});
-            const glm::vec3 vertex_color = (glm::vec3(a.color) + glm::vec3(b.color) + glm::vec3(c.color)) / 3.0f;
-            surfaces.push_back({{a.normal, b.normal, c.normal}, albedo * vertex_color, light ? glm::vec3(0.0f) : emission,
-                                m.double_sided});
-        }
-    }
-    return triangles;
-}
 
 // Moves a probe that sits inside geometry (many back faces) past the nearest
 // back face, or one too close to a surface away from it, staying within 45% of
@@ -132,17 +93,14 @@ Traced place(const Tracer& tracer, const ProbeGrid& grid, glm::vec3 home, glm::v
 
 }  // namespace
 
-ProbeCapture capture_probes(const scene::Scene& scene, const ProbeGrid& grid, std::uint32_t rays,
-                            const std::vector<bool>& direct_lights) {
+ProbeCapture capture_probes(const SceneBvh& scene, const ProbeGrid& grid, std::uint32_t rays) {
     if (rays < 16 || rays > 1024) throw std::invalid_argument("rays per probe must be between 16 and 1024");
     ProbeCapture capture;
     capture.grid = grid;
     capture.directions = sphere_directions(rays);
     // Beyond the probes' own neighbourhood, distances only need to read "far".
     capture.max_distance = 2.0f * glm::length(grid.spacing);
-    std::vector<Surface> surfaces;
-    const std::vector<Triangle> triangles = scene_triangles(scene, direct_lights, surfaces);
-    const Tracer tracer{Bvh(triangles), std::move(surfaces), capture.directions, capture.max_distance};
+    const Tracer tracer{scene.bvh, scene.surfaces, capture.directions, capture.max_distance};
 
     const std::uint32_t probes = grid.probe_count();
     capture.probes.resize(probes);

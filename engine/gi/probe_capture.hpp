@@ -9,7 +9,7 @@
 #pragma once
 
 #include "gi/probe_grid.hpp"
-#include "scene/scene.hpp"
+#include "gi/scene_bvh.hpp"
 
 #include <glm/glm.hpp>
 
@@ -38,9 +38,6 @@ struct ProbeCapture {
     std::uint32_t relocated = 0;
 };
 
-// `direct_lights[i]` is true for primitives whose emission the renderer adds
-// as direct light (their emission is then left out of the hits, not counted twice).
-ProbeCapture capture_probes(const scene::Scene& scene, const ProbeGrid& grid, std::uint32_t rays,
-                            const std::vector<bool>& direct_lights);
+ProbeCapture capture_probes(const SceneBvh& scene, const ProbeGrid& grid, std::uint32_t rays);
 
 }  // namespace xilight::gi

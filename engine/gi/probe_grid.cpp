@@ -22,19 +22,25 @@ ProbeGrid fit_probe_grid(glm::vec3 lo, glm::vec3 hi, std::uint32_t budget, std::
     // The grid must hold probes beside surfaces, not only in them: a flat
     // scene (a ground slab) gets a tenth of its largest extent across,
     // centred on it, so that probes stand above and below the ground.
-    const glm::vec3 sized = glm::max(extent, glm::vec3(0.1f * largest));
-    float cell = 0.0f;
-    if (spacing) {
-        cell = *spacing;
-    } else {
-        // The cell size whose cubes fill the box with `budget` cells, refined so
-        // that the rounded counts stay within the budget.
-        cell = std::cbrt(sized.x * sized.y * sized.z / static_cast<float>(budget));
+    glm::vec3 sized = glm::max(extent, glm::vec3(0.1f * largest));
+    // The cell size whose cubes fill the box with `budget` cells, refined so
+    // that the rounded counts stay within the budget.
+    auto fit = [&] {
+        float size = std::cbrt(sized.x * sized.y * sized.z / static_cast<float>(budget));
         for (int i = 0; i < 64; ++i) {
-            const glm::vec3 n = glm::max(glm::ceil(sized / cell), glm::vec3(2.0f));
+            const glm::vec3 n = glm::max(glm::ceil(sized / size), glm::vec3(2.0f));
             if (n.x * n.y * n.z <= static_cast<float>(budget)) break;
-            cell *= 1.02f;
+            size *= 1.02f;
         }
+        return size;
+    };
+    float cell = spacing ? *spacing : fit();
+    // An axis at least a cell across is not flat: stretched, its outer probes
+    // would stand in the floor and ceiling of a long building, or outside it.
+    const glm::vec3 unstretched = glm::mix(sized, extent, glm::greaterThanEqual(extent, glm::vec3(cell)));
+    if (unstretched != sized) {
+        sized = unstretched;
+        if (!spacing) cell = fit();
     }
     const glm::vec3 n = glm::max(glm::ceil(sized / cell - 1e-4f), glm::vec3(2.0f));
     const double total = static_cast<double>(n.x) * n.y * n.z;

@@ -1,5 +1,5 @@
 // A 2D image in device-local memory with a view of all of it, for data the
-// renderer keeps for its whole life (the probes' depth moments, textures). The
+// renderer keeps for its whole life (textures). The
 // render graph imports what it must synchronise; the graph's own images are
 // made by the graph.
 #pragma once

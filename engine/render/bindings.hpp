@@ -13,7 +13,7 @@ inline constexpr std::uint32_t shadow = 1;          // shadow_test.glsl: the com
 inline constexpr std::uint32_t hemisphere = 2;      // forward.frag (seed): the hemisphere directions
 inline constexpr std::uint32_t probe_data = 3;      // probes.glsl: probe positions and whether each is on
 inline constexpr std::uint32_t probe_irradiance = 4;  // probes.glsl: the irradiance atlas, sampled
-inline constexpr std::uint32_t probe_depth = 5;     // probes.glsl: the depth-moment atlas, sampled
+inline constexpr std::uint32_t bvh_nodes = 5;       // bvh.glsl: the probe cells' BVHs (gi/cell_bvhs.hpp)
 inline constexpr std::uint32_t probe_hits = 6;      // gi_hits.glsl: what each probe ray hit
 inline constexpr std::uint32_t probe_radiance = 7;  // gi_relight.comp writes, gi_blend.comp reads
 inline constexpr std::uint32_t gi_status = 8;       // gi_check.comp, gi_blend.comp: convergence and dispatch sizes
@@ -26,6 +26,8 @@ inline constexpr std::uint32_t surface_normal = 14;
 inline constexpr std::uint32_t gathered_irradiance = 15;  // gi_gather.comp writes, indirect_upsample.glsl reads
 inline constexpr std::uint32_t gathered_plane = 16;
 inline constexpr std::uint32_t probe_irradiance_change = 17;  // gi_blend.comp writes, gi_extrapolate.comp reads
+inline constexpr std::uint32_t bvh_triangles = 18;  // bvh.glsl: their triangles
+inline constexpr std::uint32_t bvh_trees = 19;      // bvh.glsl: where each cell's tree starts and ends
 
 // combine.comp has its own numbering after the frame's uniforms.
 inline constexpr std::uint32_t combine_front_faces = 1;

@@ -61,7 +61,9 @@ Renderer::FrameResources Renderer::frame_resources(graph::Graph& g) {
         f.probe_hits = probes_->import_hits(g);
         f.probe_blend_terms = probes_->import_blend_terms(g);
         f.probe_hit_weights = probes_->import_hit_weights(g);
-        f.probe_depth = probes_->import_depth(g);
+        f.bvh_nodes = probes_->import_bvh_nodes(g);
+        f.bvh_triangles = probes_->import_bvh_triangles(g);
+        f.bvh_trees = probes_->import_bvh_trees(g);
     }
     return f;
 }

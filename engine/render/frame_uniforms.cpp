@@ -99,13 +99,12 @@ FrameUniforms make_frame_uniforms(const scene::Scene& scene, std::span<const Lig
     u.sky = glm::vec4(settings.sky, 0.0f);
     if (probes) {
         const gi::ProbeGrid& grid = probes->grid();
-        u.probe_origin = glm::vec4(grid.origin, probes->max_distance());
+        u.probe_origin = glm::vec4(grid.origin, 0.0f);
         u.probe_spacing = glm::vec4(grid.spacing, probe_bias * grid.min_spacing());
         u.probe_counts = glm::uvec4(grid.counts, probes->rays());
-        u.probe_atlas = glm::uvec4(probes->irradiance_layout().columns, probes->irradiance_layout().interior,
-                                   probes->depth_layout().interior, grid.probe_count());
-        u.probe_atlas_size = glm::vec4(probes->irradiance_layout().width(), probes->irradiance_layout().height(),
-                                       probes->depth_layout().width(), probes->depth_layout().height());
+        u.probe_atlas = glm::uvec4(probes->irradiance_layout().columns, probes->irradiance_layout().interior, 0u,
+                                   grid.probe_count());
+        u.probe_atlas_size = glm::vec4(probes->irradiance_layout().width(), probes->irradiance_layout().height(), 0.0f, 0.0f);
         u.gi = glm::vec4(settings.probes.tolerance, static_cast<float>(probes->max_updates()), settings.size.x, settings.size.y);
     }
     return u;

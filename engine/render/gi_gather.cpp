@@ -45,8 +45,9 @@ Renderer::IndirectLight Renderer::add_gather_passes(graph::Graph& g, const Frame
                    b.read(*f.probe_data, Usage::storage_read_compute, {.binding = binding::probe_data});
                    b.read(probe_irradiance, Usage::sampled_compute,
                           {.binding = binding::probe_irradiance, .sampler = samplers_.linear});
-                   b.read(*f.probe_depth, Usage::sampled_compute,
-                          {.binding = binding::probe_depth, .sampler = samplers_.linear});
+                   b.read(*f.bvh_nodes, Usage::storage_read_compute, {.binding = binding::bvh_nodes});
+                   b.read(*f.bvh_triangles, Usage::storage_read_compute, {.binding = binding::bvh_triangles});
+                   b.read(*f.bvh_trees, Usage::storage_read_compute, {.binding = binding::bvh_trees});
                    b.read(position, Usage::sampled_compute, {.binding = binding::surface_position, .sampler = samplers_.nearest});
                    b.read(normal, Usage::sampled_compute, {.binding = binding::surface_normal, .sampler = samplers_.nearest});
                    out.gathered = b.write(out.gathered, Usage::storage_write_compute, {.binding = binding::gathered_irradiance});

@@ -1,10 +1,9 @@
 #include "render/probe_volume.hpp"
 
-#include "gi/depth_moments.hpp"
+#include "gi/cell_bvhs.hpp"
 #include "gi/probe_blend.hpp"
 #include "gi/probe_capture.hpp"
 #include "gi/probe_weights.hpp"
-#include "xilight/graph/executable.hpp"
 
 #include <algorithm>
 #include <chrono>
@@ -13,29 +12,24 @@
 namespace xilight::render {
 namespace {
 
-using graph::Usage;
-
-// The state the set-up leaves the depth moments in, and every frame finds them in.
-const graph::ResourceState sampled_anywhere{VK_PIPELINE_STAGE_2_COMPUTE_SHADER_BIT | VK_PIPELINE_STAGE_2_FRAGMENT_SHADER_BIT,
-                                            VK_ACCESS_2_SHADER_SAMPLED_READ_BIT, VK_IMAGE_LAYOUT_READ_ONLY_OPTIMAL};
-
 VkDeviceSize bytes(std::size_t count, std::size_t size) { return static_cast<VkDeviceSize>(std::max<std::size_t>(count, 1) * size); }
 
 }  // namespace
 
 struct ProbeVolume::Captured {
     gi::ProbeCapture capture;
-    gi::DepthMoments depth;
     std::vector<gi::ProbeWeights> weights;
+    gi::CellBvhs bvh;
     double ms = 0.0;
 };
 
 ProbeVolume::Captured ProbeVolume::capture(const scene::Scene& scene, const ProbeSettings& settings,
                                            const std::vector<bool>& direct_lights) {
     const auto start = std::chrono::steady_clock::now();
+    const gi::SceneBvh traced = gi::build_scene_bvh(scene, direct_lights);
     const std::uint32_t budget = settings.budget.value_or(default_probe_budget);
     const gi::ProbeGrid grid = gi::fit_probe_grid(scene.bounds.min, scene.bounds.max, budget, settings.spacing);
-    Captured c{gi::capture_probes(scene, grid, settings.rays, direct_lights), {}, {}, 0.0};
+    Captured c{gi::capture_probes(traced, grid, settings.rays), {}, {}, 0.0};
     // A grid over a solid object's bounds lies mostly inside it, where probes
     // are switched off: light reaches such a model from around it, so its
     // grid reaches a cell beyond the bounds on every side.
@@ -43,11 +37,11 @@ ProbeVolume::Captured ProbeVolume::capture(const scene::Scene& scene, const Prob
         const glm::vec3 margin = grid.spacing;
         const gi::ProbeGrid around =
             gi::fit_probe_grid(scene.bounds.min - margin, scene.bounds.max + margin, budget, settings.spacing);
-        gi::ProbeCapture outside = gi::capture_probes(scene, around, settings.rays, direct_lights);
+        gi::ProbeCapture outside = gi::capture_probes(traced, around, settings.rays);
         if (outside.active > c.capture.active) c.capture = std::move(outside);
     }
-    c.depth = gi::depth_moments(c.capture, depth_interior);
-    c.weights = gi::hit_weights(c.capture, c.depth, probe_bias * grid.min_spacing());
+    c.weights = gi::hit_weights(c.capture, traced.bvh, probe_bias * c.capture.grid.min_spacing());
+    c.bvh = gi::cell_bvhs(c.capture, traced.triangles);
     c.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     return c;
 }
@@ -72,7 +66,6 @@ ProbeVolume::ProbeVolume(const gpu::Context& context, const scene::Scene& scene,
                          Captured&& c)
     : grid_(c.capture.grid),
       irradiance_(gi::AtlasLayout::for_probes(grid_.probe_count(), irradiance_interior)),
-      depth_layout_(c.depth.layout),
       rays_(static_cast<std::uint32_t>(c.capture.directions.size())),
       max_distance_(c.capture.max_distance),
       active_(c.capture.active),
@@ -87,38 +80,19 @@ ProbeVolume::ProbeVolume(const gpu::Context& context, const scene::Scene& scene,
                    VK_BUFFER_USAGE_STORAGE_BUFFER_BIT, "probe blend terms"),
       weights_(context, bytes(c.weights.size(), sizeof(gi::ProbeWeights)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
                "probe hit weights"),
-      depth_(context, probe_depth_format, {depth_layout_.width(), depth_layout_.height()},
-             VK_IMAGE_USAGE_SAMPLED_BIT | VK_IMAGE_USAGE_TRANSFER_DST_BIT, "probe depth moments") {
+      bvh_nodes_(context, bytes(c.bvh.packed.nodes.size(), sizeof(gi::PackedBvhNode)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                 "probe cell BVH nodes"),
+      bvh_triangles_(context, bytes(c.bvh.packed.triangles.size(), sizeof(glm::vec4)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                     "probe cell BVH triangles"),
+      bvh_trees_(context, bytes(c.bvh.trees.size(), sizeof(glm::uvec2)), VK_BUFFER_USAGE_STORAGE_BUFFER_BIT,
+                 "probe cell BVH trees") {
     probes_.upload(std::span<const glm::vec4>(c.capture.probes));
     hits_.upload(std::span<const gi::ProbeRayHit>(c.capture.hits));
     weights_.upload(std::span<const gi::ProbeWeights>(c.weights));
     blend_terms_.upload(std::span<const gi::BlendTerm>(gi::blend_terms(c.capture.directions, irradiance_interior)));
-
-    // The depth moments into their image, by a one-pass graph run once.
-    gpu::Buffer staging(context, bytes(c.depth.texels.size(), sizeof(glm::vec2)), VK_BUFFER_USAGE_TRANSFER_SRC_BIT,
-                        "probe depth moments, staging");
-    staging.upload(std::span<const glm::vec2>(c.depth.texels));
-    graph::Graph g;
-    const graph::BufferHandle source = g.import_buffer({.desc = {"probe_depth_staging", staging.size()},
-                                                        .buffer = staging.handle()});
-    graph::ImageHandle target = g.import_image({.desc = {"probe_depth", probe_depth_format, depth_.extent()},
-                                                .image = depth_.handle(),
-                                                .view = depth_.view(),
-                                                .final = sampled_anywhere});
-    const VkExtent2D extent = depth_.extent();
-    g.add_pass("gi_upload_depth_moments", graph::PassKind::transfer,
-               [&](graph::PassBuilder& b) {
-                   b.read(source, Usage::transfer_src);
-                   target = b.write(target, Usage::transfer_dst);
-               },
-               [source, target, extent](const graph::PassContext& pass) {
-                   const VkBufferImageCopy region{.imageSubresource = {VK_IMAGE_ASPECT_COLOR_BIT, 0, 0, 1},
-                                                  .imageExtent = {extent.width, extent.height, 1}};
-                   vkCmdCopyBufferToImage(pass.cmd, pass.buffer(source), pass.image(target),
-                                          VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, 1, &region);
-               });
-    graph::ExecutableGraph setup(context.graph_device(), std::move(g), {.timestamps = false});
-    context.submit_and_wait([&](VkCommandBuffer cmd) { setup.record(cmd); });
+    bvh_nodes_.upload(std::span<const gi::PackedBvhNode>(c.bvh.packed.nodes));
+    bvh_triangles_.upload(std::span<const glm::vec4>(c.bvh.packed.triangles));
+    bvh_trees_.upload(std::span<const glm::uvec2>(c.bvh.trees));
 }
 
 graph::BufferHandle ProbeVolume::import_probes(graph::Graph& g) const {
@@ -137,11 +111,16 @@ graph::BufferHandle ProbeVolume::import_hit_weights(graph::Graph& g) const {
     return g.import_buffer({.desc = {"probe_hit_weights", weights_.size()}, .buffer = weights_.handle()});
 }
 
-graph::ImageHandle ProbeVolume::import_depth(graph::Graph& g) const {
-    return g.import_image({.desc = {"probe_depth_moments", probe_depth_format, depth_.extent()},
-                           .image = depth_.handle(),
-                           .view = depth_.view(),
-                           .initial = sampled_anywhere});
+graph::BufferHandle ProbeVolume::import_bvh_nodes(graph::Graph& g) const {
+    return g.import_buffer({.desc = {"probe_cell_bvh_nodes", bvh_nodes_.size()}, .buffer = bvh_nodes_.handle()});
+}
+
+graph::BufferHandle ProbeVolume::import_bvh_triangles(graph::Graph& g) const {
+    return g.import_buffer({.desc = {"probe_cell_bvh_triangles", bvh_triangles_.size()}, .buffer = bvh_triangles_.handle()});
+}
+
+graph::BufferHandle ProbeVolume::import_bvh_trees(graph::Graph& g) const {
+    return g.import_buffer({.desc = {"probe_cell_bvh_trees", bvh_trees_.size()}, .buffer = bvh_trees_.handle()});
 }
 
 }  // namespace xilight::render

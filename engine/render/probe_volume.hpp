@@ -1,13 +1,14 @@
 // The probes' part of the scene that does not change while the geometry
-// stays: where the probes are, what each of their rays hits, the rays'
-// directions and the probes' depth moments, captured once on the CPU
-// (engine/gi) and put on the GPU for the passes of gi_passes.cpp to import.
+// stays: where the probes are, what each of their rays hits and which probes
+// light each hit, captured once on the CPU (engine/gi), and the triangles of
+// each probe cell against which the gather tests which probes each pixel
+// sees (gi/cell_bvhs.hpp), all put on the
+// GPU for the passes of gi_passes.cpp and gi_gather.cpp to import.
 #pragma once
 
 #include "gi/probe_atlas.hpp"
 #include "gi/probe_grid.hpp"
 #include "gpu/buffer.hpp"
-#include "gpu/image.hpp"
 #include "render/settings.hpp"
 #include "scene/scene.hpp"
 #include "xilight/graph/graph.hpp"
@@ -18,11 +19,9 @@
 namespace xilight::render {
 
 inline constexpr std::uint32_t irradiance_interior = 6;  // texels per side of a tile (gi_blend.comp's N)
-inline constexpr std::uint32_t depth_interior = 16;
 inline constexpr float probe_bias = 0.2f;  // how far shading points move off a surface, in minimum spacings
 inline constexpr std::uint32_t default_probe_budget = 512;
 inline constexpr VkFormat probe_irradiance_format = VK_FORMAT_R32G32B32A32_SFLOAT;
-inline constexpr VkFormat probe_depth_format = VK_FORMAT_R32G32_SFLOAT;
 
 class ProbeVolume {
 public:
@@ -33,20 +32,21 @@ public:
 
     const gi::ProbeGrid& grid() const { return grid_; }
     const gi::AtlasLayout& irradiance_layout() const { return irradiance_; }
-    const gi::AtlasLayout& depth_layout() const { return depth_layout_; }
     std::uint32_t rays() const { return rays_; }
     float max_distance() const { return max_distance_; }
     std::uint32_t active() const { return active_; }
     std::uint32_t relocated() const { return relocated_; }
     std::uint32_t max_updates() const { return max_updates_; }
-    double capture_ms() const { return capture_ms_; }  // CPU: tracing, relocation and depth moments
+    double capture_ms() const { return capture_ms_; }  // CPU: the BVH, tracing, relocation and the hits' probes
 
     // Imports into a frame graph: read-only data, in the state the set-up left it.
     graph::BufferHandle import_probes(graph::Graph& g) const;
     graph::BufferHandle import_hits(graph::Graph& g) const;
     graph::BufferHandle import_blend_terms(graph::Graph& g) const;
     graph::BufferHandle import_hit_weights(graph::Graph& g) const;
-    graph::ImageHandle import_depth(graph::Graph& g) const;
+    graph::BufferHandle import_bvh_nodes(graph::Graph& g) const;
+    graph::BufferHandle import_bvh_triangles(graph::Graph& g) const;
+    graph::BufferHandle import_bvh_trees(graph::Graph& g) const;
 
 private:
     struct Captured;
@@ -55,13 +55,12 @@ private:
     ProbeVolume(const gpu::Context& context, const scene::Scene& scene, const ProbeSettings& settings, Captured&& c);
 
     gi::ProbeGrid grid_;
-    gi::AtlasLayout irradiance_, depth_layout_;
+    gi::AtlasLayout irradiance_;
     std::uint32_t rays_ = 0;
     float max_distance_ = 0.0f;
     std::uint32_t active_ = 0, relocated_ = 0, max_updates_ = 0;
     double capture_ms_ = 0.0;
-    gpu::Buffer probes_, hits_, blend_terms_, weights_;
-    gpu::Image depth_;
+    gpu::Buffer probes_, hits_, blend_terms_, weights_, bvh_nodes_, bvh_triangles_, bvh_trees_;
 };
 
 // How many updates (bounces) a still frame may need: enough for light

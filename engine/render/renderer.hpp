@@ -105,9 +105,9 @@ private:
     struct FrameResources {
         graph::BufferHandle uniforms, vertices, indices;
         std::optional<graph::BufferHandle> hemisphere, readback, gi_report;
-        // With probes: what the capture found, read-only.
+        // With probes: what the capture found, and the cells' BVHs, read-only.
         std::optional<graph::BufferHandle> probe_data, probe_hits, probe_blend_terms, probe_hit_weights;
-        std::optional<graph::ImageHandle> probe_depth;
+        std::optional<graph::BufferHandle> bvh_nodes, bvh_triangles, bvh_trees;
     };
     // What the forward pass reads of the indirect light: the probes'
     // irradiance gathered at reduced resolution, with each sample's plane.

@@ -50,7 +50,7 @@ echo "device lost"
 # The first submission uploads the materials' blank texture, the second the
 # probes' depth moments; then the frames.
 faulty 70 device-lost 0 "Vulkan error: " "submitting the frame failed: VK_ERROR_DEVICE_LOST" "the device was lost"
-faulty 70 device-lost 4 "submitting the frame failed: VK_ERROR_DEVICE_LOST"  # the third of --repeat 3
+faulty 70 device-lost 3 "submitting the frame failed: VK_ERROR_DEVICE_LOST"  # the third of --repeat 3
 faulty 0 device-lost 5
 
 echo "out of device memory, at each allocation in turn"

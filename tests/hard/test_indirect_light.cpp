@@ -73,7 +73,7 @@ float mean_luminance(const render::FrameResult& f) {
 // than their spacing, probes inside solids, scenes far larger than the grid).
 TEST_F(IndirectLight, EveryHardAndEvaluationSceneRendersFinite) {
     std::size_t scenes = 0;
-    for (const char* folder : {"scenes/hard", "scenes/gi"}) {
+    for (const char* folder : {"scenes/hard", "scenes/gi", "scenes/leak"}) {
         for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(XILIGHT_SOURCE_DIR) / folder)) {
             if (entry.path().extension() != ".gltf") continue;
             const scene::Scene scene = scene::load_gltf(entry.path());
@@ -118,15 +118,18 @@ TEST_F(IndirectLight, AGroundUnderTheSkyReflectsItsAlbedoTimesTheSky) {
     EXPECT_LT(worst, 0.02f);
 }
 
-// Two closed rooms sharing a wall 1% of the scene's size thick; a spot light
-// in one. Nothing reaches the other room, so any light there came through the
-// wall: the probes' depth moments must keep it out.
-TEST_F(IndirectLight, NoLightThroughAWallOnePercentOfTheSceneThick) {
+// Two closed rooms sharing a wall, 1% of the scene's size thick down to
+// 0.25% of the probe spacing (0.02% of the scene); a spot light in one. Nothing reaches the other room,
+// so any light there came through the wall: the probes it cannot see must
+// not light it.
+class SealedRooms : public IndirectLight, public ::testing::WithParamInterface<float> {};
+
+TEST_P(SealedRooms, NoLightThroughTheWall) {
     scene::Scene s;
     s.source = "sealed rooms";
     s.materials = {{.name = "white", .base_color = glm::vec3(0.8f)}};
     s.bounds = {glm::vec3(std::numeric_limits<float>::max()), glm::vec3(-std::numeric_limits<float>::max())};
-    const float wall = 0.08f;
+    const float wall = GetParam();
     add_box(s, {0.0f, 0.0f, 0.0f}, {4.0f, 3.0f, 4.0f}, true, 0);            // lit room
     add_box(s, {4.0f, 0.0f, 0.0f}, {4.0f + wall, 3.0f, 4.0f}, false, 0);     // the wall between, solid
     add_box(s, {4.0f + wall, 0.0f, 0.0f}, {8.0f + wall, 3.0f, 4.0f}, true, 0);  // dark room
@@ -140,12 +143,25 @@ TEST_F(IndirectLight, NoLightThroughAWallOnePercentOfTheSceneThick) {
     s.camera = camera_at({7.0f + wall, 1.5f, 2.0f}, {4.0f + wall, 1.5f, 2.0f}, 70.0f, 20.0f);
     const render::FrameResult dark_frame = render_checked(s, settings);
     const float dark = mean_luminance(dark_frame);
-    std::printf("[sealed rooms, wall 1%% of the scene] mean luminance: lit room %.4g, dark room %.4g (ratio %.2g), "
-                "%u of %u probes on\n",
-                lit, dark, dark / lit, dark_frame.gi->active, dark_frame.gi->probes);
+    // Direct light alone: what the shadow maps let through a wall thinner than their texels.
+    settings.indirect = render::Indirect::none;
+    const float direct = mean_luminance(render_checked(s, settings));
+    std::printf("[sealed rooms, wall %.3g thick, %.2g%% of the probe spacing] mean luminance: lit room %.4g, "
+                "dark room %.4g (ratio %.2g; direct light alone %.2g), %u of %u probes on\n",
+                wall, 100.0f * wall / dark_frame.gi->spacing.x, lit, dark, dark / lit, direct / lit,
+                dark_frame.gi->active, dark_frame.gi->probes);
     EXPECT_GT(lit, 0.01f);
-    EXPECT_LT(dark, 1e-3f * lit);
+    // The probes add next to nothing: what they add is the bounce of that direct light.
+    EXPECT_LT(dark - direct, 1e-3f * lit);
+    if (wall >= 0.05f) {
+        EXPECT_LT(dark, 1e-4f * lit);
+    } else {
+        EXPECT_LT(direct, 5e-3f * lit);  // docs/robustness.md, known limits
+    }
 }
+
+// 1% of the scene (14% of the default probe spacing, 0.57 here); 7%, 1% and 0.25% of the spacing.
+INSTANTIATE_TEST_SUITE_P(Walls, SealedRooms, ::testing::Values(0.08f, 0.04f, 0.0057f, 0.0014f));
 
 }  // namespace
 }  // namespace xilight::hard

@@ -1,7 +1,7 @@
 // The capture: what probes see, where they are moved, which are switched off,
-// and the depth moments built from it.
-#include "gi/depth_moments.hpp"
+// and which probes light each point (never one behind a wall).
 #include "gi/probe_capture.hpp"
+#include "gi/probe_weights.hpp"
 
 #include <gtest/gtest.h>
 
@@ -46,7 +46,7 @@ TEST(ProbeCapture, ProbesInsideGeometryAreMovedOutOrSwitchedOff) {
     const ProbeGrid grid = fit_probe_grid(s.bounds.min, s.bounds.max, 8);  // probes at 1 and 3 on each axis
     ASSERT_EQ(grid.counts, glm::uvec3(2));
     const std::vector<bool> lights = {false, false, false};
-    const ProbeCapture c = capture_probes(s, grid, 128, lights);
+    const ProbeCapture c = capture_probes(build_scene_bvh(s, lights), grid, 128);
     ASSERT_EQ(c.probes.size(), 8u);
     ASSERT_EQ(c.hits.size(), 8u * 128u);
     // The probe at (1, 1, 1) is inside the block, whose nearest face is 0.95
@@ -71,7 +71,7 @@ TEST(ProbeCapture, AProbeJustInsideASolidIsMovedOut) {
     s.primitives.push_back(box({0, 0, 0}, {4, 4, 4}, true, 0));
     s.primitives.push_back(box({0.9f, -0.5f, -0.5f}, {5.0f, 5.0f, 1.1f}, false, 0));  // a slab the probes at z = 1 sit in
     s.bounds = {{0, 0, 0}, {4, 4, 4}};
-    const ProbeCapture c = capture_probes(s, fit_probe_grid(s.bounds.min, s.bounds.max, 8), 128, std::vector<bool>(2, false));
+    const ProbeCapture c = capture_probes(build_scene_bvh(s, std::vector<bool>(2, false)), fit_probe_grid(s.bounds.min, s.bounds.max, 8), 128);
     // Probe (1, 1, 1): 0.1 below the slab's top at z = 1.1, moved above it.
     EXPECT_GE(c.relocated, 1u);
     EXPECT_EQ(c.probes[0].w, 1.0f);
@@ -83,7 +83,7 @@ TEST(ProbeCapture, DirectLightsAreNotSeenTwiceOtherEmittersAre) {
     const scene::Scene s = room_with_block();
     const ProbeGrid grid = fit_probe_grid(s.bounds.min, s.bounds.max, 8);
     auto emission_seen = [&](bool lamp_is_direct) {
-        const ProbeCapture c = capture_probes(s, grid, 256, std::vector<bool>{false, false, lamp_is_direct});
+        const ProbeCapture c = capture_probes(build_scene_bvh(s, std::vector<bool>{false, false, lamp_is_direct}), grid, 256);
         glm::vec3 total(0.0f);
         for (const ProbeRayHit& h : c.hits) total += glm::vec3(h.emission);
         return total.x;
@@ -95,37 +95,121 @@ TEST(ProbeCapture, DirectLightsAreNotSeenTwiceOtherEmittersAre) {
 TEST(ProbeCapture, TheSameSceneGivesTheSameBits) {
     const scene::Scene s = room_with_block();
     const ProbeGrid grid = fit_probe_grid(s.bounds.min, s.bounds.max, 64);
-    const ProbeCapture a = capture_probes(s, grid, 64, std::vector<bool>(3, false));
-    const ProbeCapture b = capture_probes(s, grid, 64, std::vector<bool>(3, false));
+    const ProbeCapture a = capture_probes(build_scene_bvh(s, std::vector<bool>(3, false)), grid, 64);
+    const ProbeCapture b = capture_probes(build_scene_bvh(s, std::vector<bool>(3, false)), grid, 64);
     ASSERT_EQ(a.hits.size(), b.hits.size());
     EXPECT_EQ(std::memcmp(a.hits.data(), b.hits.data(), a.hits.size() * sizeof(ProbeRayHit)), 0);
     EXPECT_EQ(std::memcmp(a.probes.data(), b.probes.data(), a.probes.size() * sizeof(glm::vec4)), 0);
 }
 
-TEST(DepthMoments, ACentredProbeSeesTheWallsAtTheirDistance) {
+// Two rooms side by side behind a wall 0.01 thick, a hundredth of the probe
+// spacing: a point in one room is lit only by the probes in it, however close
+// those in the other room are, and a point in a slot that hides every probe
+// of its cell takes the cell in front of it.
+scene::Scene two_rooms(float wall) {
     scene::Scene s;
     s.materials = {{.name = "wall", .base_color = glm::vec3(0.5f)}};
-    s.primitives.push_back(box({0, 0, 0}, {2, 2, 2}, true, 0));
-    s.bounds = {{0, 0, 0}, {2, 2, 2}};
-    ProbeGrid grid;  // one cell: the probe at the centre, 1 from every wall
-    grid.counts = glm::uvec3(1);
-    grid.spacing = glm::vec3(2.0f);
-    grid.origin = glm::vec3(1.0f);
-    const ProbeCapture c = capture_probes(s, grid, 256, std::vector<bool>{false});
-    const DepthMoments m = depth_moments(c, 16);
-    ASSERT_EQ(m.layout.width(), 18u);
-    ASSERT_EQ(m.texels.size(), 18u * 18u);
-    for (std::uint32_t y = 0; y < 18; ++y) {
-        for (std::uint32_t x = 0; x < 18; ++x) {
-            const glm::vec2 moment = m.texels[y * 18 + x];
-            // Towards a face centre the wall is 1 away, towards a corner sqrt(3).
-            EXPECT_GE(moment.x, 0.99f);
-            EXPECT_LE(moment.x, 1.75f);
-            EXPECT_GE(moment.y, moment.x * moment.x - 1e-4f);  // a variance is never negative
-        }
+    s.primitives.push_back(box({0, 0, 0}, {4, 2, 2}, true, 0));
+    s.primitives.push_back(box({2.0f - wall / 2, 0, 0}, {2.0f + wall / 2, 2, 2}, false, 0));
+    s.bounds = {{0, 0, 0}, {4, 2, 2}};
+    return s;
+}
+
+ProbeGrid two_rooms_grid() {
+    ProbeGrid grid;  // probes at x = 1.5, 2.5 beside the wall (and 0.5, 3.5), y and z = 0.5, 1.5
+    grid.counts = glm::uvec3(4, 2, 2);
+    grid.spacing = glm::vec3(1.0f);
+    grid.origin = glm::vec3(0.5f);
+    return grid;
+}
+
+TEST(ProbeWeights, APointNeverTakesAProbeBehindAWall) {
+    const scene::Scene s = two_rooms(0.01f);
+    const SceneBvh traced = build_scene_bvh(s, {false, false});
+    const ProbeCapture c = capture_probes(traced, two_rooms_grid(), 64);
+    ASSERT_EQ(c.active, 16u);
+    // On the wall's left face, between the probes at x = 1.5 and 2.5: the
+    // cell's four on the right, 0.505 away, are behind the wall.
+    for (float y : {0.3f, 1.0f, 1.7f}) {
+        const glm::vec3 p(1.995f, y, 1.0f), n(-1, 0, 0), v = glm::normalize(glm::vec3(-1, 0, 0.3f));
+        const ProbeWeights w = probe_weights(c, traced.bvh, p, n, v, 5.0f, 0.2f);
+        float left = 0.0f, right = 0.0f;
+        for (int i = 0; i < 8; ++i) (c.probes[w.probes[i]].x < 2.0f ? left : right) += w.weights[i];
+        EXPECT_NEAR(left, 1.0f, 1e-5f) << "y " << y;
+        EXPECT_EQ(right, 0.0f) << "y " << y;
     }
-    // The texel facing +z straight on (the centre of the tile) reads about 1.
-    EXPECT_NEAR(m.texels[9 * 18 + 9].x, 1.0f, 0.03f);
+    // Without the wall the same point takes both sides.
+    scene::Scene open = two_rooms(0.01f);
+    open.primitives.pop_back();
+    const SceneBvh open_traced = build_scene_bvh(open, {false});
+    const ProbeCapture o = capture_probes(open_traced, two_rooms_grid(), 64);
+    const ProbeWeights w = probe_weights(o, open_traced.bvh, {1.995f, 1.0f, 1.0f}, {0, 1, 0}, {0, 1, 0}, 5.0f, 0.2f);
+    float right = 0.0f;
+    for (int i = 0; i < 8; ++i) right += o.probes[w.probes[i]].x > 2.0f ? w.weights[i] : 0.0f;
+    EXPECT_GT(right, 0.2f);
+}
+
+TEST(ProbeWeights, EveryHitIsLitFromItsOwnSideOfTheWall) {
+    const scene::Scene s = two_rooms(0.01f);
+    const SceneBvh traced = build_scene_bvh(s, {false, false});
+    const ProbeCapture c = capture_probes(traced, two_rooms_grid(), 128);
+    const std::vector<ProbeWeights> weights = hit_weights(c, traced.bvh, 0.2f);
+    std::size_t checked = 0;
+    for (std::size_t h = 0; h < c.hits.size(); ++h) {
+        const glm::vec4 x = c.hits[h].position;
+        if (x.w < 0.0f || c.hits[h].normal.w == 0.0f) continue;
+        const bool left = c.probes[h / c.directions.size()].x < 2.0f;
+        float sum = 0.0f;
+        for (int i = 0; i < 8; ++i) {
+            sum += weights[h].weights[i];
+            if (weights[h].weights[i] > 0.0f) {
+                EXPECT_EQ(c.probes[weights[h].probes[i]].x < 2.0f, left) << "hit " << h;
+            }
+        }
+        EXPECT_NEAR(sum, 1.0f, 1e-5f) << "hit " << h;
+        ++checked;
+    }
+    EXPECT_GT(checked, 1000u);
+}
+
+TEST(ProbeWeights, BesideAWallCloseToAProbeLayerThePointTakesTheRingOnItsSide) {
+    // The wall 0.1 from the layer of probes at x = 2.5: a floor point just
+    // left of it weighs those probes (behind the wall) 0.9 and its own side's
+    // 0.1, too little to trust; the ring of cells around holds its side's
+    // probes at x = 0.5 and 1.5, and it takes those alone.
+    scene::Scene s;
+    s.materials = {{.name = "wall", .base_color = glm::vec3(0.5f)}};
+    s.primitives.push_back(box({0, 0, 0}, {4, 2, 2}, true, 0));
+    s.primitives.push_back(box({2.395f, 0, 0}, {2.4f, 2, 2}, false, 0));
+    s.bounds = {{0, 0, 0}, {4, 2, 2}};
+    const SceneBvh traced = build_scene_bvh(s, {false, false});
+    const ProbeCapture c = capture_probes(traced, two_rooms_grid(), 64);
+    const ProbeWeights w = probe_weights(c, traced.bvh, {2.39f, 0.0f, 1.0f}, {0, 1, 0}, {0, 1, 0}, 5.0f, 0.05f);
+    float left = 0.0f, right = 0.0f;
+    for (int i = 0; i < 8; ++i) (c.probes[w.probes[i]].x < 2.4f ? left : right) += w.weights[i];
+    EXPECT_NEAR(left, 1.0f, 1e-5f);
+    EXPECT_EQ(right, 0.0f);
+}
+
+TEST(ProbeWeights, APointThatSeesNoProbeNearbyTakesItsCell) {
+    // A slot 0.1 wide and 1.4 deep between two blocks, open at the top: a
+    // point at its bottom sees no probe of its cell or the ring around it.
+    scene::Scene s;
+    s.materials = {{.name = "wall", .base_color = glm::vec3(0.5f)}};
+    s.primitives.push_back(box({0, 0, 0}, {4, 4, 4}, true, 0));
+    s.primitives.push_back(box({0.2f, 0.2f, 0.2f}, {1.95f, 1.6f, 3.8f}, false, 0));
+    s.primitives.push_back(box({2.05f, 0.2f, 0.2f}, {3.8f, 1.6f, 3.8f}, false, 0));
+    s.bounds = {{0, 0, 0}, {4, 4, 4}};
+    const SceneBvh traced = build_scene_bvh(s, {false, false, false});
+    ProbeGrid grid;
+    grid.counts = glm::uvec3(4);
+    grid.spacing = glm::vec3(1.0f);
+    grid.origin = glm::vec3(0.5f);
+    const ProbeCapture c = capture_probes(traced, grid, 64);
+    const ProbeWeights w = probe_weights(c, traced.bvh, {2.0f, 0.2f, 2.0f}, {0, 1, 0}, {0, 1, 0}, 10.0f, 0.05f);
+    float sum = 0.0f;
+    for (int i = 0; i < 8; ++i) sum += w.weights[i];
+    EXPECT_NEAR(sum, 1.0f, 1e-5f);
 }
 
 }  // namespace

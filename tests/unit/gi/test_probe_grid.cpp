@@ -31,6 +31,19 @@ TEST(ProbeGrid, FlatScenesGetProbesAboveAndBelowThePlane) {
     EXPECT_NEAR(lowest + highest, 0.0f, 1e-5f);
 }
 
+TEST(ProbeGrid, ALongLowBuildingKeepsItsProbesBetweenFloorAndCeiling) {
+    // 50 long, 3.6 high (floor and ceiling slabs 0.3 thick), 12.6 deep: a
+    // tenth of the length would stretch the height to 5 and put the outer
+    // layers of probes in the slabs.
+    const ProbeGrid g = fit_probe_grid({-0.3f, -0.3f, -0.3f}, {50.3f, 3.3f, 12.3f}, 512);
+    EXPECT_LE(g.probe_count(), 512u);
+    for (std::uint32_t y = 0; y < g.counts.y; ++y) {
+        const float height = g.position({0, y, 0}).y;
+        EXPECT_GT(height, 0.0f) << "layer " << y;
+        EXPECT_LT(height, 3.0f) << "layer " << y;
+    }
+}
+
 TEST(ProbeGrid, AnExplicitSpacingAndItsLimits) {
     const ProbeGrid g = fit_probe_grid({0, 0, 0}, {4, 2, 1}, 0, 0.5f);
     EXPECT_EQ(g.counts, glm::uvec3(8, 4, 2));
