@@ -9,7 +9,7 @@ The targets, as the report states them:
 - cost: a converged still image (the frame with all its probe updates, plus the one-time capture of
   the probes on the CPU) costs at most 3x the frame of ``hard`` with the constant ambient and the
   same shadow map, timed in the same run;
-- a scene's region (two_rooms: the unlit room) gets within 25% of the truth's mean radiance.
+- a scene's region (two_rooms' unlit room, leak_sun_hatch's room B) gets within 25% of the truth's mean radiance.
 
 Everything works on a scene of sweep.json (``sweep._scene_result``): plain dicts.
 """

@@ -154,7 +154,7 @@ def render(result: dict, figures: dict[str, str], command: str, data: str) -> st
         f"The default is held to three targets: its whole-image mean FLIP (mask **all**) at most Mitsuba's at "
         f"{indirect.TARGET_SPP} spp on the same scene; a converged still image (frame plus capture) at most "
         f"{indirect.TARGET_COST:g}x a `hard` frame with the constant ambient and the same shadow map, in the same "
-        f"run; and where a scene has a region that must stay dark (two_rooms' unlit room), its mean radiance "
+        f"run; and where a scene has a region that must stay dark (two_rooms' unlit room, leak_sun_hatch's room B), its mean radiance "
         f"within {indirect.TARGET_REGION:.0%} of the truth's. Mitsuba's sampler needs square counts: "
         f"{indirect.TARGET_SPP} spp is interpolated on the log-log curve of FLIP against samples between the "
         "squares either side (4 and 9), and that value decides; the measured 9 spp, a stricter bar, is given "

@@ -137,6 +137,8 @@ class Region:
 
 # two_rooms' middle wall runs from x = 4.0 to 4.08 (scripts/make_gi_scenes.py); the unlit room lies beyond.
 DARK_ROOM = Region("dark_room", 0, 4.08, "the unlit room, behind the wall (primary hit at x >= 4.08)")
+# leak_sun_hatch's room B, behind a partition 0.5% of the building thick (scripts/make_leak_scenes.py's x_b).
+LEAK_ROOM = Region("dark_room", 0, 4.02075, "room B, behind the partition (primary hit at x >= 4.02075)")
 
 
 @dataclass(frozen=True)
@@ -231,6 +233,8 @@ FULL = Config(
                   sky=OPEN_SKY),
         SceneSpec("two_rooms", "scenes/gi/two_rooms.gltf", 512, GI_SPP, GI_CURVE, BASELINES + SHADOWS + gi_grid(),
                   region=DARK_ROOM),
+        SceneSpec("leak_sun_hatch", "scenes/leak/leak_sun_8x3x5_hatch_t0.5pct.gltf", 512, GI_SPP, GI_CURVE,
+                  BASELINES + SHADOWS + gi_grid(), region=LEAK_ROOM),
     ),
     rounds=3,
     repeats={0: 3, 36: 3, 72: 3, 162: 3, 648: 1, 2592: 1},

@@ -1,12 +1,13 @@
 """The sweep's scene list: every scene with its size, sky, references, curve and points, as the results need."""
 
+import json
 import math
 
 import pytest
 
 from xilight_eval import gltf, references, sweep
 
-GI_SCENES = ("cornell_variant", "sun_room", "open_sky", "two_rooms")
+GI_SCENES = ("cornell_variant", "sun_room", "open_sky", "two_rooms", "leak_sun_hatch")
 
 
 def _scene(config, name):
@@ -79,7 +80,11 @@ def test_the_dark_room_lies_beyond_two_rooms_middle_wall():
     assert s.region == sweep.DARK_ROOM and s.region.axis == 0
     wall = next(m for m in gltf.load(s.file()).meshes if m.name.startswith("middle_wall"))
     assert wall.positions[:, 0].max() == pytest.approx(s.region.offset)
-    assert all(other.region is None for other in sweep.FULL.scenes if other is not s)
+    leak = _scene(sweep.FULL, "leak_sun_hatch")
+    assert leak.region == sweep.LEAK_ROOM and leak.region.axis == 0
+    partition = json.loads(leak.file().read_text())["asset"]["extras"]["partition"]
+    assert partition["x_b"] == pytest.approx(leak.region.offset)
+    assert all(other.region is None for other in sweep.FULL.scenes if other not in (s, leak))
 
 
 def test_the_ci_preset_exercises_every_path_small():
