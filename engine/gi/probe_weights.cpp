@@ -6,7 +6,6 @@
 #include <thread>
 
 namespace xilight::gi {
-
 namespace {
 
 struct Candidate {
