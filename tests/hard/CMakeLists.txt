@@ -45,4 +45,5 @@ add_test(NAME leak_ratios
          COMMAND bash -c "python=$(bash \"$1/scripts/python-env.sh\") && shift && exec \"$python\" \"$@\""
                  leak_ratios ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scripts/leak_ratios.py --check --max-spp 1152
                  --xilight $<TARGET_FILE:xilight> --cache ${CMAKE_BINARY_DIR}/references)
-set_tests_properties(leak_ratios PROPERTIES LABELS "hard;python" FIXTURES_REQUIRED python_env TIMEOUT 1200)
+# The longest test: COST starts it first, beside the others, not alone at the end.
+set_tests_properties(leak_ratios PROPERTIES LABELS "hard;python" FIXTURES_REQUIRED python_env TIMEOUT 1200 COST 10000)
