@@ -29,9 +29,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import subprocess
 import sys
-import tempfile
 import time
 from pathlib import Path
 
@@ -88,16 +86,11 @@ def truth(scene, size, mask, offset, args, label):
 
 
 def xilight(exe: Path, scene: Path, size, extra: list[str]) -> tuple[np.ndarray, float, dict]:
-    with tempfile.TemporaryDirectory(prefix="xilight-leak-") as tmp:
-        exr, stats = Path(tmp) / "image.exr", Path(tmp) / "stats.json"
-        command = [str(exe), "render", str(scene), "-o", str(exr), "--size", f"{size[0]}x{size[1]}",
-                   "--stats", str(stats), *extra]
-        start = time.perf_counter()
-        done = subprocess.run(command, capture_output=True, text=True)
-        seconds = time.perf_counter() - start
-        if done.returncode != 0:
-            raise RuntimeError(f"{' '.join(command)} exited {done.returncode}: {done.stderr.strip()}")
-        return mitsuba_scene.read_exr(exr), seconds, json.loads(stats.read_text())
+    """xilight's default (soft shadows, probes) with `extra` options: image, wall seconds, stats."""
+    settings = xilight_runner.Settings("soft", samples=None, shadow_map=None, extra=tuple(extra))
+    start = time.perf_counter()
+    result = xilight_runner.render(scene, settings, size[0], size[1], xilight=exe)
+    return result.image, time.perf_counter() - start, result.stats
 
 
 def save_png(path: Path, rows: list[list[np.ndarray]]) -> None:

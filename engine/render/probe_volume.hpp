@@ -33,7 +33,6 @@ public:
     const gi::ProbeGrid& grid() const { return grid_; }
     const gi::AtlasLayout& irradiance_layout() const { return irradiance_; }
     std::uint32_t rays() const { return rays_; }
-    float max_distance() const { return max_distance_; }
     std::uint32_t active() const { return active_; }
     std::uint32_t relocated() const { return relocated_; }
     std::uint32_t max_updates() const { return max_updates_; }
@@ -57,7 +56,6 @@ private:
     gi::ProbeGrid grid_;
     gi::AtlasLayout irradiance_;
     std::uint32_t rays_ = 0;
-    float max_distance_ = 0.0f;
     std::uint32_t active_ = 0, relocated_ = 0, max_updates_ = 0;
     double capture_ms_ = 0.0;
     gpu::Buffer probes_, hits_, blend_terms_, weights_, bvh_nodes_, bvh_triangles_, bvh_trees_;
