@@ -1,4 +1,4 @@
-"""Geometry and glTF writing for scripts/make_hard_scenes.py and scripts/make_gi_scenes.py.
+"""Geometry and glTF writing for the scene generators (scripts/make_*_scenes.py).
 
 Vectors are tuples; quads are wound counter-clockwise seen from the side they
 face; every document has one embedded buffer and one buffer view per accessor.
@@ -14,6 +14,10 @@ from pathlib import Path
 WHITE = (0.8, 0.8, 0.8)
 GREY = (0.5, 0.5, 0.5)
 NAN = float("nan")
+
+
+def add(a, b):
+    return tuple(x + y for x, y in zip(a, b))
 
 
 def sub(a, b):

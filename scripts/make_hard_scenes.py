@@ -18,9 +18,6 @@ with the property tests/hard/ checks on each):
   light_in_box       a spot light inside a closed box standing on a floor
   light_touching     a point light on the top face of a box
   coplanar_receiver  a point light in the plane of the floor, lighting a wall
-  quad_room          a closed room of separate single-sided quads (each wall,
-                     the floor, the ceiling, the four pieces around a
-                     window) lit only by a sun outside the window: seams
   point_in_room      a point light in the middle of a closed room, six
                      floating cubes around it, one between it and each
                      wall, the floor and the ceiling
@@ -199,26 +196,6 @@ def coplanar_receiver():
     scene.mesh("box", grey, box_quads((3.0, 0.0, -0.5), (4.0, 1.0, 0.5)))
     scene.light("point", 50.0, position=(0.0, 0.0, 0.0))
     scene.camera(eye=(-1.0, 4.0, 7.0), target=(5.0, 1.0, 0.0))
-    return scene
-
-
-def quad_room():
-    scene = SceneWriter("a closed room 6 x 3 x 4 built of separate single-sided quads facing in, lit only by a "
-                        "sun through a window in its +x wall: the seams where quads meet must stay dark")
-    white, wood = scene.material("white", WHITE), scene.material("wood", GREY)
-    width, height, depth = 6.0, 3.0, 4.0
-    scene.mesh("floor", wood, [floor_quad(0.0, width, 0.0, depth)])
-    scene.mesh("ceiling", white, [floor_quad(0.0, width, 0.0, depth, y=height, facing=(0, -1, 0))])
-    scene.mesh("west_wall", white, [quad([(0, 0, 0), (0, 0, depth), (0, height, depth), (0, height, 0)], (1, 0, 0))])
-    scene.mesh("south_wall", white, [quad([(0, 0, 0), (width, 0, 0), (width, height, 0), (0, height, 0)], (0, 0, 1))])
-    scene.mesh("north_wall", white, [quad([(0, 0, depth), (width, 0, depth), (width, height, depth), (0, height, depth)],
-                                          (0, 0, -1))])
-    w0, w1, h0, h1 = 1.2, 2.8, 1.0, 2.2  # the window, in z and y
-    for name, (z0, z1, y0, y1) in (("east_wall_south", (0.0, w0, 0.0, height)), ("east_wall_north", (w1, depth, 0.0, height)),
-                                   ("east_wall_below", (w0, w1, 0.0, h0)), ("east_wall_above", (w0, w1, h1, height))):
-        scene.mesh(name, white, [quad([(width, y0, z0), (width, y0, z1), (width, y1, z1), (width, y1, z0)], (-1, 0, 0))])
-    scene.light("directional", 4.0, direction=normalize((-0.62, -0.5, 0.25)))
-    scene.camera(eye=(0.4, 1.6, 0.5), target=(5.0, 1.5, 2.6), yfov_degrees=75.0, znear=0.05, zfar=40.0)
     return scene
 
 
@@ -424,7 +401,6 @@ def scenes():
         "area_light_huge": area_light_huge(), "contact_directional": contact("directional"),
         "contact_point": contact("point"), "directional_large_ground": directional_large_ground(),
         "point_in_room": point_in_room(),
-        "quad_room": quad_room(),
         "no_light": no_light(), "no_camera": no_camera(),
         "degenerate": broken_geometry(clean=False), "degenerate_reference": broken_geometry(clean=True),
     })

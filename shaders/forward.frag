@@ -61,7 +61,7 @@ float xi(int light, vec3 p, vec3 n) {
 }
 #endif
 
-layout(location = 0) centroid in vec3 world_position;  // forward.vert says why centroid
+layout(location = 0) centroid in vec4 world_position;  // w: 1, as forward.vert says why
 layout(location = 1) centroid in vec3 world_normal;
 layout(location = 2) centroid in vec2 world_uv0;
 layout(location = 3) centroid in vec2 world_uv1;
@@ -70,7 +70,7 @@ layout(location = 5) centroid in vec4 world_tangent;
 layout(location = 0) out vec4 radiance;
 
 void main() {
-    vec3 p = world_position;
+    vec3 p = world_position.xyz / world_position.w;
     vec3 geometric_n = normalize(world_normal);
     if (!gl_FrontFacing) geometric_n = -geometric_n;  // only double-sided materials reach here from behind
     Surface surface = surface_at(p, geometric_n, world_uv0, world_uv1, vertex_color, world_tangent);
@@ -121,7 +121,9 @@ void main() {
 #if TECHNIQUE == 1
         if (lit) direct += diffuse + specular;
 #else
-        float fraction = lit ? 1.0 : xi(light, p, n);
+        // Behind a wall seen from behind, the hemisphere's points beyond the
+        // wall would see the light through it (a room lit from outside).
+        float fraction = lit ? 1.0 : shadowed_from_behind(light, p, n) ? 0.0 : xi(light, p, n);
         direct += max(fraction * diffuse + specular, vec3(0.0));  // eq. 3.16 (glossy: specular may be < 0)
         float weight = dot(e, vec3(0.2126, 0.7152, 0.0722));
         ambient_weight += weight;

@@ -13,7 +13,12 @@ layout(location = 5) in vec4 tangent;
 // Centroid: with multisampling, a pixel that an edge crosses is shaded where
 // the primitive covers it, not at the pixel's centre beyond the primitive's
 // edge (there a floor's position lies inside the wall, in the sun).
-layout(location = 0) centroid out vec3 world_position;
+// The position goes with a fourth coordinate, 1 at every vertex, and is
+// divided by it in the fragment stage: lavapipe (Mesa 22.3) divides a
+// perspective-correct centroid input by the 1 / w of another point, which put
+// edge pixels up to a pixel outside their primitive (lit lines along every
+// seam at 4x MSAA); the constant comes out with the same error, which cancels.
+layout(location = 0) centroid out vec4 world_position;
 layout(location = 1) centroid out vec3 world_normal;
 layout(location = 2) centroid out vec2 world_uv0;
 layout(location = 3) centroid out vec2 world_uv1;
@@ -21,7 +26,7 @@ layout(location = 4) centroid out vec4 vertex_color;
 layout(location = 5) centroid out vec4 world_tangent;
 
 void main() {
-    world_position = position;
+    world_position = vec4(position, 1.0);
     world_normal = normal;
     world_uv0 = uv0;
     world_uv1 = uv1;

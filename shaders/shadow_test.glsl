@@ -61,15 +61,49 @@ vec4 shadow_coordinates(Light l, int e, vec3 x) {
     return vec4(uv * float(l.layers.z), z, float(layer));
 }
 
-// Whether depth z passes the combined texel: 1 lit, 0 in shadow. `bias` (a
+// The depth a point must not exceed to pass the combined texel: `bias` (a
 // depth) is added where the texel saw one surface only, and taken off where
 // it saw a surface from behind before any facing the light (combine.comp).
-float texel_test(Light l, ivec2 texel, int layer, float z, float bias) {
+// texel_test: whether depth z passes it, 1 lit, 0 in shadow.
+float texel_limit(Light l, ivec2 texel, int layer, float bias) {
     // A cube face holds all of its directions: only rounding reaches past its edge.
     texel = clamp(texel, ivec2(0), ivec2(l.layers.z - 1));
     vec2 stored = texelFetch(shadow_depth, ivec3(texel, layer), 0).rg;
-    float limit = stored.r + (stored.g > 0.0 ? 0.0 : stored.g < 0.0 ? -bias : bias);
-    return z <= limit ? 1.0 : 0.0;
+    return stored.r + (stored.g > 0.0 ? 0.0 : stored.g < 0.0 ? -bias : bias);
+}
+
+float texel_test(Light l, ivec2 texel, int layer, float z, float bias) {
+    return z <= texel_limit(l, texel, layer, bias) ? 1.0 : 0.0;
+}
+
+// Whether the texel saw nothing (+infinity). It lies beyond the outline of
+// everything the light sees, so the point a filter's tap there stands for is
+// off every surface, the receiver's included: filters leave such taps out.
+// Counted as lit, the taps beyond a closed room's outline lit its corners.
+bool saw_nothing(Light l, ivec2 texel, int layer) {
+    texel = clamp(texel, ivec2(0), ivec2(l.layers.z - 1));
+    return isinf(texelFetch(shadow_depth, ivec3(texel, layer), 0).r);
+}
+
+// Whether depth z at coordinates c lies behind a surface that the light sees
+// from behind with nothing facing it before (.g < 0: a wall or ceiling of a
+// room lit from outside), in its own texel and in all four nearest but those
+// that saw nothing. Such a point is inside what casts the shadow, so no
+// filter or spread of samples around it may reach light: past the seam where
+// that surface meets the receiver, a neighbouring texel sees it deeper than
+// the point. One such texel alone among others facing the light is a
+// rasterized edge (a block's side beside its top), not a wall: not counted.
+bool behind_a_surface_seen_from_behind(Light l, vec4 c, float bias) {
+    int layer = int(c.w);
+    ivec2 own = clamp(ivec2(c.xy), ivec2(0), ivec2(l.layers.z - 1));
+    if (texelFetch(shadow_depth, ivec3(own, layer), 0).g >= 0.0 || texel_test(l, own, layer, c.z, bias) == 1.0) return false;
+    ivec2 base = ivec2(floor(c.xy - 0.5));
+    for (int k = 0; k < 4; ++k) {
+        ivec2 at = clamp(base + ivec2(k & 1, k >> 1), ivec2(0), ivec2(l.layers.z - 1));
+        vec2 stored = texelFetch(shadow_depth, ivec3(at, layer), 0).rg;
+        if (stored.g >= 0.0 && !isinf(stored.r)) return false;
+    }
+    return true;
 }
 
 // 1 if x is lit from eye e of the light, 0 if in shadow there. Points no
@@ -83,17 +117,23 @@ float visibility(int light, int e, vec3 x, float bias_texels) {
 
 // The test at coordinates c (shadow_coordinates), filtered: the four
 // nearest texels' tests, blended bilinearly (percentage-closer filtering), so
-// that a shadow's edge is a ramp one texel wide rather than a staircase.
+// that a shadow's edge is a ramp one texel wide rather than a staircase;
+// texels that saw nothing are left out (saw_nothing).
 float filtered_test(Light l, vec4 c, float bias) {
     vec2 t = c.xy - 0.5;
     ivec2 base = ivec2(floor(t));
     vec2 f = t - vec2(base);
     int layer = int(c.w);
-    float a = texel_test(l, base, layer, c.z, bias);
-    float b = texel_test(l, base + ivec2(1, 0), layer, c.z, bias);
-    float d = texel_test(l, base + ivec2(0, 1), layer, c.z, bias);
-    float g = texel_test(l, base + ivec2(1, 1), layer, c.z, bias);
-    return mix(mix(a, b, f.x), mix(d, g, f.x), f.y);
+    if (behind_a_surface_seen_from_behind(l, c, bias)) return 0.0;
+    float lit = 0.0, total = 0.0;
+    for (int k = 0; k < 4; ++k) {
+        ivec2 corner = ivec2(k & 1, k >> 1);
+        if (saw_nothing(l, base + corner, layer)) continue;
+        float weight = (corner.x == 1 ? f.x : 1.0 - f.x) * (corner.y == 1 ? f.y : 1.0 - f.y);
+        lit += weight * texel_test(l, base + corner, layer, c.z, bias);
+        total += weight;
+    }
+    return total > 0.0 ? lit / total : 1.0;
 }
 
 // filtered_test from eye e of the light at surface point x (1 where no layer holds x).
@@ -133,6 +173,14 @@ float surface_visibility(int light, vec3 p, vec3 n) {
     return visibility(light, 0, p, bias);
 }
 
+// behind_a_surface_seen_from_behind at a surface point, from the light's one eye.
+bool shadowed_from_behind(int light, vec3 p, vec3 n) {
+    float bias = surface_offset(light, 0, p, n);
+    Light l = frame.lights[light];
+    vec4 c = shadow_coordinates(l, 0, p);
+    return c.w >= 0.0 && behind_a_surface_seen_from_behind(l, c, bias * texel_size(l, int(c.w), c.z));
+}
+
 
 // Eye e's test of x averaged over a box `width` (at least one) texels
 // across: the texel tests at the centres of its four quarters, the depth
@@ -143,14 +191,16 @@ float box_visibility(Light l, int e, vec3 x, float bias_texels, float width) {
     float texel = texel_size(l, int(c.w), c.z);
     float slope = (bias_texels - 1.0) * texel;  // depth per texel across the surface
     float bias = bias_texels * texel + 0.35355 * width * slope;  // each tap lies width / sqrt(8) from x
-    float lit = 0.0;
+    float lit = 0.0, taps = 0.0;
     for (int y = 0; y < 2; ++y) {
         for (int x = 0; x < 2; ++x) {
-            vec2 offset = (vec2(x, y) - 0.5) * (width / 2.0);
-            lit += texel_test(l, ivec2(c.xy + offset), int(c.w), c.z, bias);
+            ivec2 at = ivec2(c.xy + (vec2(x, y) - 0.5) * (width / 2.0));
+            if (saw_nothing(l, at, int(c.w))) continue;
+            lit += texel_test(l, at, int(c.w), c.z, bias);
+            taps += 1.0;
         }
     }
-    return lit / 4.0;
+    return taps > 0.0 ? lit / taps : 1.0;
 }
 
 // Where soft tests surface point p (normal n) from the eye in direction w:
@@ -258,15 +308,17 @@ float pcf_visibility(int light, vec3 p, vec3 n, int k) {
     float texel = texel_size(l, int(c.w), c.z);
     float slope = (bias_texels - 1.0) * texel;  // depth per texel across the surface
     ivec2 centre = ivec2(c.xy);
-    float lit = 0.0;
+    float lit = 0.0, taps = 0.0;
     for (int y = 0; y < k; ++y) {
         for (int x = 0; x < k; ++x) {
             ivec2 offset = ivec2(x, y) - k / 2;
+            if (saw_nothing(l, centre + offset, int(c.w))) continue;
             float bias = bias_texels * texel + length(vec2(offset)) * slope;
             lit += texel_test(l, centre + offset, int(c.w), c.z, bias);
+            taps += 1.0;
         }
     }
-    return lit / float(k * k);
+    return taps > 0.0 ? lit / taps : 1.0;
 }
 
 // Percentage-closer soft shadows (Fernando 2005) on the combined map: a
@@ -291,23 +343,35 @@ float pcss_visibility(int light, vec3 p, vec3 n) {
     for (int y = 0; y < 4; ++y) {
         for (int x = 0; x < 4; ++x) {
             vec2 offset = (vec2(x, y) - 1.5) / 1.5 * search;
+            // A blocker is what the filter's own test finds in shadow (a wall
+            // seen from behind included: its texels take the bias off).
             ivec2 at = clamp(ivec2(c.xy + offset), ivec2(0), ivec2(l.layers.z - 1));
-            float stored = texelFetch(shadow_depth, ivec3(at, layer), 0).r;
-            if (stored + bias + length(offset) * slope < z) {
+            if (texel_limit(l, at, layer, bias + length(offset) * slope) < z) {
                 blockers += 1.0;
-                blocker_depth += stored;
+                blocker_depth += texelFetch(shadow_depth, ivec3(at, layer), 0).r;
             }
         }
     }
     if (blockers == 0.0) return 1.0;
     blocker_depth /= blockers;
+    // Where p's own texel is blocked, its blocker bounds the penumbra: beside
+    // a blocker that touches p (a wall's foot seen from behind, the room's
+    // outline in the map) the mean of farther blockers would widen the filter
+    // past that outline, into texels that see nothing, and light p.
+    ivec2 own = clamp(ivec2(c.xy), ivec2(0), ivec2(l.layers.z - 1));
+    if (texel_limit(l, own, layer, bias) < z) {
+        blocker_depth = max(blocker_depth, texelFetch(shadow_depth, ivec3(own, layer), 0).r);
+    }
     float width = clamp(radius * (z - blocker_depth) / (blocker_depth * texel), 1.0, 64.0);
-    float lit = 0.0;
+    float lit = 0.0, taps = 0.0;
     for (int y = 0; y < 6; ++y) {
         for (int x = 0; x < 6; ++x) {
             vec2 offset = (vec2(x, y) - 2.5) / 2.5 * width;
-            lit += texel_test(l, ivec2(c.xy + offset), layer, z, bias + length(offset) * slope);
+            ivec2 at = ivec2(c.xy + offset);
+            if (saw_nothing(l, at, layer)) continue;
+            lit += texel_test(l, at, layer, z, bias + length(offset) * slope);
+            taps += 1.0;
         }
     }
-    return lit / 36.0;
+    return taps > 0.0 ? lit / taps : 1.0;
 }

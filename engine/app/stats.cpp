@@ -1,10 +1,28 @@
 #include "app/stats.hpp"
 
+#include "render/frame_uniforms.hpp"
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 
 namespace xilight::app {
+
+namespace {
+
+nlohmann::ordered_json vec(glm::vec3 v) { return {v.x, v.y, v.z}; }
+
+const char* light_type_name(scene::LightType type) {
+    switch (type) {
+        case scene::LightType::area: return "area";
+        case scene::LightType::point: return "point";
+        case scene::LightType::spot: return "spot";
+        case scene::LightType::directional: return "directional";
+    }
+    return "unknown";
+}
+
+}  // namespace
 
 std::string stats_json(const RenderOptions& o, const gpu::Context& context, const render::Renderer& renderer,
                        const render::FrameResult& frame) {
@@ -28,10 +46,24 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
                      {"indirect", render::indirect_name(s.indirect)},
                      {"ambient", {renderer.ambient().x, renderer.ambient().y, renderer.ambient().z}},
                      {"sky", {s.sky.x, s.sky.y, s.sky.z}}};
+    // The camera and lights as rendered, defaults included, so that another
+    // renderer can be given the same view (scripts/model_flip.py).
+    const scene::Camera camera = render::camera_for(renderer.scene(), s.camera);
+    j["camera"] = {{"position", vec(camera.position)}, {"forward", vec(camera.forward)}, {"up", vec(camera.up)},
+                   {"yfov", camera.yfov}, {"default", camera.is_default}};
     nlohmann::ordered_json lights = nlohmann::ordered_json::array();
     for (std::size_t l = 0; l < renderer.light_views().size(); ++l) {
         const render::LightView& view = renderer.light_views()[l];
-        lights.push_back({{"name", renderer.scene().lights[l].name},
+        const scene::Light& light = renderer.scene().lights[l];
+        lights.push_back({{"name", light.name},
+                          {"type", light_type_name(light.type)},
+                          {"position", vec(light.position)},
+                          {"direction", vec(light.direction)},
+                          {"color", vec(light.color)},
+                          {"inner_cone", light.inner_cone},
+                          {"outer_cone", light.outer_cone},
+                          {"radius", light.radius},
+                          {"default", light.is_default},
                           {"eyes", view.eyes.size()},
                           {"shadow_layers", view.layers()},
                           {"shadow_layer_size", view.map_size}});

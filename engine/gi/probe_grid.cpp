@@ -56,4 +56,30 @@ ProbeGrid fit_probe_grid(glm::vec3 lo, glm::vec3 hi, std::uint32_t budget, std::
     return grid;
 }
 
+ProbeGrid with_outer_layers(const ProbeGrid& grid, std::span<const Triangle> triangles, glm::vec3 camera) {
+    const glm::vec3 first = grid.origin, last = grid.position(grid.counts - 1u);
+    // Per side (axis, low or high): the projected area of surfaces beyond the
+    // outermost layer that face out, and the area of that side of the grid.
+    glm::vec3 low(0.0f), high(0.0f);
+    for (const Triangle& t : triangles) {
+        const glm::vec3 twice_area_normal = glm::cross(t.b - t.a, t.c - t.a);
+        const glm::vec3 centre = (t.a + t.b + t.c) / 3.0f;
+        for (int axis = 0; axis < 3; ++axis) {
+            if (centre[axis] < first[axis] && twice_area_normal[axis] < 0.0f) low[axis] -= 0.5f * twice_area_normal[axis];
+            if (centre[axis] > last[axis] && twice_area_normal[axis] > 0.0f) high[axis] += 0.5f * twice_area_normal[axis];
+        }
+    }
+    const glm::vec3 span = last - first + grid.spacing;
+    const glm::vec3 side_area(span.y * span.z, span.x * span.z, span.x * span.y);
+    // A sliver of a side does not pay for a layer of probes: a hundredth of it does.
+    const glm::vec3 lo = first - 0.5f * grid.spacing, hi = last + 0.5f * grid.spacing;
+    const glm::bvec3 add_low = glm::greaterThan(low, 0.01f * side_area) && glm::lessThan(camera, lo);
+    const glm::bvec3 add_high = glm::greaterThan(high, 0.01f * side_area) && glm::greaterThan(camera, hi);
+    ProbeGrid extended = grid;
+    extended.counts += glm::uvec3(add_low) + glm::uvec3(add_high);
+    extended.origin -= glm::vec3(add_low) * grid.spacing;
+    if (static_cast<double>(extended.counts.x) * extended.counts.y * extended.counts.z > max_probes) return grid;
+    return extended;
+}
+
 }  // namespace xilight::gi

@@ -2,10 +2,13 @@
 // bounds, so that none sits on the bounding walls of a room.
 #pragma once
 
+#include "gi/bvh.hpp"
+
 #include <glm/glm.hpp>
 
 #include <cstdint>
 #include <optional>
+#include <span>
 
 namespace xilight::gi {
 
@@ -32,5 +35,15 @@ inline constexpr std::uint32_t max_probes = 32768;
 // when the result would exceed max_probes or the bounds are empty.
 ProbeGrid fit_probe_grid(glm::vec3 bounds_min, glm::vec3 bounds_max, std::uint32_t budget,
                          std::optional<float> spacing = std::nullopt);
+
+// The grid with one more layer of probes, at its spacing, beyond each of its
+// six sides where the camera stands beyond the grid and surfaces facing out
+// lie beyond its outermost layer: the outside of a model seen from around it
+// (an engine's top and ends) has no probe in front of it otherwise, and its
+// points would take only probes behind them, inside the model. Every other
+// probe stays where it was. A room's walls, which face in, add none, nor do
+// a building's outer walls seen from inside it. Layers that would exceed
+// max_probes are left out.
+ProbeGrid with_outer_layers(const ProbeGrid& grid, std::span<const Triangle> triangles, glm::vec3 camera);
 
 }  // namespace xilight::gi

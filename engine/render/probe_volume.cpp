@@ -24,11 +24,13 @@ struct ProbeVolume::Captured {
 };
 
 ProbeVolume::Captured ProbeVolume::capture(const scene::Scene& scene, const ProbeSettings& settings,
-                                           const std::vector<bool>& direct_lights) {
+                                           const std::vector<bool>& direct_lights, glm::vec3 camera) {
     const auto start = std::chrono::steady_clock::now();
     const gi::SceneBvh traced = gi::build_scene_bvh(scene, direct_lights);
     const std::uint32_t budget = settings.budget.value_or(default_probe_budget);
-    const gi::ProbeGrid grid = gi::fit_probe_grid(scene.bounds.min, scene.bounds.max, budget, settings.spacing);
+    const gi::ProbeGrid grid = gi::with_outer_layers(
+        gi::fit_probe_grid(scene.bounds.min, scene.bounds.max, budget, settings.spacing), traced.triangles,
+        camera);
     Captured c{gi::capture_probes(traced, grid, settings.rays), {}, {}, 0.0};
     // A grid over a solid object's bounds lies mostly inside it, where probes
     // are switched off: light reaches such a model from around it, so its
@@ -59,8 +61,8 @@ std::uint32_t default_max_updates(const scene::Scene& scene, float tolerance) {
 }
 
 ProbeVolume::ProbeVolume(const gpu::Context& context, const scene::Scene& scene, const ProbeSettings& settings,
-                         const std::vector<bool>& direct_lights)
-    : ProbeVolume(context, scene, settings, capture(scene, settings, direct_lights)) {}
+                         const std::vector<bool>& direct_lights, glm::vec3 camera)
+    : ProbeVolume(context, scene, settings, capture(scene, settings, direct_lights, camera)) {}
 
 ProbeVolume::ProbeVolume(const gpu::Context& context, const scene::Scene& scene, const ProbeSettings& settings,
                          Captured&& c)

@@ -26,9 +26,11 @@ inline constexpr VkFormat probe_irradiance_format = VK_FORMAT_R32G32B32A32_SFLOA
 class ProbeVolume {
 public:
     // `direct_lights[i]`: primitive i's emission is a direct light of the frame.
-    // Throws std::invalid_argument for probe settings the scene cannot have.
+    // `camera`: where the frame is seen from, which decides the grid's outer
+    // layers (gi::with_outer_layers). Throws std::invalid_argument for probe
+    // settings the scene cannot have.
     ProbeVolume(const gpu::Context& context, const scene::Scene& scene, const ProbeSettings& settings,
-                const std::vector<bool>& direct_lights);
+                const std::vector<bool>& direct_lights, glm::vec3 camera);
 
     const gi::ProbeGrid& grid() const { return grid_; }
     const gi::AtlasLayout& irradiance_layout() const { return irradiance_; }
@@ -50,7 +52,7 @@ public:
 private:
     struct Captured;
     static Captured capture(const scene::Scene& scene, const ProbeSettings& settings,
-                            const std::vector<bool>& direct_lights);
+                            const std::vector<bool>& direct_lights, glm::vec3 camera);
     ProbeVolume(const gpu::Context& context, const scene::Scene& scene, const ProbeSettings& settings, Captured&& c);
 
     gi::ProbeGrid grid_;

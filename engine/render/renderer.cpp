@@ -174,7 +174,9 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
         hemisphere_->upload(std::span<const glm::vec4>(directions));
     }
     if (settings_.indirect == Indirect::probes) {
-        probes_ = std::make_unique<ProbeVolume>(context, scene_, settings_.probes, direct_light_primitives(scene_, light_views_.size()));
+        probes_ = std::make_unique<ProbeVolume>(context, scene_, settings_.probes,
+                                                direct_light_primitives(scene_, light_views_.size()),
+                                                camera_for(scene_, settings_.camera).position);
         if (settings_.probes.progressive) {
             const gi::AtlasLayout& atlas = probes_->irradiance_layout();
             probe_state_ = std::make_unique<ProbeState>(context, VkExtent2D{atlas.width(), atlas.height()},

@@ -1,6 +1,6 @@
 """A minimal glTF 2.0 reader: what a path tracer needs to render the scene xilight renders.
 
-Only the subset xilight's scenes use is read, and anything outside it is an
+Both .gltf and binary .glb files are read. Only the subset xilight's scenes use is read, and anything outside it is an
 error rather than silently dropped, so that the ground truth can never render
 a different scene than xilight without saying so: triangle lists, float
 positions and normals, node transforms, factor-only metallic-roughness
@@ -15,6 +15,7 @@ import base64
 import hashlib
 import json
 import math
+import struct
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -108,22 +109,40 @@ def _local_matrix(node: dict) -> np.ndarray:
     return m
 
 
+def _split_glb(path: Path, raw: bytes) -> tuple[bytes, bytes | None]:
+    """A binary glTF's JSON chunk and its BIN chunk (None when it has none)."""
+    magic, version, length = struct.unpack_from("<4sII", raw, 0) if len(raw) >= 12 else (b"", 0, 0)
+    if magic != b"glTF" or version != 2 or length > len(raw):
+        raise GltfError(f"{path}: not a glTF 2.0 binary (magic, version or length wrong)")
+    chunks, offset = {}, 12
+    while offset + 8 <= length:
+        size, kind = struct.unpack_from("<I4s", raw, offset)
+        chunks.setdefault(kind, raw[offset + 8:offset + 8 + size])
+        offset += 8 + size
+    if b"JSON" not in chunks:
+        raise GltfError(f"{path}: binary glTF without a JSON chunk")
+    return chunks[b"JSON"], chunks.get(b"BIN\0")
+
+
 class _Reader:
-    def __init__(self, path: Path, doc: dict):
+    def __init__(self, path: Path, doc: dict, binary: bytes | None = None):
         self.path = path
         self.doc = doc
+        self.binary = binary
         self.buffers = [self._load_buffer(b) for b in doc.get("buffers", [])]
 
     def _load_buffer(self, buffer: dict) -> bytes:
         uri = buffer.get("uri")
         if uri is None:
-            raise GltfError(f"{self.path}: binary .glb chunks are not supported; use .gltf")
-        if uri.startswith("data:"):
+            if self.binary is None:
+                raise GltfError(f"{self.path}: a buffer without a uri, and no binary chunk")
+            data = self.binary
+        elif uri.startswith("data:"):
             data = base64.b64decode(uri.split(",", 1)[1])
         else:
             data = (self.path.parent / uri).read_bytes()
         if len(data) < buffer["byteLength"]:
-            raise GltfError(f"{self.path}: buffer {uri[:40]} is shorter than its byteLength")
+            raise GltfError(f"{self.path}: buffer {(uri or 'BIN')[:40]} is shorter than its byteLength")
         return data
 
     def accessor(self, index: int) -> np.ndarray:
@@ -211,15 +230,18 @@ def _vertex_normals(positions: np.ndarray, triangles: np.ndarray) -> np.ndarray:
     return normals
 
 
-def load(path: str | Path) -> Scene:
-    """Reads a .gltf file into world-space meshes and its first perspective camera."""
+def load(path: str | Path, require_camera: bool = True) -> Scene:
+    """Reads a .gltf or .glb file into world-space meshes and its first perspective camera. Without
+    ``require_camera``, a file without one loads with ``camera`` None (scripts/model_flip.py takes
+    xilight's, from its --stats)."""
     path = Path(path)
     raw = path.read_bytes()
+    text, binary = _split_glb(path, raw) if raw[:4] == b"glTF" else (raw, None)
     try:
-        doc = json.loads(raw)
+        doc = json.loads(text)
     except json.JSONDecodeError as e:
         raise GltfError(f"{path}: not JSON: {e}") from e
-    reader = _Reader(path, doc)
+    reader = _Reader(path, doc, binary)
     meshes: list[Mesh] = []
     lights: list[Light] = []
     camera: Camera | None = None
@@ -238,7 +260,8 @@ def load(path: str | Path) -> Scene:
             lights.append(reader.light(int(punctual["light"]), node.get("name", f"node{index}"), world))
         stack += [(c, world) for c in reversed(node.get("children", []))]
     if camera is None:
-        raise GltfError(f"{path}: no perspective camera; the ground truth needs xilight's camera")
-    if not math.isfinite(camera.yfov) or not 0.0 < camera.yfov < math.pi:
+        if require_camera:
+            raise GltfError(f"{path}: no perspective camera; the ground truth needs xilight's camera")
+    elif not math.isfinite(camera.yfov) or not 0.0 < camera.yfov < math.pi:
         raise GltfError(f"{path}: camera yfov {camera.yfov} is not in (0, pi)")
     return Scene(path, hashlib.sha256(raw).hexdigest(), meshes, camera, lights)

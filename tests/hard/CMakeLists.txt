@@ -18,6 +18,7 @@ add_executable(test_hard
   test_occluders.cpp
   test_parameter_extremes.cpp
   test_scale.cpp
+  test_seams.cpp
   test_several_lights.cpp
   test_shadow_casting.cpp
   test_soft_shadows.cpp
@@ -34,16 +35,20 @@ set_tests_properties(hard_scenes_are_up_to_date PROPERTIES LABELS hard)
 add_test(NAME gi_scenes_are_up_to_date
          COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/make_gi_scenes.py" --check)
 set_tests_properties(gi_scenes_are_up_to_date PROPERTIES LABELS hard)
+add_test(NAME seam_scenes_are_up_to_date
+         COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/make_seam_scenes.py" --check)
+set_tests_properties(seam_scenes_are_up_to_date PROPERTIES LABELS hard)
 
 # The leak scenes (scenes/leak/, generated): each dark room against a path-traced truth (Mitsuba, the
-# references cached in build/references; about three minutes the first time). --max-spp bounds the darkest
-# scene's truth at about 4% noise, enough for the targets' 25%.
+# references cached in build/references beside the presets' build folders, so that every preset shares
+# them; about three minutes the first time). --max-spp bounds the darkest scene's truth at about 4% noise,
+# enough for the targets' 25%.
 add_test(NAME leak_scenes_are_up_to_date
          COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/make_leak_scenes.py" --check)
 set_tests_properties(leak_scenes_are_up_to_date PROPERTIES LABELS hard)
 add_test(NAME leak_ratios
          COMMAND bash -c "python=$(bash \"$1/scripts/python-env.sh\") && shift && exec \"$python\" \"$@\""
                  leak_ratios ${PROJECT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/scripts/leak_ratios.py --check --max-spp 1152
-                 --xilight $<TARGET_FILE:xilight> --cache ${CMAKE_BINARY_DIR}/references)
+                 --xilight $<TARGET_FILE:xilight> --cache ${PROJECT_SOURCE_DIR}/build/references)
 # The longest test: COST starts it first, beside the others, not alone at the end.
 set_tests_properties(leak_ratios PROPERTIES LABELS "hard;python" FIXTURES_REQUIRED python_env TIMEOUT 1200 COST 10000)

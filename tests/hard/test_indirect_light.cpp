@@ -73,7 +73,7 @@ float mean_luminance(const render::FrameResult& f) {
 // than their spacing, probes inside solids, scenes far larger than the grid).
 TEST_F(IndirectLight, EveryHardAndEvaluationSceneRendersFinite) {
     std::size_t scenes = 0;
-    for (const char* folder : {"scenes/hard", "scenes/gi", "scenes/leak"}) {
+    for (const char* folder : {"scenes/hard", "scenes/gi", "scenes/leak", "scenes/seams"}) {
         for (const auto& entry : std::filesystem::directory_iterator(std::filesystem::path(XILIGHT_SOURCE_DIR) / folder)) {
             if (entry.path().extension() != ".gltf") continue;
             const scene::Scene scene = scene::load_gltf(entry.path());

@@ -48,11 +48,11 @@ TEST_F(Occluders, LoneSingleSidedQuads) {
 }
 
 // A closed room of separate single-sided quads lit by a sun outside its
-// window: from the sun every wall is seen from behind, and the seams where
-// two quads meet used to let light in (thin lit lines along the ceiling's
-// edges). No receiver pixel may be lit inside the room but the window's patch.
-TEST_F(Occluders, SeamsOfARoomOfQuadsStayDark) {
-    HardCase room("quad_room", load_scene("scenes/hard/quad_room.gltf"), 2048);
+// window: from the sun every wall is seen from behind. Its seams stay dark
+// and the window's patch is lit, without acne. test_seams.cpp checks the
+// seams of every such room at every multisampling level.
+TEST_F(Occluders, ARoomOfQuadsLitThroughItsWindow) {
+    HardCase room("box_sun", load_scene("scenes/seams/box_sun.gltf"), 2048);
     const ShadowErrors errors = room.shadow_errors();
     room.report("every receiver: " + errors.describe(edge_band_texels) + " (limits 0 and 0)");
     EXPECT_GT(errors.lit, 300u) << "the sun's patch through the window";

@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <utility>
+#include <vector>
+
 namespace xilight::gi {
 namespace {
 
@@ -51,6 +54,58 @@ TEST(ProbeGrid, AnExplicitSpacingAndItsLimits) {
     EXPECT_THROW(fit_probe_grid({0, 0, 0}, {1, 1, 1}, 0, -1.0f), std::invalid_argument);
     EXPECT_THROW(fit_probe_grid({1, 1, 1}, {1, 1, 1}, 64), std::invalid_argument);
     EXPECT_THROW(fit_probe_grid({0, 0, 0}, {1, 1, 1}, 4), std::invalid_argument);
+}
+
+// The six faces of the box lo..hi as triangles, facing out (or in).
+std::vector<Triangle> box_faces(glm::vec3 lo, glm::vec3 hi, bool inward) {
+    std::vector<Triangle> faces;
+    for (int axis = 0; axis < 3; ++axis) {
+        const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+        for (const float side : {-1.0f, 1.0f}) {
+            glm::vec3 corner[4];
+            for (int k = 0; k < 4; ++k) {
+                corner[k][axis] = side < 0.0f ? lo[axis] : hi[axis];
+                corner[k][u] = (k == 1 || k == 2) ? hi[u] : lo[u];
+                corner[k][v] = (k >= 2) ? hi[v] : lo[v];
+            }
+            // Counter-clockwise seen from +axis with (u, v); flipped where the face must look the other way.
+            const bool flip = (side < 0.0f) != inward;
+            if (flip) std::swap(corner[1], corner[3]);
+            faces.push_back({corner[0], corner[1], corner[2]});
+            faces.push_back({corner[0], corner[2], corner[3]});
+        }
+    }
+    return faces;
+}
+
+TEST(ProbeGrid, AModelSeenFromOutsideGetsALayerOfProbesBeyondEachSideTheCameraSees) {
+    const ProbeGrid g = fit_probe_grid({0, 0, 0}, {10, 10, 10}, 512);
+    const std::vector<Triangle> solid = box_faces({0, 0, 0}, {10, 10, 10}, false);
+    // The camera above and beyond +x: the top and the +x side face it, beyond the outer probes.
+    const ProbeGrid seen = with_outer_layers(g, solid, {30, 20, 5});
+    EXPECT_EQ(seen.counts, g.counts + glm::uvec3(1, 1, 0));
+    EXPECT_EQ(seen.origin, g.origin);  // nothing added on the low sides
+    EXPECT_GT(seen.position(seen.counts - 1u).y, 10.0f);  // the new layer stands outside the top
+    // Every probe of the grid stays where it was.
+    EXPECT_EQ(seen.position({3, 4, 5}), g.position({3, 4, 5}));
+    const ProbeGrid below = with_outer_layers(g, solid, {5, -20, -30});
+    EXPECT_EQ(below.counts, g.counts + glm::uvec3(0, 1, 1));
+    EXPECT_EQ(below.position({0, 1, 1}), g.position({0, 0, 0}));
+}
+
+TEST(ProbeGrid, ARoomOrACameraInsideGetsNoOuterLayer) {
+    const ProbeGrid g = fit_probe_grid({0, 0, 0}, {10, 10, 10}, 512);
+    // A room's walls face in, whoever looks.
+    EXPECT_EQ(with_outer_layers(g, box_faces({0, 0, 0}, {10, 10, 10}, true), {30, 20, 5}).counts, g.counts);
+    // A building's outer walls face out, but a camera inside does not see them.
+    EXPECT_EQ(with_outer_layers(g, box_faces({0, 0, 0}, {10, 10, 10}, false), {5, 5, 5}).counts, g.counts);
+    // A sliver beyond the outer layer (a hundredth of a side's area or less) does not pay for a layer.
+    EXPECT_EQ(with_outer_layers(g, box_faces({9.5f, 9.7f, 5.0f}, {9.9f, 9.9f, 5.5f}, false), {30, 20, 5}).counts,
+              g.counts);
+    // No layer beyond the largest grid the renderer accepts.
+    const ProbeGrid full = fit_probe_grid({0, 0, 0}, {32, 32, 32}, 0, 1.0f);
+    ASSERT_EQ(full.probe_count(), max_probes);
+    EXPECT_EQ(with_outer_layers(full, box_faces({0, 0, 0}, {32, 32, 32}, false), {50, 50, 50}).counts, full.counts);
 }
 
 TEST(ProbeGrid, IndicesAndCellsRoundTrip) {
