@@ -85,14 +85,15 @@ bool saw_nothing(Light l, ivec2 texel, int layer) {
     return isinf(texelFetch(shadow_depth, ivec3(texel, layer), 0).r);
 }
 
-// Whether depth z at coordinates c lies behind a surface that the light sees
-// from behind with nothing facing it before (.g < 0: a wall or ceiling of a
-// room lit from outside), in its own texel and in all four nearest but those
-// that saw nothing. Such a point is inside what casts the shadow, so no
-// filter or spread of samples around it may reach light: past the seam where
-// that surface meets the receiver, a neighbouring texel sees it deeper than
-// the point. One such texel alone among others facing the light is a
-// rasterized edge (a block's side beside its top), not a wall: not counted.
+// Whether the point at coordinates c (depth c.z) lies behind a surface that
+// the light sees from behind with nothing facing it before (.g < 0: a wall
+// or ceiling of a room lit from outside), in its own texel and in all four
+// nearest but those that saw nothing. Such a point is inside what casts the
+// shadow, so no filter or spread of samples around it may reach light: past
+// the seam where that surface meets the receiver, a neighbouring texel sees
+// it deeper than the point. One such texel alone among others facing the
+// light is a rasterized edge (a block's side beside its top), not a wall:
+// not counted.
 bool behind_a_surface_seen_from_behind(Light l, vec4 c, float bias) {
     int layer = int(c.w);
     ivec2 own = clamp(ivec2(c.xy), ivec2(0), ivec2(l.layers.z - 1));
@@ -180,7 +181,6 @@ bool shadowed_from_behind(int light, vec3 p, vec3 n) {
     vec4 c = shadow_coordinates(l, 0, p);
     return c.w >= 0.0 && behind_a_surface_seen_from_behind(l, c, bias * texel_size(l, int(c.w), c.z));
 }
-
 
 // Eye e's test of x averaged over a box `width` (at least one) texels
 // across: the texel tests at the centres of its four quarters, the depth
