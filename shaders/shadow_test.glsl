@@ -61,48 +61,68 @@ vec4 shadow_coordinates(Light l, int e, vec3 x) {
     return vec4(uv * float(l.layers.z), z, float(layer));
 }
 
-// The depth a point must not exceed to pass the combined texel: `bias` (a
-// depth) is added where the texel saw one surface only, and taken off where
-// it saw a surface from behind before any facing the light (combine.comp).
-// texel_test: whether depth z passes it, 1 lit, 0 in shadow.
-float texel_limit(Light l, ivec2 texel, int layer, float bias) {
+// A combined texel as stored: .r the depth, .g the thickness (combine.comp).
+vec2 stored_texel(Light l, ivec2 texel, int layer) {
     // A cube face holds all of its directions: only rounding reaches past its edge.
     texel = clamp(texel, ivec2(0), ivec2(l.layers.z - 1));
-    vec2 stored = texelFetch(shadow_depth, ivec3(texel, layer), 0).rg;
+    return texelFetch(shadow_depth, ivec3(texel, layer), 0).rg;
+}
+
+// The depth a point must not exceed to pass a stored texel: `bias` (a depth)
+// is added where the texel saw one surface only, and taken off where it saw a
+// surface from behind before any facing the light (combine.comp).
+float stored_limit(vec2 stored, float bias) {
     return stored.r + (stored.g > 0.0 ? 0.0 : stored.g < 0.0 ? -bias : bias);
 }
 
+// Whether depth z passes the texel: 1 lit, 0 in shadow.
 float texel_test(Light l, ivec2 texel, int layer, float z, float bias) {
-    return z <= texel_limit(l, texel, layer, bias) ? 1.0 : 0.0;
+    return z <= stored_limit(stored_texel(l, texel, layer), bias) ? 1.0 : 0.0;
 }
 
-// Whether the texel saw nothing (+infinity). It lies beyond the outline of
-// everything the light sees, so the point a filter's tap there stands for is
-// off every surface, the receiver's included: filters leave such taps out.
-// Counted as lit, the taps beyond a closed room's outline lit its corners.
-bool saw_nothing(Light l, ivec2 texel, int layer) {
-    texel = clamp(texel, ivec2(0), ivec2(l.layers.z - 1));
-    return isinf(texelFetch(shadow_depth, ivec3(texel, layer), 0).r);
+// One tap of a filter: (the test, 1), or (0, 0) where the texel saw nothing
+// (+infinity). Such a texel lies beyond the outline of everything the light
+// sees, so the point the tap stands for is off every surface, the
+// receiver's included: filters leave such taps out. Counted as lit, the taps
+// beyond a closed room's outline lit its corners.
+vec2 filter_tap(Light l, ivec2 texel, int layer, float z, float bias) {
+    vec2 stored = stored_texel(l, texel, layer);
+    if (isinf(stored.r)) return vec2(0.0);
+    return vec2(z <= stored_limit(stored, bias) ? 1.0 : 0.0, 1.0);
 }
 
-// Whether the point at coordinates c (depth c.z) lies behind a surface that
-// the light sees from behind with nothing facing it before (.g < 0: a wall
-// or ceiling of a room lit from outside), in its own texel and in all four
-// nearest but those that saw nothing. Such a point is inside what casts the
-// shadow, so no filter or spread of samples around it may reach light: past
-// the seam where that surface meets the receiver, a neighbouring texel sees
-// it deeper than the point. One such texel alone among others facing the
-// light is a rasterized edge (a block's side beside its top), not a wall:
-// not counted.
-bool behind_a_surface_seen_from_behind(Light l, vec4 c, float bias) {
-    int layer = int(c.w);
-    ivec2 own = clamp(ivec2(c.xy), ivec2(0), ivec2(l.layers.z - 1));
-    if (texelFetch(shadow_depth, ivec3(own, layer), 0).g >= 0.0 || texel_test(l, own, layer, c.z, bias) == 1.0) return false;
-    ivec2 base = ivec2(floor(c.xy - 0.5));
+// The four texels nearest coordinates c, which the bilinear test blends.
+struct Footprint {
+    vec2 stored[4];  // corner k at base + (k & 1, k >> 1)
+    ivec2 base;
+    vec2 blend;      // the bilinear weights of the corners at +1
+    int own;         // the corner whose texel holds c
+};
+
+Footprint footprint(Light l, vec4 c) {
+    Footprint fp;
+    vec2 t = c.xy - 0.5;
+    fp.base = ivec2(floor(t));
+    fp.blend = t - vec2(fp.base);
+    ivec2 own = ivec2(floor(c.xy)) - fp.base;  // 0 or 1 on each axis
+    fp.own = own.x + 2 * own.y;
+    for (int k = 0; k < 4; ++k) fp.stored[k] = stored_texel(l, fp.base + ivec2(k & 1, k >> 1), int(c.w));
+    return fp;
+}
+
+// Whether depth z lies behind a surface that the light sees from behind with
+// nothing facing it before (.g < 0: a wall or ceiling of a room lit from
+// outside), in its own texel and in all four nearest but those that saw
+// nothing. Such a point is inside what casts the shadow, so no filter or
+// spread of samples around it may reach light: past the seam where that
+// surface meets the receiver, a neighbouring texel sees it deeper than the
+// point. One such texel alone among others facing the light is a rasterized
+// edge (a block's side beside its top), not a wall: not counted.
+bool behind_a_surface_seen_from_behind(Footprint fp, float z, float bias) {
+    vec2 own = fp.stored[fp.own];
+    if (own.g >= 0.0 || z <= stored_limit(own, bias)) return false;
     for (int k = 0; k < 4; ++k) {
-        ivec2 at = clamp(base + ivec2(k & 1, k >> 1), ivec2(0), ivec2(l.layers.z - 1));
-        vec2 stored = texelFetch(shadow_depth, ivec3(at, layer), 0).rg;
-        if (stored.g >= 0.0 && !isinf(stored.r)) return false;
+        if (fp.stored[k].g >= 0.0 && !isinf(fp.stored[k].r)) return false;
     }
     return true;
 }
@@ -119,19 +139,16 @@ float visibility(int light, int e, vec3 x, float bias_texels) {
 // The test at coordinates c (shadow_coordinates), filtered: the four
 // nearest texels' tests, blended bilinearly (percentage-closer filtering), so
 // that a shadow's edge is a ramp one texel wide rather than a staircase;
-// texels that saw nothing are left out (saw_nothing).
+// texels that saw nothing are left out (filter_tap).
 float filtered_test(Light l, vec4 c, float bias) {
-    vec2 t = c.xy - 0.5;
-    ivec2 base = ivec2(floor(t));
-    vec2 f = t - vec2(base);
-    int layer = int(c.w);
-    if (behind_a_surface_seen_from_behind(l, c, bias)) return 0.0;
+    Footprint fp = footprint(l, c);
+    if (behind_a_surface_seen_from_behind(fp, c.z, bias)) return 0.0;
     float lit = 0.0, total = 0.0;
     for (int k = 0; k < 4; ++k) {
+        if (isinf(fp.stored[k].r)) continue;
         ivec2 corner = ivec2(k & 1, k >> 1);
-        if (saw_nothing(l, base + corner, layer)) continue;
-        float weight = (corner.x == 1 ? f.x : 1.0 - f.x) * (corner.y == 1 ? f.y : 1.0 - f.y);
-        lit += weight * texel_test(l, base + corner, layer, c.z, bias);
+        float weight = (corner.x == 1 ? fp.blend.x : 1.0 - fp.blend.x) * (corner.y == 1 ? fp.blend.y : 1.0 - fp.blend.y);
+        lit += weight * (c.z <= stored_limit(fp.stored[k], bias) ? 1.0 : 0.0);
         total += weight;
     }
     return total > 0.0 ? lit / total : 1.0;
@@ -179,7 +196,7 @@ bool shadowed_from_behind(int light, vec3 p, vec3 n) {
     float bias = surface_offset(light, 0, p, n);
     Light l = frame.lights[light];
     vec4 c = shadow_coordinates(l, 0, p);
-    return c.w >= 0.0 && behind_a_surface_seen_from_behind(l, c, bias * texel_size(l, int(c.w), c.z));
+    return c.w >= 0.0 && behind_a_surface_seen_from_behind(footprint(l, c), c.z, bias * texel_size(l, int(c.w), c.z));
 }
 
 // Eye e's test of x averaged over a box `width` (at least one) texels
@@ -194,10 +211,9 @@ float box_visibility(Light l, int e, vec3 x, float bias_texels, float width) {
     float lit = 0.0, taps = 0.0;
     for (int y = 0; y < 2; ++y) {
         for (int x = 0; x < 2; ++x) {
-            ivec2 at = ivec2(c.xy + (vec2(x, y) - 0.5) * (width / 2.0));
-            if (saw_nothing(l, at, int(c.w))) continue;
-            lit += texel_test(l, at, int(c.w), c.z, bias);
-            taps += 1.0;
+            vec2 tap = filter_tap(l, ivec2(c.xy + (vec2(x, y) - 0.5) * (width / 2.0)), int(c.w), c.z, bias);
+            lit += tap.x;
+            taps += tap.y;
         }
     }
     return taps > 0.0 ? lit / taps : 1.0;
@@ -263,8 +279,7 @@ float light_visibility(int light, vec3 p, vec3 n) {
         float v = 1.0;
         if (c.w >= 0.0) {
             v = filtered_test(l, c, bias * texel_size(l, int(c.w), c.z));
-            ivec2 texel = clamp(ivec2(c.xy), ivec2(0), ivec2(l.layers.z - 1));
-            float stored = texelFetch(shadow_depth, ivec3(texel, int(c.w)), 0).r;
+            float stored = stored_texel(l, ivec2(c.xy), int(c.w)).r;
             if (v < 1.0 && stored < c.z) {
                 blocker_depth += stored;
                 depth += c.z;
@@ -312,10 +327,10 @@ float pcf_visibility(int light, vec3 p, vec3 n, int k) {
     for (int y = 0; y < k; ++y) {
         for (int x = 0; x < k; ++x) {
             ivec2 offset = ivec2(x, y) - k / 2;
-            if (saw_nothing(l, centre + offset, int(c.w))) continue;
             float bias = bias_texels * texel + length(vec2(offset)) * slope;
-            lit += texel_test(l, centre + offset, int(c.w), c.z, bias);
-            taps += 1.0;
+            vec2 tap = filter_tap(l, centre + offset, int(c.w), c.z, bias);
+            lit += tap.x;
+            taps += tap.y;
         }
     }
     return taps > 0.0 ? lit / taps : 1.0;
@@ -345,10 +360,10 @@ float pcss_visibility(int light, vec3 p, vec3 n) {
             vec2 offset = (vec2(x, y) - 1.5) / 1.5 * search;
             // A blocker is what the filter's own test finds in shadow (a wall
             // seen from behind included: its texels take the bias off).
-            ivec2 at = clamp(ivec2(c.xy + offset), ivec2(0), ivec2(l.layers.z - 1));
-            if (texel_limit(l, at, layer, bias + length(offset) * slope) < z) {
+            vec2 stored = stored_texel(l, ivec2(c.xy + offset), layer);
+            if (stored_limit(stored, bias + length(offset) * slope) < z) {
                 blockers += 1.0;
-                blocker_depth += texelFetch(shadow_depth, ivec3(at, layer), 0).r;
+                blocker_depth += stored.r;
             }
         }
     }
@@ -358,19 +373,16 @@ float pcss_visibility(int light, vec3 p, vec3 n) {
     // a blocker that touches p (a wall's foot seen from behind, the room's
     // outline in the map) the mean of farther blockers would widen the filter
     // past that outline, into texels that see nothing, and light p.
-    ivec2 own = clamp(ivec2(c.xy), ivec2(0), ivec2(l.layers.z - 1));
-    if (texel_limit(l, own, layer, bias) < z) {
-        blocker_depth = max(blocker_depth, texelFetch(shadow_depth, ivec3(own, layer), 0).r);
-    }
+    vec2 own = stored_texel(l, ivec2(c.xy), layer);
+    if (stored_limit(own, bias) < z) blocker_depth = max(blocker_depth, own.r);
     float width = clamp(radius * (z - blocker_depth) / (blocker_depth * texel), 1.0, 64.0);
     float lit = 0.0, taps = 0.0;
     for (int y = 0; y < 6; ++y) {
         for (int x = 0; x < 6; ++x) {
             vec2 offset = (vec2(x, y) - 2.5) / 2.5 * width;
-            ivec2 at = ivec2(c.xy + offset);
-            if (saw_nothing(l, at, layer)) continue;
-            lit += texel_test(l, at, layer, z, bias + length(offset) * slope);
-            taps += 1.0;
+            vec2 tap = filter_tap(l, ivec2(c.xy + offset), layer, z, bias + length(offset) * slope);
+            lit += tap.x;
+            taps += tap.y;
         }
     }
     return taps > 0.0 ? lit / taps : 1.0;
