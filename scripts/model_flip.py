@@ -92,9 +92,9 @@ def main() -> int:
     renders = {spp: mitsuba_scene.render(mi_scene, spp, 100 + spp)[0] for spp in MITSUBA_SPP}
     errors = [metrics.mean_flip(renders[spp], truth.image) for spp in MITSUBA_SPP]
     at_8 = compare.at_samples(list(MITSUBA_SPP), errors, 8).value
-    flip = metrics.mean_flip(ours.image, truth.image)
-    args.out.mkdir(parents=True, exist_ok=True)
     flip_map = metrics.flip_map(ours.image, truth.image)
+    flip = metrics.mean_flip(ours.image, truth.image, error_map=flip_map)
+    args.out.mkdir(parents=True, exist_ok=True)
     side_by_side([truth.image, ours.image, renders[9]], flip_map, args.out / f"{args.model.stem}_truth_xilight_mitsuba9_flip.png")
     print(f"{args.model.name}: {args.size}x{args.size}, truth {args.reference_spp} spp (noise RMSE {truth.noise_rmse:.2g})")
     print("  Mitsuba FLIP at " + ", ".join(f"{spp} spp {e:.4f}" for spp, e in zip(MITSUBA_SPP, errors)) +
