@@ -5,17 +5,21 @@
 
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <stdexcept>
 
 namespace xilight::app {
 
-std::optional<glm::vec3> parse_point(const std::string& text) {
-    float x = 0, y = 0, z = 0;
+std::optional<glm::dvec3> parse_point(const std::string& text) {
+    double x = 0, y = 0, z = 0;
     char extra = 0;
-    if (std::sscanf(text.c_str(), "%f,%f,%f%c", &x, &y, &z, &extra) != 3) return std::nullopt;
-    const glm::vec3 p(x, y, z);
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return std::nullopt;
-    return p;
+    if (std::sscanf(text.c_str(), "%lf,%lf,%lf%c", &x, &y, &z, &extra) != 3) return std::nullopt;
+    // Finite in single precision too: directions and render-space points are floats.
+    const double largest = std::numeric_limits<float>::max();
+    for (double v : {x, y, z}) {
+        if (!(std::abs(v) <= largest)) return std::nullopt;
+    }
+    return glm::dvec3(x, y, z);
 }
 
 std::optional<std::string> camera_option_error(const RenderOptions& o) {
@@ -27,17 +31,21 @@ std::optional<std::string> camera_option_error(const RenderOptions& o) {
     }
     if (!o.camera_up.empty()) {
         const auto up = parse_point(o.camera_up);
-        if (!up || *up == glm::vec3(0.0f)) return "--camera-up: expected a non-zero X,Y,Z, got '" + o.camera_up + "'";
+        if (!up || glm::vec3(*up) == glm::vec3(0.0f)) return "--camera-up: expected a non-zero X,Y,Z, got '" + o.camera_up + "'";
     }
     return std::nullopt;
 }
+
+namespace {
 
 void complete_camera(RenderOptions& o, const scene::Scene& scene) {
     const scene::Camera& scene_camera = scene.camera;
     const bool placed = !o.camera_position.empty() || !o.camera_target.empty();
     if (placed) {
-        const glm::vec3 position = o.camera_position.empty() ? scene_camera.position : *parse_point(o.camera_position);
-        const glm::vec3 target = o.camera_target.empty() ? scene.bounds.center() : *parse_point(o.camera_target);
+        const glm::vec3 position =
+            o.camera_position.empty() ? scene_camera.position : scene.to_render(*parse_point(o.camera_position));
+        const glm::vec3 target =
+            o.camera_target.empty() ? scene.bounds.center() : scene.to_render(*parse_point(o.camera_target));
         if (position == target) {
             throw std::invalid_argument(
                 o.camera_target.empty()     ? "--camera-position is the centre of the scene's bounds; give --camera-target too"
@@ -50,7 +58,7 @@ void complete_camera(RenderOptions& o, const scene::Scene& scene) {
     }
     if (!o.settings.camera) return;
     render::CameraPose& pose = *o.settings.camera;
-    pose.up = o.camera_up.empty() ? scene_camera.up : *parse_point(o.camera_up);
+    pose.up = o.camera_up.empty() ? scene_camera.up : glm::vec3(*parse_point(o.camera_up));
     pose.yfov_degrees = o.fov > 0.0f ? o.fov : glm::degrees(scene_camera.yfov);
     if (glm::length(glm::cross(pose.target - pose.position, pose.up)) == 0.0f) {
         throw std::invalid_argument("--camera-up must not be parallel to the view direction");
@@ -62,6 +70,13 @@ void complete_camera(RenderOptions& o, const scene::Scene& scene) {
         pose.position = framed.position;
         pose.target = scene.bounds.center();
     }
+}
+
+}  // namespace
+
+void complete_placement(RenderOptions& o, const scene::Scene& scene) {
+    complete_camera(o, scene);
+    if (!o.light_position.empty()) o.settings.light_position = scene.to_render(*parse_point(o.light_position));
 }
 
 }  // namespace xilight::app

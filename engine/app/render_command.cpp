@@ -1,5 +1,7 @@
 #include "app/render_command.hpp"
 
+#include "view/render_command_line.hpp"
+
 #include "app/camera_options.hpp"
 #include "app/console.hpp"
 #include "app/exit_codes.hpp"
@@ -15,6 +17,7 @@
 #include "render/frame_uniforms.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
+#include "view/render_command_line.hpp"
 #include "xilight/graph/debug.hpp"
 
 #include <algorithm>
@@ -200,9 +203,8 @@ std::optional<std::string> parse_scene_options(RenderOptions& o) {
     if (o.probe_spacing > 0.0f) o.settings.probes.spacing = o.probe_spacing;
     if (o.gi_updates > 0) o.settings.probes.max_updates = o.gi_updates;
     if (const auto error = camera_option_error(o)) return error;
-    if (!o.light_position.empty()) {
-        o.settings.light_position = parse_point(o.light_position);
-        if (!o.settings.light_position) return "--light-position: expected X,Y,Z, got '" + o.light_position + "'";
+    if (!o.light_position.empty() && !parse_point(o.light_position)) {
+        return "--light-position: expected X,Y,Z, got '" + o.light_position + "'";
     }
     return std::nullopt;
 }
@@ -215,6 +217,11 @@ int load_scene(const RenderOptions& o, scene::Scene& scene) {
         return fail(exit_bad_scene, e.what());
     }
     for (const std::string& w : scene.warnings) warning(w);
+    if (scene.origin != glm::dvec3(0.0)) {
+        const glm::dvec3& o = scene.origin;
+        detail("render space: the file's coordinates less " + view::exact(o.x) + ", " + view::exact(o.y) + ", " +
+               view::exact(o.z) + " (the scene lies far from its file's origin; single precision holds it near zero)");
+    }
     return exit_ok;
 }
 
@@ -249,7 +256,7 @@ int run_render(RenderOptions& o) {
     o.display = resolve_display(o, scene);
     if (o.sky.empty()) o.settings.sky = scene.default_sky;
     try {
-        complete_camera(o, scene);
+        complete_placement(o, scene);
     } catch (const std::invalid_argument& e) {
         return fail(exit_usage, e.what());
     }

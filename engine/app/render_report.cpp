@@ -1,6 +1,8 @@
 #include "app/render_report.hpp"
 
 #include "app/console.hpp"
+#include "render/frame_uniforms.hpp"
+#include "view/render_command_line.hpp"
 
 #include <cstdio>
 
@@ -14,6 +16,8 @@ std::string format(const char* pattern, auto... values) {
 }
 
 std::string triple(glm::vec3 v) { return format("%g, %g, %g", double(v.x), double(v.y), double(v.z)); }
+// A point of the file's world space, with every digit a scene far from its origin needs.
+std::string point(glm::dvec3 v) { return view::exact(v.x) + ", " + view::exact(v.y) + ", " + view::exact(v.z); }
 
 // What shadow maps a light got, for -v.
 std::string shadow_maps_words(const render::LightView& view, render::Technique technique) {
@@ -73,12 +77,11 @@ void report_render(const render::Renderer& renderer, const render::FrameResult& 
                       gi.counts.x, gi.counts.y, gi.counts.z, gi.active, gi.relocated, gi.rays, gi.updates,
                       gi.converged ? " (converged)" : " (the limit)", gi.capture_ms));
     }
-    if (s.camera) {
-        detail("camera: " + triple(s.camera->position) + " -> " + triple(s.camera->target) + ", up " +
-               triple(s.camera->up) + format(", fov %g", double(s.camera->yfov_degrees)));
-    } else {
-        detail("camera: the scene's");
-    }
+    const scene::Scene& scene = renderer.scene();
+    const scene::Camera camera = render::camera_for(scene, s.camera);
+    detail(std::string(s.camera ? "camera: " : "camera: the scene's, ") + point(scene.to_world(camera.position)) +
+           " looking along " + triple(camera.forward) + ", up " + triple(camera.up) +
+           format(", fov %g", double(glm::degrees(camera.yfov))));
     double total = 0.0;
     for (const auto& p : frame.pass_ms) {
         detail(format("GPU %-26s %9.3f ms", p.pass.c_str(), p.milliseconds));

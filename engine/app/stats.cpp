@@ -11,6 +11,7 @@ namespace xilight::app {
 namespace {
 
 nlohmann::ordered_json vec(glm::vec3 v) { return {v.x, v.y, v.z}; }
+nlohmann::ordered_json vec(glm::dvec3 v) { return {v.x, v.y, v.z}; }
 
 const char* light_type_name(scene::LightType type) {
     switch (type) {
@@ -47,9 +48,10 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
                      {"ambient", {renderer.ambient().x, renderer.ambient().y, renderer.ambient().z}},
                      {"sky", {s.sky.x, s.sky.y, s.sky.z}}};
     // The camera and lights as rendered, defaults included, so that another
-    // renderer can be given the same view (scripts/model_flip.py).
+    // renderer can be given the same view (scripts/model_flip.py); points in
+    // the file's world space.
     const scene::Camera camera = render::camera_for(renderer.scene(), s.camera);
-    j["camera"] = {{"position", vec(camera.position)}, {"forward", vec(camera.forward)}, {"up", vec(camera.up)},
+    j["camera"] = {{"position", vec(renderer.scene().to_world(camera.position))}, {"forward", vec(camera.forward)}, {"up", vec(camera.up)},
                    {"yfov", camera.yfov}, {"default", camera.is_default}};
     nlohmann::ordered_json lights = nlohmann::ordered_json::array();
     for (std::size_t l = 0; l < renderer.light_views().size(); ++l) {
@@ -57,7 +59,7 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
         const scene::Light& light = renderer.scene().lights[l];
         lights.push_back({{"name", light.name},
                           {"type", light_type_name(light.type)},
-                          {"position", vec(light.position)},
+                          {"position", vec(renderer.scene().to_world(light.position))},
                           {"direction", vec(light.direction)},
                           {"color", vec(light.color)},
                           {"inner_cone", light.inner_cone},

@@ -17,6 +17,7 @@ add_library(xilight_scene STATIC
   gltf_nodes.cpp
   gltf_schema.cpp
   gltf_textures.cpp
+  render_space.cpp
   scene_defaults.cpp
   world_primitive.cpp
 )

@@ -1,4 +1,4 @@
-// load_gltf: the document's default scene as world-space triangles, materials,
+// load_gltf: the document's default scene as render-space triangles, materials,
 // a camera and lights, with defaults and repairs reported as warnings.
 #include "scene/area_light.hpp"
 #include "scene/gltf_accessor.hpp"
@@ -7,11 +7,14 @@
 #include "scene/gltf_node_objects.hpp"
 #include "scene/gltf_nodes.hpp"
 #include "scene/gltf_textures.hpp"
+#include "scene/render_space.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_defaults.hpp"
 #include "scene/world_primitive.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <numeric>
 #include <optional>
@@ -45,23 +48,28 @@ public:
         scene_.textures = gltf::convert_textures(context_);
         scene_.materials = gltf::convert_materials(context_);
         scene_.images = gltf::convert_images(context_, scene_.textures, scene_.materials);
-        std::optional<Camera> camera;
-        std::vector<Light> punctual_lights;
         const std::vector<gltf::NodeInstance> instances = gltf::flatten_scene_nodes(context_);
         check_vertex_budget(instances);
         for (const gltf::NodeInstance& instance : instances) {
             const tinygltf::Node& node = context_.model.nodes[std::size_t(instance.node)];
             if (node.skin >= 0) skinned_nodes_.add(1, describe_node(instance.node));
             if (node.mesh >= 0) add_mesh(instance);
-            if (!camera) camera = gltf::node_camera(context_, instance);
-            if (auto light = gltf::node_punctual_light(context_, instance)) punctual_lights.push_back(std::move(*light));
         }
         if (scene_.primitives.empty()) {
             context_.fail(degenerate_.count == 0 ? "no triangles"
                                                  : "no triangles (all " + std::to_string(degenerate_.count) +
                                                        " were degenerate)");
         }
+        move_to_render_space();
         scene_.bounds = bounds_of(scene_.primitives);
+        std::optional<Camera> camera;
+        std::vector<Light> punctual_lights;
+        for (const gltf::NodeInstance& instance : instances) {
+            if (!camera) camera = gltf::node_camera(context_, instance, scene_.origin);
+            if (auto light = gltf::node_punctual_light(context_, instance, scene_.origin)) {
+                punctual_lights.push_back(std::move(*light));
+            }
+        }
         report_repairs();
         place_camera(camera);
         place_lights(std::move(punctual_lights));
@@ -120,7 +128,7 @@ private:
         }
     }
 
-    void add_primitive(const tinygltf::Primitive& source, const std::string& where, const glm::mat4& world) {
+    void add_primitive(const tinygltf::Primitive& source, const std::string& where, const glm::dmat4& world) {
         if (source.mode != TINYGLTF_MODE_TRIANGLES) {
             not_triangles_.add(1, where + ", mode " + std::to_string(source.mode));
             return;
@@ -173,13 +181,58 @@ private:
         recomputed_normals_.add(repairs.recomputed_normals, where);
         if (primitive.indices.empty()) return;
 
-        const Material& surface = scene_.materials[material];
-        // An emissive texture's surface glows but lights nothing: its pattern
-        // is not one emitter's radiance (glTF viewers light nothing by emission).
-        if (surface.is_emissive() && !surface.emissive_texture.present()) {
-            area_lights_.push_back(make_area_light(primitive, surface, where));
-        }
+        placements_.push_back({glm::dvec3(world[3]), repairs, where});
         scene_.primitives.push_back(std::move(primitive));
+    }
+
+    // The origin from the world-space bounds, every primitive moved to render
+    // space, the emitters made lights there, and a warning where the file
+    // holds its positions too coarsely for the scene's size.
+    void move_to_render_space() {
+        glm::dvec3 min(std::numeric_limits<double>::max()), max(std::numeric_limits<double>::lowest());
+        for (std::size_t p = 0; p < scene_.primitives.size(); ++p) {
+            for (const Vertex& vertex : scene_.primitives[p].vertices) {
+                const glm::dvec3 world = placements_[p].node_origin + glm::dvec3(vertex.position);
+                min = glm::min(min, world);
+                max = glm::max(max, world);
+            }
+        }
+        scene_.origin = render_origin(min, max);
+        for (std::size_t p = 0; p < scene_.primitives.size(); ++p) {
+            Primitive& primitive = scene_.primitives[p];
+            place_primitive(primitive, placements_[p].node_origin - scene_.origin);
+            const Material& surface = scene_.materials[primitive.material];
+            // An emissive texture's surface glows but lights nothing: its pattern
+            // is not one emitter's radiance (glTF viewers light nothing by emission).
+            if (surface.is_emissive() && !surface.emissive_texture.present()) {
+                area_lights_.push_back(make_area_light(primitive, surface, placements_[p].where));
+            }
+        }
+        warn_of_lost_precision(glm::length(max - min));
+    }
+
+    // The primitive whose positions the file holds least finely, if that is
+    // coarser than position_precision_limit of the scene's size.
+    void warn_of_lost_precision(double scene_size) const {
+        auto precision = [](const Placement& p) { return p.repairs.float_precision + p.repairs.double_precision; };
+        const Placement& coarsest = *std::max_element(
+            placements_.begin(), placements_.end(),
+            [&](const Placement& a, const Placement& b) { return precision(a) < precision(b); });
+        if (!(precision(coarsest) > position_precision_limit * scene_size)) return;
+        const PrimitiveRepairs& r = coarsest.repairs;
+        const bool in_vertices = r.float_precision >= r.double_precision;
+        const double distance = in_vertices ? r.stored_distance : r.node_distance;
+        char text[512];
+        std::snprintf(text, sizeof text,
+                      "%s holds its positions to %.3g units, %.2g%% of the scene's size (%.3g), and the image shows "
+                      "it: %s %.3g units from %s origin (%.3g times the scene's size), where %s holds no finer. %s",
+                      coarsest.where.c_str(), precision(coarsest), 100.0 * precision(coarsest) / scene_size,
+                      scene_size, in_vertices ? "its float32 vertices lie" : "its node lies", distance,
+                      in_vertices ? "their node's" : "the file's", distance / scene_size,
+                      in_vertices ? "float32" : "double precision",
+                      in_vertices ? "Keep vertices near their node's origin and put the offset in its translation"
+                                  : "Move the scene nearer its file's origin");
+        context_.warn(text);
     }
 
     // TEXCOORD_0/1, COLOR_0 and TANGENT, each one per position when present.
@@ -275,8 +328,16 @@ private:
         }
     }
 
+    // Where a primitive's positions are relative to until move_to_render_space.
+    struct Placement {
+        glm::dvec3 node_origin;     // its node's world-space origin
+        PrimitiveRepairs repairs;   // with how finely the file holds it
+        std::string where;          // "mesh 0 'floor' primitive 0"
+    };
+
     const gltf::LoadContext& context_;
     Scene& scene_;
+    std::vector<Placement> placements_;  // one per primitive
     std::optional<std::uint32_t> default_material_;
     std::vector<Light> area_lights_;
     RepairTally missing_normals_, recomputed_normals_, degenerate_, not_triangles_, skinned_nodes_, morph_targets_;

@@ -21,14 +21,16 @@ bool is_finite(double v) { return std::isfinite(v) && std::abs(v) <= std::numeri
 
 // The node's -Z axis in world space, unit length.
 glm::vec3 node_forward(const LoadContext& context, const NodeInstance& instance) {
-    const glm::vec3 forward = glm::mat3(instance.world) * glm::vec3(0.0f, 0.0f, -1.0f);
+    const glm::vec3 forward(glm::dmat3(instance.world) * glm::dvec3(0.0, 0.0, -1.0));
     if (!(glm::length(forward) > 0.0f)) {
         context.fail(node_name(context, instance) + " has a transform that collapses its -Z axis");
     }
     return glm::normalize(forward);
 }
 
-glm::vec3 node_position(const NodeInstance& instance) { return glm::vec3(instance.world[3]); }
+glm::vec3 node_position(const NodeInstance& instance, const glm::dvec3& origin) {
+    return glm::vec3(glm::dvec3(instance.world[3]) - origin);
+}
 
 // KHR_lights_punctual gives a light no size; extras.radius gives a point or
 // spot light the radius of the ball it emits from.
@@ -55,7 +57,7 @@ LightType light_type(const LoadContext& context, const std::string& name, const 
 
 }  // namespace
 
-std::optional<Camera> node_camera(const LoadContext& context, const NodeInstance& instance) {
+std::optional<Camera> node_camera(const LoadContext& context, const NodeInstance& instance, const glm::dvec3& origin) {
     const int index = context.model.nodes[std::size_t(instance.node)].camera;
     if (index < 0) return std::nullopt;
     if (std::size_t(index) >= context.model.cameras.size()) {
@@ -77,10 +79,10 @@ std::optional<Camera> node_camera(const LoadContext& context, const NodeInstance
     if (lens.zfar != 0.0 && !(lens.zfar > lens.znear)) context.fail(name + ": zfar must be greater than znear");
 
     Camera camera;
-    camera.position = node_position(instance);
+    camera.position = node_position(instance, origin);
     camera.forward = node_forward(context, instance);
     // Gram-Schmidt: a sheared node transform may tilt +Y off the view plane.
-    const glm::vec3 up = glm::mat3(instance.world) * glm::vec3(0.0f, 1.0f, 0.0f);
+    const glm::vec3 up(glm::dmat3(instance.world) * glm::dvec3(0.0, 1.0, 0.0));
     const glm::vec3 orthogonal_up = up - glm::dot(up, camera.forward) * camera.forward;
     if (!(glm::length(orthogonal_up) > 1e-6f * glm::length(up))) {
         context.fail(node_name(context, instance) + " has a transform that makes its camera's up axis parallel to "
@@ -93,7 +95,8 @@ std::optional<Camera> node_camera(const LoadContext& context, const NodeInstance
     return camera;
 }
 
-std::optional<Light> node_punctual_light(const LoadContext& context, const NodeInstance& instance) {
+std::optional<Light> node_punctual_light(const LoadContext& context, const NodeInstance& instance,
+                                         const glm::dvec3& origin) {
     const tinygltf::Node& node = context.model.nodes[std::size_t(instance.node)];
     const auto found = node.extensions.find(lights_extension);
     if (found == node.extensions.end()) return std::nullopt;
@@ -128,7 +131,7 @@ std::optional<Light> node_punctual_light(const LoadContext& context, const NodeI
     }
     light.color = glm::vec3(color * source.intensity);
     light.radius = punctual_radius(context, name, source, light.type);
-    light.position = node_position(instance);
+    light.position = node_position(instance, origin);
     light.direction = node_forward(context, instance);
     if (light.type == LightType::spot) {
         const double inner = source.spot.innerConeAngle;

@@ -12,11 +12,13 @@ namespace xilight::scene::gltf {
 // The node's perspective camera, placed by the node's world transform: it looks
 // down the node's -Z with +Y up. zfar is 0 when the file gives none (an
 // infinite projection in glTF); the caller derives one from the bounds.
-// An orthographic camera gives a warning and no camera.
-std::optional<Camera> node_camera(const LoadContext& context, const NodeInstance& instance);
+// An orthographic camera gives a warning and no camera. Positions are in
+// render space: world space less `origin`.
+std::optional<Camera> node_camera(const LoadContext& context, const NodeInstance& instance, const glm::dvec3& origin);
 
 // The node's KHR_lights_punctual light: position from the node, direction its
 // -Z, color * intensity as Light::color. Range is not used.
-std::optional<Light> node_punctual_light(const LoadContext& context, const NodeInstance& instance);
+std::optional<Light> node_punctual_light(const LoadContext& context, const NodeInstance& instance,
+                                         const glm::dvec3& origin);
 
 }  // namespace xilight::scene::gltf

@@ -22,14 +22,14 @@ void check_finite(const LoadContext& context, int index, const std::vector<doubl
     }
 }
 
-glm::mat4 local_transform(const LoadContext& context, int index) {
+glm::dmat4 local_transform(const LoadContext& context, int index) {
     const tinygltf::Node& node = context.model.nodes[std::size_t(index)];
     // Their lengths were checked on the JSON (gltf_schema.cpp); 1e999 parses as infinity.
     check_finite(context, index, node.matrix, "matrix");
     if (!node.matrix.empty()) {
         glm::dmat4 matrix;
         std::copy(node.matrix.begin(), node.matrix.end(), glm::value_ptr(matrix));  // both column-major
-        return glm::mat4(matrix);
+        return matrix;
     }
     check_finite(context, index, node.translation, "translation");
     check_finite(context, index, node.rotation, "rotation");
@@ -49,7 +49,7 @@ glm::mat4 local_transform(const LoadContext& context, int index) {
     if (!node.scale.empty()) {
         transform = glm::scale(transform, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
     }
-    return glm::mat4(transform);
+    return transform;
 }
 
 class HierarchyWalker {
@@ -57,7 +57,7 @@ public:
     explicit HierarchyWalker(const LoadContext& context)
         : context_(context), state_(context.model.nodes.size(), State::unvisited) {}
 
-    void visit(int index, const glm::mat4& parent, int depth, std::vector<NodeInstance>& out) {
+    void visit(int index, const glm::dmat4& parent, int depth, std::vector<NodeInstance>& out) {
         const auto& nodes = context_.model.nodes;
         if (depth > max_node_depth) {
             context_.fail("the node hierarchy is deeper than " + std::to_string(max_node_depth) + " levels at " +
@@ -71,7 +71,7 @@ public:
                                                        "twice as a root");
         }
         state_[std::size_t(index)] = State::on_path;
-        const glm::mat4 world = parent * local_transform(context_, index);
+        const glm::dmat4 world = parent * local_transform(context_, index);
         out.push_back({index, world});
         for (int child : nodes[std::size_t(index)].children) visit(child, world, depth + 1, out);
         state_[std::size_t(index)] = State::done;
@@ -133,7 +133,7 @@ std::vector<NodeInstance> flatten_scene_nodes(const LoadContext& context) {
     check_node_references(context);
     HierarchyWalker walker(context);
     std::vector<NodeInstance> instances;
-    for (int root : root_nodes(context)) walker.visit(root, glm::mat4(1.0f), 0, instances);
+    for (int root : root_nodes(context)) walker.visit(root, glm::dmat4(1.0), 0, instances);
     return instances;
 }
 

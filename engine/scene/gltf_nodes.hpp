@@ -11,7 +11,9 @@ namespace xilight::scene::gltf {
 
 struct NodeInstance {
     int node = -1;
-    glm::mat4 world{1.0f};  // node space to world space
+    // Node space to the file's world space, in double precision: a scene far
+    // from its origin keeps its digits until render space subtracts the origin.
+    glm::dmat4 world{1.0};
 };
 
 // Deeper hierarchies are rejected as malformed.

@@ -1,6 +1,12 @@
-// The scene as the renderer sees it: world-space triangles, glTF
+// The scene as the renderer sees it: triangles in render space, glTF
 // metallic-roughness materials and their textures, one camera and the
 // lights. Produced by load_gltf().
+//
+// Render space is the file's world space moved by Scene::origin, so that a
+// scene far from its file's origin (survey coordinates, a CAD assembly's
+// offset) sits near zero, where single precision holds it: every position
+// below is the file's world position minus the origin, composed in double
+// precision. Directions and lengths are the same in both spaces.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -21,7 +27,7 @@ public:
 };
 
 struct Vertex {
-    glm::vec3 position;        // world space (node transforms applied)
+    glm::vec3 position;        // render space (node transforms applied, Scene::origin subtracted)
     glm::vec3 normal;          // world space, unit length
     glm::vec2 uv0{0.0f};       // TEXCOORD_0 (0, 0 when the file has none)
     glm::vec2 uv1{0.0f};       // TEXCOORD_1
@@ -114,7 +120,7 @@ struct Light {
     // extras "radius", or --light-radius); 0: a point. The soft technique's
     // penumbrae follow it; the irradiance stays the point's.
     float radius = 0.0f;
-    // area only: world-space triangles of the emitter, three corners each,
+    // area only: render-space triangles of the emitter, three corners each,
     // wound counter-clockwise seen from the emitting side.
     std::vector<glm::vec3> triangles;
     bool is_default = false;  // true when the file has no light and one was made
@@ -139,7 +145,14 @@ struct Scene {
     // its own (with the default sun); zero otherwise. --sky overrides it.
     glm::vec3 default_sky{0.0f};
     Bounds bounds;                      // of all primitives
+    // Render space's origin in the file's world space (0 for a scene near its
+    // file's origin; see render_origin in scene/render_space.hpp).
+    glm::dvec3 origin{0.0};
     std::vector<std::string> warnings;  // things the loader fixed or ignored, one line each
+
+    // A point of the file's world space (a command line's, say) in render space, and back.
+    glm::vec3 to_render(const glm::dvec3& world) const { return glm::vec3(world - origin); }
+    glm::dvec3 to_world(const glm::vec3& render) const { return glm::dvec3(render) + origin; }
 };
 
 // A material's colours averaged over its textures (the probes' rays see a

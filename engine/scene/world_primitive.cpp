@@ -1,5 +1,7 @@
 #include "scene/world_primitive.hpp"
 
+#include "scene/render_space.hpp"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -137,17 +139,28 @@ Primitive compacted(const std::vector<glm::vec3>& positions, const std::vector<g
 
 }  // namespace
 
-Primitive make_world_primitive(const LocalTriangles& local, const glm::mat4& world, std::uint32_t material,
+Primitive make_world_primitive(const LocalTriangles& local, const glm::dmat4& world, std::uint32_t material,
                                PrimitiveRepairs& repairs) {
-    const glm::mat3 linear(world);
+    const glm::dmat3 linear_exact(world);
+    const glm::mat3 linear(linear_exact);
+    const glm::dvec3 node_origin(world[3]);
+    const double node_distance = std::max({std::abs(node_origin.x), std::abs(node_origin.y), std::abs(node_origin.z)});
+    double largest_stored = 0.0;
     std::vector<glm::vec3> positions(local.positions.size());
     for (std::size_t v = 0; v < positions.size(); ++v) {
-        positions[v] = glm::vec3(world * glm::vec4(local.positions[v], 1.0f));
-        const glm::vec3 size = glm::abs(positions[v]);
-        if (!repairs.vertex_out_of_range && !(std::max({size.x, size.y, size.z}) <= float(max_scene_value))) {
-            repairs.vertex_out_of_range = v;
-        }
+        const glm::dvec3 relative = linear_exact * glm::dvec3(local.positions[v]);
+        positions[v] = glm::vec3(relative);
+        const glm::dvec3 size = glm::abs(relative);
+        const double distance = node_distance + std::max({size.x, size.y, size.z});
+        if (!repairs.vertex_out_of_range && !(distance <= max_scene_value)) repairs.vertex_out_of_range = v;
+        const glm::vec3 stored = glm::abs(local.positions[v]);
+        largest_stored = std::max(largest_stored, double(std::max({stored.x, stored.y, stored.z})));
     }
+    const double stretch = std::max({glm::length(linear_exact[0]), glm::length(linear_exact[1]), glm::length(linear_exact[2])});
+    repairs.float_precision = float_step(largest_stored) * stretch;
+    repairs.double_precision = double_step(node_distance);
+    repairs.stored_distance = largest_stored * stretch;
+    repairs.node_distance = node_distance;
 
     const std::vector<Triangle> triangles =
         kept_triangles(positions, local.indices, glm::determinant(linear) < 0.0f, repairs.degenerate_triangles);
@@ -165,6 +178,10 @@ Primitive make_world_primitive(const LocalTriangles& local, const glm::mat4& wor
     }
     primitive.material = material;
     return primitive;
+}
+
+void place_primitive(Primitive& primitive, const glm::dvec3& offset) {
+    for (Vertex& vertex : primitive.vertices) vertex.position = glm::vec3(glm::dvec3(vertex.position) + offset);
 }
 
 }  // namespace xilight::scene

@@ -34,11 +34,14 @@ PanelRequest PanelContents::draw(const PanelView& view) {
     ImGui::Separator();
     settings_widgets(view, request);
     if (ImGui::CollapsingHeader("Light, camera, window")) {
-        ImGui::Text("light  %.4g, %.4g, %.4g", view.light_position.x, view.light_position.y, view.light_position.z);
+        // In the file's coordinates, with the digits a far scene needs.
+        const glm::dvec3 light = glm::dvec3(view.light_position) + view.origin;
+        ImGui::Text("light  %.7g, %.7g, %.7g", light.x, light.y, light.z);
         if (view.settings.camera) {
-            const glm::vec3 p = view.settings.camera->position, t = view.settings.camera->target;
-            ImGui::Text("camera %.4g, %.4g, %.4g", p.x, p.y, p.z);
-            ImGui::Text("target %.4g, %.4g, %.4g", t.x, t.y, t.z);
+            const glm::dvec3 p = glm::dvec3(view.settings.camera->position) + view.origin;
+            const glm::dvec3 t = glm::dvec3(view.settings.camera->target) + view.origin;
+            ImGui::Text("camera %.7g, %.7g, %.7g", p.x, p.y, p.z);
+            ImGui::Text("target %.7g, %.7g, %.7g", t.x, t.y, t.z);
         } else {
             ImGui::TextUnformatted("camera the scene's");
         }

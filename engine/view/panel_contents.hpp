@@ -26,7 +26,8 @@ struct PanelView {
     std::uint32_t max_shadow_map = 0;
     double fps = 0.0;
     std::vector<graph::PassTiming> timings;  // the last frame's GPU milliseconds per pass
-    glm::vec3 light_position{0.0f};
+    glm::vec3 light_position{0.0f};   // render space, like the settings' camera
+    glm::dvec3 origin{0.0};           // render space's in the file's world space, which the panel shows
     std::string swapchain;      // its format and who encodes sRGB
     std::string shaders;        // where the running shaders came from
     std::string shader_errors;  // the last failed reload's messages; empty when it succeeded

@@ -7,6 +7,9 @@ namespace xilight::view {
 namespace {
 
 std::string triple(glm::vec3 v) { return exact(v.x) + "," + exact(v.y) + "," + exact(v.z); }
+std::string world_triple(glm::vec3 v, glm::dvec3 origin) {
+    return exact_world(v.x, origin.x) + "," + exact_world(v.y, origin.y) + "," + exact_world(v.z, origin.z);
+}
 
 }  // namespace
 
@@ -15,6 +18,25 @@ std::string exact(float value) {
     for (int digits = 6; digits <= 9; ++digits) {
         std::snprintf(text, sizeof text, "%.*g", digits, double(value));
         if (std::strtof(text, nullptr) == value) break;
+    }
+    return text;
+}
+
+std::string exact(double value) {
+    char text[32];
+    for (int digits = 6; digits <= 17; ++digits) {
+        std::snprintf(text, sizeof text, "%.*g", digits, value);
+        if (std::strtod(text, nullptr) == value) break;
+    }
+    return text;
+}
+
+std::string exact_world(float render, double origin) {
+    const double world = double(render) + origin;
+    char text[32];
+    for (int digits = 6; digits <= 17; ++digits) {
+        std::snprintf(text, sizeof text, "%.*g", digits, world);
+        if (float(std::strtod(text, nullptr) - origin) == render) break;
     }
     return text;
 }
@@ -37,7 +59,7 @@ std::filesystem::path running_binary() {
 
 std::string render_command_line(const std::filesystem::path& binary, const std::filesystem::path& scene,
                                 const std::filesystem::path& output, const render::RenderSettings& s,
-                                const image::Display& display) {
+                                const image::Display& display, const glm::dvec3& origin) {
     // Paths absolute, so the line works from any folder; values after '=', so
     // that a negative number is not taken for an option.
     std::string line = shell_quote(binary.string()) + " render " +
@@ -64,10 +86,11 @@ std::string render_command_line(const std::filesystem::path& binary, const std::
         if (s.probes.max_updates) line += " --gi-updates=" + std::to_string(*s.probes.max_updates);
     }
     if (s.camera) {
-        line += " --camera-position=" + triple(s.camera->position) + " --camera-target=" + triple(s.camera->target) +
+        line += " --camera-position=" + world_triple(s.camera->position, origin) +
+                " --camera-target=" + world_triple(s.camera->target, origin) +
                 " --camera-up=" + triple(s.camera->up) + " --fov=" + exact(s.camera->yfov_degrees);
     }
-    if (s.light_position) line += " --light-position=" + triple(*s.light_position);
+    if (s.light_position) line += " --light-position=" + world_triple(*s.light_position, origin);
     if (s.light_radius) line += " --light-radius=" + exact(*s.light_radius);
     if (display.exposure != 0.0f) line += " --exposure=" + exact(display.exposure);
     line += " --tonemap=" + std::string(image::tone_curve_name(display.curve));

@@ -13,17 +13,25 @@
 namespace xilight::view {
 
 // `binary` starts the line, so the script runs without xilight on PATH. The
-// display is spelled out (its default depends on the scene).
+// display is spelled out (its default depends on the scene). The settings'
+// points are in render space; the line gives them in the file's world space,
+// render space's `origin` (scene::Scene::origin) added back.
 std::string render_command_line(const std::filesystem::path& binary, const std::filesystem::path& scene,
                                 const std::filesystem::path& output, const render::RenderSettings& settings,
-                                const image::Display& display = {});
+                                const image::Display& display = {}, const glm::dvec3& origin = glm::dvec3(0.0));
 
 // The absolute path of the program running now (/proc/self/exe), or "xilight"
 // where it cannot be read.
 std::filesystem::path running_binary();
 
-// The shortest text that reads back as exactly `value` ("%.9g" at most).
+// The shortest text that reads back as exactly `value` ("%.9g" at most; "%.17g" for a double).
 std::string exact(float value);
+std::string exact(double value);
+
+// The shortest text of the world coordinate `render + origin` that reads
+// back, less `origin` and rounded to float, as `render` (a render-space
+// coordinate; scene::Scene::origin).
+std::string exact_world(float render, double origin);
 
 // `text` as one POSIX shell word.
 std::string shell_quote(std::string_view text);

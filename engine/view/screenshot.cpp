@@ -18,7 +18,8 @@ Screenshot save_screenshot(const gpu::Context& context, const scene::Scene& scen
     Screenshot shot{file, std::filesystem::path(file).replace_extension(".sh")};
     image::OutputFiles outputs;
     outputs.add_image(shot.image, frame.size, frame.rgba, std::nullopt, display);
-    outputs.add_text(shot.command_file, render_command_line(running_binary(), scene_file, file, settings, display) + "\n");
+    outputs.add_text(shot.command_file,
+                     render_command_line(running_binary(), scene_file, file, settings, display, scene.origin) + "\n");
     outputs.commit();
     return shot;
 }

@@ -320,6 +320,7 @@ PanelView Viewer::panel_view() const {
     v.fps = fps_;
     v.timings = timings_;
     v.light_position = light_.value_or(scene_.lights.front().position);
+    v.origin = scene_.origin;
     v.swapchain = format_name(swapchain_.format()) + (swapchain_.is_srgb() ? ", hardware sRGB" : ", shader sRGB");
     v.shaders = code_ == render::ShaderCode::built_in() ? "built in" : "reloaded from " + reloader_->folder().string();
     v.shader_errors = shader_errors_;

@@ -10,6 +10,7 @@ add_executable(test_hard
   test_contact.cpp
   test_degenerate.cpp
   test_depth_range.cpp
+  test_far_from_origin.cpp
   test_grazing.cpp
   test_indirect_light.cpp
   test_large_scene.cpp
@@ -26,6 +27,17 @@ add_executable(test_hard
 )
 target_link_libraries(test_hard PRIVATE xilight::render xilight::image GTest::gtest_main)
 target_compile_definitions(test_hard PRIVATE XILIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# test_far_from_origin.cpp compares images under the golden tests' tolerance: its one definition.
+include(${PROJECT_SOURCE_DIR}/cmake/XilightGoldenTest.cmake)
+foreach(flag fail failpercent psnr-min)
+  list(FIND XILIGHT_GOLDEN_TOLERANCE --${flag} at)
+  math(EXPR at "${at} + 1")
+  list(GET XILIGHT_GOLDEN_TOLERANCE ${at} value)
+  string(TOUPPER "${flag}" name)
+  string(REPLACE "-" "_" name "${name}")
+  string(REPLACE "FAILPERCENT" "FAIL_PERCENT" name "${name}")
+  target_compile_definitions(test_hard PRIVATE XILIGHT_GOLDEN_${name}=${value})
+endforeach()
 gtest_discover_tests(test_hard PROPERTIES LABELS hard DISCOVERY_TIMEOUT 60)
 
 add_test(NAME hard_scenes_are_up_to_date

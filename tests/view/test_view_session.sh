@@ -8,7 +8,8 @@
 # when the device goes), and its screenshots must be bit for bit what
 # `xilight render` makes of the same camera and settings; the window's own
 # pixels (sRGB-encoded by the swapchain or by present.frag) must match them
-# to one 8-bit step.
+# to one 8-bit step. The same flight through the box a million times its size
+# from its file's origin gives the same screenshot.
 # Usage: test_view_session.sh XILIGHT_BINARY SOURCE_DIR; exit 77 = skipped
 # (no Vulkan device, unless XILIGHT_REQUIRE_DEVICE is set).
 set -u
@@ -142,6 +143,38 @@ for chain in srgb unorm; do
   check "the model's window ($chain) shows the tone-mapped screenshot within 1/255" \
     "$xilight" diff "$work/model_$chain.png" "$work/model_$chain.window.png" --fail 0.004
 done
+
+# Far from the file's origin (issue 29): the Cornell box moved by 2^30 units,
+# a million times its size, in a root node. The offset is a multiple of the
+# power of two render space snaps its origin to (scene/render_space.hpp), so
+# the box lands in render space exactly where it lies at the origin: the same
+# orbit, zoom and flight give the same screenshot bit for bit, and so does its
+# command line, which gives the camera in the file's coordinates. (Offsets off
+# that grid move the box by a rounding: tests/hard/test_far_from_origin.cpp.)
+python3 - "$box" "$work/far.gltf" <<'PY'
+import json, sys
+document = json.load(open(sys.argv[1]))
+offset = 2.0 ** 30
+roots = document["scenes"][0]["nodes"]
+document["nodes"].append({"name": "far_from_origin", "translation": [offset, 0.5 * offset, -offset], "children": roots})
+document["scenes"][0]["nodes"] = [len(document["nodes"]) - 1]
+json.dump(document, open(sys.argv[2], "w"))
+PY
+for place in near far; do
+  scene=$box
+  [[ $place == far ]] && scene=$work/far.gltf
+  printf '1 orbit 35 12\n2 zoom 1.5\n3 key W\n4 key W\n5 screenshot %s\n' "$work/$place.png" >"$work/$place.txt"
+  xvfb-run -a -s "-screen 0 640x480x24" "$xilight" -v view "$scene" "${small[@]}" --size 128x96 --validate \
+    --no-hot-reload --script "$work/$place.txt" --frames 6 >"$work/out" 2>"$work/$place.log"
+  code=$?
+  check "the $place session exits 0 (got $code)" test "$code" -eq 0
+  check "the $place session has no validation messages" test "$(grep -c 'vulkan validation' "$work/$place.log")" -eq 0
+done
+check "the far session says where render space lies" grep -q "render space: the file's coordinates less" "$work/far.log"
+check "the far screenshot is the near one bit for bit" cmp -s "$work/near.png" "$work/far.png"
+check "the far screenshot's command line gives the camera in the file's coordinates" \
+  grep -q -- "--camera-position=10737[0-9]\{5\}" "$work/far.sh"
+check "the far screenshot's command line makes it again bit for bit" reproduce "$work/far"
 
 if [ "$failures" -ne 0 ]; then sed 's/^/    /' "$work/log" "$work/gi.log" "$work/model.log" | tail -40; fi
 echo "$passes passed, $failures failed"

@@ -184,6 +184,32 @@ TEST(RenderCommandLine, QuotesForTheShellAndNamesEveryChangedSetting) {
     EXPECT_NE(moved.find(" --camera-position=1,-2,3 --camera-target=0,0.5,0 --camera-up=0,1,0 --fov=40"),
               std::string::npos) << moved;
     EXPECT_NE(moved.find(" --light-position=-1.5,2,0.25"), std::string::npos) << moved;
+    // A scene far from its file's origin: the settings are in render space,
+    // the line in the file's coordinates, every digit kept.
+    const glm::dvec3 origin(1048576.0, 0.0, -3145728.0);
+    const std::string far = render_command_line("/bin/xilight", "/s.gltf", "/o.png", s, {}, origin);
+    EXPECT_NE(far.find(" --camera-position=1048577,-2,-3145725 --camera-target=1048576,0.5,-3145728 --camera-up=0,1,0"),
+              std::string::npos) << far;
+    EXPECT_NE(far.find(" --light-position=1048574.5,2,-3145727.75"), std::string::npos) << far;
+}
+
+TEST(RenderCommandLine, DoublesReadBackExactly) {
+    for (double v : {0.1, 1048577.25, -3145727.75, 9560000512.0, 1e-300, 0.0}) {
+        EXPECT_EQ(std::strtod(exact(v).c_str(), nullptr), v) << exact(v);
+    }
+    EXPECT_EQ(exact(1048577.25), "1048577.25");
+}
+
+TEST(RenderCommandLine, WorldCoordinatesReadBackAsTheRenderSpaceFloat) {
+    for (double origin : {0.0, 1024.0, -3145728.0, 1073741824.0, 9560000512.0}) {
+        for (float v : {0.1f, 741.25531f, -381.99713f, 1e-3f, 0.0f}) {
+            // Exact within 2^29 times the value's size of the origin (scene/render_space.hpp).
+            if (std::abs(origin) > std::ldexp(std::abs(double(v)), 29) && v != 0.0f) continue;
+            const std::string text = exact_world(v, origin);
+            EXPECT_EQ(float(std::strtod(text.c_str(), nullptr) - origin), v) << text << " " << origin;
+        }
+    }
+    EXPECT_EQ(exact_world(741.25531f, 0.0), exact(741.25531f));  // as short as exact(float) where the origin is 0
 }
 
 TEST(RenderCommandLine, NamesTheRunningBinaryByItsAbsolutePath) {

@@ -17,6 +17,7 @@ xilight_add_unit_test(test_scene
     test_loader_limits.cpp
     test_loader_textures.cpp
     test_png.cpp
+    test_render_space.cpp
   LIBS xilight::scene nlohmann_json::nlohmann_json
 )
 # Tests read scenes/cornell_box.gltf and tests/data/gltf/ from the source tree.
