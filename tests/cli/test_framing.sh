@@ -41,6 +41,27 @@ expect 0 "--camera-position alone" -- "$xilight" render "$work/cube.gltf" -o "$w
 expect 0 "--camera-position with the bounds' centre as the target" -- "$xilight" render "$work/cube.gltf" \
   -o "$work/targeted.png" "${lit[@]}" --camera-position 4,3,5 --camera-target 0,0,0
 check "--camera-position alone aims at the centre of the bounds" cmp -s "$work/aimed.png" "$work/targeted.png"
+# Far from the file's origin: the cube moved by 2^30 units in a root node.
+# Points on the command line and in --stats are the file's; render space puts
+# the cube exactly where it lies at the origin (the offset is on its
+# power-of-two grid), so the image is the near one bit for bit.
+python3 - "$work/cube.gltf" "$work/far_cube.gltf" <<'PY'
+import json, sys
+document = json.load(open(sys.argv[1]))
+roots = document["scenes"][0]["nodes"]
+document["nodes"].append({"name": "far", "translation": [2.0 ** 30, 2.0 ** 29, -2.0 ** 30], "children": roots})
+document["scenes"][0]["nodes"] = [len(document["nodes"]) - 1]
+json.dump(document, open(sys.argv[2], "w"))
+PY
+far_light=("${light[@]:0:8}" --light-position 1073741828,536870918,-1073741819 --sky 0 --size 64x64)
+expect 0 "the far cube, camera and light given in the file's coordinates" -- "$xilight" render "$work/far_cube.gltf" \
+  -o "$work/far.png" "${far_light[@]}" --camera-position 1073741828,536870915,-1073741819 --stats "$work/far.json" -v
+check "the far cube renders the near one bit for bit" cmp -s "$work/aimed.png" "$work/far.png"
+has "$work/err" "render space: the file's coordinates less 1073741824, 536870912, -1073741824" "-v says where render space lies"
+check "--stats gives the camera in the file's coordinates" python3 -c "
+import json, sys
+assert json.load(open(sys.argv[1]))['camera']['position'] == [1073741828, 536870915, -1073741819]
+" "$work/far.json"
 expect 64 "--camera-position at the centre, alone" -- "$xilight" render "$work/cube.gltf" -o "$work/x.png" \
   "${lit[@]}" --camera-position 0,0,0
 has "$work/err" "--camera-position is the centre of the scene's bounds; give --camera-target too" "the error says why"
