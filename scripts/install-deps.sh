@@ -13,6 +13,7 @@ packages=(
   python3-venv libllvm19
   openimageio-tools  # idiff: tests/cli/test_idiff.sh runs the same command lines through it
   git                # the evaluation's clean-tree check and the docs test read the checkout with it
+  assimp-testmodels  # the Khronos glTF samples tests/cli/test_khronos_samples.sh renders
 )
 case "${1:-}" in
   "") ;;

@@ -55,10 +55,19 @@ void complete_camera(RenderOptions& o, const scene::Scene& scene) {
         o.settings.camera = render::CameraPose{.position = position, .target = target};
     } else if (o.fit || o.fov > 0.0f || !o.camera_up.empty()) {
         o.settings.camera = render::pose_of(scene_camera);
+    } else if (scene_camera.is_default && o.settings.size.x != o.settings.size.y) {
+        // The loader framed its default camera for a square image: frame it for this one.
+        const glm::vec2 size(o.settings.size);
+        o.settings.camera = render::pose_of(scene::framing_camera(scene.bounds, scene_camera.forward, scene_camera.up,
+                                                                  scene_camera.yfov, size.x / size.y));
     }
     if (!o.settings.camera) return;
     render::CameraPose& pose = *o.settings.camera;
     pose.up = o.camera_up.empty() ? scene_camera.up : glm::vec3(*parse_point(o.camera_up));
+    // A camera placed anew stands upright: glTF's +y, not the tilt of the
+    // file's camera (which would roll the image), unless it looks along +y.
+    const glm::vec3 y_up(0.0f, 1.0f, 0.0f);
+    if (placed && o.camera_up.empty() && glm::length(glm::cross(pose.target - pose.position, y_up)) > 0.0f) pose.up = y_up;
     pose.yfov_degrees = o.fov > 0.0f ? o.fov : glm::degrees(scene_camera.yfov);
     if (glm::length(glm::cross(pose.target - pose.position, pose.up)) == 0.0f) {
         throw std::invalid_argument("--camera-up must not be parallel to the view direction");

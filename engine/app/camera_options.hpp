@@ -1,10 +1,10 @@
 // The camera and light options of `render` and `view` once the scene is
 // loaded. Points are given in the file's world space and kept in render
 // space (scene::Scene::origin). --camera-position alone aims at the centre of
-// the scene's bounds,
-// --camera-target alone looks from the scene camera's position, --fit frames
-// the bounds from the view direction, and --camera-up and --fov adjust
-// whichever camera results.
+// the scene's bounds, --camera-target alone looks from the scene camera's
+// position, and either stands the camera upright (+y up); --fit frames the
+// bounds from the view direction, and --camera-up and --fov adjust whichever
+// camera results.
 #pragma once
 
 #include "app/render_command.hpp"

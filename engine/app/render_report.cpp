@@ -16,8 +16,11 @@ std::string format(const char* pattern, auto... values) {
 }
 
 std::string triple(glm::vec3 v) { return format("%g, %g, %g", double(v.x), double(v.y), double(v.z)); }
-// A point of the file's world space, with every digit a scene far from its origin needs.
-std::string point(glm::dvec3 v) { return view::exact(v.x) + ", " + view::exact(v.y) + ", " + view::exact(v.z); }
+// A render-space point in the file's world space, with the digits that read back as it.
+std::string point(glm::vec3 v, glm::dvec3 origin) {
+    return view::exact_world(v.x, origin.x) + ", " + view::exact_world(v.y, origin.y) + ", " +
+           view::exact_world(v.z, origin.z);
+}
 
 // What shadow maps a light got, for -v.
 std::string shadow_maps_words(const render::LightView& view, render::Technique technique) {
@@ -79,7 +82,7 @@ void report_render(const render::Renderer& renderer, const render::FrameResult& 
     }
     const scene::Scene& scene = renderer.scene();
     const scene::Camera camera = render::camera_for(scene, s.camera);
-    detail(std::string(s.camera ? "camera: " : "camera: the scene's, ") + point(scene.to_world(camera.position)) +
+    detail(std::string(s.camera ? "camera: " : "camera: the scene's, ") + point(camera.position, scene.origin) +
            " looking along " + triple(camera.forward) + ", up " + triple(camera.up) +
            format(", fov %g", double(glm::degrees(camera.yfov))));
     double total = 0.0;

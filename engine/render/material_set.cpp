@@ -24,8 +24,9 @@ VkDeviceSize block_stride(const gpu::Context& context) {
 }  // namespace
 
 std::vector<const scene::TextureRef*> texture_slots(const scene::Material& m) {
-    return {&m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture, &m.occlusion_texture,
-            &m.emissive_texture};
+    std::vector<const scene::TextureRef*> refs;
+    for (const scene::TextureSlot& slot : m.texture_slots()) refs.push_back(slot.ref);
+    return refs;
 }
 
 MaterialBlock material_block(const scene::Material& m) {

@@ -11,12 +11,14 @@ add_library(xilight_scene STATIC
   gltf_accessor.cpp
   gltf_data_uri.cpp
   gltf_document.cpp
+  gltf_extensions.cpp
   gltf_loader.cpp
   gltf_material.cpp
   gltf_node_objects.cpp
   gltf_nodes.cpp
   gltf_schema.cpp
   gltf_textures.cpp
+  primitive_modes.cpp
   render_space.cpp
   scene_defaults.cpp
   world_primitive.cpp

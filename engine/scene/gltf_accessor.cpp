@@ -4,6 +4,8 @@
 #include <bit>
 #include <cstring>
 #include <initializer_list>
+#include <limits>
+#include <type_traits>
 #include <string>
 
 namespace xilight::scene::gltf {
@@ -46,10 +48,11 @@ struct ElementRange {
     int component_type = 0;
 };
 
-// `normalized_integers`: integer components must be normalized (texture
-// coordinates, colours); otherwise no component may be.
+// Whether integer components must, may or must not be normalized.
+enum class Normalized { must, may, must_not };
+
 ElementRange locate(const LoadContext& context, int index, std::string_view role,
-                    std::initializer_list<int> component_types, int type, bool normalized_integers = false) {
+                    std::initializer_list<int> component_types, int type, Normalized normalized) {
     const auto& model = context.model;
     if (index < 0 || std::size_t(index) >= model.accessors.size()) {
         context.fail(std::string(role) + " refers to accessor " + std::to_string(index) + ", but the file has " +
@@ -65,17 +68,20 @@ ElementRange locate(const LoadContext& context, int index, std::string_view role
     if (std::find(component_types.begin(), component_types.end(), accessor.componentType) == component_types.end()) {
         std::string expected;
         for (int allowed : component_types) expected += (expected.empty() ? "" : " or ") + component_type_name(allowed);
+        const bool quantizable = role.rfind("POSITION", 0) == 0 || role.rfind("NORMAL", 0) == 0 ||
+                                 role.rfind("TANGENT", 0) == 0 || role.rfind("TEXCOORD", 0) == 0;
         context.fail(name + " has component type " + component_type_name(accessor.componentType) + ", expected " +
-                     expected);
+                     expected + (quantizable && !context.quantized() ? " (others need KHR_mesh_quantization)" : ""));
     }
     // The spec forbids normalized floats and normalized indices, and wants
-    // integer texture coordinates and colours normalized.
+    // integer texture coordinates and colours normalized unless quantized.
     const bool is_float = accessor.componentType == TINYGLTF_COMPONENT_TYPE_FLOAT;
-    if (accessor.normalized && (is_float || !normalized_integers)) {
+    if (accessor.normalized && (is_float || normalized == Normalized::must_not)) {
         context.fail(name + " is normalized, which " + std::string(role) + " must not be");
     }
-    if (!accessor.normalized && !is_float && normalized_integers) {
-        context.fail(name + " has integer components that are not normalized (that needs KHR_mesh_quantization)");
+    if (!accessor.normalized && !is_float && normalized == Normalized::must) {
+        context.fail(name + " has integer components that are not normalized" +
+                     std::string(context.quantized() ? "" : " (that needs KHR_mesh_quantization)"));
     }
     if (accessor.count == 0) context.fail(name + " has count 0");
     if (accessor.bufferView < 0) context.fail(name + " has no buffer view; accessors without data are not supported");
@@ -130,51 +136,71 @@ ElementRange locate(const LoadContext& context, int index, std::string_view role
     return {buffer + view.byteOffset + accessor.byteOffset, stride, accessor.count, accessor.componentType};
 }
 
-}  // namespace
-
-std::vector<glm::vec3> read_float_vec3(const LoadContext& context, int accessor, std::string_view role) {
-    const ElementRange range = locate(context, accessor, role, {TINYGLTF_COMPONENT_TYPE_FLOAT}, TINYGLTF_TYPE_VEC3);
-    std::vector<glm::vec3> values(range.count);
-    for (std::size_t i = 0; i < range.count; ++i) {
-        float xyz[3];
-        std::memcpy(xyz, range.first + i * range.stride, sizeof xyz);
-        values[i] = glm::vec3(xyz[0], xyz[1], xyz[2]);
-    }
-    return values;
+// Component `c` of an element of integers as glTF defines it: a normalized
+// one maps to [0, 1] (unsigned) or [-1, 1] (signed, the most negative value clamped).
+template <typename Int>
+float integer_component(const unsigned char* element, std::size_t c, bool normalized) {
+    Int v;
+    std::memcpy(&v, element + sizeof v * c, sizeof v);
+    const float value = float(v);
+    if (!normalized) return value;
+    const float largest = float(std::numeric_limits<Int>::max());
+    return std::is_signed_v<Int> ? std::max(value / largest, -1.0f) : value / largest;
 }
 
+float component(const unsigned char* element, int component_type, std::size_t c, bool normalized) {
+    switch (component_type) {
+        case TINYGLTF_COMPONENT_TYPE_BYTE: return integer_component<std::int8_t>(element, c, normalized);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE: return integer_component<std::uint8_t>(element, c, normalized);
+        case TINYGLTF_COMPONENT_TYPE_SHORT: return integer_component<std::int16_t>(element, c, normalized);
+        case TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT: return integer_component<std::uint16_t>(element, c, normalized);
+        default: {
+            float value;
+            std::memcpy(&value, element + sizeof value * c, sizeof value);
+            return value;
+        }
+    }
+}
+
+}  // namespace
+
 std::vector<glm::vec4> read_vertex_attribute(const LoadContext& context, int accessor, std::string_view role,
-                                            std::initializer_list<int> types, bool normalized_integers) {
+                                            std::initializer_list<int> types, Components components) {
     const auto& accessors = context.model.accessors;
     // The type decides the layout; locate() reports a bad index or any other type.
     const int stored = accessor >= 0 && std::size_t(accessor) < accessors.size() ? accessors[std::size_t(accessor)].type : 0;
     const int type = std::find(types.begin(), types.end(), stored) != types.end() ? stored : *types.begin();
-    const ElementRange range =
-        normalized_integers
-            ? locate(context, accessor, role,
-                     {TINYGLTF_COMPONENT_TYPE_FLOAT, TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE,
-                      TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT},
-                     type, true)
-            : locate(context, accessor, role, {TINYGLTF_COMPONENT_TYPE_FLOAT}, type);
-    const auto components = std::size_t(tinygltf::GetNumComponentsInType(std::uint32_t(type)));
+    constexpr int f = TINYGLTF_COMPONENT_TYPE_FLOAT, b = TINYGLTF_COMPONENT_TYPE_BYTE,
+                  ub = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, s16 = TINYGLTF_COMPONENT_TYPE_SHORT,
+                  us = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    ElementRange range;
+    switch (components) {
+        case Components::floats: range = locate(context, accessor, role, {f}, type, Normalized::must_not); break;
+        case Components::floats_or_normalized_unsigned:
+            range = locate(context, accessor, role, {f, ub, us}, type, Normalized::must);
+            break;
+        case Components::quantized_position:
+            range = locate(context, accessor, role, {f, b, ub, s16, us}, type, Normalized::may);
+            break;
+        case Components::quantized_direction:
+            range = locate(context, accessor, role, {f, b, s16}, type, Normalized::must);
+            break;
+    }
+    const bool normalized = accessors[std::size_t(accessor)].normalized;
+    const auto count = std::size_t(tinygltf::GetNumComponentsInType(std::uint32_t(type)));
     std::vector<glm::vec4> values(range.count, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     for (std::size_t i = 0; i < range.count; ++i) {
         const unsigned char* element = range.first + i * range.stride;
-        for (std::size_t c = 0; c < components; ++c) {
-            float value = 0.0f;
-            if (range.component_type == TINYGLTF_COMPONENT_TYPE_FLOAT) {
-                std::memcpy(&value, element + 4 * c, sizeof value);
-            } else if (range.component_type == TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE) {
-                value = float(element[c]) / 255.0f;
-            } else {
-                std::uint16_t v16;
-                std::memcpy(&v16, element + 2 * c, sizeof v16);
-                value = float(v16) / 65535.0f;
-            }
-            values[i][int(c)] = value;
-        }
+        for (std::size_t c = 0; c < count; ++c) values[i][int(c)] = component(element, range.component_type, c, normalized);
     }
     return values;
+}
+
+std::vector<glm::vec3> read_vec3(const LoadContext& context, int accessor, std::string_view role, Components components) {
+    const std::vector<glm::vec4> values = read_vertex_attribute(context, accessor, role, {TINYGLTF_TYPE_VEC3}, components);
+    std::vector<glm::vec3> vec3s(values.size());
+    for (std::size_t i = 0; i < values.size(); ++i) vec3s[i] = glm::vec3(values[i]);
+    return vec3s;
 }
 
 std::vector<std::uint32_t> read_indices(const LoadContext& context, int accessor, std::string_view role,
@@ -183,7 +209,7 @@ std::vector<std::uint32_t> read_indices(const LoadContext& context, int accessor
         locate(context, accessor, role,
                {TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT,
                 TINYGLTF_COMPONENT_TYPE_UNSIGNED_INT},
-               TINYGLTF_TYPE_SCALAR);
+               TINYGLTF_TYPE_SCALAR, Normalized::must_not);
     std::vector<std::uint32_t> indices(range.count);
     for (std::size_t i = 0; i < range.count; ++i) {
         const unsigned char* element = range.first + i * range.stride;

@@ -14,16 +14,25 @@
 
 namespace xilight::scene::gltf {
 
-// A float VEC3 accessor (POSITION, NORMAL). `role` names its use in messages,
-// e.g. "POSITION of mesh 0 primitive 1". Values are returned as stored, NaN included.
-std::vector<glm::vec3> read_float_vec3(const LoadContext& context, int accessor, std::string_view role);
+// The component types a vertex attribute may have: glTF 2.0's, and those
+// KHR_mesh_quantization adds when the file uses it (LoadContext::quantized).
+enum class Components {
+    floats,                        // TANGENT, and POSITION and NORMAL without quantization
+    floats_or_normalized_unsigned, // TEXCOORD_n and COLOR_0: also normalized unsigned bytes and shorts
+    quantized_position,            // POSITION, TEXCOORD_n quantized: also (un)signed bytes and shorts, normalized or not
+    quantized_direction,           // NORMAL, TANGENT quantized: also normalized signed bytes and shorts
+};
 
 // A vertex attribute of one of `types` (TINYGLTF_TYPE_VEC2 ...), as vec4s
-// padded with (0, 0, 0, 1). With `normalized_integers`, normalized unsigned
-// bytes and shorts are accepted besides floats and mapped to [0, 1]
-// (TEXCOORD_n, COLOR_0); otherwise floats only (TANGENT).
+// padded with (0, 0, 0, 1). Integer components are converted as glTF says:
+// normalized ones to [0, 1] (unsigned) or [-1, 1] (signed), others to their
+// value. `role` names its use in messages, e.g. "POSITION of mesh 0
+// primitive 1". Values are returned as stored, NaN included.
 std::vector<glm::vec4> read_vertex_attribute(const LoadContext& context, int accessor, std::string_view role,
-                                            std::initializer_list<int> types, bool normalized_integers);
+                                            std::initializer_list<int> types, Components components);
+
+// The same for a VEC3 attribute (POSITION, NORMAL).
+std::vector<glm::vec3> read_vec3(const LoadContext& context, int accessor, std::string_view role, Components components);
 
 // An unsigned byte/short/int SCALAR accessor of vertex indices, each checked
 // to be below `vertex_count`.

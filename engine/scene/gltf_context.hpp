@@ -4,6 +4,7 @@
 
 #include <tiny_gltf.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <span>
 #include <string>
@@ -46,6 +47,11 @@ struct LoadContext {
 
     [[noreturn]] void fail(std::string_view problem) const { throw_scene_error(file, problem); }
     void warn(std::string problem) const { warnings.push_back(std::move(problem)); }
+    // KHR_mesh_quantization: vertex attributes may have integer components.
+    bool quantized() const {
+        const auto& used = model.extensionsUsed;
+        return std::find(used.begin(), used.end(), "KHR_mesh_quantization") != used.end();
+    }
 };
 
 // "mesh 2 'floor'" or "mesh 2" when unnamed: how messages name glTF objects.

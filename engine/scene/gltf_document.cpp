@@ -1,6 +1,7 @@
 // Reading the file and handing it to tinygltf (the Debian shared library, so no
 // translation unit here defines TINYGLTF_IMPLEMENTATION).
 #include "scene/gltf_context.hpp"
+#include "scene/gltf_extensions.hpp"
 #include "scene/gltf_textures.hpp"
 #include "scene/scene.hpp"
 
@@ -179,17 +180,6 @@ void check_version(const std::filesystem::path& file, const tinygltf::Model& mod
     }
 }
 
-// Extensions a file may require: the loader reads these three. A file that
-// requires any other (Draco, mesh quantization, ...) cannot be read correctly.
-void check_required_extensions(const std::filesystem::path& file, const tinygltf::Model& model) {
-    for (const std::string& extension : model.extensionsRequired) {
-        if (extension != "KHR_lights_punctual" && extension != "KHR_materials_emissive_strength" &&
-            extension != "KHR_texture_transform") {
-            throw_scene_error(file, "requires the glTF extension " + extension + ", which is not supported");
-        }
-    }
-}
-
 }  // namespace
 
 void throw_scene_error(const std::filesystem::path& file, std::string_view problem) {
@@ -266,8 +256,8 @@ tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::
         throw_scene_error(file, why.empty() ? "glTF parse error" : join(why, "; "));
     }
     check_version(file, model);
-    check_required_extensions(file, model);
     for (auto& line : lines_of(warning)) warnings.push_back(std::move(line));
+    warn_of_unread_extensions(model.extensionsUsed, warnings);
     return model;
 }
 

@@ -7,6 +7,7 @@
 #include "scene/gltf_node_objects.hpp"
 #include "scene/gltf_nodes.hpp"
 #include "scene/gltf_textures.hpp"
+#include "scene/primitive_modes.hpp"
 #include "scene/render_space.hpp"
 #include "scene/scene.hpp"
 #include "scene/scene_defaults.hpp"
@@ -56,6 +57,11 @@ public:
             if (node.mesh >= 0) add_mesh(instance);
         }
         if (scene_.primitives.empty()) {
+            if (not_triangles_.count > 0 && degenerate_.count == 0) {
+                context_.fail("no triangles: its " + std::to_string(not_triangles_.count) +
+                              " primitives are points or lines, which have no surface to shade (first: " +
+                              not_triangles_.first + ")");
+            }
             context_.fail(degenerate_.count == 0 ? "no triangles"
                                                  : "no triangles (all " + std::to_string(degenerate_.count) +
                                                        " were degenerate)");
@@ -129,8 +135,12 @@ private:
     }
 
     void add_primitive(const tinygltf::Primitive& source, const std::string& where, const glm::dmat4& world) {
-        if (source.mode != TINYGLTF_MODE_TRIANGLES) {
-            not_triangles_.add(1, where + ", mode " + std::to_string(source.mode));
+        const std::optional<PrimitiveMode> mode = primitive_mode(source.mode);
+        if (!mode) {
+            context_.fail(where + " has mode " + std::to_string(source.mode) + ", which glTF does not define (0 to 6)");
+        }
+        if (!has_triangles(*mode)) {
+            not_triangles_.add(1, where + ", " + std::string(mode_name(*mode)));
             return;
         }
         const std::uint32_t material = material_index(source.material, where);
@@ -139,7 +149,9 @@ private:
         LocalTriangles local;
         const auto position = source.attributes.find("POSITION");
         if (position == source.attributes.end()) context_.fail(where + " has no POSITION attribute");
-        local.positions = gltf::read_float_vec3(context_, position->second, "POSITION of " + where);
+        const bool quantized = context_.quantized();
+        local.positions = gltf::read_vec3(context_, position->second, "POSITION of " + where,
+                                          quantized ? gltf::Components::quantized_position : gltf::Components::floats);
         for (std::size_t v = 0; v < local.positions.size(); ++v) {
             const glm::vec3 p = local.positions[v];
             if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
@@ -148,7 +160,8 @@ private:
         }
 
         if (const auto normal = source.attributes.find("NORMAL"); normal != source.attributes.end()) {
-            local.normals = gltf::read_float_vec3(context_, normal->second, "NORMAL of " + where);
+            local.normals = gltf::read_vec3(context_, normal->second, "NORMAL of " + where,
+                                            quantized ? gltf::Components::quantized_direction : gltf::Components::floats);
             if (local.normals.size() != local.positions.size()) {
                 context_.fail(where + " has " + std::to_string(local.normals.size()) + " normals for " +
                               std::to_string(local.positions.size()) + " positions");
@@ -158,6 +171,7 @@ private:
         }
 
         read_optional_attributes(source, where, local);
+        warn_of_missing_texture_coordinates(material, local, where);
 
         if (source.indices >= 0) {
             local.indices = gltf::read_indices(context_, source.indices, "indices of " + where, local.positions.size());
@@ -165,7 +179,9 @@ private:
             local.indices.resize(local.positions.size());
             std::iota(local.indices.begin(), local.indices.end(), 0u);
         }
-        if (local.indices.size() % 3 != 0) {
+        if (*mode != PrimitiveMode::triangles) {
+            local.indices = triangle_list(*mode, local.indices);
+        } else if (local.indices.size() % 3 != 0) {
             context_.fail(where + " has " + std::to_string(local.indices.size()) +
                           (source.indices >= 0 ? " indices" : " vertices and no indices") +
                           ", not a multiple of 3 for a triangle list");
@@ -235,14 +251,28 @@ private:
         context_.warn(text);
     }
 
+    // A texture that reads a coordinate set the primitive lacks sees (0, 0) everywhere.
+    void warn_of_missing_texture_coordinates(std::uint32_t material, const LocalTriangles& local,
+                                             const std::string& where) const {
+        const Material& m = scene_.materials[material];
+        for (const TextureSlot& slot : m.texture_slots()) {
+            if (!slot.ref->present() || !(slot.ref->texcoord == 0 ? local.uv0 : local.uv1).empty()) continue;
+            context_.warn(where + ": the " + slot.name + " of " + gltf::describe("material", int(material), m.name) +
+                          " reads TEXCOORD_" + std::to_string(slot.ref->texcoord) +
+                          ", which the primitive lacks; it shows the texture's colour at (0, 0) only");
+        }
+    }
+
     // TEXCOORD_0/1, COLOR_0 and TANGENT, each one per position when present.
     void read_optional_attributes(const tinygltf::Primitive& source, const std::string& where,
                                   LocalTriangles& local) const {
-        auto read = [&](const char* name, std::initializer_list<int> types, bool normalized_integers) {
+        using gltf::Components;
+        const bool quantized = context_.quantized();
+        auto read = [&](const char* name, std::initializer_list<int> types, Components components) {
             const auto found = source.attributes.find(name);
             if (found == source.attributes.end()) return std::vector<glm::vec4>();
             auto values = gltf::read_vertex_attribute(context_, found->second, std::string(name) + " of " + where, types,
-                                                      normalized_integers);
+                                                      components);
             if (values.size() != local.positions.size()) {
                 context_.fail(where + " has " + std::to_string(values.size()) + " " + name + " values for " +
                               std::to_string(local.positions.size()) + " positions");
@@ -260,11 +290,12 @@ private:
             for (std::size_t v = 0; v < values.size(); ++v) out[v] = glm::vec2(values[v]);
             return out;
         };
-        local.uv0 = uv(read("TEXCOORD_0", {TINYGLTF_TYPE_VEC2}, true));
-        local.uv1 = uv(read("TEXCOORD_1", {TINYGLTF_TYPE_VEC2}, true));
-        local.colors = read("COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, true);
+        const Components texcoords = quantized ? Components::quantized_position : Components::floats_or_normalized_unsigned;
+        local.uv0 = uv(read("TEXCOORD_0", {TINYGLTF_TYPE_VEC2}, texcoords));
+        local.uv1 = uv(read("TEXCOORD_1", {TINYGLTF_TYPE_VEC2}, texcoords));
+        local.colors = read("COLOR_0", {TINYGLTF_TYPE_VEC3, TINYGLTF_TYPE_VEC4}, Components::floats_or_normalized_unsigned);
         for (glm::vec4& c : local.colors) c = glm::clamp(c, 0.0f, 1.0f);
-        local.tangents = read("TANGENT", {TINYGLTF_TYPE_VEC4}, false);
+        local.tangents = read("TANGENT", {TINYGLTF_TYPE_VEC4}, quantized ? Components::quantized_direction : Components::floats);
     }
 
     std::uint32_t material_index(int index, const std::string& where) {
@@ -297,14 +328,14 @@ private:
         missing_normals_.warn(context_, "computed flat normals for ", " primitives without NORMAL");
         recomputed_normals_.warn(context_, "recomputed ", " zero-length or NaN normals from the geometry");
         degenerate_.warn(context_, "dropped ", " degenerate triangles, of zero area or with coincident corners");
-        not_triangles_.warn(context_, "skipped ", " primitives that are not triangle lists");
+        not_triangles_.warn(context_, "skipped ", " primitives of points or lines, which have no surface to shade");
         morph_targets_.warn(context_, "morph targets are ignored: ", " primitives are drawn in their base shape");
         skinned_nodes_.warn(context_, "skins are ignored: ", " nodes are placed by their node transforms only");
     }
 
     void place_camera(std::optional<Camera> camera) {
         if (!camera) {
-            scene_.camera = default_camera(scene_.bounds);
+            scene_.camera = default_camera(scene_.bounds, scene_.primitives);
             context_.warn("no camera; using a default camera framing the scene");
             return;
         }

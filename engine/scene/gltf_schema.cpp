@@ -5,6 +5,7 @@
 // Properties the loader does not read, extras and unknown extensions are left
 // alone, as glTF allows.
 #include "scene/gltf_context.hpp"
+#include "scene/gltf_extensions.hpp"
 
 #include <nlohmann/json.hpp>
 
@@ -73,9 +74,13 @@ const std::vector<Field> buffer_view = {{"buffer", Kind::index},
                                         {"target", Kind::integer}};
 const std::vector<Field> buffer = {{"uri", Kind::string}, {"byteLength", Kind::size}};
 const std::vector<Field> image = {{"uri", Kind::string}, {"mimeType", Kind::string}, {"bufferView", Kind::index}};
+// tinygltf reads a texture index of -1 as "no texture": the texture would vanish without a word.
+const std::vector<Field> texture_info = {{"index", Kind::index}, {"texCoord", Kind::index}};
 const std::vector<Field> pbr = {{"baseColorFactor", Kind::numbers, nullptr, 4},
                                 {"metallicFactor", Kind::number},
-                                {"roughnessFactor", Kind::number}};
+                                {"roughnessFactor", Kind::number},
+                                {"baseColorTexture", Kind::object, &texture_info},
+                                {"metallicRoughnessTexture", Kind::object, &texture_info}};
 const std::vector<Field> emissive_strength = {{"emissiveStrength", Kind::number}};
 const std::vector<Field> material_extensions = {{"KHR_materials_emissive_strength", Kind::object, &emissive_strength}};
 const std::vector<Field> material = {{"name", Kind::string},
@@ -83,6 +88,9 @@ const std::vector<Field> material = {{"name", Kind::string},
                                      {"emissiveFactor", Kind::numbers, nullptr, 3},
                                      {"doubleSided", Kind::boolean},
                                      {"alphaMode", Kind::string},
+                                     {"normalTexture", Kind::object, &texture_info},
+                                     {"occlusionTexture", Kind::object, &texture_info},
+                                     {"emissiveTexture", Kind::object, &texture_info},
                                      {"extensions", Kind::object, &material_extensions}};
 const std::vector<Field> perspective = {{"yfov", Kind::positive}, {"znear", Kind::positive},
                                         {"zfar", Kind::positive}, {"aspectRatio", Kind::positive}};
@@ -255,6 +263,7 @@ void check_property_types(const std::filesystem::path& file, std::span<const uns
     const json document = json::parse(json_text.begin(), json_text.end(), nullptr, false);
     if (!document.is_object()) return;
     TypeChecker(file).check_fields(document, root, "");
+    check_required_extensions(file, document);
     check_image_views(file, document);
     // tinygltf keeps the matrix and drops the rest without a word.
     const auto nodes = document.find("nodes");

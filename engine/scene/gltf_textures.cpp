@@ -159,9 +159,8 @@ std::vector<Image> convert_images(const LoadContext& context, const std::vector<
     const auto& model = context.model;
     std::vector<bool> used(model.images.size(), false);
     for (const Material& m : materials) {
-        for (const TextureRef* ref : {&m.base_color_texture, &m.metallic_roughness_texture, &m.normal_texture,
-                                      &m.occlusion_texture, &m.emissive_texture}) {
-            if (ref->present()) used[textures[std::size_t(ref->texture)].image] = true;
+        for (const TextureSlot& slot : m.texture_slots()) {
+            if (slot.ref->present()) used[textures[std::size_t(slot.ref->texture)].image] = true;
         }
     }
     std::vector<Image> images(model.images.size());

@@ -11,6 +11,7 @@
 
 #include <glm/glm.hpp>
 
+#include <array>
 #include <cstdint>
 #include <filesystem>
 #include <span>
@@ -63,6 +64,12 @@ struct TextureRef {
 
 enum class AlphaMode { opaque, mask, blend };
 
+// One of a material's textures with its glTF name, for loops and messages.
+struct TextureSlot {
+    const char* name;  // "baseColorTexture", ...
+    const TextureRef* ref;
+};
+
 struct Material {
     std::string name;
     glm::vec3 base_color{1.0f};  // linear RGB reflectance (glTF baseColorFactor.rgb)
@@ -78,9 +85,19 @@ struct Material {
     TextureRef base_color_texture, metallic_roughness_texture, normal_texture, occlusion_texture, emissive_texture;
 
     bool is_emissive() const { return emission != glm::vec3(0.0f); }
+    // The five textures, in the order of the shaders' texture slots (render/material_set.hpp).
+    std::array<TextureSlot, 5> texture_slots() const {
+        return {{{"baseColorTexture", &base_color_texture},
+                 {"metallicRoughnessTexture", &metallic_roughness_texture},
+                 {"normalTexture", &normal_texture},
+                 {"occlusionTexture", &occlusion_texture},
+                 {"emissiveTexture", &emissive_texture}}};
+    }
     bool is_textured() const {
-        return base_color_texture.present() || metallic_roughness_texture.present() || normal_texture.present() ||
-               occlusion_texture.present() || emissive_texture.present();
+        for (const TextureSlot& slot : texture_slots()) {
+            if (slot.ref->present()) return true;
+        }
+        return false;
     }
     // Rough, non-metallic and without a metallic-roughness texture: the exact
     // Lambertian reflection the thesis's scenes use, with no specular lobe.

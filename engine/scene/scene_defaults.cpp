@@ -11,9 +11,33 @@ float bounding_radius(const Bounds& bounds) { return 0.5f * glm::length(bounds.e
 
 }  // namespace
 
-glm::vec3 default_view_side() {
+ViewSide default_view_side(const Bounds& bounds, const std::vector<Primitive>& primitives) {
+    const glm::vec3 extent = bounds.extent();
+    const float longest = std::max({extent.x, extent.y, extent.z});
+    int flat = -1, flat_axes = 0;
+    for (int axis = 0; axis < 3; ++axis) {
+        if (extent[axis] < 0.1f * longest) {
+            flat = axis;
+            ++flat_axes;
+        }
+    }
+    if (flat_axes == 1) {
+        double facing = 0.0;  // twice the area-weighted normal's component along the flat axis
+        for (const Primitive& p : primitives) {
+            for (std::size_t i = 0; i + 2 < p.indices.size(); i += 3) {
+                const glm::vec3 a = p.vertices[p.indices[i]].position, b = p.vertices[p.indices[i + 1]].position,
+                                c = p.vertices[p.indices[i + 2]].position;
+                facing += double(glm::cross(b - a, c - a)[flat]);
+            }
+        }
+        const float sign = facing >= 0.0 ? 1.0f : -1.0f;
+        glm::vec3 towards(0.0f);
+        towards[flat] = sign;
+        const glm::vec3 up = flat == 1 ? glm::vec3(0.0f, 0.0f, -sign) : glm::vec3(0.0f, 1.0f, 0.0f);
+        return {towards, up};
+    }
     const float up = glm::radians(30.0f), around = glm::radians(45.0f);
-    return {std::cos(up) * std::sin(around), std::sin(up), std::cos(up) * std::cos(around)};
+    return {{std::cos(up) * std::sin(around), std::sin(up), std::cos(up) * std::cos(around)}, {0.0f, 1.0f, 0.0f}};
 }
 
 Camera framing_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, float yfov, float aspect) {
@@ -32,8 +56,9 @@ Camera framing_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, flo
     return camera;
 }
 
-Camera default_camera(const Bounds& bounds) {
-    Camera camera = framing_camera(bounds, -default_view_side(), glm::vec3(0.0f, 1.0f, 0.0f), glm::radians(45.0f), 1.0f);
+Camera default_camera(const Bounds& bounds, const std::vector<Primitive>& primitives) {
+    const ViewSide side = default_view_side(bounds, primitives);
+    Camera camera = framing_camera(bounds, -side.towards_camera, side.up, glm::radians(45.0f), 1.0f);
     camera.is_default = true;
     return camera;
 }

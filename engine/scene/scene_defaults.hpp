@@ -7,10 +7,17 @@
 
 namespace xilight::scene {
 
-// Where the default camera looks from: above and to the side of the scene
-// (30 degrees up, 45 degrees around from +Z towards +X), the three-quarter
-// view glTF viewers start with. Unit length, from the scene towards the camera.
-glm::vec3 default_view_side();
+// Where the default camera looks from, unit length, from the scene towards
+// the camera, and its up. A model whose bounds are flat (one side under a
+// tenth of the longest) is seen straight on, from the side its triangles face
+// (their area-weighted normal), with +Y up, or -Z up when seen from above.
+// Any other is seen from above and to the side (30 degrees up, 45 degrees
+// around from +Z towards +X), the three-quarter view glTF viewers start with.
+struct ViewSide {
+    glm::vec3 towards_camera;
+    glm::vec3 up;
+};
+ViewSide default_view_side(const Bounds& bounds, const std::vector<Primitive>& primitives);
 
 // A camera looking along `forward` (unit) with `up` (not parallel to it)
 // and a vertical field of view `yfov` (radians), at the distance where the
@@ -18,10 +25,10 @@ glm::vec3 default_view_side();
 // height, aimed at the bounds' centre. Its planes bracket the sphere.
 Camera framing_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, float yfov, float aspect);
 
-// The three-quarter view of default_view_side() with a 45 degree vertical
-// field of view, framing the bounds for aspect ratios of 1 or more.
-// is_default is set.
-Camera default_camera(const Bounds& bounds);
+// The view of default_view_side() with a 45 degree vertical field of view,
+// framing the bounds for square images (xilight render and view frame it
+// again for the image's aspect ratio: app/camera_options.hpp). is_default is set.
+Camera default_camera(const Bounds& bounds, const std::vector<Primitive>& primitives);
 
 // The lighting a glTF viewer gives a model that brings none: a white sun
 // from above and in front of `camera` (from behind its right shoulder: 50

@@ -30,3 +30,9 @@ set_tests_properties(cli_display PROPERTIES LABELS cli)
 # glTF models at default options: textures, materials, the default light; a broken texture.
 add_test(NAME cli_models COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_models.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
 set_tests_properties(cli_models PROPERTIES LABELS cli)
+# Every glTF file of Debian's assimp-testmodels renders or fails with one line; a table of outcomes.
+include(${PROJECT_SOURCE_DIR}/cmake/XilightGoldenTest.cmake)
+add_test(NAME cli_khronos_samples
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_khronos_samples.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR}
+                 ${XILIGHT_GOLDEN_TOLERANCE})
+set_tests_properties(cli_khronos_samples PROPERTIES LABELS cli TIMEOUT 900)

@@ -1,6 +1,7 @@
 """Scenes for test_framing.sh: a unit cube whose +X, +Y and +Z faces are red,
 green and blue (the others white), without a camera, and the same cube with
-an 18-degree camera so close that it crops the cube. Also reads 8-bit RGB
+an 18-degree camera so close that it crops the cube, upright and rolled by 30
+degrees. Also reads 8-bit RGB
 PNGs (what xilight writes) for the checks, with the standard library only.
 
 Usage: framing_scenes.py write FOLDER
@@ -10,6 +11,7 @@ Usage: framing_scenes.py write FOLDER
 
 import base64
 import json
+import math
 import struct
 import sys
 import zlib
@@ -64,7 +66,7 @@ def cube(camera=None):
                         "uri": "data:application/octet-stream;base64," + base64.b64encode(data).decode()}]}
     if camera:
         doc["cameras"] = [{"type": "perspective", "perspective": {"yfov": camera["yfov"], "znear": 0.1, "zfar": 100}}]
-        doc["nodes"].append({"camera": 0, "translation": camera["translation"]})
+        doc["nodes"].append({"camera": 0, "translation": camera["translation"], "rotation": camera.get("rotation", [0, 0, 0, 1])})
         doc["scenes"][0]["nodes"].append(len(doc["nodes"]) - 1)
     return doc
 
@@ -103,6 +105,9 @@ def main():
         json.dump(cube(), open(path + "/cube.gltf", "w"))
         # 18 degrees from 3 units away: the cube (2 wide) fills more than the view.
         json.dump(cube({"yfov": 0.314, "translation": [0, 0, 3]}), open(path + "/cropped.gltf", "w"))
+        # The same camera rolled 30 degrees about its view axis.
+        roll = [0, 0, math.sin(math.radians(15)), math.cos(math.radians(15))]
+        json.dump(cube({"yfov": 0.314, "translation": [0, 0, 3], "rotation": roll}), open(path + "/rolled.gltf", "w"))
     elif command == "faces":
         pixels = [p for row in read_png(path) for p in row]
         shown = [name for name, k in (("red", 0), ("green", 1), ("blue", 2))

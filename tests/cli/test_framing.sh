@@ -18,6 +18,16 @@ lit=("${light[@]}" --size 64x64)
 expect 0 "a cube without a camera" -- "$xilight" render "$work/cube.gltf" -o "$work/default.png" "${lit[@]}"
 check "the default camera shows the red, green and blue faces (from above and to the side)" \
   test "$(scenes faces "$work/default.png")" = "red green blue"
+# The default camera is framed for the image's shape, as --fit frames it.
+for size in 128x32 32x128; do
+  expect 0 "a cube without a camera at $size" -- "$xilight" render "$work/cube.gltf" -o "$work/default_$size.png" \
+    "${light[@]}" --size "$size"
+  expect 0 "the same with --fit" -- "$xilight" render "$work/cube.gltf" -o "$work/fit_$size.png" "${light[@]}" \
+    --size "$size" --fit
+  check "at $size the default camera frames the cube as --fit does" cmp -s "$work/default_$size.png" "$work/fit_$size.png"
+done
+read -r border all <<<"$(scenes border "$work/default_32x128.png")"
+check "a tall image holds the whole cube: no lit border pixel ($border)" test "$border" -eq 0
 expect 0 "the camera looking straight down -z" -- "$xilight" render "$work/cube.gltf" -o "$work/front.png" \
   "${lit[@]}" --camera-position 0,0,5
 check "straight down -z shows only the blue face" test "$(scenes faces "$work/front.png")" = "blue"
@@ -41,6 +51,12 @@ expect 0 "--camera-position alone" -- "$xilight" render "$work/cube.gltf" -o "$w
 expect 0 "--camera-position with the bounds' centre as the target" -- "$xilight" render "$work/cube.gltf" \
   -o "$work/targeted.png" "${lit[@]}" --camera-position 4,3,5 --camera-target 0,0,0
 check "--camera-position alone aims at the centre of the bounds" cmp -s "$work/aimed.png" "$work/targeted.png"
+expect 0 "--camera-position with +y up given" -- "$xilight" render "$work/cropped.gltf" -o "$work/upright.png" "${lit[@]}" \
+  --camera-position 4,3,5 --camera-up 0,1,0
+expect 0 "--camera-position alone, from a file whose camera is rolled" -- "$xilight" render "$work/rolled.gltf" \
+  -o "$work/unrolled.png" "${lit[@]}" --camera-position 4,3,5
+check "--camera-position alone stands the camera upright, whatever the file's camera's roll" \
+  cmp -s "$work/upright.png" "$work/unrolled.png"
 # Far from the file's origin: the cube moved by 2^30 units in a root node.
 # Points on the command line and in --stats are the file's; render space puts
 # the cube exactly where it lies at the origin (the offset is on its

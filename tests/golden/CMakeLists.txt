@@ -57,6 +57,20 @@ foreach(model textured_box mr_spheres textured_pbr)
                           ARGS --size 192x192 --shadow-map 1024)
 endforeach()
 
+# Khronos samples from Debian's assimp-testmodels (scripts/install-deps.sh installs it): a GLB's
+# embedded textures, and KHR_texture_transform's test card, seen straight on (a flat model).
+set(khronos_samples /usr/share/assimp/models/glTF2)
+foreach(sample "box_textured_glb;BoxTextured-glTF-Binary/BoxTextured.glb"
+               "texture_transform;textureTransform/TextureTransformTest.gltf")
+  list(GET sample 0 name)
+  list(GET sample 1 file)
+  xilight_add_golden_test(NAME khronos_${name}
+                          SCENE ${khronos_samples}/${file}
+                          GOLDEN ${golden_dir}/khronos_${name}.png
+                          DRIVER_FILE ${driver_file}
+                          ARGS --size 192x192 --shadow-map 1024)
+endforeach()
+
 # Goldens stay small: the folder must not grow past 2 MiB.
 add_test(NAME golden_budget
          COMMAND bash -c "size=$(du -sb '${golden_dir}' | cut -f1); echo \"goldens: $size bytes of 2097152\"; [ $size -le 2097152 ]")

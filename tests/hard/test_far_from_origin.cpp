@@ -201,6 +201,9 @@ constexpr Case cases[] = {
     {"open_sky_sun", "scenes/gi/open_sky.gltf"},     // outdoors: a sun, its cascades and a sky
 };
 
+// gtest names a parameter by this in its logs.
+void PrintTo(const Case& c, std::ostream* out) { *out << c.name; }
+
 struct AtOrigin {
     scene::Scene scene;
     render::FrameResult frame;

@@ -15,8 +15,10 @@ xilight_add_unit_test(test_scene
     test_loader_geometry.cpp
     test_loader_lights_cameras.cpp
     test_loader_limits.cpp
+    test_loader_quantization.cpp
     test_loader_textures.cpp
     test_png.cpp
+    test_primitive_modes.cpp
     test_render_space.cpp
   LIBS xilight::scene nlohmann_json::nlohmann_json
 )

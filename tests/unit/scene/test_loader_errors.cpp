@@ -214,7 +214,25 @@ TEST(LoaderErrors, UnsupportedRequiredExtension) {
     GltfBuilder builder = triangle_scene();
     builder.json["extensionsUsed"] = {"KHR_draco_mesh_compression"};
     builder.json["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-    expect_scene_error(written(builder), {"requires the glTF extension KHR_draco_mesh_compression, which is not supported"});
+    expect_scene_error(written(builder), {"requires the glTF extension KHR_draco_mesh_compression (Draco-compressed "
+                                          "meshes), which xilight does not read"});
+    builder.json["extensionsRequired"] = {"EXT_made_up"};
+    expect_scene_error(written(builder), {"requires the glTF extension EXT_made_up (whatever it adds to the scene)"});
+}
+
+// Before tinygltf, whose own message for a Draco mesh is "accessor[0] invalid bufferView".
+TEST(LoaderErrors, RequiredExtensionsAreCheckedBeforeTheAccessors) {
+    GltfBuilder builder = triangle_scene();
+    builder.json["extensionsRequired"] = {"KHR_draco_mesh_compression"};
+    builder.json["accessors"][0].erase("bufferView");
+    expect_scene_error(written(builder), {"requires the glTF extension KHR_draco_mesh_compression"});
+}
+
+TEST(LoaderErrors, ANegativeTextureIndexIsAnError) {
+    GltfBuilder builder = triangle_scene();
+    builder.json["materials"] = {{{"pbrMetallicRoughness", {{"baseColorTexture", {{"index", -1}}}}}}};
+    builder.json["meshes"][0]["primitives"][0]["material"] = 0;
+    expect_scene_error(written(builder), {"materials[0].pbrMetallicRoughness.baseColorTexture.index is -1, expected an index"});
 }
 
 TEST(LoaderErrors, IndexCountNotAMultipleOfThree) {

@@ -187,7 +187,7 @@ TEST(LoaderTriangles, DegenerateOnesAreDroppedWithOneWarning) {
     EXPECT_TRUE(test::has_warning(scene, "dropped 2 degenerate triangles")) << test::all_warnings(scene);
 }
 
-TEST(LoaderTriangles, NonTriangleModesAreSkippedWithAWarning) {
+TEST(LoaderTriangles, PointsAndLinesAreSkippedWithAWarningNamingTheMode) {
     GltfBuilder builder;
     builder.add_triangle_mesh();
     nlohmann::json points = builder.json["meshes"][0]["primitives"][0];
@@ -196,9 +196,40 @@ TEST(LoaderTriangles, NonTriangleModesAreSkippedWithAWarning) {
     builder.add_node({{"mesh", 0}});
     const Scene scene = load(builder);
     EXPECT_EQ(scene.primitives.size(), 1u);
-    EXPECT_TRUE(test::has_warning(scene, "skipped 1 primitives that are not triangle lists (first: mesh 0 primitive 1, "
-                                         "mode 0)"))
+    EXPECT_TRUE(test::has_warning(scene, "skipped 1 primitives of points or lines, which have no surface to shade "
+                                         "(first: mesh 0 primitive 1, points)"))
         << test::all_warnings(scene);
+}
+
+// A unit square as four vertices (0,0) (1,0) (0,1) (1,1), facing +Z.
+GltfBuilder square(int mode, const std::vector<std::uint32_t>& order) {
+    GltfBuilder builder;
+    const int positions = builder.add_vec3({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 1, 0}});
+    const int mesh = builder.add_mesh(positions, -1, builder.add_indices(order, test::gl_unsigned_short));
+    builder.json["meshes"][std::size_t(mesh)]["primitives"][0]["mode"] = mode;
+    builder.add_node({{"mesh", mesh}});
+    return builder;
+}
+
+TEST(LoaderTriangles, StripsAndFansBecomeTrianglesFacingTheirWinding) {
+    for (const auto& [mode, order] : {std::pair{4, std::vector<std::uint32_t>{0, 1, 2, 2, 1, 3}},
+                                      std::pair{5, std::vector<std::uint32_t>{0, 1, 2, 3}},   // strip
+                                      std::pair{6, std::vector<std::uint32_t>{0, 1, 3, 2}}}) {  // fan
+        const Scene scene = load(square(mode, order));
+        ASSERT_EQ(scene.primitives.size(), 1u) << mode;
+        const Primitive& p = scene.primitives[0];
+        ASSERT_EQ(p.indices.size(), 6u) << mode;
+        for (std::size_t t = 0; t < 2; ++t) expect_near(winding_normal(p, t), {0, 0, 1});
+        EXPECT_FALSE(test::has_warning(scene, "degenerate")) << test::all_warnings(scene);
+        EXPECT_EQ(scene.bounds.max, glm::vec3(1, 1, 0)) << mode;
+    }
+}
+
+TEST(LoaderTriangles, AFileOfPointsOnlyFailsSayingWhy) {
+    test::expect_scene_error(square(0, {0, 1, 2, 3}).write_gltf(test::fresh_test_directory() / "points.gltf"),
+                             {"no triangles: its 1 primitives are points or lines", "(first: mesh 0 primitive 0, points)"});
+    test::expect_scene_error(square(9, {0, 1, 2, 3}).write_gltf(test::fresh_test_directory() / "mode9.gltf"),
+                             {"mesh 0 primitive 0 has mode 9, which glTF does not define"});
 }
 
 TEST(LoaderFiles, HandWrittenTriangleLoads) {
@@ -253,6 +284,12 @@ TEST(LoaderFiles, FeaturesTheRendererIgnoresAreWarnedAbout) {
              b.add_node({{"translation", {0, 2, 0}}, {"extensions", {{"KHR_lights_punctual", {{"light", 0}}}}}});
          },
          "light 0: range is ignored"},
+        {"an extension xilight does not read",
+         [](GltfBuilder& b, int) { b.json["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_texture_transform"}; },
+         "uses the glTF extension KHR_materials_clearcoat, which xilight does not read; lost: the clear coat layer"},
+        {"an extension xilight does not know",
+         [](GltfBuilder& b, int) { b.json["extensionsUsed"] = {"EXT_made_up"}; },
+         "uses the glTF extension EXT_made_up, which xilight does not read; lost: whatever it adds to the scene"},
     };
     for (const Case& c : cases) {
         SCOPED_TRACE(c.what);
@@ -264,6 +301,14 @@ TEST(LoaderFiles, FeaturesTheRendererIgnoresAreWarnedAbout) {
         EXPECT_EQ(scene.primitives.size(), 1u);
         EXPECT_TRUE(test::has_warning(scene, c.warning)) << test::all_warnings(scene);
     }
+}
+
+TEST(LoaderFiles, ExtensionsReadInFullGiveNoWarning) {
+    GltfBuilder builder;
+    builder.add_node({{"mesh", builder.add_triangle_mesh()}});
+    builder.json["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_emissive_strength", "KHR_lights_punctual"};
+    const Scene scene = load(builder);
+    EXPECT_FALSE(test::has_warning(scene, "extension")) << test::all_warnings(scene);
 }
 
 TEST(LoaderMaterials, PrimitivesWithoutMaterialShareOneDefaultWhite) {

@@ -44,6 +44,16 @@ void expect_pixels(const Scene& scene) {
     EXPECT_EQ(scene.images[0].rgba, pixels);
 }
 
+// issue_3269/texcoord_crash.gltf of assimp-testmodels: no silent drop.
+TEST(LoaderTextures, ATextureReadingACoordinateSetThePrimitiveLacksIsWarnedAbout) {
+    GltfBuilder builder = textured_triangle({{"uri", data_uri(encode_png(2, 2, pixels))}}, {{"index", 0}, {"texCoord", 1}});
+    const Scene scene = load_gltf_of(builder);
+    EXPECT_TRUE(has_warning(scene, "mesh 0 primitive 0: the baseColorTexture of material 0 reads TEXCOORD_1, which the "
+                                   "primitive lacks"))
+        << all_warnings(scene);
+    EXPECT_FALSE(has_warning(load_gltf_of(textured_triangle({{"uri", data_uri(encode_png(2, 2, pixels))}})), "lacks"));
+}
+
 TEST(LoaderTextures, EmbeddedImageIsDecodedWithItsSampler) {
     const Scene scene = load_gltf_of(textured_triangle({{"uri", data_uri(encode_png(2, 2, pixels))}}));
     expect_pixels(scene);

@@ -1,0 +1,65 @@
+#!/usr/bin/env bash
+# The glTF files of Debian's assimp-testmodels (Khronos samples, the Asset
+# Generator's primitive modes, and broken files), as a user renders them at
+# default options: each renders with at most 1% of its pixels clipped, or
+# fails with one line naming the file and the problem and writes nothing. A
+# table of every file's outcome is printed. Then the files whose features
+# xilight does not draw say so, and the triangle strips and fans render the
+# square the triangle lists render.
+# Usage: test_khronos_samples.sh XILIGHT_BINARY SOURCE_DIR GOLDEN_TOLERANCE...
+set -u
+xilight=$1
+shift 2
+tolerance=("$@")
+# shellcheck source=lib.sh
+source "$(dirname "$0")/lib.sh"
+
+samples=/usr/share/assimp/models/glTF2
+if [ ! -d "$samples" ]; then
+  echo "FAIL: $samples is missing (Debian's assimp-testmodels; bash scripts/install-deps.sh installs it)"
+  exit 1
+fi
+clipped() { python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["display"]["clipped_fraction"])' "$1"; }
+at_most() { python3 -c 'import sys; sys.exit(0 if float(sys.argv[1]) <= float(sys.argv[2]) else 1)' "$1" "$2"; }
+
+printf '%-72s %-8s %-8s %s\n' "file" "outcome" "clipped" "warnings, or the error"
+mapfile -t files < <(cd "$samples" && find . \( -name '*.gltf' -o -name '*.glb' \) | sed 's|^\./||' | sort)
+for file in "${files[@]}"; do
+  name=${file//\//_}
+  "$xilight" render "$samples/$file" -o "$work/$name.png" --size 200x200 --stats "$work/$name.json" \
+    >"$work/out" 2>"$work/$name.err"
+  code=$?
+  grep -v -e '^xilight: device:' -e '^xilight: wrote ' "$work/$name.err" >"$work/said"
+  if [ "$code" -eq 0 ]; then
+    fraction=$(clipped "$work/$name.json")
+    printf '%-72s %-8s %-8s %s\n' "$file" rendered "$fraction" "$(grep -c 'warning' "$work/said")"
+    check "$file: $fraction of its pixels clip (at most 0.01)" at_most "$fraction" 0.01
+  else
+    printf '%-72s %-8s %-8s %s\n' "$file" "exit $code" - "$(cut -c1-160 "$work/said" | sed "s|$samples/||")"
+    check "$file: one line, naming the file" \
+      test "$(grep -c . "$work/said")" -eq 1 -a "$(grep -cF "xilight: $samples/$file: " "$work/said")" -eq 1
+    check "$file: no image is written" test ! -e "$work/$name.png"
+  fi
+done
+
+# What xilight does not draw is said, not dropped.
+said() {  # said FILE TEXT: FILE's render said TEXT
+  has "$work/${1//\//_}.err" "$2" "$1 says what it loses"
+}
+said ClearCoat-glTF/ClearCoatTest.gltf "uses the glTF extension KHR_materials_clearcoat, which xilight does not read"
+said BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf "KHR_materials_pbrSpecularGlossiness, which xilight does not read"
+said issue_3269/texcoord_crash.gltf "reads TEXCOORD_0, which the primitive lacks"
+said simple_skin/simple_skin.gltf "skins are ignored"
+said glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf "morph targets are ignored"
+said draco/2CylinderEngine.gltf "requires the glTF extension KHR_draco_mesh_compression (Draco-compressed meshes)"
+said glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf "no triangles: its 1 primitives are points or lines"
+said wrongTypes/badUint.gltf "baseColorTexture.index is -1"
+
+# Triangle strips (04, 11 indexed) and fans (05, 12) are the square of the triangle list (06).
+modes=glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode
+for n in 04 05 11 12; do
+  check "Mesh_PrimitiveMode_$n renders the square Mesh_PrimitiveMode_06 renders" \
+    "$xilight" diff "$work/${modes//\//_}_06.gltf.png" "$work/${modes//\//_}_$n.gltf.png" "${tolerance[@]}" -q
+done
+
+finish
