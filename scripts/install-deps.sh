@@ -8,7 +8,7 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config python3
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
-  libglm-dev libtinygltf-dev nlohmann-json3-dev libopenimageio-dev libcli11-dev libgtest-dev
+  libglm-dev libtinygltf-dev libdraco-dev nlohmann-json3-dev libopenimageio-dev libcli11-dev libgtest-dev
   libglfw3-dev glslang-dev libimgui-dev xvfb xauth
   python3-venv libllvm19
   openimageio-tools  # idiff: tests/cli/test_idiff.sh runs the same command lines through it

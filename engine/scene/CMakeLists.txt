@@ -11,6 +11,7 @@ add_library(xilight_scene STATIC
   gltf_accessor.cpp
   gltf_data_uri.cpp
   gltf_document.cpp
+  gltf_draco.cpp
   gltf_extensions.cpp
   gltf_loader.cpp
   gltf_material.cpp
@@ -25,10 +26,11 @@ add_library(xilight_scene STATIC
 )
 add_library(xilight::scene ALIAS xilight_scene)
 find_package(nlohmann_json CONFIG REQUIRED)  # the JSON tinygltf itself parses with
+find_package(draco CONFIG REQUIRED)          # KHR_draco_mesh_compression (Debian's libdraco-dev)
 
 target_include_directories(xilight_scene PUBLIC "${CMAKE_CURRENT_LIST_DIR}/..")
 target_compile_features(xilight_scene PUBLIC cxx_std_20)
 target_link_libraries(xilight_scene
   PUBLIC glm::glm
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json xilight::image
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json draco::draco xilight::image
 )

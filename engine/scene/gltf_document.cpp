@@ -1,6 +1,7 @@
 // Reading the file and handing it to tinygltf (the Debian shared library, so no
 // translation unit here defines TINYGLTF_IMPLEMENTATION).
 #include "scene/gltf_context.hpp"
+#include "scene/gltf_draco.hpp"
 #include "scene/gltf_extensions.hpp"
 #include "scene/gltf_textures.hpp"
 #include "scene/scene.hpp"
@@ -104,6 +105,10 @@ void check_json_nesting(const std::filesystem::path& file, std::span<const unsig
 std::span<const unsigned char> glb_json(std::span<const unsigned char> bytes) {
     const std::size_t length = read_u32_le(bytes, glb_header_size);
     return bytes.subspan(glb_header_size + glb_chunk_header_size, length);
+}
+
+std::span<const unsigned char> json_of(std::span<const unsigned char> bytes, bool glb) {
+    return glb ? glb_json(bytes) : bytes;
 }
 
 // File callbacks for tinygltf's external buffers and images: only regular
@@ -231,14 +236,17 @@ tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::
     std::string warning;
     bool parsed = false;
     try {
+        check_json_nesting(file, json_of(bytes, glb));
+        check_property_types(file, json_of(bytes, glb));
+        std::vector<unsigned char> draco_placed;
+        if (auto placed = with_draco_accessors_placed(bytes, glb)) {
+            draco_placed = std::move(*placed);
+            bytes = draco_placed;
+        }
         if (glb) {
-            check_json_nesting(file, glb_json(bytes));
-            check_property_types(file, glb_json(bytes));
             parsed = parser.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
                                                  static_cast<unsigned int>(bytes.size()), base_dir);
         } else {
-            check_json_nesting(file, bytes);
-            check_property_types(file, bytes);
             parsed = parser.LoadASCIIFromString(&model, &error, &warning, reinterpret_cast<const char*>(bytes.data()),
                                                 static_cast<unsigned int>(bytes.size()), base_dir);
         }

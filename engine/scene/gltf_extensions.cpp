@@ -16,6 +16,7 @@ constexpr std::array extensions = {
     ExtensionSupport{"KHR_materials_emissive_strength", ""},
     ExtensionSupport{"KHR_texture_transform", ""},
     ExtensionSupport{"KHR_mesh_quantization", ""},
+    ExtensionSupport{"KHR_draco_mesh_compression", ""},  // gltf_draco.cpp
     ExtensionSupport{"KHR_xmp_json_ld", ""},  // metadata: nothing to draw
     ExtensionSupport{"KHR_materials_clearcoat", "the clear coat layer: the base material is drawn without it"},
     ExtensionSupport{"KHR_materials_pbrSpecularGlossiness",
@@ -34,7 +35,6 @@ constexpr std::array extensions = {
     ExtensionSupport{"KHR_texture_basisu", "KTX2 textures: a texture without a PNG or JPEG source is left out"},
     ExtensionSupport{"EXT_texture_webp", "WebP textures: a texture without a PNG or JPEG source is left out"},
     ExtensionSupport{"EXT_texture_avif", "AVIF textures: a texture without a PNG or JPEG source is left out"},
-    ExtensionSupport{"KHR_draco_mesh_compression", "Draco-compressed meshes"},
     ExtensionSupport{"EXT_meshopt_compression", "meshoptimizer-compressed buffers: their uncompressed fallbacks are read"},
     ExtensionSupport{"EXT_mesh_gpu_instancing", "the instances: each mesh is drawn once, at its node"},
     ExtensionSupport{"KHR_animation_pointer", "the animations (xilight draws the scene at rest)"},

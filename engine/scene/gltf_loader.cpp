@@ -3,6 +3,7 @@
 #include "scene/area_light.hpp"
 #include "scene/gltf_accessor.hpp"
 #include "scene/gltf_context.hpp"
+#include "scene/gltf_draco.hpp"
 #include "scene/gltf_material.hpp"
 #include "scene/gltf_node_objects.hpp"
 #include "scene/gltf_nodes.hpp"
@@ -146,46 +147,8 @@ private:
         const std::uint32_t material = material_index(source.material, where);
         if (!source.targets.empty()) morph_targets_.add(1, where);
 
-        LocalTriangles local;
-        const auto position = source.attributes.find("POSITION");
-        if (position == source.attributes.end()) context_.fail(where + " has no POSITION attribute");
-        const bool quantized = context_.quantized();
-        local.positions = gltf::read_vec3(context_, position->second, "POSITION of " + where,
-                                          quantized ? gltf::Components::quantized_position : gltf::Components::floats);
-        for (std::size_t v = 0; v < local.positions.size(); ++v) {
-            const glm::vec3 p = local.positions[v];
-            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
-                context_.fail("POSITION of " + where + ": vertex " + std::to_string(v) + " is not finite");
-            }
-        }
-
-        if (const auto normal = source.attributes.find("NORMAL"); normal != source.attributes.end()) {
-            local.normals = gltf::read_vec3(context_, normal->second, "NORMAL of " + where,
-                                            quantized ? gltf::Components::quantized_direction : gltf::Components::floats);
-            if (local.normals.size() != local.positions.size()) {
-                context_.fail(where + " has " + std::to_string(local.normals.size()) + " normals for " +
-                              std::to_string(local.positions.size()) + " positions");
-            }
-        } else {
-            missing_normals_.add(1, where);
-        }
-
-        read_optional_attributes(source, where, local);
+        const LocalTriangles local = read_triangles(source, *mode, where);
         warn_of_missing_texture_coordinates(material, local, where);
-
-        if (source.indices >= 0) {
-            local.indices = gltf::read_indices(context_, source.indices, "indices of " + where, local.positions.size());
-        } else {
-            local.indices.resize(local.positions.size());
-            std::iota(local.indices.begin(), local.indices.end(), 0u);
-        }
-        if (*mode != PrimitiveMode::triangles) {
-            local.indices = triangle_list(*mode, local.indices);
-        } else if (local.indices.size() % 3 != 0) {
-            context_.fail(where + " has " + std::to_string(local.indices.size()) +
-                          (source.indices >= 0 ? " indices" : " vertices and no indices") +
-                          ", not a multiple of 3 for a triangle list");
-        }
 
         PrimitiveRepairs repairs;
         Primitive primitive = make_world_primitive(local, world, material, repairs);
@@ -199,6 +162,59 @@ private:
 
         placements_.push_back({glm::dvec3(world[3]), repairs, where});
         scene_.primitives.push_back(std::move(primitive));
+    }
+
+    // The primitive's attributes and triangle list, read from its accessors
+    // or decoded from its Draco mesh, positions checked finite.
+    LocalTriangles read_triangles(const tinygltf::Primitive& source, PrimitiveMode mode, const std::string& where) {
+        LocalTriangles local;
+        if (const auto draco = source.extensions.find(gltf::draco_extension); draco != source.extensions.end()) {
+            local = gltf::decode_draco_primitive(context_, draco->second, where);
+        } else {
+            read_accessors(source, mode, where, local);
+        }
+        for (std::size_t v = 0; v < local.positions.size(); ++v) {
+            const glm::vec3 p = local.positions[v];
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) {
+                context_.fail("POSITION of " + where + ": vertex " + std::to_string(v) + " is not finite");
+            }
+        }
+        if (local.normals.empty()) missing_normals_.add(1, where);
+        return local;
+    }
+
+    void read_accessors(const tinygltf::Primitive& source, PrimitiveMode mode, const std::string& where,
+                        LocalTriangles& local) const {
+        const auto position = source.attributes.find("POSITION");
+        if (position == source.attributes.end()) context_.fail(where + " has no POSITION attribute");
+        const bool quantized = context_.quantized();
+        local.positions = gltf::read_vec3(context_, position->second, "POSITION of " + where,
+                                          quantized ? gltf::Components::quantized_position : gltf::Components::floats);
+
+        if (const auto normal = source.attributes.find("NORMAL"); normal != source.attributes.end()) {
+            local.normals = gltf::read_vec3(context_, normal->second, "NORMAL of " + where,
+                                            quantized ? gltf::Components::quantized_direction : gltf::Components::floats);
+            if (local.normals.size() != local.positions.size()) {
+                context_.fail(where + " has " + std::to_string(local.normals.size()) + " normals for " +
+                              std::to_string(local.positions.size()) + " positions");
+            }
+        }
+
+        read_optional_attributes(source, where, local);
+
+        if (source.indices >= 0) {
+            local.indices = gltf::read_indices(context_, source.indices, "indices of " + where, local.positions.size());
+        } else {
+            local.indices.resize(local.positions.size());
+            std::iota(local.indices.begin(), local.indices.end(), 0u);
+        }
+        if (mode != PrimitiveMode::triangles) {
+            local.indices = triangle_list(mode, local.indices);
+        } else if (local.indices.size() % 3 != 0) {
+            context_.fail(where + " has " + std::to_string(local.indices.size()) +
+                          (source.indices >= 0 ? " indices" : " vertices and no indices") +
+                          ", not a multiple of 3 for a triangle list");
+        }
     }
 
     // The origin from the world-space bounds, every primitive moved to render

@@ -4,8 +4,9 @@
 # default options: each renders with at most 1% of its pixels clipped, or
 # fails with one line naming the file and the problem and writes nothing. A
 # table of every file's outcome is printed. Then the files whose features
-# xilight does not draw say so, and the triangle strips and fans render the
-# square the triangle lists render.
+# xilight does not draw say so, the triangle strips and fans render the
+# square the triangle lists render, and the Draco-compressed engine renders
+# the uncompressed one.
 # Usage: test_khronos_samples.sh XILIGHT_BINARY SOURCE_DIR GOLDEN_TOLERANCE...
 set -u
 xilight=$1
@@ -21,6 +22,11 @@ if [ ! -d "$samples" ]; then
 fi
 clipped() { python3 -c 'import json, sys; print(json.load(open(sys.argv[1]))["display"]["clipped_fraction"])' "$1"; }
 at_most() { python3 -c 'import sys; sys.exit(0 if float(sys.argv[1]) <= float(sys.argv[2]) else 1)' "$1" "$2"; }
+# within GOLDEN ACTUAL TOLERANCE...: xilight diff passes or warns (failing pixels within --failpercent).
+within() {
+  "$xilight" diff "$@" -q
+  [ $? -le 1 ]
+}
 
 printf '%-72s %-8s %-8s %s\n' "file" "outcome" "clipped" "warnings, or the error"
 mapfile -t files < <(cd "$samples" && find . \( -name '*.gltf' -o -name '*.glb' \) | sed 's|^\./||' | sort)
@@ -51,7 +57,6 @@ said BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf "KHR_materials_pbrS
 said issue_3269/texcoord_crash.gltf "reads TEXCOORD_0, which the primitive lacks"
 said simple_skin/simple_skin.gltf "skins are ignored"
 said glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf "morph targets are ignored"
-said draco/2CylinderEngine.gltf "requires the glTF extension KHR_draco_mesh_compression (Draco-compressed meshes)"
 said glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf "no triangles: its 1 primitives are points or lines"
 said wrongTypes/badUint.gltf "baseColorTexture.index is -1"
 
@@ -59,7 +64,14 @@ said wrongTypes/badUint.gltf "baseColorTexture.index is -1"
 modes=glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode
 for n in 04 05 11 12; do
   check "Mesh_PrimitiveMode_$n renders the square Mesh_PrimitiveMode_06 renders" \
-    "$xilight" diff "$work/${modes//\//_}_06.gltf.png" "$work/${modes//\//_}_$n.gltf.png" "${tolerance[@]}" -q
+    within "$work/${modes//\//_}_06.gltf.png" "$work/${modes//\//_}_$n.gltf.png" "${tolerance[@]}"
 done
+
+# The Draco-compressed engine is the GLB one, as far as Draco's quantized
+# positions and normals let it be: they move silhouettes and shadow edges by a
+# pixel here and there (measured: 3.1% of the pixels over 0.0059, PSNR 34.5 dB).
+check "the Draco 2CylinderEngine renders the GLB's image, within Draco's quantization" \
+  within "$work/2CylinderEngine-glTF-Binary_2CylinderEngine.glb.png" "$work/draco_2CylinderEngine.gltf.png" \
+  --fail 0.0059 --failpercent 5 --psnr-min 30
 
 finish

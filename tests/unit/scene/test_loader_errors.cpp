@@ -212,20 +212,26 @@ TEST(LoaderErrors, UnreadPropertiesMayHoldAnything) {
 
 TEST(LoaderErrors, UnsupportedRequiredExtension) {
     GltfBuilder builder = triangle_scene();
-    builder.json["extensionsUsed"] = {"KHR_draco_mesh_compression"};
-    builder.json["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-    expect_scene_error(written(builder), {"requires the glTF extension KHR_draco_mesh_compression (Draco-compressed "
-                                          "meshes), which xilight does not read"});
+    builder.json["extensionsUsed"] = {"KHR_materials_transmission"};
+    builder.json["extensionsRequired"] = {"KHR_materials_transmission"};
+    expect_scene_error(written(builder), {"requires the glTF extension KHR_materials_transmission (transmission: the "
+                                          "surfaces are drawn opaque), which xilight does not read"});
     builder.json["extensionsRequired"] = {"EXT_made_up"};
     expect_scene_error(written(builder), {"requires the glTF extension EXT_made_up (whatever it adds to the scene)"});
 }
 
-// Before tinygltf, whose own message for a Draco mesh is "accessor[0] invalid bufferView".
-TEST(LoaderErrors, RequiredExtensionsAreCheckedBeforeTheAccessors) {
+// A Draco primitive's accessors have no buffer view (tinygltf alone says "accessor[0] invalid
+// bufferView"); one whose compressed bytes are not a Draco mesh fails naming the primitive.
+TEST(LoaderErrors, ADracoMeshThatCannotBeDecoded) {
     GltfBuilder builder = triangle_scene();
+    builder.json["extensionsUsed"] = {"KHR_draco_mesh_compression"};
     builder.json["extensionsRequired"] = {"KHR_draco_mesh_compression"};
-    builder.json["accessors"][0].erase("bufferView");
-    expect_scene_error(written(builder), {"requires the glTF extension KHR_draco_mesh_compression"});
+    const int garbage = builder.add_buffer_view(std::vector<unsigned char>(64, 0x5a));
+    nlohmann::json& primitive = builder.json["meshes"][0]["primitives"][0];
+    primitive["extensions"]["KHR_draco_mesh_compression"] = {{"bufferView", garbage}, {"attributes", {{"POSITION", 0}}}};
+    for (const auto& [name, index] : primitive["attributes"].items()) builder.json["accessors"][index.get<std::size_t>()].erase("bufferView");
+    builder.json["accessors"][primitive["indices"].get<std::size_t>()].erase("bufferView");
+    expect_scene_error(written(builder), {"primitive 0: KHR_draco_mesh_compression: the mesh cannot be decoded"});
 }
 
 TEST(LoaderErrors, ANegativeTextureIndexIsAnError) {
