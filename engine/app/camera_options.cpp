@@ -3,6 +3,7 @@
 #include "render/frame_uniforms.hpp"
 #include "scene/scene_defaults.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <limits>
@@ -82,6 +83,29 @@ void complete_camera(RenderOptions& o, const scene::Scene& scene) {
 }
 
 }  // namespace
+
+void choose_camera(RenderOptions& o, scene::Scene& scene) {
+    if (o.camera.empty()) return;
+    const auto& cameras = scene.cameras;
+    auto chosen = std::find_if(cameras.begin(), cameras.end(), [&](const scene::Camera& c) { return c.name == o.camera; });
+    if (chosen == cameras.end() && o.camera.find_first_not_of("0123456789") == std::string::npos && o.camera.size() < 9) {
+        const std::size_t index = std::stoul(o.camera);
+        if (index < cameras.size()) chosen = cameras.begin() + std::ptrdiff_t(index);
+    }
+    if (chosen == cameras.end()) {
+        std::string known;
+        for (std::size_t i = 0; i < cameras.size(); ++i) {
+            known += (i ? ", " : "") + std::to_string(i) + (cameras[i].name.empty() ? "" : " '" + cameras[i].name + "'");
+        }
+        throw std::invalid_argument("--camera: the scene has no camera '" + o.camera + "'" +
+                                    (cameras.empty() ? " (it has none of its own; orthographic ones are not rendered)"
+                                                     : "; its cameras: " + known));
+    }
+    scene.camera = *chosen;
+    // The default sun shines from behind the camera the image is seen through.
+    if (scene.lights.size() == 1 && scene.lights.front().is_default) scene.lights.front() = scene::default_sun(scene.camera);
+    o.settings.camera = render::pose_of(scene.camera);
+}
 
 void complete_placement(RenderOptions& o, const scene::Scene& scene) {
     complete_camera(o, scene);

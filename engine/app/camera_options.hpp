@@ -25,6 +25,11 @@ std::optional<glm::dvec3> parse_point(const std::string& text);
 // the scene is read.
 std::optional<std::string> camera_option_error(const RenderOptions& options);
 
+// With --camera, makes the camera it names the scene's camera (a default sun
+// follows it) and the settings' camera. Throws std::invalid_argument naming
+// the cameras the scene has.
+void choose_camera(RenderOptions& options, scene::Scene& scene);
+
 // Sets options.settings.camera and .light_position, in render space, from the
 // options and the scene. Throws std::invalid_argument for a camera they leave
 // undefined.

@@ -131,6 +131,9 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--ambient", o.ambient,
                    "Constant ambient irradiance, one value or R,G,B; default: derived from the scene's emitted "
                    "power, areas and reflectances");
+    cmd.add_option("--camera", o.camera,
+                   "The file's camera to look through: its index among the file's perspective cameras, in node "
+                   "order, or its name (the camera's, else its node's); default: the first");
     cmd.add_option("--camera-position", o.camera_position,
                    "Camera position X,Y,Z in scene units; default: the scene's camera");
     cmd.add_option("--camera-target", o.camera_target,
@@ -256,6 +259,7 @@ int run_render(RenderOptions& o) {
     o.display = resolve_display(o, scene);
     if (o.sky.empty()) o.settings.sky = scene.default_sky;
     try {
+        choose_camera(o, scene);
         complete_placement(o, scene);
     } catch (const std::invalid_argument& e) {
         return fail(exit_usage, e.what());

@@ -27,6 +27,7 @@ struct RenderOptions {
     unsigned gi_updates = 0;      // 0: from the scene
     std::string size = "800x800";
     std::string ambient;  // empty: derived from the scene
+    std::string camera;                                     // --camera: an index or a name; empty: the first
     std::string camera_position, camera_target, camera_up;  // "x,y,z"; empty: the scene's camera
     bool fit = false;                                       // --fit: frame the scene's bounds
     float fov = -1.0f;                                      // degrees; < 0: the scene camera's
@@ -50,8 +51,8 @@ CLI::App* add_render_command(CLI::App& app, RenderOptions& options);
 void add_scene_options(CLI::App& command, RenderOptions& options);
 
 // Turns the shared options' text into options.settings; the message of a bad
-// value (exit_usage) on failure. The camera options need the scene too:
-// complete_camera() (camera_options.hpp) turns them into settings.camera.
+// value (exit_usage) on failure. The camera and light options need the scene
+// too: choose_camera() and complete_placement() (camera_options.hpp).
 std::optional<std::string> parse_scene_options(RenderOptions& options);
 
 // What 8-bit outputs (and the viewer's window) show: --exposure, and

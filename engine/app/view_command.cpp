@@ -85,6 +85,7 @@ int run_view(ViewOptions& o) {
     if (const int code = load_scene(r, scene); code != exit_ok) return code;
     if (r.sky.empty()) r.settings.sky = scene.default_sky;
     try {
+        choose_camera(r, scene);
         complete_placement(r, scene);
     } catch (const std::invalid_argument& e) {
         return fail(exit_usage, e.what());

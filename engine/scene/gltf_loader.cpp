@@ -69,16 +69,15 @@ public:
         }
         move_to_render_space();
         scene_.bounds = bounds_of(scene_.primitives);
-        std::optional<Camera> camera;
         std::vector<Light> punctual_lights;
         for (const gltf::NodeInstance& instance : instances) {
-            if (!camera) camera = gltf::node_camera(context_, instance, scene_.origin);
+            if (auto camera = gltf::node_camera(context_, instance, scene_.origin)) scene_.cameras.push_back(*camera);
             if (auto light = gltf::node_punctual_light(context_, instance, scene_.origin)) {
                 punctual_lights.push_back(std::move(*light));
             }
         }
         report_repairs();
-        place_camera(camera);
+        place_cameras();
         place_lights(std::move(punctual_lights));
     }
 
@@ -349,17 +348,19 @@ private:
         skinned_nodes_.warn(context_, "skins are ignored: ", " nodes are placed by their node transforms only");
     }
 
-    void place_camera(std::optional<Camera> camera) {
-        if (!camera) {
+    void place_cameras() {
+        for (Camera& camera : scene_.cameras) {
+            if (camera.zfar != 0.0f) continue;
+            camera.zfar = far_plane_for_bounds(camera.position, camera.znear, scene_.bounds);
+            context_.warn("camera '" + camera.name + "' has no zfar; using " + std::to_string(camera.zfar) +
+                          " from the scene bounds");
+        }
+        if (scene_.cameras.empty()) {
             scene_.camera = default_camera(scene_.bounds, scene_.primitives);
             context_.warn("no camera; using a default camera framing the scene");
             return;
         }
-        if (camera->zfar == 0.0f) {
-            camera->zfar = far_plane_for_bounds(camera->position, camera->znear, scene_.bounds);
-            context_.warn("the camera has no zfar; using " + std::to_string(camera->zfar) + " from the scene bounds");
-        }
-        scene_.camera = *camera;
+        scene_.camera = scene_.cameras.front();
     }
 
     // Area lights first: a frame renders the first lights when a scene has

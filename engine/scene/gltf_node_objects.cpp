@@ -92,6 +92,7 @@ std::optional<Camera> node_camera(const LoadContext& context, const NodeInstance
     camera.yfov = float(lens.yfov);
     camera.znear = float(lens.znear);
     camera.zfar = float(lens.zfar);
+    camera.name = !source.name.empty() ? source.name : context.model.nodes[std::size_t(instance.node)].name;
     return camera;
 }
 

@@ -119,6 +119,7 @@ struct Camera {
     float znear = 0.1f;
     float zfar = 1000.0f;                  // finite; derived from the bounds when glTF gives none
     bool is_default = false;               // true when the file has no camera and one was made
+    std::string name;                      // the glTF camera's name, else its node's; empty for a default camera
 };
 
 enum class LightType { area, point, spot, directional };
@@ -154,7 +155,8 @@ struct Scene {
     std::filesystem::path source;
     std::vector<Material> materials;    // never empty (a default white one when the file has none)
     std::vector<Primitive> primitives;  // never empty
-    Camera camera;
+    Camera camera;                      // the first of `cameras`, or a default one
+    std::vector<Camera> cameras;        // the file's perspective cameras, in the order of their nodes
     std::vector<Light> lights;          // never empty; area lights first
     std::vector<Image> images;          // those the materials' textures use (others are left empty)
     std::vector<Texture> textures;

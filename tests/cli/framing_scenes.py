@@ -1,7 +1,7 @@
 """Scenes for test_framing.sh: a unit cube whose +X, +Y and +Z faces are red,
 green and blue (the others white), without a camera, and the same cube with
 an 18-degree camera so close that it crops the cube, upright and rolled by 30
-degrees. Also reads 8-bit RGB
+degrees, and the cube with two cameras. Also reads 8-bit RGB
 PNGs (what xilight writes) for the checks, with the standard library only.
 
 Usage: framing_scenes.py write FOLDER
@@ -108,6 +108,14 @@ def main():
         # The same camera rolled 30 degrees about its view axis.
         roll = [0, 0, math.sin(math.radians(15)), math.cos(math.radians(15))]
         json.dump(cube({"yfov": 0.314, "translation": [0, 0, 3], "rotation": roll}), open(path + "/rolled.gltf", "w"))
+        # Two cameras: "front" on +Z, and "side" on +X looking down -X (a quarter turn about +Y).
+        two = cube({"yfov": 0.8, "translation": [0, 0, 5]})
+        two["cameras"][0]["name"] = "front"
+        two["cameras"].append({"name": "side", "type": "perspective", "perspective": {"yfov": 0.8, "znear": 0.1, "zfar": 100}})
+        turn = [0, math.sin(math.radians(45)), 0, math.cos(math.radians(45))]
+        two["nodes"].append({"camera": 1, "translation": [5, 0, 0], "rotation": turn})
+        two["scenes"][0]["nodes"].append(len(two["nodes"]) - 1)
+        json.dump(two, open(path + "/two_cameras.gltf", "w"))
     elif command == "faces":
         pixels = [p for row in read_png(path) for p in row]
         shown = [name for name, k in (("red", 0), ("green", 1), ("blue", 2))

@@ -57,6 +57,17 @@ expect 0 "--camera-position alone, from a file whose camera is rolled" -- "$xili
   -o "$work/unrolled.png" "${lit[@]}" --camera-position 4,3,5
 check "--camera-position alone stands the camera upright, whatever the file's camera's roll" \
   cmp -s "$work/upright.png" "$work/unrolled.png"
+# --camera picks one of the file's cameras, by index or by name.
+expect 0 "the first camera" -- "$xilight" render "$work/two_cameras.gltf" -o "$work/first.png" "${lit[@]}"
+check "the first camera shows the blue (+Z) face only" test "$(scenes faces "$work/first.png")" = "blue"
+expect 0 "--camera 1" -- "$xilight" render "$work/two_cameras.gltf" -o "$work/second.png" "${lit[@]}" --camera 1
+check "--camera 1 shows the red (+X) face only" test "$(scenes faces "$work/second.png")" = "red"
+expect 0 "--camera side" -- "$xilight" render "$work/two_cameras.gltf" -o "$work/side.png" "${lit[@]}" --camera side
+check "--camera side is --camera 1" cmp -s "$work/second.png" "$work/side.png"
+expect 64 "--camera that the file lacks" -- "$xilight" render "$work/two_cameras.gltf" -o "$work/x.png" --camera top
+has "$work/err" "--camera: the scene has no camera 'top'; its cameras: 0 'front', 1 'side'" "the error lists the cameras"
+check "no image is written" test ! -e "$work/x.png"
+
 # Far from the file's origin: the cube moved by 2^30 units in a root node.
 # Points on the command line and in --stats are the file's; render space puts
 # the cube exactly where it lies at the origin (the offset is on its

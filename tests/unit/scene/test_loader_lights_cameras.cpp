@@ -163,6 +163,24 @@ TEST(LoaderCameras, FirstPerspectiveCameraIsPlacedByItsNode) {
     EXPECT_FLOAT_EQ(camera.znear, 0.1f);
     EXPECT_FLOAT_EQ(camera.zfar, 50.0f);
     EXPECT_FALSE(test::has_warning(scene, "no camera"));
+    // Every perspective camera is kept, in node order, for --camera; the second has no zfar.
+    ASSERT_EQ(scene.cameras.size(), 2u);
+    EXPECT_EQ(scene.cameras[0].position, camera.position);
+    EXPECT_FLOAT_EQ(scene.cameras[1].yfov, 0.3f);
+    EXPECT_GT(scene.cameras[1].zfar, scene.cameras[1].znear);
+}
+
+TEST(LoaderCameras, ACameraIsNamedByItselfElseByItsNode) {
+    GltfBuilder builder;
+    builder.add_node({{"mesh", builder.add_triangle_mesh()}});
+    builder.json["cameras"] = {{{"name", "lens"}, {"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}},
+                               {{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}}};
+    builder.add_node({{"camera", 0}, {"translation", {0, 0, 5}}});
+    builder.add_node({{"name", "tripod"}, {"camera", 1}, {"translation", {0, 0, 6}}});
+    const Scene scene = load(builder);
+    ASSERT_EQ(scene.cameras.size(), 2u);
+    EXPECT_EQ(scene.cameras[0].name, "lens");
+    EXPECT_EQ(scene.cameras[1].name, "tripod");
 }
 
 TEST(LoaderCameras, MissingZfarIsDerivedFromTheBounds) {
