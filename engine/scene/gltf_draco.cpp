@@ -100,6 +100,10 @@ LocalTriangles decode_draco_primitive(const LoadContext& context, const tinygltf
     auto decoded = decoder.DecodeMeshFromBuffer(&buffer);
     if (!decoded.ok()) context.fail(name + ": the mesh cannot be decoded (" + decoded.status().error_msg_string() + ")");
     const std::unique_ptr<draco::Mesh> mesh = std::move(decoded).value();
+    if (mesh->num_points() > max_scene_vertices) {
+        context.fail(name + ": the mesh decodes to " + std::to_string(mesh->num_points()) + " vertices, more than " +
+                     std::to_string(max_scene_vertices));
+    }
 
     const tinygltf::Value& attributes = draco.Get("attributes");
     // Each point's value, converted to float (normalized integers to [0, 1] or

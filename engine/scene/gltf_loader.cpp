@@ -96,6 +96,8 @@ private:
             return 0;
         }
         const tinygltf::Accessor& accessor = model.accessors[std::size_t(position->second)];
+        // A Draco mesh's accessor counts what it decodes to (decode_draco_primitive bounds the mesh too).
+        if (primitive.extensions.count(gltf::draco_extension)) return accessor.count;
         if (accessor.bufferView < 0 || std::size_t(accessor.bufferView) >= model.bufferViews.size()) return 0;
         const std::size_t bytes = model.bufferViews[std::size_t(accessor.bufferView)].byteLength;
         return accessor.count <= bytes / sizeof(glm::vec3) ? accessor.count : 0;
