@@ -35,4 +35,6 @@ include(${PROJECT_SOURCE_DIR}/cmake/XilightGoldenTest.cmake)
 add_test(NAME cli_khronos_samples
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_khronos_samples.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR}
                  ${XILIGHT_GOLDEN_TOLERANCE})
+# The sanitizer preset leaves it out by name (CMakePresets.json): the loader runs under the sanitizers
+# in the unit tests, malformed_input and the fuzzer.
 set_tests_properties(cli_khronos_samples PROPERTIES LABELS cli TIMEOUT 900)

@@ -8,6 +8,7 @@ if(NOT TARGET xilight_scene)
   message(FATAL_ERROR "XILIGHT_BUILD_FUZZERS needs XILIGHT_BUILD_RENDERER (the scene loader)")
 endif()
 find_package(nlohmann_json CONFIG REQUIRED)
+find_package(draco CONFIG REQUIRED)  # gltf_draco.cpp decodes with libdraco, which is not instrumented
 
 get_target_property(scene_sources xilight_scene SOURCES)
 get_target_property(scene_dir xilight_scene SOURCE_DIR)
@@ -19,6 +20,6 @@ target_include_directories(fuzz_load_gltf PRIVATE "${scene_dir}/..")
 # Every file sees tinygltf the same way (its inline constructor depends on these).
 target_compile_definitions(fuzz_load_gltf PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
 # Textures are decoded by xilight::image (OpenImageIO), linked as it is built.
-target_link_libraries(fuzz_load_gltf PRIVATE glm::glm nlohmann_json::nlohmann_json xilight::image)
+target_link_libraries(fuzz_load_gltf PRIVATE glm::glm nlohmann_json::nlohmann_json draco::draco xilight::image)
 target_compile_options(fuzz_load_gltf PRIVATE ${fuzz_flags})
 target_link_options(fuzz_load_gltf PRIVATE ${fuzz_flags})

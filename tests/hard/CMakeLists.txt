@@ -10,7 +10,6 @@ add_executable(test_hard
   test_contact.cpp
   test_degenerate.cpp
   test_depth_range.cpp
-  test_far_from_origin.cpp
   test_grazing.cpp
   test_indirect_light.cpp
   test_large_scene.cpp
@@ -27,6 +26,15 @@ add_executable(test_hard
 )
 target_link_libraries(test_hard PRIVATE xilight::render xilight::image GTest::gtest_main)
 target_compile_definitions(test_hard PRIVATE XILIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_hard PROPERTIES LABELS hard DISCOVERY_TIMEOUT 60)
+
+# Scenes far from their origin (issue 29): 30 renders of whole scenes with the default frame. The
+# sanitizer preset leaves them out by name (CMakePresets.json): the loader's render space they test
+# runs under the sanitizers in tests/unit/scene/test_render_space.cpp.
+add_executable(test_far_from_origin ground_truth.cpp hard_case.cpp test_far_from_origin.cpp)
+target_link_libraries(test_far_from_origin PRIVATE xilight::render xilight::image GTest::gtest_main)
+target_compile_definitions(test_far_from_origin PRIVATE XILIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(test_far_from_origin PROPERTIES LABELS hard DISCOVERY_TIMEOUT 60)
 # test_far_from_origin.cpp compares images under the golden tests' tolerance: its one definition.
 include(${PROJECT_SOURCE_DIR}/cmake/XilightGoldenTest.cmake)
 foreach(flag fail failpercent psnr-min)
@@ -36,9 +44,8 @@ foreach(flag fail failpercent psnr-min)
   string(TOUPPER "${flag}" name)
   string(REPLACE "-" "_" name "${name}")
   string(REPLACE "FAILPERCENT" "FAIL_PERCENT" name "${name}")
-  target_compile_definitions(test_hard PRIVATE XILIGHT_GOLDEN_${name}=${value})
+  target_compile_definitions(test_far_from_origin PRIVATE XILIGHT_GOLDEN_${name}=${value})
 endforeach()
-gtest_discover_tests(test_hard PROPERTIES LABELS hard DISCOVERY_TIMEOUT 60)
 
 add_test(NAME hard_scenes_are_up_to_date
          COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/scripts/make_hard_scenes.py" --check)
