@@ -11,6 +11,10 @@ function(xilight_add_unit_test name)
   gtest_discover_tests(${name} PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 endfunction()
 
+# Code the test binaries share (support/): not a test itself.
+add_library(xilight_test_support STATIC support/base64.cpp)
+xilight_add_unit_test(test_support SOURCES support/test_base64.cpp LIBS xilight_test_support)
+
 add_subdirectory(unit/graph)
 add_subdirectory(consumer)
 add_subdirectory(docs)

@@ -2,6 +2,7 @@
 // the warnings collected while converting it.
 #pragma once
 
+#include <nlohmann/json.hpp>
 #include <tiny_gltf.h>
 
 #include <algorithm>
@@ -31,7 +32,7 @@ tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::
 // Throws when a property the loader reads has the wrong JSON type or an index
 // is out of int's range ("nodes[3].mesh is a string, expected an index"):
 // tinygltf would skip or wrap it silently. Called by parse_document.
-void check_property_types(const std::filesystem::path& file, std::span<const unsigned char> json_text);
+void check_property_types(const std::filesystem::path& file, const nlohmann::json& document);
 
 // Where, in a document's JSON, the headers of its "uri" members' data URIs
 // have upper-case letters ("DATA:Application/Octet-Stream;BASE64,"). Media

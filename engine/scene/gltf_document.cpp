@@ -236,10 +236,12 @@ tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::
     std::string warning;
     bool parsed = false;
     try {
-        check_json_nesting(file, json_of(bytes, glb));
-        check_property_types(file, json_of(bytes, glb));
+        const std::span<const unsigned char> json_text = json_of(bytes, glb);
+        check_json_nesting(file, json_text);  // before parsing: a deep nest would exhaust the stack
+        const nlohmann::json document = nlohmann::json::parse(json_text.begin(), json_text.end(), nullptr, false);
+        check_property_types(file, document);
         std::vector<unsigned char> draco_placed;
-        if (auto placed = with_draco_accessors_placed(bytes, glb)) {
+        if (auto placed = with_draco_accessors_placed(bytes, glb, document)) {
             draco_placed = std::move(*placed);
             bytes = draco_placed;
         }

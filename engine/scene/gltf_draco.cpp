@@ -54,14 +54,16 @@ bool place_draco_accessors(nlohmann::json& document) {
 
 }  // namespace
 
-std::optional<std::vector<unsigned char>> with_draco_accessors_placed(std::span<const unsigned char> bytes, bool glb) {
+std::optional<std::vector<unsigned char>> with_draco_accessors_placed(std::span<const unsigned char> bytes, bool glb,
+                                                                      const nlohmann::json& document) {
     const std::span<const unsigned char> json =
         glb ? bytes.subspan(glb_header_size + glb_chunk_header_size, read_u32(bytes, glb_header_size)) : bytes;
     const std::string_view text(reinterpret_cast<const char*>(json.data()), json.size());
-    if (text.find(draco_extension) == std::string_view::npos) return std::nullopt;
-    nlohmann::json document = nlohmann::json::parse(json.begin(), json.end(), nullptr, false);
-    if (!document.is_object() || !place_draco_accessors(document)) return std::nullopt;
-    std::string placed = document.dump();
+    // The copy is made only for a file that names the extension.
+    if (!document.is_object() || text.find(draco_extension) == std::string_view::npos) return std::nullopt;
+    nlohmann::json placed_document = document;
+    if (!place_draco_accessors(placed_document)) return std::nullopt;
+    std::string placed = placed_document.dump();
     if (!glb) return std::vector<unsigned char>(placed.begin(), placed.end());
     // A .glb: the new JSON chunk (padded with spaces to 4 bytes), then the old chunks after it.
     while (placed.size() % 4 != 0) placed.push_back(' ');

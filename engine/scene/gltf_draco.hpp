@@ -19,8 +19,10 @@ inline constexpr const char* draco_extension = "KHR_draco_mesh_compression";
 
 // The file's bytes (a .gltf's JSON, or a whole .glb) with every accessor of a
 // compressed primitive that lacks a buffer view given the primitive's; none
-// when the document has no compressed primitive.
-std::optional<std::vector<unsigned char>> with_draco_accessors_placed(std::span<const unsigned char> bytes, bool glb);
+// when the document has no compressed primitive. `document` is the bytes'
+// JSON, parsed once by the caller.
+std::optional<std::vector<unsigned char>> with_draco_accessors_placed(std::span<const unsigned char> bytes, bool glb,
+                                                                      const nlohmann::json& document);
 
 // The triangles of a primitive whose extension value is `draco`: its
 // compressed attributes (POSITION, NORMAL, TEXCOORD_0/1, COLOR_0, TANGENT)

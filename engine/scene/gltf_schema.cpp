@@ -258,9 +258,8 @@ void check_image_views(const std::filesystem::path& file, const json& document) 
 
 }  // namespace
 
-void check_property_types(const std::filesystem::path& file, std::span<const unsigned char> json_text) {
+void check_property_types(const std::filesystem::path& file, const json& document) {
     // Text that is not JSON, or not an object, is left to tinygltf's messages.
-    const json document = json::parse(json_text.begin(), json_text.end(), nullptr, false);
     if (!document.is_object()) return;
     TypeChecker(file).check_fields(document, root, "");
     check_required_extensions(file, document);

@@ -1,8 +1,10 @@
 #!/usr/bin/env bash
 # The glTF files of Debian's assimp-testmodels (Khronos samples, the Asset
 # Generator's primitive modes, and broken files), as a user renders them at
-# default options: each renders with at most 1% of its pixels clipped, or
-# fails with one line naming the file and the problem and writes nothing. A
+# default options, under the validation layers (synchronization validation
+# too): each renders with at most 1% of its pixels clipped and no validation
+# message, or fails with one line naming the file and the problem and writes
+# nothing. A
 # table of every file's outcome is printed. Then the files whose features
 # xilight does not draw say so, the triangle strips and fans render the
 # square the triangle lists render, and the Draco-compressed engine renders
@@ -32,9 +34,10 @@ printf '%-72s %-8s %-8s %s\n' "file" "outcome" "clipped" "warnings, or the error
 mapfile -t files < <(cd "$samples" && find . \( -name '*.gltf' -o -name '*.glb' \) | sed 's|^\./||' | sort)
 for file in "${files[@]}"; do
   name=${file//\//_}
-  "$xilight" render "$samples/$file" -o "$work/$name.png" --size 200x200 --stats "$work/$name.json" \
+  "$xilight" render "$samples/$file" -o "$work/$name.png" --size 200x200 --validate --stats "$work/$name.json" \
     >"$work/out" 2>"$work/$name.err"
   code=$?
+  check "$file: no validation message" test "$code" -ne 3
   grep -v -e '^xilight: device:' -e '^xilight: wrote ' "$work/$name.err" >"$work/said"
   if [ "$code" -eq 0 ]; then
     fraction=$(clipped "$work/$name.json")
@@ -69,7 +72,7 @@ done
 
 # The Draco-compressed engine is the GLB one, as far as Draco's quantized
 # positions and normals let it be: they move silhouettes and shadow edges by a
-# pixel here and there (measured: 3.1% of the pixels over 0.0059, PSNR 34.5 dB).
+# pixel here and there (measured: 3.1% of the pixels over 0.0059, PSNR 34.9 dB).
 check "the Draco 2CylinderEngine renders the GLB's image, within Draco's quantization" \
   within "$work/2CylinderEngine-glTF-Binary_2CylinderEngine.glb.png" "$work/draco_2CylinderEngine.gltf.png" \
   --fail 0.0059 --failpercent 5 --psnr-min 30

@@ -32,7 +32,7 @@ gtest_discover_tests(test_hard PROPERTIES LABELS hard DISCOVERY_TIMEOUT 60)
 # sanitizer preset leaves them out by name (CMakePresets.json): the loader's render space they test
 # runs under the sanitizers in tests/unit/scene/test_render_space.cpp.
 add_executable(test_far_from_origin ground_truth.cpp hard_case.cpp test_far_from_origin.cpp)
-target_link_libraries(test_far_from_origin PRIVATE xilight::render xilight::image GTest::gtest_main)
+target_link_libraries(test_far_from_origin PRIVATE xilight::render xilight::image xilight_test_support GTest::gtest_main)
 target_compile_definitions(test_far_from_origin PRIVATE XILIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(test_far_from_origin PROPERTIES LABELS hard DISCOVERY_TIMEOUT 60)
 # test_far_from_origin.cpp compares images under the golden tests' tolerance: its one definition.

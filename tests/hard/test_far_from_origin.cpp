@@ -11,6 +11,7 @@
 // file's roots carries the offset (and a scale), or the offset is added to
 // the vertices themselves.
 #include "hard_case.hpp"
+#include "support/base64.hpp"
 #include "image/display.hpp"
 #include "image/image_io.hpp"
 
@@ -72,43 +73,13 @@ nlohmann::json placed(nlohmann::json document, glm::dvec3 offset, double scale) 
     return document;
 }
 
-std::vector<unsigned char> base64_decode(const std::string& text) {
-    static const std::string alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::vector<unsigned char> bytes;
-    unsigned bits = 0;
-    int count = 0;
-    for (char c : text) {
-        const std::size_t value = alphabet.find(c);
-        if (value == std::string::npos) continue;  // '=' padding
-        bits = (bits << 6) | unsigned(value);
-        count += 6;
-        if (count >= 8) {
-            count -= 8;
-            bytes.push_back(static_cast<unsigned char>((bits >> count) & 0xffu));
-        }
-    }
-    return bytes;
-}
-
-std::string base64_encode(const std::vector<unsigned char>& bytes) {
-    static const char* alphabet = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string text;
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);  // bytes in this group
-        unsigned chunk = 0;
-        for (std::size_t k = 0; k < 3; ++k) chunk = chunk << 8 | (k < n ? unsigned(bytes[i + k]) : 0u);
-        for (std::size_t k = 0; k < 4; ++k) text += k <= n ? alphabet[(chunk >> (18 - 6 * k)) & 63u] : '=';
-    }
-    return text;
-}
-
 // The document with `offset` added to every vertex, in float32 as a file
 // stores it, and to the translation of the nodes that carry a camera or a
 // light (the scenes' mesh nodes have no transform).
 nlohmann::json baked(nlohmann::json document, glm::dvec3 offset) {
     std::string& uri = document["buffers"][0]["uri"].get_ref<std::string&>();
     const std::size_t comma = uri.find(',');
-    std::vector<unsigned char> buffer = base64_decode(uri.substr(comma + 1));
+    std::vector<unsigned char> buffer = test::base64_decode(uri.substr(comma + 1));
     std::vector<bool> moved(document["accessors"].size(), false);
     for (const auto& mesh : document["meshes"]) {
         for (const auto& primitive : mesh["primitives"]) {
@@ -131,7 +102,7 @@ nlohmann::json baked(nlohmann::json document, glm::dvec3 offset) {
             accessor["max"] = {high.x, high.y, high.z};
         }
     }
-    uri = uri.substr(0, comma + 1) + base64_encode(buffer);
+    uri = uri.substr(0, comma + 1) + test::base64_encode(buffer);
     for (auto& node : document["nodes"]) {
         if (node.contains("mesh") && (node.contains("translation") || node.contains("matrix"))) {
             throw std::logic_error("baked(): mesh nodes must have no transform");

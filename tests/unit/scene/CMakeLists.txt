@@ -20,7 +20,7 @@ xilight_add_unit_test(test_scene
     test_png.cpp
     test_primitive_modes.cpp
     test_render_space.cpp
-  LIBS xilight::scene nlohmann_json::nlohmann_json
+  LIBS xilight::scene nlohmann_json::nlohmann_json xilight_test_support
 )
 # Tests read scenes/cornell_box.gltf and tests/data/gltf/ from the source tree.
 target_compile_definitions(test_scene PRIVATE XILIGHT_SOURCE_DIR="${xilight_source_dir}")

@@ -101,7 +101,7 @@ std::filesystem::path GltfBuilder::write_gltf(const std::filesystem::path& file)
     nlohmann::json document = json;
     if (!binary_.empty() && !document.contains("buffers")) {
         document["buffers"] = {{{"byteLength", binary_.size()},
-                                {"uri", "data:application/octet-stream;base64," + base64(binary_)}}};
+                                {"uri", "data:application/octet-stream;base64," + base64_encode(binary_)}}};
     }
     std::ofstream(file, std::ios::binary) << document.dump(2);
     return file;
@@ -138,19 +138,6 @@ std::filesystem::path GltfBuilder::write_glb(const std::filesystem::path& file) 
     const auto bytes = glb_bytes();
     std::ofstream(file, std::ios::binary).write(reinterpret_cast<const char*>(bytes.data()), std::streamsize(bytes.size()));
     return file;
-}
-
-std::string base64(const std::vector<unsigned char>& bytes) {
-    static constexpr char alphabet[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-    std::string text;
-    for (std::size_t i = 0; i < bytes.size(); i += 3) {
-        const std::size_t n = std::min<std::size_t>(3, bytes.size() - i);
-        std::uint32_t group = std::uint32_t(bytes[i]) << 16;
-        if (n > 1) group |= std::uint32_t(bytes[i + 1]) << 8;
-        if (n > 2) group |= bytes[i + 2];
-        for (std::size_t c = 0; c < 4; ++c) text.push_back(c <= n ? alphabet[(group >> (18 - 6 * c)) & 63] : '=');
-    }
-    return text;
 }
 
 std::filesystem::path fresh_test_directory() {

@@ -2,6 +2,8 @@
 // one buffer view per accessor, written as .gltf (base64 data URI) or .glb.
 #pragma once
 
+#include "support/base64.hpp"
+
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
@@ -55,7 +57,7 @@ private:
 // tests break in one place.
 GltfBuilder triangle_scene();
 
-std::string base64(const std::vector<unsigned char>& bytes);
+using xilight::test::base64_encode;  // support/base64.hpp
 
 // An empty directory for the running test, under the system temp directory.
 std::filesystem::path fresh_test_directory();

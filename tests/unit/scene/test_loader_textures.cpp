@@ -15,7 +15,7 @@ namespace {
 // 2 x 2 pixels, each different: red, green / blue, grey (rows top to bottom).
 const std::vector<std::uint8_t> pixels{255, 0, 0, 255, 0, 255, 0, 255, 0, 0, 255, 128, 100, 100, 100, 255};
 
-std::string data_uri(const std::vector<unsigned char>& png) { return "data:image/png;base64," + base64(png); }
+std::string data_uri(const std::vector<unsigned char>& png) { return "data:image/png;base64," + base64_encode(png); }
 
 // A triangle with TEXCOORD_0 whose material samples image 0 through texture 0.
 GltfBuilder textured_triangle(nlohmann::json image, nlohmann::json texture_info = {{"index", 0}}) {
@@ -164,7 +164,7 @@ TEST(LoaderTextures, TruncatedImageNamesTheFileAndTheImage) {
 
 TEST(LoaderTextures, ImageThatIsNotPngOrJpegIsRefused) {
     const std::vector<unsigned char> gif{'G', 'I', 'F', '8', '9', 'a', 1, 0, 1, 0};
-    const auto file = textured_triangle({{"uri", "data:image/png;base64," + base64(gif)}})
+    const auto file = textured_triangle({{"uri", "data:image/png;base64," + base64_encode(gif)}})
                           .write_gltf(fresh_test_directory() / "gif.gltf");
     expect_scene_error(file, {"image 0", "not a PNG or JPEG"});
 }
@@ -188,7 +188,7 @@ TEST(LoaderTextures, SamplerEnumsOutsideGltfAreRefused) {
 
 TEST(LoaderTextures, UnusedBrokenImageIsNotDecoded) {
     GltfBuilder builder = triangle_scene();
-    builder.json["images"] = {{{"uri", "data:image/png;base64," + base64({1, 2, 3})}}};
+    builder.json["images"] = {{{"uri", "data:image/png;base64," + base64_encode({1, 2, 3})}}};
     const Scene scene = load_gltf_of(builder);
     ASSERT_EQ(scene.images.size(), 1u);
     EXPECT_TRUE(scene.images[0].rgba.empty());
