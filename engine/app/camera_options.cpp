@@ -39,7 +39,15 @@ std::optional<std::string> camera_option_error(const RenderOptions& o) {
 
 namespace {
 
-void complete_camera(RenderOptions& o, const scene::Scene& scene) {
+void complete_camera(RenderOptions& o, scene::Scene& scene) {
+    if (scene.camera.is_default && o.settings.size.x != o.settings.size.y) {
+        // The loader framed its default camera for a square image: frame it
+        // for this one. It stays the default camera (--stats says so).
+        const glm::vec2 size(o.settings.size);
+        const scene::Camera& square = scene.camera;
+        scene.camera = scene::framing_camera(scene.bounds, square.forward, square.up, square.yfov, size.x / size.y);
+        scene.camera.is_default = true;
+    }
     const scene::Camera& scene_camera = scene.camera;
     const bool placed = !o.camera_position.empty() || !o.camera_target.empty();
     if (placed) {
@@ -56,11 +64,6 @@ void complete_camera(RenderOptions& o, const scene::Scene& scene) {
         o.settings.camera = render::CameraPose{.position = position, .target = target};
     } else if (o.fit || o.fov > 0.0f || !o.camera_up.empty()) {
         o.settings.camera = render::pose_of(scene_camera);
-    } else if (scene_camera.is_default && o.settings.size.x != o.settings.size.y) {
-        // The loader framed its default camera for a square image: frame it for this one.
-        const glm::vec2 size(o.settings.size);
-        o.settings.camera = render::pose_of(scene::framing_camera(scene.bounds, scene_camera.forward, scene_camera.up,
-                                                                  scene_camera.yfov, size.x / size.y));
     }
     if (!o.settings.camera) return;
     render::CameraPose& pose = *o.settings.camera;
@@ -107,7 +110,7 @@ void choose_camera(RenderOptions& o, scene::Scene& scene) {
     o.settings.camera = render::pose_of(scene.camera);
 }
 
-void complete_placement(RenderOptions& o, const scene::Scene& scene) {
+void complete_placement(RenderOptions& o, scene::Scene& scene) {
     complete_camera(o, scene);
     if (!o.light_position.empty()) o.settings.light_position = scene.to_render(*parse_point(o.light_position));
 }

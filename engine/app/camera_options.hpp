@@ -31,8 +31,8 @@ std::optional<std::string> camera_option_error(const RenderOptions& options);
 void choose_camera(RenderOptions& options, scene::Scene& scene);
 
 // Sets options.settings.camera and .light_position, in render space, from the
-// options and the scene. Throws std::invalid_argument for a camera they leave
-// undefined.
-void complete_placement(RenderOptions& options, const scene::Scene& scene);
+// options and the scene, and frames a default camera for the image's aspect
+// ratio. Throws std::invalid_argument for a camera they leave undefined.
+void complete_placement(RenderOptions& options, scene::Scene& scene);
 
 }  // namespace xilight::app

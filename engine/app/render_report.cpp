@@ -82,7 +82,8 @@ void report_render(const render::Renderer& renderer, const render::FrameResult& 
     }
     const scene::Scene& scene = renderer.scene();
     const scene::Camera camera = render::camera_for(scene, s.camera);
-    detail(std::string(s.camera ? "camera: " : "camera: the scene's, ") + point(camera.position, scene.origin) +
+    const char* whose = s.camera ? "" : camera.is_default ? "the default (the file has none), " : "the scene's, ";
+    detail(std::string("camera: ") + whose + point(camera.position, scene.origin) +
            " looking along " + triple(camera.forward) + ", up " + triple(camera.up) +
            format(", fov %g", double(glm::degrees(camera.yfov))));
     double total = 0.0;

@@ -21,7 +21,11 @@ check "the default camera shows the red, green and blue faces (from above and to
 # The default camera is framed for the image's shape, as --fit frames it.
 for size in 128x32 32x128; do
   expect 0 "a cube without a camera at $size" -- "$xilight" render "$work/cube.gltf" -o "$work/default_$size.png" \
-    "${light[@]}" --size "$size"
+    "${light[@]}" --size "$size" --stats "$work/default_$size.json" -v
+  has "$work/err" "camera: the default (the file has none)" "-v says the camera is the default one"
+  check "--stats says the reframed camera is the default one" \
+    python3 -c 'import json, sys; sys.exit(0 if json.load(open(sys.argv[1]))["camera"]["default"] else 1)' \
+    "$work/default_$size.json"
   expect 0 "the same with --fit" -- "$xilight" render "$work/cube.gltf" -o "$work/fit_$size.png" "${light[@]}" \
     --size "$size" --fit
   check "at $size the default camera frames the cube as --fit does" cmp -s "$work/default_$size.png" "$work/fit_$size.png"
