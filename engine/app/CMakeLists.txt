@@ -1,7 +1,7 @@
 # The xilight binary.
 find_package(nlohmann_json CONFIG REQUIRED)
 add_executable(xilight main.cpp console.cpp devices_command.cpp diff_command.cpp camera_options.cpp diff_json.cpp failure.cpp
-               idiff_spellings.cpp option_checks.cpp path_checks.cpp progress.cpp render_command.cpp render_report.cpp stats.cpp
+               idiff_spellings.cpp info_command.cpp option_checks.cpp path_checks.cpp progress.cpp render_command.cpp render_report.cpp stats.cpp
                view_command.cpp)
 target_include_directories(xilight PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(xilight PRIVATE xilight::render xilight::image xilight::view xilight::text CLI11::CLI11 nlohmann_json::nlohmann_json)

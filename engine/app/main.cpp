@@ -5,6 +5,7 @@
 #include "app/exit_codes.hpp"
 #include "app/failure.hpp"
 #include "app/idiff_spellings.hpp"
+#include "app/info_command.hpp"
 #include "app/option_checks.hpp"
 #include "app/progress.hpp"
 #include "app/render_command.hpp"
@@ -62,6 +63,8 @@ int main(int argc, char** argv) {
     CLI::App* diff = xilight::app::add_diff_command(app, diff_options);
     xilight::app::ViewOptions view_options;
     CLI::App* view = xilight::app::add_view_command(app, view_options);
+    xilight::app::InfoOptions info_options;
+    CLI::App* info = xilight::app::add_info_command(app, info_options);
     try {
         std::vector<std::string> words = arguments(app, argc, argv);
         app.parse(words);
@@ -71,7 +74,7 @@ int main(int argc, char** argv) {
         // One line, like every other error (CLI11's own report takes two).
         std::string message = e.what();
         if (argc > 1 && argv[1][0] != '-' && app.get_subcommands([&](CLI::App* c) { return c->check_name(argv[1]); }).empty()) {
-            message = std::string("unknown command '") + argv[1] + "' (expected render, view, diff or devices)";
+            message = std::string("unknown command '") + argv[1] + "' (expected render, view, diff, info or devices)";
         }
         return xilight::app::fail(xilight::app::exit_usage, message + " (see xilight --help)");
     }
@@ -87,6 +90,7 @@ int main(int argc, char** argv) {
         if (devices->parsed()) code = xilight::app::run_devices(devices_options);
         if (diff->parsed()) code = xilight::app::run_diff(diff_options);
         if (view->parsed()) code = xilight::app::run_view(view_options);
+        if (info->parsed()) code = xilight::app::run_info(info_options);
     } catch (...) {
         // What the commands do not expect (std::bad_alloc, say) still ends in one line and a documented code.
         return xilight::app::fail_with_current_exception(xilight::app::exit_vulkan);

@@ -212,10 +212,10 @@ std::optional<std::string> parse_scene_options(RenderOptions& o) {
     return std::nullopt;
 }
 
-int load_scene(const RenderOptions& o, scene::Scene& scene) {
-    if (const auto error = unreadable_scene(o.scene)) return fail(exit_no_input, *error);
+int load_scene(const std::filesystem::path& file, scene::Scene& scene) {
+    if (const auto error = unreadable_scene(file)) return fail(exit_no_input, *error);
     try {
-        scene = scene::load_gltf(o.scene);
+        scene = scene::load_gltf(file);
     } catch (const scene::SceneError& e) {
         return fail(exit_bad_scene, e.what());
     }
@@ -255,7 +255,7 @@ int run_render(RenderOptions& o) {
     if (const auto error = unwritable_outputs(o)) return fail(exit_cannot_write, *error);
     Progress progress("loading " + o.scene.filename().string());
     scene::Scene scene;
-    if (const int code = load_scene(o, scene); code != exit_ok) return code;
+    if (const int code = load_scene(o.scene, scene); code != exit_ok) return code;
     o.display = resolve_display(o, scene);
     if (o.sky.empty()) o.settings.sky = scene.default_sky;
     try {

@@ -59,9 +59,9 @@ std::optional<std::string> parse_scene_options(RenderOptions& options);
 // --tonemap or the default curve for `scene`.
 image::Display resolve_display(const RenderOptions& options, const scene::Scene& scene);
 
-// Loads options.scene, printing its warnings; exit_ok or the exit code of the
+// Loads `file`, printing its warnings; exit_ok or the exit code of the
 // failure (already reported on stderr).
-int load_scene(const RenderOptions& options, scene::Scene& scene);
+int load_scene(const std::filesystem::path& file, scene::Scene& scene);
 
 // Runs it; returns the process exit code. Errors are printed as one line.
 int run_render(RenderOptions& options);

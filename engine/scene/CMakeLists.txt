@@ -13,6 +13,7 @@ add_library(xilight_scene STATIC
   gltf_document.cpp
   gltf_draco.cpp
   gltf_extensions.cpp
+  gltf_file_contents.cpp
   gltf_loader.cpp
   gltf_material.cpp
   gltf_node_objects.cpp

@@ -4,6 +4,7 @@
 #include "scene/gltf_accessor.hpp"
 #include "scene/gltf_context.hpp"
 #include "scene/gltf_draco.hpp"
+#include "scene/gltf_file_contents.hpp"
 #include "scene/gltf_material.hpp"
 #include "scene/gltf_node_objects.hpp"
 #include "scene/gltf_nodes.hpp"
@@ -47,6 +48,7 @@ public:
     SceneAssembler(const gltf::LoadContext& context, Scene& scene) : context_(context), scene_(scene) {}
 
     void assemble() {
+        scene_.contents = gltf::file_contents(context_);
         scene_.textures = gltf::convert_textures(context_);
         scene_.materials = gltf::convert_materials(context_);
         scene_.images = gltf::convert_images(context_, scene_.textures, scene_.materials);
@@ -348,6 +350,12 @@ private:
         not_triangles_.warn(context_, "skipped ", " primitives of points or lines, which have no surface to shade");
         morph_targets_.warn(context_, "morph targets are ignored: ", " primitives are drawn in their base shape");
         skinned_nodes_.warn(context_, "skins are ignored: ", " nodes are placed by their node transforms only");
+        const std::vector<Animation>& animations = scene_.contents.animations;
+        if (!animations.empty()) {
+            context_.warn("animations are ignored: the scene is drawn at rest (" + std::to_string(animations.size()) +
+                          (animations.size() == 1 ? " animation" : " animations") + "; first: " +
+                          animations.front().name + ")");
+        }
     }
 
     void place_cameras() {

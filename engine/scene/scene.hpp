@@ -151,8 +151,27 @@ struct Bounds {
     glm::vec3 extent() const { return max - min; }
 };
 
+// A glTF animation. xilight draws the scene at rest; `xilight info` lists them.
+struct Animation {
+    std::string name;           // "animation 0 'Walk'"
+    std::size_t channels = 0;   // the node properties it moves
+    double seconds = 0.0;       // its length: the latest key time of its samplers
+};
+
+// What the file holds beyond what is drawn, as the file says it, for
+// `xilight info`.
+struct FileContents {
+    std::string version, generator;  // the asset's
+    std::vector<std::string> extensions_used, extensions_required;
+    std::vector<std::string> extensions_unread;  // those of extensions_used xilight does not read in full
+    std::size_t nodes = 0, meshes = 0, skins = 0, morphed_primitives = 0;
+    std::vector<Animation> animations;
+    std::vector<std::string> orthographic_cameras;  // "camera 1 'Top'": not rendered
+};
+
 struct Scene {
     std::filesystem::path source;
+    FileContents contents;
     std::vector<Material> materials;    // never empty (a default white one when the file has none)
     std::vector<Primitive> primitives;  // never empty
     Camera camera;                      // the first of `cameras`, or a default one

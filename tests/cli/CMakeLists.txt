@@ -38,3 +38,7 @@ add_test(NAME cli_khronos_samples
 # The sanitizer preset leaves it out by name (CMakePresets.json): the loader runs under the sanitizers
 # in the unit tests, malformed_input and the fuzzer.
 set_tests_properties(cli_khronos_samples PROPERTIES LABELS cli TIMEOUT 900)
+
+# xilight info: cameras, lights, materials, extensions, animations and triangles, without a Vulkan driver.
+add_test(NAME cli_info COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_info.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})
+set_tests_properties(cli_info PROPERTIES LABELS cli)
