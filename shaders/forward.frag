@@ -75,6 +75,11 @@ void main() {
     if (!gl_FrontFacing) geometric_n = -geometric_n;  // only double-sided materials reach here from behind
     Surface surface = surface_at(p, geometric_n, world_uv0, world_uv1, vertex_color, world_tangent);
     if (material.alpha.y == ALPHA_MASK && surface.alpha < material.alpha.x) discard;
+    float alpha = material.alpha.y == ALPHA_BLEND ? surface.alpha : 1.0;
+    if (material.flags.w != 0) {  // KHR_materials_unlit: the colour is what the camera sees
+        radiance = vec4(surface.base_color, alpha);
+        return;
+    }
     // Shadows and irradiance use the geometric normal: a normal texture
     // bends the reflection, not the surface the maps and probes saw.
     vec3 n = geometric_n;
@@ -135,6 +140,5 @@ void main() {
     if (ambient_weight > 0.0) ambient *= ambient_lit / ambient_weight;
 #endif
     vec3 color = ambient + direct;
-    float alpha = material.alpha.y == ALPHA_BLEND ? surface.alpha : 1.0;
     radiance = vec4(color + surface.emission, alpha);
 }

@@ -14,6 +14,7 @@ namespace {
 constexpr std::array extensions = {
     ExtensionSupport{"KHR_lights_punctual", ""},
     ExtensionSupport{"KHR_materials_emissive_strength", ""},
+    ExtensionSupport{"KHR_materials_unlit", ""},  // the camera sees the base colour; the light sees a diffuse surface
     ExtensionSupport{"KHR_texture_transform", ""},
     ExtensionSupport{"KHR_mesh_quantization", ""},
     ExtensionSupport{"KHR_draco_mesh_compression", ""},  // gltf_draco.cpp
@@ -30,7 +31,6 @@ constexpr std::array extensions = {
     ExtensionSupport{"KHR_materials_iridescence", "iridescence"},
     ExtensionSupport{"KHR_materials_anisotropy", "anisotropy: the highlights are isotropic"},
     ExtensionSupport{"KHR_materials_dispersion", "dispersion"},
-    ExtensionSupport{"KHR_materials_unlit", "unlit shading: the surfaces are lit"},
     ExtensionSupport{"KHR_materials_variants", "the material variants: the default materials are drawn"},
     ExtensionSupport{"KHR_texture_basisu", "KTX2 textures: a texture without a PNG or JPEG source is left out"},
     ExtensionSupport{"EXT_texture_webp", "WebP textures: a texture without a PNG or JPEG source is left out"},

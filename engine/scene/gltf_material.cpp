@@ -10,6 +10,7 @@ namespace xilight::scene::gltf {
 namespace {
 
 constexpr const char* emissive_strength_extension = "KHR_materials_emissive_strength";
+constexpr const char* unlit_extension = "KHR_materials_unlit";
 
 bool in_unit_range(double v) { return v >= 0.0 && v <= 1.0; }  // false for NaN
 
@@ -72,6 +73,7 @@ Material convert(const LoadContext& context, int index) {
     material.normal_texture = texture_ref(context, source.normalTexture, name + " normalTexture");
     material.occlusion_texture = texture_ref(context, source.occlusionTexture, name + " occlusionTexture");
     material.emissive_texture = texture_ref(context, source.emissiveTexture, name + " emissiveTexture");
+    material.unlit = source.extensions.count(unlit_extension) > 0;  // an object: gltf_schema.cpp checks it
     return material;
 }
 

@@ -82,7 +82,8 @@ const std::vector<Field> pbr = {{"baseColorFactor", Kind::numbers, nullptr, 4},
                                 {"baseColorTexture", Kind::object, &texture_info},
                                 {"metallicRoughnessTexture", Kind::object, &texture_info}};
 const std::vector<Field> emissive_strength = {{"emissiveStrength", Kind::number}};
-const std::vector<Field> material_extensions = {{"KHR_materials_emissive_strength", Kind::object, &emissive_strength}};
+const std::vector<Field> material_extensions = {{"KHR_materials_emissive_strength", Kind::object, &emissive_strength},
+                                                {"KHR_materials_unlit", Kind::object}};
 const std::vector<Field> material = {{"name", Kind::string},
                                      {"pbrMetallicRoughness", Kind::object, &pbr},
                                      {"emissiveFactor", Kind::numbers, nullptr, 3},
@@ -186,7 +187,7 @@ private:
             return;
         case Kind::object:
             if (!value.is_object()) wrong(path, value, "an object");
-            check_fields(value, *field.fields, path);
+            if (field.fields) check_fields(value, *field.fields, path);  // none: an object of no properties read
             return;
         case Kind::objects: check_array(value, path, "an array of objects", [&](const json& e, const std::string& p) {
                 if (!e.is_object()) wrong(p, e, "an object");

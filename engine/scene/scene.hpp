@@ -82,6 +82,10 @@ struct Material {
     float alpha_cutoff = 0.5f;   // MASK only
     float normal_scale = 1.0f;   // normalTexture.scale
     float occlusion_strength = 1.0f;
+    // KHR_materials_unlit: the camera sees the base colour (times the vertex
+    // colour and texture) as radiance, whatever lights it. Shadows, probes and
+    // the gather still see a diffuse surface of that colour.
+    bool unlit = false;
     TextureRef base_color_texture, metallic_roughness_texture, normal_texture, occlusion_texture, emissive_texture;
 
     bool is_emissive() const { return emission != glm::vec3(0.0f); }

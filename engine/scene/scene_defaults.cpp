@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace xilight::scene {
 
@@ -45,13 +46,31 @@ Camera framing_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, flo
     camera.yfov = yfov;
     camera.forward = glm::normalize(forward);
     camera.up = glm::normalize(glm::cross(glm::cross(camera.forward, up), camera.forward));
-    // The narrower of the two fields of view must hold the sphere.
-    const float xfov = 2.0f * std::atan(std::tan(0.5f * yfov) * aspect);
+    const glm::vec3 right = glm::cross(camera.forward, camera.up);
+    // The tangents of the half fields of view less the margin.
+    const float fill = 1.0f - framing_margin;
+    const float tan_y = std::tan(0.5f * yfov) * fill, tan_x = std::tan(0.5f * yfov) * aspect * fill;
+    // The nearest distance from the centre at which each corner of the box
+    // projects inside both: a corner at (x, y) across the view and f along it
+    // needs distance + f >= |x| / tan_x and >= |y| / tan_y. The box's
+    // corners bound every vertex, and fitting them (not the bounding sphere)
+    // fills the image without touching its edges.
+    const glm::vec3 center = bounds.center(), half = 0.5f * bounds.extent();
     const float radius = std::max(bounding_radius(bounds), 1e-6f);
-    const float distance = radius / std::sin(0.5f * std::min(yfov, xfov));
-    camera.position = bounds.center() - distance * camera.forward;
-    // The sphere lies between distance - radius and distance + radius; leave margins both ways.
-    camera.znear = 0.5f * (distance - radius);
+    float distance = 0.0f, nearest_along = 0.0f;
+    for (int c = 0; c < 8; ++c) {
+        const glm::vec3 corner = glm::vec3((c & 1) ? half.x : -half.x, (c & 2) ? half.y : -half.y, (c & 4) ? half.z : -half.z);
+        const float across_x = std::abs(glm::dot(corner, right)), across_y = std::abs(glm::dot(corner, camera.up));
+        const float along = glm::dot(corner, camera.forward);
+        distance = std::max({distance, across_x / tan_x - along, across_y / tan_y - along});
+        nearest_along = std::min(nearest_along, along);
+    }
+    // The whole box in front of the camera, even a corner on the view axis.
+    distance = std::max(distance, 0.05f * radius - nearest_along);
+    const float nearest = distance + nearest_along;
+    camera.position = center - distance * camera.forward;
+    // The box lies between `nearest` and distance + radius; leave margins both ways.
+    camera.znear = 0.5f * nearest;
     camera.zfar = distance + 2.0f * radius;
     return camera;
 }

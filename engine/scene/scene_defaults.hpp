@@ -19,10 +19,16 @@ struct ViewSide {
 };
 ViewSide default_view_side(const Bounds& bounds, const std::vector<Primitive>& primitives);
 
+// The part of the image's half width and half height that framing_camera
+// leaves free on each side: 10% (5% of the image's width or height, which
+// keeps a pixel and more free on images 20 pixels across).
+inline constexpr float framing_margin = 0.1f;
+
 // A camera looking along `forward` (unit) with `up` (not parallel to it)
-// and a vertical field of view `yfov` (radians), at the distance where the
-// bounding sphere of `bounds` fits the view of an image `aspect` = width /
-// height, aimed at the bounds' centre. Its planes bracket the sphere.
+// and a vertical field of view `yfov` (radians), aimed at the bounds' centre
+// from the nearest distance at which every corner of `bounds` projects
+// inside an image `aspect` = width / height with framing_margin to spare.
+// Its planes bracket the bounds.
 Camera framing_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, float yfov, float aspect);
 
 // The view of default_view_side() with a 45 degree vertical field of view,

@@ -23,6 +23,7 @@ add_executable(test_hard
   test_shadow_casting.cpp
   test_soft_shadows.cpp
   test_textures.cpp
+  test_unlit.cpp
 )
 target_link_libraries(test_hard PRIVATE xilight::render xilight::image GTest::gtest_main)
 target_compile_definitions(test_hard PRIVATE XILIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -138,7 +138,8 @@ TEST_F(CornellBoxCamera, RedWallIsOnTheLeftAndGreenWallOnTheRight) {
 }
 
 // --fit: whatever the direction, field of view and aspect, every corner of
-// the bounds lands inside the image and in front of the near plane.
+// the bounds lands inside the image less its margin, and in front of the near
+// plane; the bounds fill the image up to the margin on one side at least.
 TEST(Framing, TheWholeBoundsFitFromAnyDirectionFieldOfViewAndAspect) {
     const Bounds bounds{{-3.0f, 0.0f, -1.0f}, {5.0f, 4.0f, 2.0f}};
     for (const glm::vec3 forward : {glm::vec3(0, 0, -1), glm::vec3(1, -0.3f, 0.2f), glm::vec3(-0.1f, -1, 0.05f)}) {
@@ -153,13 +154,13 @@ TEST(Framing, TheWholeBoundsFitFromAnyDirectionFieldOfViewAndAspect) {
                                            (c & 4) ? bounds.max.z : bounds.min.z);
                     const glm::vec4 clip = clip_from_world * glm::vec4(corner, 1.0f);
                     const glm::vec3 ndc = glm::vec3(clip) / clip.w;
-                    EXPECT_LE(std::abs(ndc.x), 1.0f) << fov << " " << aspect << " " << c;
-                    EXPECT_LE(std::abs(ndc.y), 1.0f) << fov << " " << aspect << " " << c;
+                    EXPECT_LE(std::abs(ndc.x), 1.0f - framing_margin + 1e-5f) << fov << " " << aspect << " " << c;
+                    EXPECT_LE(std::abs(ndc.y), 1.0f - framing_margin + 1e-5f) << fov << " " << aspect << " " << c;
                     EXPECT_GT(ndc.z, 0.0f) << c;
                     EXPECT_LT(ndc.z, 1.0f) << c;
                     widest = std::max({widest, std::abs(ndc.x), std::abs(ndc.y)});
                 }
-                EXPECT_GT(widest, 0.25f) << fov << " " << aspect << ": the scene should fill a fair part of the view, not a speck";
+                EXPECT_NEAR(widest, 1.0f - framing_margin, 1e-4f) << fov << " " << aspect << ": the nearest fit";
             }
         }
     }

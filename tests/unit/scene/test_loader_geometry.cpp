@@ -345,6 +345,28 @@ TEST(LoaderMaterials, FactorsAndEmissiveStrengthAreRead) {
     EXPECT_EQ(lamp.roughness, 0.5f);
     EXPECT_TRUE(lamp.double_sided);
     expect_near(lamp.emission, {4.0f, 2.0f, 1.0f});
+    EXPECT_FALSE(lamp.unlit);
+}
+
+// KHR_materials_unlit is read without a warning; a value that is not an
+// object is an error naming the material.
+TEST(LoaderMaterials, UnlitMaterialsAreMarked) {
+    GltfBuilder builder;
+    const int material = builder.add_material({{"name", "flat"}, {"extensions", {{"KHR_materials_unlit", nlohmann::json::object()}}}});
+    builder.json["extensionsUsed"] = {"KHR_materials_unlit"};
+    builder.add_node({{"mesh", builder.add_triangle_mesh(material)}});
+    const Scene scene = load(builder);
+    EXPECT_TRUE(scene.materials.at(0).unlit);
+    for (const std::string& w : scene.warnings) EXPECT_EQ(w.find("KHR_materials_unlit"), std::string::npos) << w;
+
+    builder.json["materials"][0]["extensions"]["KHR_materials_unlit"] = 1;
+    try {
+        load(builder);
+        ADD_FAILURE() << "expected a SceneError";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("materials[0].extensions.KHR_materials_unlit is 1, expected an object"), std::string::npos)
+            << e.what();
+    }
 }
 
 }  // namespace
