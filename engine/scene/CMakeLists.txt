@@ -19,10 +19,12 @@ add_library(xilight_scene STATIC
   gltf_node_objects.cpp
   gltf_nodes.cpp
   gltf_schema.cpp
+  gltf_specular_glossiness.cpp
   gltf_textures.cpp
   primitive_modes.cpp
   render_space.cpp
   scene_defaults.cpp
+  specular_glossiness.cpp
   world_primitive.cpp
 )
 add_library(xilight::scene ALIAS xilight_scene)

@@ -50,8 +50,10 @@ public:
     void assemble() {
         scene_.contents = gltf::file_contents(context_);
         scene_.textures = gltf::convert_textures(context_);
-        scene_.materials = gltf::convert_materials(context_);
+        std::vector<gltf::SpecularGlossinessMaterial> specular_glossiness;
+        scene_.materials = gltf::convert_materials(context_, specular_glossiness);
         scene_.images = gltf::convert_images(context_, scene_.textures, scene_.materials);
+        gltf::bake_specular_glossiness_textures(context_, specular_glossiness, scene_);
         const std::vector<gltf::NodeInstance> instances = gltf::flatten_scene_nodes(context_);
         check_vertex_budget(instances);
         for (const gltf::NodeInstance& instance : instances) {

@@ -1,5 +1,6 @@
 #include "scene/gltf_material.hpp"
 
+#include "scene/gltf_specular_glossiness.hpp"
 #include "scene/gltf_textures.hpp"
 
 #include <cmath>
@@ -35,7 +36,7 @@ AlphaMode alpha_mode(const LoadContext& context, const tinygltf::Material& mater
     context.fail(name + ": alphaMode '" + material.alphaMode + "' is not OPAQUE, MASK or BLEND");
 }
 
-Material convert(const LoadContext& context, int index) {
+Material convert(const LoadContext& context, int index, std::vector<SpecularGlossinessMaterial>& specular_glossiness) {
     const tinygltf::Material& source = context.model.materials[std::size_t(index)];
     const std::string name = describe("material", index, source.name);
     const auto& pbr = source.pbrMetallicRoughness;
@@ -74,14 +75,20 @@ Material convert(const LoadContext& context, int index) {
     material.occlusion_texture = texture_ref(context, source.occlusionTexture, name + " occlusionTexture");
     material.emissive_texture = texture_ref(context, source.emissiveTexture, name + " emissiveTexture");
     material.unlit = source.extensions.count(unlit_extension) > 0;  // an object: gltf_schema.cpp checks it
+    if (auto converted = read_specular_glossiness(context, index, name)) {
+        apply_factors(*converted, material);
+        specular_glossiness.push_back(std::move(*converted));
+    }
     return material;
 }
 
 }  // namespace
 
-std::vector<Material> convert_materials(const LoadContext& context) {
+std::vector<Material> convert_materials(const LoadContext& context, std::vector<SpecularGlossinessMaterial>& specular_glossiness) {
     std::vector<Material> materials;
-    for (std::size_t i = 0; i < context.model.materials.size(); ++i) materials.push_back(convert(context, int(i)));
+    for (std::size_t i = 0; i < context.model.materials.size(); ++i) {
+        materials.push_back(convert(context, int(i), specular_glossiness));
+    }
     return materials;
 }
 

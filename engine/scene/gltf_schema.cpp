@@ -82,8 +82,14 @@ const std::vector<Field> pbr = {{"baseColorFactor", Kind::numbers, nullptr, 4},
                                 {"baseColorTexture", Kind::object, &texture_info},
                                 {"metallicRoughnessTexture", Kind::object, &texture_info}};
 const std::vector<Field> emissive_strength = {{"emissiveStrength", Kind::number}};
+const std::vector<Field> specular_glossiness = {{"diffuseFactor", Kind::numbers, nullptr, 4},
+                                                {"specularFactor", Kind::numbers, nullptr, 3},
+                                                {"glossinessFactor", Kind::number},
+                                                {"diffuseTexture", Kind::object, &texture_info},
+                                                {"specularGlossinessTexture", Kind::object, &texture_info}};
 const std::vector<Field> material_extensions = {{"KHR_materials_emissive_strength", Kind::object, &emissive_strength},
-                                                {"KHR_materials_unlit", Kind::object}};
+                                                {"KHR_materials_unlit", Kind::object},
+                                                {"KHR_materials_pbrSpecularGlossiness", Kind::object, &specular_glossiness}};
 const std::vector<Field> material = {{"name", Kind::string},
                                      {"pbrMetallicRoughness", Kind::object, &pbr},
                                      {"emissiveFactor", Kind::numbers, nullptr, 3},

@@ -39,9 +39,12 @@ has "$work/err" "warning: animations are ignored: the scene is drawn at rest (1 
   "the loader warns that the animation is not played"
 expect 0 "info on Cameras.gltf" -- "$xilight" info "$samples/cameras/Cameras.gltf"
 has "$work/out" "camera 1: orthographic, not rendered" "the orthographic camera is listed"
-expect 0 "info on the spec-gloss BoxTextured" -- "$xilight" info \
+expect 0 "info on ClearCoatTest" -- "$xilight" info "$samples/ClearCoat-glTF/ClearCoatTest.gltf"
+has "$work/out" "extensions not read: KHR_materials_clearcoat" "the extensions xilight does not read"
+expect 0 "info on the specular-glossiness BoxTextured" -- "$xilight" info \
   "$samples/BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf"
-has "$work/out" "extensions not read: KHR_materials_pbrSpecularGlossiness" "the extensions xilight does not read"
+has "$work/out" "0 'Texture': base colour 1, 1, 1, metallic 1, roughness 1; textures: baseColorTexture, metallicRoughnessTexture" \
+  "its material converted to metallic-roughness textures"
 expect 0 "info on the textured box" -- "$xilight" info "$src/scenes/models/textured_box.gltf"
 has "$work/out" "textures: baseColorTexture" "a material's textures"
 

@@ -56,7 +56,8 @@ said() {  # said FILE TEXT: FILE's render said TEXT
   has "$work/${1//\//_}.err" "$2" "$1 says what it loses"
 }
 said ClearCoat-glTF/ClearCoatTest.gltf "uses the glTF extension KHR_materials_clearcoat, which xilight does not read"
-said BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf "KHR_materials_pbrSpecularGlossiness, which xilight does not read"
+check "the specular-glossiness BoxTextured is converted, not dropped with a warning" \
+  test "$(grep -c 'KHR_materials_pbrSpecularGlossiness' "$work/BoxTextured-glTF-pbrSpecularGlossiness_BoxTextured.gltf.err")" -eq 0
 said issue_3269/texcoord_crash.gltf "reads TEXCOORD_0, which the primitive lacks"
 said simple_skin/simple_skin.gltf "skins are ignored"
 said glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf "morph targets are ignored"

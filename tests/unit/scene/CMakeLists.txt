@@ -22,6 +22,7 @@ xilight_add_unit_test(test_scene
     test_png.cpp
     test_primitive_modes.cpp
     test_render_space.cpp
+    test_specular_glossiness.cpp
   LIBS xilight::scene nlohmann_json::nlohmann_json xilight_test_support
 )
 # Tests read scenes/cornell_box.gltf and tests/data/gltf/ from the source tree.
