@@ -7,7 +7,7 @@
 # access to the package mirror that this machine's apt sources name.
 # Usage: scripts/fresh-check.sh [--runs N] [--keep] [DIR]
 #   DIR     where the root is made (default: a new folder under /var/tmp)
-#   --runs  how many times the test command runs (default 1)
+#   --runs  how many times the test command runs (default 1; 0: the render only)
 #   --keep  leave the root in place afterwards (default: removed)
 set -euo pipefail
 src=$(cd "$(dirname "$0")/.." && pwd)
@@ -20,7 +20,7 @@ while [ $# -gt 0 ]; do
     *) root=$1; shift ;;
   esac
 done
-[[ $runs =~ ^[1-9][0-9]*$ ]] || { echo "fresh-check: --runs must be a count from 1, not '$runs'" >&2; exit 64; }
+[[ $runs =~ ^[0-9]+$ ]] || { echo "fresh-check: --runs must be a count from 0, not '$runs'" >&2; exit 64; }
 [ "$(id -u)" -eq 0 ] || { echo "fresh-check: debootstrap and chroot need root" >&2; exit 1; }
 if ! command -v debootstrap >/dev/null; then
   apt-get update -q && DEBIAN_FRONTEND=noninteractive apt-get install -y -q --no-install-recommends debootstrap
