@@ -122,6 +122,37 @@ XILIGHT_BRDF_FUNCTION vec3 gltf_brdf(vec3 base_color, float metallic, float roug
     return f_diffuse + f_specular;
 }
 
+// KHR_materials_clearcoat's dielectric coat (ior 1.5, so f0 = 0.04) over the
+// material, as the extension writes it, mix(f, coat, clearcoat Fc):
+//   f_coated = f (1 - clearcoat Fc) + clearcoat Fc D_c Vis_c,
+//   Fc       = 0.04 + 0.96 (1 - |v.h|)^5,
+// D_c and Vis_c those of gltf_brdf at the coat's roughness (the coat shares
+// the shading normal here). clearcoat = 0 returns gltf_brdf's value exactly.
+XILIGHT_BRDF_FUNCTION vec3 gltf_coated_brdf(vec3 base_color, float metallic, float roughness, float clearcoat,
+                                            float clearcoat_roughness, vec3 n, vec3 l, vec3 v)
+{
+    vec3 f = gltf_brdf(base_color, metallic, roughness, n, l, v);
+    if (clearcoat <= 0.0) return f;
+    vec3 sum = l + v;
+    float sum_length_squared = dot(sum, sum);
+    if (dot(n, l) <= 0.0 || dot(n, v) <= 0.0 || sum_length_squared <= 1e-30) return f;
+    vec3 h = sum / sqrt(sum_length_squared);
+    float coat_fresnel = 0.04 + 0.96 * gltf_schlick_weight(gltf_brdf_saturate(dot(v, h)));
+    // A white metal of the coat's roughness is F = 1: its value is D_c Vis_c.
+    vec3 coat = gltf_brdf(vec3(1.0), 1.0, clearcoat_roughness, n, l, v);
+    float weight = clearcoat * coat_fresnel;
+    return f * float(1.0 - weight) + coat * weight;
+}
+
+// The coat in a uniform environment: the base keeps this share of what it
+// reflects towards v, 1 - clearcoat Fc(n.v), and the coat adds clearcoat
+// times its own specular albedo, gltf_ambient_specular(vec3(0.04),
+// clearcoat_roughness, n.v).
+XILIGHT_BRDF_FUNCTION float gltf_clearcoat_ambient_weight(float clearcoat, float n_dot_v)
+{
+    return 1.0 - clearcoat * (0.04 + 0.96 * gltf_schlick_weight(n_dot_v));
+}
+
 // c0 + x c1 + x^2 c2 + x^3 c3 + x^4 c4, by Horner's rule.
 XILIGHT_BRDF_FUNCTION float gltf_brdf_polynomial(float x, float c0, float c1, float c2, float c3, float c4)
 {

@@ -85,6 +85,7 @@ void main() {
     vec3 n = geometric_n;
     vec3 v = normalize(frame.camera_position.xyz - p);
     bool glossy = has_specular && !surface.lambertian;
+    float clearcoat = material.clearcoat.x, clearcoat_roughness = material.clearcoat.y;
     vec3 albedo = glossy ? gltf_diffuse_color(surface.base_color, surface.metallic) : surface.base_color;
 #if PROBES
     vec3 ambient_irradiance = indirect_irradiance(p, n, gl_FragCoord.xy);
@@ -94,7 +95,12 @@ void main() {
     vec3 ambient = albedo / PI * ambient_irradiance;
     if (glossy) {  // the lobe reflecting a uniform environment of the irradiance's radiance
         vec3 f0 = gltf_f0(surface.base_color, surface.metallic);
-        ambient += gltf_ambient_specular(f0, surface.roughness, max(dot(surface.normal, v), 0.0)) * ambient_irradiance / PI;
+        float n_dot_v = max(dot(surface.normal, v), 0.0);
+        ambient += gltf_ambient_specular(f0, surface.roughness, n_dot_v) * ambient_irradiance / PI;
+        if (clearcoat > 0.0) {
+            ambient = ambient * gltf_clearcoat_ambient_weight(clearcoat, n_dot_v) +
+                      clearcoat * gltf_ambient_specular(vec3(0.04), clearcoat_roughness, n_dot_v) * ambient_irradiance / PI;
+        }
     }
     ambient *= surface.occlusion;
     vec3 direct = vec3(0.0);
@@ -109,7 +115,8 @@ void main() {
         if (glossy) {  // the whole BRDF at the shading normal, minus the diffuse part counted above
             vec3 l = light_vector(light, p);
             float n_dot_l = dot(n, l);
-            vec3 f = gltf_brdf(surface.base_color, surface.metallic, surface.roughness, surface.normal, l, v);
+            vec3 f = gltf_coated_brdf(surface.base_color, surface.metallic, surface.roughness, clearcoat,
+                                      clearcoat_roughness, surface.normal, l, v);
             vec3 reflected = n_dot_l > 0.0 ? f * (e / n_dot_l) * max(dot(surface.normal, l), 0.0) : vec3(0.0);
             specular = reflected - diffuse;
         }

@@ -140,6 +140,8 @@ void print_materials(const scene::Scene& scene) {
         if (m.alpha != 1.0f) line += format(", alpha %g", double(m.alpha));
         line += format(", metallic %g, roughness %g", double(m.metallic), double(m.roughness));
         if (m.is_emissive()) line += ", emission " + triple(m.emission);
+        if (m.clearcoat > 0.0f) line += format(", clear coat %g of roughness %g", double(m.clearcoat), double(m.clearcoat_roughness));
+        if (m.unlit) line += ", unlit";
         if (m.alpha_mode != scene::AlphaMode::opaque) {
             line += std::string(", ") + alpha_mode_name(m.alpha_mode);
             if (m.alpha_mode == scene::AlphaMode::mask) line += format(" at %g", double(m.alpha_cutoff));

@@ -12,6 +12,7 @@ namespace {
 
 constexpr const char* emissive_strength_extension = "KHR_materials_emissive_strength";
 constexpr const char* unlit_extension = "KHR_materials_unlit";
+constexpr const char* clearcoat_extension = "KHR_materials_clearcoat";
 
 bool in_unit_range(double v) { return v >= 0.0 && v <= 1.0; }  // false for NaN
 
@@ -27,6 +28,30 @@ float emissive_strength(const LoadContext& context, const tinygltf::Material& ma
         context.fail(name + ": " + emissive_strength_extension + ".emissiveStrength must be a number from 0 to 1e18");
     }
     return float(value);
+}
+
+// KHR_materials_clearcoat's factors into `material`. Its textures are not
+// read: each one present is a warning naming it (the factors then cover the
+// whole surface).
+void read_clearcoat(const LoadContext& context, const tinygltf::Material& source, const std::string& name,
+                    Material& material) {
+    const auto found = source.extensions.find(clearcoat_extension);
+    if (found == source.extensions.end()) return;
+    const tinygltf::Value& extension = found->second;  // an object: gltf_schema.cpp checks the types
+    auto factor = [&](const char* key) {
+        if (!extension.Has(key)) return 0.0f;  // the extension's default for both factors
+        const double value = extension.Get(key).GetNumberAsDouble();
+        if (!in_unit_range(value)) context.fail(name + ": " + clearcoat_extension + "." + key + " is outside [0, 1]");
+        return float(value);
+    };
+    material.clearcoat = factor("clearcoatFactor");
+    material.clearcoat_roughness = factor("clearcoatRoughnessFactor");
+    for (const char* texture : {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}) {
+        if (extension.Has(texture)) {
+            context.warn(name + ": " + clearcoat_extension + "." + texture +
+                         " is not read; the coat's factors cover the whole surface");
+        }
+    }
 }
 
 AlphaMode alpha_mode(const LoadContext& context, const tinygltf::Material& material, const std::string& name) {
@@ -75,6 +100,7 @@ Material convert(const LoadContext& context, int index, std::vector<SpecularGlos
     material.occlusion_texture = texture_ref(context, source.occlusionTexture, name + " occlusionTexture");
     material.emissive_texture = texture_ref(context, source.emissiveTexture, name + " emissiveTexture");
     material.unlit = source.extensions.count(unlit_extension) > 0;  // an object: gltf_schema.cpp checks it
+    read_clearcoat(context, source, name, material);
     if (auto converted = read_specular_glossiness(context, index, name)) {
         apply_factors(*converted, material);
         specular_glossiness.push_back(std::move(*converted));

@@ -87,7 +87,13 @@ const std::vector<Field> specular_glossiness = {{"diffuseFactor", Kind::numbers,
                                                 {"glossinessFactor", Kind::number},
                                                 {"diffuseTexture", Kind::object, &texture_info},
                                                 {"specularGlossinessTexture", Kind::object, &texture_info}};
-const std::vector<Field> material_extensions = {{"KHR_materials_emissive_strength", Kind::object, &emissive_strength},
+const std::vector<Field> clearcoat = {{"clearcoatFactor", Kind::number},
+                                      {"clearcoatRoughnessFactor", Kind::number},
+                                      {"clearcoatTexture", Kind::object, &texture_info},
+                                      {"clearcoatRoughnessTexture", Kind::object, &texture_info},
+                                      {"clearcoatNormalTexture", Kind::object, &texture_info}};
+const std::vector<Field> material_extensions = {{"KHR_materials_clearcoat", Kind::object, &clearcoat},
+                                                {"KHR_materials_emissive_strength", Kind::object, &emissive_strength},
                                                 {"KHR_materials_unlit", Kind::object},
                                                 {"KHR_materials_pbrSpecularGlossiness", Kind::object, &specular_glossiness}};
 const std::vector<Field> material = {{"name", Kind::string},

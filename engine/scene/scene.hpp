@@ -86,6 +86,10 @@ struct Material {
     // colour and texture) as radiance, whatever lights it. Shadows, probes and
     // the gather still see a diffuse surface of that colour.
     bool unlit = false;
+    // KHR_materials_clearcoat: a dielectric coat of this strength (0: none)
+    // and roughness over the material (lighting/brdf.hpp's gltf_coated_brdf).
+    float clearcoat = 0.0f;
+    float clearcoat_roughness = 0.0f;
     TextureRef base_color_texture, metallic_roughness_texture, normal_texture, occlusion_texture, emissive_texture;
 
     bool is_emissive() const { return emission != glm::vec3(0.0f); }
@@ -105,7 +109,9 @@ struct Material {
     }
     // Rough, non-metallic and without a metallic-roughness texture: the exact
     // Lambertian reflection the thesis's scenes use, with no specular lobe.
-    bool is_lambertian() const { return roughness == 1.0f && metallic == 0.0f && !metallic_roughness_texture.present(); }
+    bool is_lambertian() const {
+        return roughness == 1.0f && metallic == 0.0f && !metallic_roughness_texture.present() && clearcoat == 0.0f;
+    }
 };
 
 // One glTF primitive, triangles only, with its node transform baked in.

@@ -40,7 +40,16 @@ has "$work/err" "warning: animations are ignored: the scene is drawn at rest (1 
 expect 0 "info on Cameras.gltf" -- "$xilight" info "$samples/cameras/Cameras.gltf"
 has "$work/out" "camera 1: orthographic, not rendered" "the orthographic camera is listed"
 expect 0 "info on ClearCoatTest" -- "$xilight" info "$samples/ClearCoat-glTF/ClearCoatTest.gltf"
-has "$work/out" "extensions not read: KHR_materials_clearcoat" "the extensions xilight does not read"
+has "$work/out" "1 'Simple_Coated': base colour 0.5, 0.02, 0.01, metallic 0, roughness 0.44, clear coat 1 of roughness 0.03" \
+  "a material's clear coat"
+python3 - "$src/scenes/cornell_box.gltf" "$work/sheen.gltf" <<'PY'
+import json, sys
+document = json.load(open(sys.argv[1]))
+document["extensionsUsed"].append("KHR_materials_sheen")
+json.dump(document, open(sys.argv[2], "w"))
+PY
+expect 0 "info on a file using an extension xilight does not read" -- "$xilight" info "$work/sheen.gltf"
+has "$work/out" "extensions not read: KHR_materials_sheen" "the extensions xilight does not read"
 expect 0 "info on the specular-glossiness BoxTextured" -- "$xilight" info \
   "$samples/BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf"
 has "$work/out" "0 'Texture': base colour 1, 1, 1, metallic 1, roughness 1; textures: baseColorTexture, metallicRoughnessTexture" \

@@ -55,7 +55,7 @@ done
 said() {  # said FILE TEXT: FILE's render said TEXT
   has "$work/${1//\//_}.err" "$2" "$1 says what it loses"
 }
-said ClearCoat-glTF/ClearCoatTest.gltf "uses the glTF extension KHR_materials_clearcoat, which xilight does not read"
+said ClearCoat-glTF/ClearCoatTest.gltf "KHR_materials_clearcoat.clearcoatTexture is not read"
 check "the specular-glossiness BoxTextured is converted, not dropped with a warning" \
   test "$(grep -c 'KHR_materials_pbrSpecularGlossiness' "$work/BoxTextured-glTF-pbrSpecularGlossiness_BoxTextured.gltf.err")" -eq 0
 said issue_3269/texcoord_crash.gltf "reads TEXCOORD_0, which the primitive lacks"
@@ -70,6 +70,23 @@ for n in 04 05 11 12; do
   check "Mesh_PrimitiveMode_$n renders the square Mesh_PrimitiveMode_06 renders" \
     within "$work/${modes//\//_}_06.gltf.png" "$work/${modes//\//_}_$n.gltf.png" "${tolerance[@]}"
 done
+
+# ClearCoatTest's coat is drawn: without the extension (the same file, the
+# extension taken out) the image is another.
+mkdir "$work/uncoated"
+cp "$samples/ClearCoat-glTF/"* "$work/uncoated/"
+python3 - "$work/uncoated/ClearCoatTest.gltf" <<'PY'
+import json, sys
+document = json.load(open(sys.argv[1]))
+for material in document["materials"]:
+    material.get("extensions", {}).pop("KHR_materials_clearcoat", None)
+document["extensionsUsed"].remove("KHR_materials_clearcoat")
+json.dump(document, open(sys.argv[1], "w"))
+PY
+expect 0 "ClearCoatTest without its coat" -- "$xilight" render "$work/uncoated/ClearCoatTest.gltf" -o "$work/uncoated.png" \
+  --size 200x200
+check "ClearCoatTest renders another image without its coat" \
+  test "$("$xilight" diff "$work/uncoated.png" "$work/ClearCoat-glTF_ClearCoatTest.gltf.png" -q --fail 0.02 --failpercent 0.5 >/dev/null; echo $?)" -eq 2
 
 # The Draco-compressed engine is the GLB one, as far as Draco's quantized
 # positions and normals let it be: they move silhouettes and shadow edges by a

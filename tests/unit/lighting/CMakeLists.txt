@@ -6,6 +6,7 @@ xilight_add_unit_test(test_lighting
     test_ambient.cpp
     test_light_samples.cpp
     test_brdf.cpp
+    test_clearcoat.cpp
     test_shadow_casting.cpp
   LIBS xilight::lighting
 )
