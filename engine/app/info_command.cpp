@@ -2,7 +2,7 @@
 
 #include "app/exit_codes.hpp"
 #include "app/render_command.hpp"
-#include "view/render_command_line.hpp"
+#include "app/report_text.hpp"
 
 #include <glm/gtc/constants.hpp>
 
@@ -13,19 +13,7 @@
 namespace xilight::app {
 namespace {
 
-std::string format(const char* pattern, auto... values) {
-    char text[512];
-    std::snprintf(text, sizeof text, pattern, values...);
-    return text;
-}
-
-std::string triple(glm::vec3 v) { return format("%g, %g, %g", double(v.x), double(v.y), double(v.z)); }
-
-// A render-space point in the file's world space, with the digits that read back as it.
-std::string point(const scene::Scene& scene, glm::vec3 v) {
-    return view::exact_world(v.x, scene.origin.x) + ", " + view::exact_world(v.y, scene.origin.y) + ", " +
-           view::exact_world(v.z, scene.origin.z);
-}
+std::string point(const scene::Scene& scene, glm::vec3 v) { return world_point(v, scene.origin); }
 
 std::string list(const std::vector<std::string>& names) {
     if (names.empty()) return "none";
@@ -40,16 +28,6 @@ std::string count(std::size_t n, const std::string& noun, const std::string& nou
 }
 
 std::string quoted(const std::string& name) { return name.empty() ? "" : " '" + name + "'"; }
-
-const char* light_type_name(scene::LightType type) {
-    switch (type) {
-    case scene::LightType::area: return "area";
-    case scene::LightType::point: return "point";
-    case scene::LightType::spot: return "spot";
-    case scene::LightType::directional: return "directional";
-    }
-    return "?";
-}
 
 const char* alpha_mode_name(scene::AlphaMode mode) {
     switch (mode) {

@@ -1,6 +1,7 @@
 #include "app/render_report.hpp"
 
 #include "app/console.hpp"
+#include "app/report_text.hpp"
 #include "render/frame_uniforms.hpp"
 #include "view/render_command_line.hpp"
 
@@ -8,19 +9,6 @@
 
 namespace xilight::app {
 namespace {
-
-std::string format(const char* pattern, auto... values) {
-    char text[256];
-    std::snprintf(text, sizeof text, pattern, values...);
-    return text;
-}
-
-std::string triple(glm::vec3 v) { return format("%g, %g, %g", double(v.x), double(v.y), double(v.z)); }
-// A render-space point in the file's world space, with the digits that read back as it.
-std::string point(glm::vec3 v, glm::dvec3 origin) {
-    return view::exact_world(v.x, origin.x) + ", " + view::exact_world(v.y, origin.y) + ", " +
-           view::exact_world(v.z, origin.z);
-}
 
 // What shadow maps a light got, for -v.
 std::string shadow_maps_words(const render::LightView& view, render::Technique technique) {
@@ -83,7 +71,7 @@ void report_render(const render::Renderer& renderer, const render::FrameResult& 
     const scene::Scene& scene = renderer.scene();
     const scene::Camera camera = render::camera_for(scene, s.camera);
     const char* whose = s.camera ? "" : camera.is_default ? "the default (the file has none), " : "the scene's, ";
-    detail(std::string("camera: ") + whose + point(camera.position, scene.origin) +
+    detail(std::string("camera: ") + whose + world_point(camera.position, scene.origin) +
            " looking along " + triple(camera.forward) + ", up " + triple(camera.up) +
            format(", fov %g", double(glm::degrees(camera.yfov))));
     double total = 0.0;

@@ -1,5 +1,7 @@
 #include "app/stats.hpp"
 
+#include "app/report_text.hpp"
+
 #include "render/frame_uniforms.hpp"
 
 #include <nlohmann/json.hpp>
@@ -12,16 +14,6 @@ namespace {
 
 nlohmann::ordered_json vec(glm::vec3 v) { return {v.x, v.y, v.z}; }
 nlohmann::ordered_json vec(glm::dvec3 v) { return {v.x, v.y, v.z}; }
-
-const char* light_type_name(scene::LightType type) {
-    switch (type) {
-        case scene::LightType::area: return "area";
-        case scene::LightType::point: return "point";
-        case scene::LightType::spot: return "spot";
-        case scene::LightType::directional: return "directional";
-    }
-    return "unknown";
-}
 
 }  // namespace
 

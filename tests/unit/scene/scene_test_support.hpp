@@ -15,6 +15,12 @@ namespace xilight::scene::test {
 inline std::filesystem::path source_dir() { return XILIGHT_SOURCE_DIR; }
 inline std::filesystem::path data_file(const std::string& name) { return source_dir() / "tests/data/gltf" / name; }
 
+inline void expect_near(glm::vec3 actual, glm::vec3 expected, float within = 1e-5f) {
+    EXPECT_NEAR(actual.x, expected.x, within);
+    EXPECT_NEAR(actual.y, expected.y, within);
+    EXPECT_NEAR(actual.z, expected.z, within);
+}
+
 inline bool has_warning(const Scene& scene, const std::string& text) {
     return std::any_of(scene.warnings.begin(), scene.warnings.end(),
                        [&](const std::string& warning) { return warning.find(text) != std::string::npos; });

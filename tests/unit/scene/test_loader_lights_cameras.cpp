@@ -11,13 +11,8 @@
 namespace xilight::scene {
 namespace {
 
+using test::expect_near;
 using test::GltfBuilder;
-
-void expect_near(glm::vec3 actual, glm::vec3 expected, float within = 1e-5f) {
-    EXPECT_NEAR(actual.x, expected.x, within);
-    EXPECT_NEAR(actual.y, expected.y, within);
-    EXPECT_NEAR(actual.z, expected.z, within);
-}
 
 Scene load(const GltfBuilder& builder) { return load_gltf(builder.write_gltf(test::fresh_test_directory() / "scene.gltf")); }
 

@@ -6,6 +6,7 @@
 #include "image/image_io.hpp"
 #include "scene/scene.hpp"
 #include "scene/specular_glossiness.hpp"
+#include "scene_test_support.hpp"
 #include "test_png.hpp"
 
 #include <gtest/gtest.h>
@@ -13,13 +14,8 @@
 namespace xilight::scene {
 namespace {
 
+using test::expect_near;
 using test::GltfBuilder;
-
-void expect_near(glm::vec3 actual, glm::vec3 expected, float within = 1e-5f) {
-    EXPECT_NEAR(actual.x, expected.x, within);
-    EXPECT_NEAR(actual.y, expected.y, within);
-    EXPECT_NEAR(actual.z, expected.z, within);
-}
 
 TEST(SpecularGlossiness, ADielectricsFourPercentIsNotMetallic) {
     const MetallicRoughness m = to_metallic_roughness({.diffuse = {0.8f, 0.2f, 0.1f}, .alpha = 0.5f,
