@@ -58,10 +58,13 @@ foreach(model textured_box mr_spheres textured_pbr)
 endforeach()
 
 # Khronos samples from Debian's assimp-testmodels (scripts/install-deps.sh installs it): a GLB's
-# embedded textures, and KHR_texture_transform's test card, seen straight on (a flat model).
+# embedded textures, KHR_texture_transform's test card seen straight on (a flat model), the clear
+# coat's test card, a specular-glossiness box (converted) and the Draco-compressed engine.
 set(khronos_samples /usr/share/assimp/models/glTF2)
 foreach(sample "box_textured_glb;BoxTextured-glTF-Binary/BoxTextured.glb"
-               "texture_transform;textureTransform/TextureTransformTest.gltf")
+               "texture_transform;textureTransform/TextureTransformTest.gltf"
+               "clear_coat;ClearCoat-glTF/ClearCoatTest.gltf"
+               "spec_gloss_box;BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf")
   list(GET sample 0 name)
   list(GET sample 1 file)
   xilight_add_golden_test(NAME khronos_${name}
@@ -70,6 +73,12 @@ foreach(sample "box_textured_glb;BoxTextured-glTF-Binary/BoxTextured.glb"
                           DRIVER_FILE ${driver_file}
                           ARGS --size 192x192 --shadow-map 1024)
 endforeach()
+# The Draco-compressed engine, framed whole (its own camera's 18 degrees crop it).
+xilight_add_golden_test(NAME khronos_draco_engine
+                        SCENE ${khronos_samples}/draco/2CylinderEngine.gltf
+                        GOLDEN ${golden_dir}/khronos_draco_engine.png
+                        DRIVER_FILE ${driver_file}
+                        ARGS --size 192x192 --shadow-map 1024 --fit)
 
 # Goldens stay small: the folder must not grow past 2 MiB.
 add_test(NAME golden_budget
