@@ -55,6 +55,21 @@ XILIGHT_BRDF_FUNCTION vec3 gltf_f0(vec3 base_color, float metallic)
     return mix(vec3(0.04), base_color, metallic);
 }
 
+// KHR_materials_ior and KHR_materials_specular: a dielectric reflects
+// dielectric_f0 = min(((ior - 1) / (ior + 1))^2 specularColor, 1) at normal
+// incidence (0.04 for glTF's ior 1.5), and its specular lobe is weighted by
+// specularFactor, which the diffuse part gives back; metals keep all of
+// theirs. The weight of the whole lobe is mix(specularFactor, 1, metallic),
+// written so that specularFactor 1 gives exactly 1.
+XILIGHT_BRDF_FUNCTION vec3 gltf_f0_of(vec3 base_color, float metallic, vec3 dielectric_f0)
+{
+    return mix(dielectric_f0, base_color, metallic);
+}
+XILIGHT_BRDF_FUNCTION float gltf_specular_weight(float specular_factor, float metallic)
+{
+    return specular_factor + (1.0 - specular_factor) * metallic;
+}
+
 // alpha = roughness^2, at least XILIGHT_BRDF_MIN_ALPHA.
 XILIGHT_BRDF_FUNCTION float gltf_alpha(float roughness)
 {
@@ -80,7 +95,12 @@ XILIGHT_BRDF_FUNCTION float gltf_schlick_weight(float x)
 // (Vis is Smith's separable masking-shadowing G divided by 4 |n.l| |n.v|).
 // n, l, v are unit vectors, l and v pointing away from the surface. Zero when
 // l or v is on or below the surface (n.l <= 0 or n.v <= 0).
-XILIGHT_BRDF_FUNCTION vec3 gltf_brdf(vec3 base_color, float metallic, float roughness, vec3 n, vec3 l, vec3 v)
+// gltf_brdf with KHR_materials_ior's and KHR_materials_specular's dielectric
+// f0 and specular weight (gltf_f0_of, gltf_specular_weight):
+//   f = (1 - w F) c_diff / pi + w F D Vis,  F from f0 = mix(dielectric_f0, base, metallic).
+// dielectric_f0 = 0.04 and specular_factor = 1 give gltf_brdf's value exactly.
+XILIGHT_BRDF_FUNCTION vec3 gltf_specular_brdf(vec3 base_color, float metallic, float roughness, vec3 dielectric_f0,
+                                              float specular_factor, vec3 n, vec3 l, vec3 v)
 {
     float n_dot_l = dot(n, l);
     float n_dot_v = dot(n, v);
@@ -97,10 +117,10 @@ XILIGHT_BRDF_FUNCTION vec3 gltf_brdf(vec3 base_color, float metallic, float roug
 
     float alpha = gltf_alpha(roughness);
     float alpha2 = alpha * alpha;
-    vec3 f0 = gltf_f0(base_color, metallic);
+    vec3 f0 = gltf_f0_of(base_color, metallic, dielectric_f0);
     vec3 c_diff = gltf_diffuse_color(base_color, metallic);
 
-    vec3 fresnel = f0 + (vec3(1.0) - f0) * gltf_schlick_weight(v_dot_h);
+    vec3 fresnel = (f0 + (vec3(1.0) - f0) * gltf_schlick_weight(v_dot_h)) * gltf_specular_weight(specular_factor, metallic);
 
     // D's (n.h)^2 (alpha^2 - 1) + 1, written as |n x h|^2 + (n.h)^2 alpha^2
     // (equal for unit n and h): near the lobe's peak 1 - (n.h)^2 is about
@@ -122,16 +142,23 @@ XILIGHT_BRDF_FUNCTION vec3 gltf_brdf(vec3 base_color, float metallic, float roug
     return f_diffuse + f_specular;
 }
 
+// glTF's own BRDF: ior 1.5, specular 1.
+XILIGHT_BRDF_FUNCTION vec3 gltf_brdf(vec3 base_color, float metallic, float roughness, vec3 n, vec3 l, vec3 v)
+{
+    return gltf_specular_brdf(base_color, metallic, roughness, vec3(0.04), 1.0, n, l, v);
+}
+
 // KHR_materials_clearcoat's dielectric coat (ior 1.5, so f0 = 0.04) over the
 // material, as the extension writes it, mix(f, coat, clearcoat Fc):
 //   f_coated = f (1 - clearcoat Fc) + clearcoat Fc D_c Vis_c,
 //   Fc       = 0.04 + 0.96 (1 - |v.h|)^5,
 // D_c and Vis_c those of gltf_brdf at the coat's roughness (the coat shares
 // the shading normal here). clearcoat = 0 returns gltf_brdf's value exactly.
-XILIGHT_BRDF_FUNCTION vec3 gltf_coated_brdf(vec3 base_color, float metallic, float roughness, float clearcoat,
-                                            float clearcoat_roughness, vec3 n, vec3 l, vec3 v)
+XILIGHT_BRDF_FUNCTION vec3 gltf_coated_brdf(vec3 base_color, float metallic, float roughness, vec3 dielectric_f0,
+                                            float specular_factor, float clearcoat, float clearcoat_roughness, vec3 n,
+                                            vec3 l, vec3 v)
 {
-    vec3 f = gltf_brdf(base_color, metallic, roughness, n, l, v);
+    vec3 f = gltf_specular_brdf(base_color, metallic, roughness, dielectric_f0, specular_factor, n, l, v);
     if (clearcoat <= 0.0) return f;
     vec3 sum = l + v;
     float sum_length_squared = dot(sum, sum);

@@ -86,6 +86,8 @@ void main() {
     vec3 v = normalize(frame.camera_position.xyz - p);
     bool glossy = has_specular && !surface.lambertian;
     float clearcoat = material.clearcoat.x, clearcoat_roughness = material.clearcoat.y;
+    vec3 dielectric_f0 = material.specular.rgb;  // KHR_materials_ior and _specular
+    float specular_factor = material.specular.a;
     vec3 albedo = glossy ? gltf_diffuse_color(surface.base_color, surface.metallic) : surface.base_color;
 #if PROBES
     vec3 ambient_irradiance = indirect_irradiance(p, n, gl_FragCoord.xy);
@@ -94,9 +96,11 @@ void main() {
 #endif
     vec3 ambient = albedo / PI * ambient_irradiance;
     if (glossy) {  // the lobe reflecting a uniform environment of the irradiance's radiance
-        vec3 f0 = gltf_f0(surface.base_color, surface.metallic);
+        vec3 f0 = gltf_f0_of(surface.base_color, surface.metallic, dielectric_f0);
         float n_dot_v = max(dot(surface.normal, v), 0.0);
-        ambient += gltf_ambient_specular(f0, surface.roughness, n_dot_v) * ambient_irradiance / PI;
+        // The weight first: 1 for glTF's default specular leaves the product's rounding as it was.
+        ambient += gltf_ambient_specular(f0, surface.roughness, n_dot_v) *
+                   gltf_specular_weight(specular_factor, surface.metallic) * ambient_irradiance / PI;
         if (clearcoat > 0.0) {
             ambient = ambient * gltf_clearcoat_ambient_weight(clearcoat, n_dot_v) +
                       clearcoat * gltf_ambient_specular(vec3(0.04), clearcoat_roughness, n_dot_v) * ambient_irradiance / PI;
@@ -115,8 +119,8 @@ void main() {
         if (glossy) {  // the whole BRDF at the shading normal, minus the diffuse part counted above
             vec3 l = light_vector(light, p);
             float n_dot_l = dot(n, l);
-            vec3 f = gltf_coated_brdf(surface.base_color, surface.metallic, surface.roughness, clearcoat,
-                                      clearcoat_roughness, surface.normal, l, v);
+            vec3 f = gltf_coated_brdf(surface.base_color, surface.metallic, surface.roughness, dielectric_f0,
+                                      specular_factor, clearcoat, clearcoat_roughness, surface.normal, l, v);
             vec3 reflected = n_dot_l > 0.0 ? f * (e / n_dot_l) * max(dot(surface.normal, l), 0.0) : vec3(0.0);
             specular = reflected - diffuse;
         }

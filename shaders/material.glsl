@@ -25,6 +25,7 @@ layout(set = 1, binding = 1, std140) uniform MaterialBlock {
     vec4 alpha;         // x cutoff (MASK); y ALPHA_* mode; z 1 if double-sided
     ivec4 flags;        // x bit t: texture t is present; y bit t: it reads TEXCOORD_1; z 1: Lambertian; w 1: unlit
     vec4 clearcoat;     // x KHR_materials_clearcoat's factor (0: no coat), y its roughness
+    vec4 specular;      // rgb a dielectric's f0 (KHR_materials_ior, _specular; 0.04 by default), a specularFactor
     vec4 transform[10]; // texture t: rows 2t, 2t+1 of its KHR_texture_transform (uv' = M (uv, 1))
 } material;
 

@@ -120,6 +120,10 @@ void print_materials(const scene::Scene& scene) {
         if (m.is_emissive()) line += ", emission " + triple(m.emission);
         if (m.clearcoat > 0.0f) line += format(", clear coat %g of roughness %g", double(m.clearcoat), double(m.clearcoat_roughness));
         if (m.unlit) line += ", unlit";
+        if (m.ior != 1.5f) line += format(", ior %g", double(m.ior));
+        if (m.specular != 1.0f || m.specular_color != glm::vec3(1.0f)) {
+            line += format(", specular %g of colour ", double(m.specular)) + triple(m.specular_color);
+        }
         if (m.alpha_mode != scene::AlphaMode::opaque) {
             line += std::string(", ") + alpha_mode_name(m.alpha_mode);
             if (m.alpha_mode == scene::AlphaMode::mask) line += format(" at %g", double(m.alpha_cutoff));

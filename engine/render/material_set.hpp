@@ -31,6 +31,7 @@ struct MaterialBlock {
     glm::vec4 alpha;    // cutoff, mode, double-sided
     glm::ivec4 flags;   // textures present, which read TEXCOORD_1, Lambertian, unlit
     glm::vec4 clearcoat;  // factor, roughness
+    glm::vec4 specular;   // dielectric f0, specular factor
     glm::vec4 transform[2 * material_texture_slots];
 };
 

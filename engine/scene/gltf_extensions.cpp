@@ -16,13 +16,13 @@ constexpr std::array extensions = {
     ExtensionSupport{"KHR_materials_emissive_strength", ""},
     ExtensionSupport{"KHR_materials_pbrSpecularGlossiness", ""},  // converted: gltf_specular_glossiness.cpp
     ExtensionSupport{"KHR_materials_unlit", ""},
-    ExtensionSupport{"KHR_materials_clearcoat", ""},  // its factors; each texture it names is a warning  // the camera sees the base colour; the light sees a diffuse surface
+    ExtensionSupport{"KHR_materials_clearcoat", ""},
+    ExtensionSupport{"KHR_materials_ior", ""},
+    ExtensionSupport{"KHR_materials_specular", ""},  // its factors; each texture it names is a warning  // its factors; each texture it names is a warning  // the camera sees the base colour; the light sees a diffuse surface
     ExtensionSupport{"KHR_texture_transform", ""},
     ExtensionSupport{"KHR_mesh_quantization", ""},
     ExtensionSupport{"KHR_draco_mesh_compression", ""},  // gltf_draco.cpp
     ExtensionSupport{"KHR_xmp_json_ld", ""},  // metadata: nothing to draw
-    ExtensionSupport{"KHR_materials_ior", "the index of refraction: glTF's default of 1.5 is used"},
-    ExtensionSupport{"KHR_materials_specular", "the specular strength and colour: glTF's defaults are used"},
     ExtensionSupport{"KHR_materials_sheen", "the sheen layer"},
     ExtensionSupport{"KHR_materials_transmission", "transmission: the surfaces are drawn opaque"},
     ExtensionSupport{"KHR_materials_volume", "the volume's thickness and absorption"},

@@ -13,6 +13,8 @@ namespace {
 constexpr const char* emissive_strength_extension = "KHR_materials_emissive_strength";
 constexpr const char* unlit_extension = "KHR_materials_unlit";
 constexpr const char* clearcoat_extension = "KHR_materials_clearcoat";
+constexpr const char* ior_extension = "KHR_materials_ior";
+constexpr const char* specular_extension = "KHR_materials_specular";
 
 bool in_unit_range(double v) { return v >= 0.0 && v <= 1.0; }  // false for NaN
 
@@ -50,6 +52,40 @@ void read_clearcoat(const LoadContext& context, const tinygltf::Material& source
         if (extension.Has(texture)) {
             context.warn(name + ": " + clearcoat_extension + "." + texture +
                          " is not read; the coat's factors cover the whole surface");
+        }
+    }
+}
+
+// KHR_materials_ior's ior (at least 1; the extension's 0, a perfect
+// reflector, is refused) and KHR_materials_specular's factors. The latter's
+// textures are not read: each one is a warning naming it.
+void read_ior_and_specular(const LoadContext& context, const tinygltf::Material& source, const std::string& name,
+                           Material& material) {
+    if (const auto ior = source.extensions.find(ior_extension); ior != source.extensions.end() && ior->second.Has("ior")) {
+        const double value = ior->second.Get("ior").GetNumberAsDouble();
+        if (!(value >= 1.0 && value <= 10.0)) context.fail(name + ": " + ior_extension + ".ior must be a number from 1 to 10");
+        material.ior = float(value);
+    }
+    const auto found = source.extensions.find(specular_extension);
+    if (found == source.extensions.end()) return;
+    const tinygltf::Value& extension = found->second;  // the types are checked in gltf_schema.cpp
+    if (extension.Has("specularFactor")) {
+        const double value = extension.Get("specularFactor").GetNumberAsDouble();
+        if (!in_unit_range(value)) context.fail(name + ": " + specular_extension + ".specularFactor is outside [0, 1]");
+        material.specular = float(value);
+    }
+    if (extension.Has("specularColorFactor")) {
+        for (int c = 0; c < 3; ++c) {
+            const double value = extension.Get("specularColorFactor").Get(c).GetNumberAsDouble();
+            if (!(value >= 0.0 && value <= max_scene_value)) {
+                context.fail(name + ": " + specular_extension + ".specularColorFactor must be numbers of at least 0");
+            }
+            material.specular_color[c] = float(value);
+        }
+    }
+    for (const char* texture : {"specularTexture", "specularColorTexture"}) {
+        if (extension.Has(texture)) {
+            context.warn(name + ": " + specular_extension + "." + texture + " is not read; the factors cover the whole surface");
         }
     }
 }
@@ -101,6 +137,7 @@ Material convert(const LoadContext& context, int index, std::vector<SpecularGlos
     material.emissive_texture = texture_ref(context, source.emissiveTexture, name + " emissiveTexture");
     material.unlit = source.extensions.count(unlit_extension) > 0;  // an object: gltf_schema.cpp checks it
     read_clearcoat(context, source, name, material);
+    read_ior_and_specular(context, source, name, material);
     if (auto converted = read_specular_glossiness(context, index, name)) {
         apply_factors(*converted, material);
         specular_glossiness.push_back(std::move(*converted));

@@ -92,7 +92,14 @@ const std::vector<Field> clearcoat = {{"clearcoatFactor", Kind::number},
                                       {"clearcoatTexture", Kind::object, &texture_info},
                                       {"clearcoatRoughnessTexture", Kind::object, &texture_info},
                                       {"clearcoatNormalTexture", Kind::object, &texture_info}};
+const std::vector<Field> ior = {{"ior", Kind::number}};
+const std::vector<Field> specular = {{"specularFactor", Kind::number},
+                                     {"specularColorFactor", Kind::numbers, nullptr, 3},
+                                     {"specularTexture", Kind::object, &texture_info},
+                                     {"specularColorTexture", Kind::object, &texture_info}};
 const std::vector<Field> material_extensions = {{"KHR_materials_clearcoat", Kind::object, &clearcoat},
+                                                {"KHR_materials_ior", Kind::object, &ior},
+                                                {"KHR_materials_specular", Kind::object, &specular},
                                                 {"KHR_materials_emissive_strength", Kind::object, &emissive_strength},
                                                 {"KHR_materials_unlit", Kind::object},
                                                 {"KHR_materials_pbrSpecularGlossiness", Kind::object, &specular_glossiness}};

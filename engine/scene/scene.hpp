@@ -90,6 +90,18 @@ struct Material {
     // and roughness over the material (lighting/brdf.hpp's gltf_coated_brdf).
     float clearcoat = 0.0f;
     float clearcoat_roughness = 0.0f;
+    // KHR_materials_ior and KHR_materials_specular: a dielectric's index of
+    // refraction and the strength and colour of its specular reflection.
+    float ior = 1.5f;
+    float specular = 1.0f;
+    glm::vec3 specular_color{1.0f};
+    // A dielectric's reflectance at normal incidence, min(((ior - 1) /
+    // (ior + 1))^2 specular_color, 1): exactly 0.04f for glTF's defaults.
+    glm::vec3 dielectric_f0() const {
+        if (ior == 1.5f && specular_color == glm::vec3(1.0f)) return glm::vec3(0.04f);
+        const float r = (ior - 1.0f) / (ior + 1.0f);
+        return glm::min(r * r * specular_color, glm::vec3(1.0f));
+    }
     TextureRef base_color_texture, metallic_roughness_texture, normal_texture, occlusion_texture, emissive_texture;
 
     bool is_emissive() const { return emission != glm::vec3(0.0f); }
@@ -110,7 +122,8 @@ struct Material {
     // Rough, non-metallic and without a metallic-roughness texture: the exact
     // Lambertian reflection the thesis's scenes use, with no specular lobe.
     bool is_lambertian() const {
-        return roughness == 1.0f && metallic == 0.0f && !metallic_roughness_texture.present() && clearcoat == 0.0f;
+        return roughness == 1.0f && metallic == 0.0f && !metallic_roughness_texture.present() && clearcoat == 0.0f &&
+               ior == 1.5f && specular == 1.0f && specular_color == glm::vec3(1.0f);
     }
 };
 

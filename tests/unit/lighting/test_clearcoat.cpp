@@ -28,7 +28,7 @@ dvec3 coated_albedo(glm::vec3 base, float metallic, float roughness, float clear
 {
     return directional_albedo(
         [&](glm::vec3 n, glm::vec3 l, glm::vec3 v) {
-            return shading::gltf_coated_brdf(base, metallic, roughness, clearcoat, coat_roughness, n, l, v);
+            return shading::gltf_coated_brdf(base, metallic, roughness, glm::vec3(0.04f), 1.0f, clearcoat, coat_roughness, n, l, v);
         },
         {reference_alpha(roughness), reference_alpha(coat_roughness)}, theta);
 }
@@ -42,7 +42,7 @@ TEST(Clearcoat, NoCoatIsTheBaseBrdfExactly)
             for (const float roughness : {0.0f, 0.3f, 1.0f}) {
                 const glm::vec3 base = shading::gltf_brdf(glm::vec3(0.8f, 0.5f, 0.2f), 0.5f, roughness, n, l, v);
                 const glm::vec3 coated =
-                    shading::gltf_coated_brdf(glm::vec3(0.8f, 0.5f, 0.2f), 0.5f, roughness, 0.0f, 0.2f, n, l, v);
+                    shading::gltf_coated_brdf(glm::vec3(0.8f, 0.5f, 0.2f), 0.5f, roughness, glm::vec3(0.04f), 1.0f, 0.0f, 0.2f, n, l, v);
                 EXPECT_EQ(base, coated) << theta_l << " " << theta_v << " " << roughness;
             }
         }

@@ -348,6 +348,38 @@ TEST(LoaderMaterials, FactorsAndEmissiveStrengthAreRead) {
     EXPECT_FALSE(lamp.unlit);
 }
 
+// KHR_materials_ior and KHR_materials_specular: their factors are read, a
+// texture is a warning, and an ior below 1 is an error naming the material.
+TEST(LoaderMaterials, IorAndSpecularAreRead) {
+    GltfBuilder builder;
+    const int material = builder.add_material(
+        {{"name", "glass"},
+         {"extensions", {{"KHR_materials_ior", {{"ior", 2.0}}},
+                         {"KHR_materials_specular", {{"specularFactor", 0.5}, {"specularColorFactor", {1.0, 0.5, 0.25}},
+                                                     {"specularTexture", {{"index", 0}}}}}}}});
+    builder.json["extensionsUsed"] = {"KHR_materials_ior", "KHR_materials_specular"};
+    builder.add_node({{"mesh", builder.add_triangle_mesh(material)}});
+    const Scene scene = load(builder);
+    const Material& glass = scene.materials.at(0);
+    EXPECT_EQ(glass.ior, 2.0f);
+    EXPECT_EQ(glass.specular, 0.5f);
+    expect_near(glass.specular_color, {1.0f, 0.5f, 0.25f});
+    expect_near(glass.dielectric_f0(), glm::vec3(1.0f, 0.5f, 0.25f) / 9.0f);  // ((2 - 1) / (2 + 1))^2 = 1/9
+    EXPECT_FALSE(glass.is_lambertian());
+    EXPECT_TRUE(test::has_warning(scene, "material 0 'glass': KHR_materials_specular.specularTexture is not read"));
+    EXPECT_FALSE(test::has_warning(scene, "which xilight does not read"));
+    EXPECT_EQ(Material{}.dielectric_f0(), glm::vec3(0.04f)) << "glTF's defaults give exactly 0.04";
+
+    builder.json["materials"][0]["extensions"]["KHR_materials_ior"]["ior"] = 0.5;
+    try {
+        load(builder);
+        ADD_FAILURE() << "expected a SceneError";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("material 0 'glass': KHR_materials_ior.ior must be a number from 1 to 10"),
+                  std::string::npos) << e.what();
+    }
+}
+
 // KHR_materials_unlit is read without a warning; a value that is not an
 // object is an error naming the material.
 TEST(LoaderMaterials, UnlitMaterialsAreMarked) {
