@@ -55,6 +55,8 @@ const ExtensionSupport* find_extension(std::string_view name) {
     return found == extensions.end() ? nullptr : &*found;
 }
 
+bool read_in_full(std::string_view name) { return lost_by(name).empty(); }
+
 void check_required_extensions(const std::filesystem::path& file, const nlohmann::json& document) {
     const auto required = document.find("extensionsRequired");
     if (required == document.end() || !required->is_array()) return;  // the type is checked with the others

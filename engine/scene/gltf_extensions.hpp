@@ -21,6 +21,9 @@ struct ExtensionSupport {
 // Every extension the loader knows, read or not; "" for one it does not know.
 const ExtensionSupport* find_extension(std::string_view name);
 
+// Whether the loader reads the extension in full (false for one it does not know).
+bool read_in_full(std::string_view name);
+
 // Throws SceneError for an extension in `document`'s extensionsRequired that
 // is not read in full, before tinygltf parses what it cannot read (a Draco
 // mesh's accessors have no buffer view).

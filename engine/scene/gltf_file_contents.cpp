@@ -30,8 +30,7 @@ FileContents file_contents(const LoadContext& context) {
     contents.extensions_used = model.extensionsUsed;
     contents.extensions_required = model.extensionsRequired;
     for (const std::string& name : model.extensionsUsed) {
-        const ExtensionSupport* known = find_extension(name);
-        if (!known || !known->lost.empty()) contents.extensions_unread.push_back(name);
+        if (!read_in_full(name)) contents.extensions_unread.push_back(name);
     }
     contents.nodes = model.nodes.size();
     contents.meshes = model.meshes.size();

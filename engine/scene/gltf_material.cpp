@@ -1,5 +1,6 @@
 #include "scene/gltf_material.hpp"
 
+#include "scene/gltf_extension_values.hpp"
 #include "scene/gltf_specular_glossiness.hpp"
 #include "scene/gltf_textures.hpp"
 
@@ -15,8 +16,6 @@ constexpr const char* unlit_extension = "KHR_materials_unlit";
 constexpr const char* clearcoat_extension = "KHR_materials_clearcoat";
 constexpr const char* ior_extension = "KHR_materials_ior";
 constexpr const char* specular_extension = "KHR_materials_specular";
-
-bool in_unit_range(double v) { return v >= 0.0 && v <= 1.0; }  // false for NaN
 
 float emissive_strength(const LoadContext& context, const tinygltf::Material& material, const std::string& name) {
     const auto found = material.extensions.find(emissive_strength_extension);
@@ -40,20 +39,11 @@ void read_clearcoat(const LoadContext& context, const tinygltf::Material& source
     const auto found = source.extensions.find(clearcoat_extension);
     if (found == source.extensions.end()) return;
     const tinygltf::Value& extension = found->second;  // an object: gltf_schema.cpp checks the types
-    auto factor = [&](const char* key) {
-        if (!extension.Has(key)) return 0.0f;  // the extension's default for both factors
-        const double value = extension.Get(key).GetNumberAsDouble();
-        if (!in_unit_range(value)) context.fail(name + ": " + clearcoat_extension + "." + key + " is outside [0, 1]");
-        return float(value);
-    };
-    material.clearcoat = factor("clearcoatFactor");
-    material.clearcoat_roughness = factor("clearcoatRoughnessFactor");
-    for (const char* texture : {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}) {
-        if (extension.Has(texture)) {
-            context.warn(name + ": " + clearcoat_extension + "." + texture +
-                         " is not read; the coat's factors cover the whole surface");
-        }
-    }
+    material.clearcoat = unit_factor(context, extension, clearcoat_extension, "clearcoatFactor", 0.0f, name);
+    material.clearcoat_roughness = unit_factor(context, extension, clearcoat_extension, "clearcoatRoughnessFactor", 0.0f, name);
+    warn_of_unread_textures(context, extension, clearcoat_extension,
+                            {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}, name,
+                            "the coat's factors cover the whole surface");
 }
 
 // KHR_materials_ior's ior (at least 1; the extension's 0, a perfect
@@ -69,11 +59,7 @@ void read_ior_and_specular(const LoadContext& context, const tinygltf::Material&
     const auto found = source.extensions.find(specular_extension);
     if (found == source.extensions.end()) return;
     const tinygltf::Value& extension = found->second;  // the types are checked in gltf_schema.cpp
-    if (extension.Has("specularFactor")) {
-        const double value = extension.Get("specularFactor").GetNumberAsDouble();
-        if (!in_unit_range(value)) context.fail(name + ": " + specular_extension + ".specularFactor is outside [0, 1]");
-        material.specular = float(value);
-    }
+    material.specular = unit_factor(context, extension, specular_extension, "specularFactor", 1.0f, name);
     if (extension.Has("specularColorFactor")) {
         for (int c = 0; c < 3; ++c) {
             const double value = extension.Get("specularColorFactor").Get(c).GetNumberAsDouble();
@@ -83,11 +69,8 @@ void read_ior_and_specular(const LoadContext& context, const tinygltf::Material&
             material.specular_color[c] = float(value);
         }
     }
-    for (const char* texture : {"specularTexture", "specularColorTexture"}) {
-        if (extension.Has(texture)) {
-            context.warn(name + ": " + specular_extension + "." + texture + " is not read; the factors cover the whole surface");
-        }
-    }
+    warn_of_unread_textures(context, extension, specular_extension, {"specularTexture", "specularColorTexture"}, name,
+                            "the factors cover the whole surface");
 }
 
 AlphaMode alpha_mode(const LoadContext& context, const tinygltf::Material& material, const std::string& name) {

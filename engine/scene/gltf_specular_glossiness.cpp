@@ -1,6 +1,7 @@
 #include "scene/gltf_specular_glossiness.hpp"
 
 #include "image/image_io.hpp"
+#include "scene/gltf_extension_values.hpp"
 #include "scene/gltf_textures.hpp"
 
 #include <algorithm>
@@ -9,20 +10,12 @@
 namespace xilight::scene::gltf {
 namespace {
 
-bool in_unit_range(double v) { return v >= 0.0 && v <= 1.0; }  // false for NaN
-
-// The factor `key` of `n` numbers in [0, 1] (the types are checked in gltf_schema.cpp).
+// The factor `key` of `n` numbers in [0, 1], 1 where the file gives none.
 template <int n>
 glm::vec<n, float> factor(const LoadContext& context, const tinygltf::Value& extension, const char* key,
                           const std::string& name) {
     glm::vec<n, float> value(1.0f);
-    if (!extension.Has(key)) return value;
-    const tinygltf::Value& array = extension.Get(key);
-    for (int i = 0; i < n; ++i) {
-        const double v = array.Get(i).GetNumberAsDouble();
-        if (!in_unit_range(v)) context.fail(name + ": " + specular_glossiness_extension + "." + key + " is outside [0, 1]");
-        value[i] = float(v);
-    }
+    for (int i = 0; i < n; ++i) value[i] = unit_factor(context, extension, specular_glossiness_extension, key, 1.0f, name, i);
     return value;
 }
 
@@ -66,11 +59,7 @@ std::optional<SpecularGlossinessMaterial> read_specular_glossiness(const LoadCon
     material.factors.diffuse = glm::vec3(diffuse);
     material.factors.alpha = diffuse.a;
     material.factors.specular = factor<3>(context, extension, "specularFactor", name);
-    if (extension.Has("glossinessFactor")) {
-        const double glossiness = extension.Get("glossinessFactor").GetNumberAsDouble();
-        if (!in_unit_range(glossiness)) context.fail(name + ": " + specular_glossiness_extension + ".glossinessFactor is outside [0, 1]");
-        material.factors.glossiness = float(glossiness);
-    }
+    material.factors.glossiness = unit_factor(context, extension, specular_glossiness_extension, "glossinessFactor", 1.0f, name);
     const std::string where = name + " " + specular_glossiness_extension;
     material.diffuse = texture_ref(context, texture_info(extension, "diffuseTexture"), where + ".diffuseTexture");
     material.specular_glossiness = texture_ref(context, texture_info(extension, "specularGlossinessTexture"),
