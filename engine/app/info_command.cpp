@@ -140,12 +140,13 @@ void print_materials(const scene::Scene& scene) {
 
 void print_animation(const scene::Scene& scene) {
     const scene::FileContents& c = scene.contents;
-    std::printf("animations: %zu%s\n", c.animations.size(), c.animations.empty() ? "" : " (drawn at rest)");
+    std::printf("animations: %zu%s\n", c.animations.size(),
+                c.animations.empty() ? "" : " (drawn at rest; render --time SECONDS poses them)");
     for (const scene::Animation& a : c.animations) {
         std::printf("  %s: %s, %g s\n", a.name.c_str(), count(a.channels, "channel").c_str(), a.seconds);
     }
-    if (c.skins > 0) std::printf("skins: %zu (ignored)\n", c.skins);
-    if (c.morphed_primitives > 0) std::printf("morph targets: on %zu primitives (ignored)\n", c.morphed_primitives);
+    if (c.skins > 0) std::printf("skins: %zu\n", c.skins);
+    if (c.morphed_primitives > 0) std::printf("morph targets: on %zu primitives\n", c.morphed_primitives);
 }
 
 }  // namespace

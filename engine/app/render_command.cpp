@@ -131,6 +131,12 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--ambient", o.ambient,
                    "Constant ambient irradiance, one value or R,G,B; default: derived from the scene's emitted "
                    "power, areas and reflectances");
+    cmd.add_option("--time", o.pose.seconds,
+                   "Pose the file's animation (--animation) at this time in seconds: its node transforms, skins and "
+                   "morph weights, as they are then; past its end it holds its last keys. Default: the scene at rest")
+        ->check(number_in(0.0, 1e9, "from 0 to 1e9"));
+    cmd.add_option("--animation", o.pose.animation,
+                   "The animation --time poses: its name or its index; default: the first (at 0 s without --time)");
     cmd.add_option("--camera", o.camera,
                    "The file's camera to look through: its index among the file's perspective cameras, in node "
                    "order, or its name (the camera's, else its node's); default: the first");
@@ -212,14 +218,21 @@ std::optional<std::string> parse_scene_options(RenderOptions& o) {
     return std::nullopt;
 }
 
-int load_scene(const std::filesystem::path& file, scene::Scene& scene) {
+int load_scene(const std::filesystem::path& file, scene::Scene& scene, const scene::LoadOptions& options) {
     if (const auto error = unreadable_scene(file)) return fail(exit_no_input, *error);
     try {
-        scene = scene::load_gltf(file);
+        scene = scene::load_gltf(file, options);
     } catch (const scene::SceneError& e) {
         return fail(exit_bad_scene, e.what());
+    } catch (const scene::PoseError& e) {
+        return fail(exit_usage, file.string() + ": " + e.what());
     }
     for (const std::string& w : scene.warnings) warning(w);
+    if (scene.pose) {
+        const scene::Animation& animation = scene.contents.animations[std::size_t(scene.pose->animation)];
+        detail("pose: " + animation.name + " at " + view::exact(scene.pose->seconds) + " s (its keys end at " +
+               view::exact(animation.seconds) + " s)");
+    }
     if (scene.origin != glm::dvec3(0.0)) {
         const glm::dvec3& o = scene.origin;
         detail("render space: the file's coordinates less " + view::exact(o.x) + ", " + view::exact(o.y) + ", " +
@@ -255,7 +268,7 @@ int run_render(RenderOptions& o) {
     if (const auto error = unwritable_outputs(o)) return fail(exit_cannot_write, *error);
     Progress progress("loading " + o.scene.filename().string());
     scene::Scene scene;
-    if (const int code = load_scene(o.scene, scene); code != exit_ok) return code;
+    if (const int code = load_scene(o.scene, scene, {.pose = o.pose}); code != exit_ok) return code;
     o.display = resolve_display(o, scene);
     if (o.sky.empty()) o.settings.sky = scene.default_sky;
     try {

@@ -30,6 +30,7 @@ struct RenderOptions {
     std::string camera;                                     // --camera: an index or a name; empty: the first
     std::string camera_position, camera_target, camera_up;  // "x,y,z"; empty: the scene's camera
     bool fit = false;                                       // --fit: frame the scene's bounds
+    scene::PoseRequest pose;                                // --time, --animation
     float fov = -1.0f;                                      // degrees; < 0: the scene camera's
     std::string light_position;                             // "x,y,z"; empty: the scene's
     render::RenderSettings settings;
@@ -59,9 +60,9 @@ std::optional<std::string> parse_scene_options(RenderOptions& options);
 // --tonemap or the default curve for `scene`.
 image::Display resolve_display(const RenderOptions& options, const scene::Scene& scene);
 
-// Loads `file`, printing its warnings; exit_ok or the exit code of the
-// failure (already reported on stderr).
-int load_scene(const std::filesystem::path& file, scene::Scene& scene);
+// Loads `file` in the pose `options` ask for, printing its warnings; exit_ok
+// or the exit code of the failure (already reported on stderr).
+int load_scene(const std::filesystem::path& file, scene::Scene& scene, const scene::LoadOptions& options = {});
 
 // Runs it; returns the process exit code. Errors are printed as one line.
 int run_render(RenderOptions& options);

@@ -45,6 +45,11 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
     const scene::Camera camera = render::camera_for(renderer.scene(), s.camera);
     j["camera"] = {{"position", vec(renderer.scene().to_world(camera.position))}, {"forward", vec(camera.forward)}, {"up", vec(camera.up)},
                    {"yfov", camera.yfov}, {"default", camera.is_default}};
+    const scene::Scene& scene = renderer.scene();
+    j["pose"] = scene.pose ? nlohmann::ordered_json{{"animation", scene.contents.animations[std::size_t(scene.pose->animation)].name},
+                                                    {"index", scene.pose->animation},
+                                                    {"seconds", scene.pose->seconds}}
+                           : nlohmann::ordered_json(nullptr);
     nlohmann::ordered_json lights = nlohmann::ordered_json::array();
     for (std::size_t l = 0; l < renderer.light_views().size(); ++l) {
         const render::LightView& view = renderer.light_views()[l];

@@ -82,7 +82,7 @@ int run_view(ViewOptions& o) {
         return fail(exit_no_input, options.shaders.string() + ": not a folder");
     }
     scene::Scene scene;
-    if (const int code = load_scene(r.scene, scene); code != exit_ok) return code;
+    if (const int code = load_scene(r.scene, scene, {.pose = r.pose}); code != exit_ok) return code;
     if (r.sky.empty()) r.settings.sky = scene.default_sky;
     try {
         choose_camera(r, scene);

@@ -9,7 +9,9 @@ add_library(xilight_scene STATIC
   area_light.cpp
   camera.cpp
   gltf_accessor.cpp
+  gltf_animation.cpp
   gltf_data_uri.cpp
+  gltf_deformation.cpp
   gltf_document.cpp
   gltf_draco.cpp
   gltf_extensions.cpp

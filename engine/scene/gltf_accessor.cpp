@@ -164,34 +164,55 @@ float component(const unsigned char* element, int component_type, std::size_t c,
 
 }  // namespace
 
+namespace {
+
+// The elements of an accessor of `type` whose component types `components` allows.
+ElementRange locate_components(const LoadContext& context, int accessor, std::string_view role, int type,
+                               Components components) {
+    constexpr int f = TINYGLTF_COMPONENT_TYPE_FLOAT, b = TINYGLTF_COMPONENT_TYPE_BYTE,
+                  ub = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, s16 = TINYGLTF_COMPONENT_TYPE_SHORT,
+                  us = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
+    switch (components) {
+        case Components::floats: return locate(context, accessor, role, {f}, type, Normalized::must_not);
+        case Components::floats_or_normalized_unsigned:
+            return locate(context, accessor, role, {f, ub, us}, type, Normalized::must);
+        case Components::floats_or_normalized: return locate(context, accessor, role, {f, b, ub, s16, us}, type, Normalized::must);
+        case Components::quantized_position:
+            return locate(context, accessor, role, {f, b, ub, s16, us}, type, Normalized::may);
+        case Components::quantized_direction: return locate(context, accessor, role, {f, b, s16}, type, Normalized::must);
+        case Components::unsigned_integers: return locate(context, accessor, role, {ub, us}, type, Normalized::must_not);
+    }
+    return {};
+}
+
+}  // namespace
+
 std::vector<glm::vec4> read_vertex_attribute(const LoadContext& context, int accessor, std::string_view role,
                                             std::initializer_list<int> types, Components components) {
     const auto& accessors = context.model.accessors;
     // The type decides the layout; locate() reports a bad index or any other type.
     const int stored = accessor >= 0 && std::size_t(accessor) < accessors.size() ? accessors[std::size_t(accessor)].type : 0;
     const int type = std::find(types.begin(), types.end(), stored) != types.end() ? stored : *types.begin();
-    constexpr int f = TINYGLTF_COMPONENT_TYPE_FLOAT, b = TINYGLTF_COMPONENT_TYPE_BYTE,
-                  ub = TINYGLTF_COMPONENT_TYPE_UNSIGNED_BYTE, s16 = TINYGLTF_COMPONENT_TYPE_SHORT,
-                  us = TINYGLTF_COMPONENT_TYPE_UNSIGNED_SHORT;
-    ElementRange range;
-    switch (components) {
-        case Components::floats: range = locate(context, accessor, role, {f}, type, Normalized::must_not); break;
-        case Components::floats_or_normalized_unsigned:
-            range = locate(context, accessor, role, {f, ub, us}, type, Normalized::must);
-            break;
-        case Components::quantized_position:
-            range = locate(context, accessor, role, {f, b, ub, s16, us}, type, Normalized::may);
-            break;
-        case Components::quantized_direction:
-            range = locate(context, accessor, role, {f, b, s16}, type, Normalized::must);
-            break;
-    }
+    const ElementRange range = locate_components(context, accessor, role, type, components);
     const bool normalized = accessors[std::size_t(accessor)].normalized;
     const auto count = std::size_t(tinygltf::GetNumComponentsInType(std::uint32_t(type)));
     std::vector<glm::vec4> values(range.count, glm::vec4(0.0f, 0.0f, 0.0f, 1.0f));
     for (std::size_t i = 0; i < range.count; ++i) {
         const unsigned char* element = range.first + i * range.stride;
         for (std::size_t c = 0; c < count; ++c) values[i][int(c)] = component(element, range.component_type, c, normalized);
+    }
+    return values;
+}
+
+std::vector<float> read_floats(const LoadContext& context, int accessor, std::string_view role, int type,
+                               Components components) {
+    const ElementRange range = locate_components(context, accessor, role, type, components);
+    const bool normalized = context.model.accessors[std::size_t(accessor)].normalized;
+    const auto count = std::size_t(tinygltf::GetNumComponentsInType(std::uint32_t(type)));
+    std::vector<float> values(range.count * count);
+    for (std::size_t i = 0; i < range.count; ++i) {
+        const unsigned char* element = range.first + i * range.stride;
+        for (std::size_t c = 0; c < count; ++c) values[i * count + c] = component(element, range.component_type, c, normalized);
     }
     return values;
 }

@@ -18,9 +18,11 @@ namespace xilight::scene::gltf {
 // KHR_mesh_quantization adds when the file uses it (LoadContext::quantized).
 enum class Components {
     floats,                        // TANGENT, and POSITION and NORMAL without quantization
-    floats_or_normalized_unsigned, // TEXCOORD_n and COLOR_0: also normalized unsigned bytes and shorts
+    floats_or_normalized_unsigned, // TEXCOORD_n, COLOR_0, WEIGHTS_n: also normalized unsigned bytes and shorts
+    floats_or_normalized,          // rotations and weights an animation outputs: also any normalized bytes and shorts
     quantized_position,            // POSITION, TEXCOORD_n quantized: also (un)signed bytes and shorts, normalized or not
     quantized_direction,           // NORMAL, TANGENT quantized: also normalized signed bytes and shorts
+    unsigned_integers,             // JOINTS_n: unsigned bytes and shorts, not normalized
 };
 
 // A vertex attribute of one of `types` (TINYGLTF_TYPE_VEC2 ...), as vec4s
@@ -30,6 +32,13 @@ enum class Components {
 // primitive 1". Values are returned as stored, NaN included.
 std::vector<glm::vec4> read_vertex_attribute(const LoadContext& context, int accessor, std::string_view role,
                                             std::initializer_list<int> types, Components components);
+
+// Every component of an accessor of `type` (TINYGLTF_TYPE_SCALAR ...
+// TINYGLTF_TYPE_MAT4), element after element, converted as above. Matrices
+// are column-major, as glTF stores them; only float ones lie unpadded, so
+// read them with Components::floats.
+std::vector<float> read_floats(const LoadContext& context, int accessor, std::string_view role, int type,
+                               Components components);
 
 // The same for a VEC3 attribute (POSITION, NORMAL).
 std::vector<glm::vec3> read_vec3(const LoadContext& context, int accessor, std::string_view role, Components components);

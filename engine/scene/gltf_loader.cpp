@@ -2,7 +2,9 @@
 // a camera and lights, with defaults and repairs reported as warnings.
 #include "scene/area_light.hpp"
 #include "scene/gltf_accessor.hpp"
+#include "scene/gltf_animation.hpp"
 #include "scene/gltf_context.hpp"
+#include "scene/gltf_deformation.hpp"
 #include "scene/gltf_draco.hpp"
 #include "scene/gltf_file_contents.hpp"
 #include "scene/gltf_material.hpp"
@@ -14,6 +16,8 @@
 #include "scene/scene.hpp"
 #include "scene/scene_defaults.hpp"
 #include "scene/world_primitive.hpp"
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -45,7 +49,8 @@ struct RepairTally {
 
 class SceneAssembler {
 public:
-    SceneAssembler(const gltf::LoadContext& context, Scene& scene) : context_(context), scene_(scene) {}
+    SceneAssembler(const gltf::LoadContext& context, const LoadOptions& options, Scene& scene)
+        : context_(context), options_(options), scene_(scene) {}
 
     void assemble() {
         scene_.contents = gltf::file_contents(context_);
@@ -54,12 +59,12 @@ public:
         scene_.materials = gltf::convert_materials(context_, specular_glossiness);
         scene_.images = gltf::convert_images(context_, scene_.textures, scene_.materials);
         gltf::bake_specular_glossiness_textures(context_, specular_glossiness, scene_);
-        const std::vector<gltf::NodeInstance> instances = gltf::flatten_scene_nodes(context_);
+        pose_ = requested_pose();
+        const std::vector<gltf::NodeInstance> instances = gltf::flatten_scene_nodes(context_, pose_);
+        node_worlds_ = gltf::node_worlds(context_, instances);
         check_vertex_budget(instances);
         for (const gltf::NodeInstance& instance : instances) {
-            const tinygltf::Node& node = context_.model.nodes[std::size_t(instance.node)];
-            if (node.skin >= 0) skinned_nodes_.add(1, describe_node(instance.node));
-            if (node.mesh >= 0) add_mesh(instance);
+            if (context_.model.nodes[std::size_t(instance.node)].mesh >= 0) add_mesh(instance);
         }
         if (scene_.primitives.empty()) {
             if (not_triangles_.count > 0 && degenerate_.count == 0) {
@@ -86,6 +91,31 @@ public:
     }
 
 private:
+    // The animation's pose at the time asked for; none (every node at rest)
+    // when no time or animation is asked for, or the file has no animations.
+    gltf::ScenePose requested_pose() {
+        const PoseRequest& request = options_.pose;
+        const auto& animations = context_.model.animations;
+        if (!request.seconds && request.animation.empty()) {
+            if (!animations.empty()) {
+                context_.warn("animations are not played: the scene is drawn at rest (" +
+                              std::to_string(animations.size()) + (animations.size() == 1 ? " animation" : " animations") +
+                              "; first: " + scene_.contents.animations.front().name +
+                              "); xilight render --time SECONDS poses it");
+            }
+            return {};
+        }
+        const double seconds = request.seconds.value_or(0.0);
+        if (!(seconds >= 0.0) || !std::isfinite(seconds)) throw PoseError("the time to pose at must be finite and >= 0");
+        if (animations.empty() && request.animation.empty()) {
+            context_.warn("the file has no animations: it is drawn as stored, whatever the time");
+            return {};
+        }
+        const int animation = gltf::find_animation(context_, request.animation);
+        scene_.pose = Pose{animation, seconds};
+        return gltf::sample_animation(context_, animation, seconds);
+    }
+
     std::string describe_node(int index) const {
         return gltf::describe("node", index, context_.model.nodes[std::size_t(index)].name);
     }
@@ -134,13 +164,26 @@ private:
         if (mesh.primitives.empty()) {
             context_.fail(gltf::describe("mesh", mesh_index, mesh.name) + " has no primitives (glTF requires one)");
         }
+        const tinygltf::Node& node = context_.model.nodes[std::size_t(instance.node)];
+        Deformation deformation{.node_world = instance.world};
+        static const gltf::NodePose at_rest;
+        deformation.weights =
+            gltf::morph_weights(context_, instance.node, pose_.empty() ? at_rest : pose_[std::size_t(instance.node)]);
+        if (node.skin >= 0) deformation.joints = gltf::joint_matrices(context_, node.skin, node_worlds_);
         for (std::size_t p = 0; p < mesh.primitives.size(); ++p) {
             const std::string where = gltf::describe("mesh", mesh_index, mesh.name) + " primitive " + std::to_string(p);
-            add_primitive(mesh.primitives[p], where, instance.world);
+            add_primitive(mesh.primitives[p], where, deformation);
         }
     }
 
-    void add_primitive(const tinygltf::Primitive& source, const std::string& where, const glm::dmat4& world) {
+    // How a node deforms its mesh's primitives: morph weights, then its skin's joints.
+    struct Deformation {
+        glm::dmat4 node_world;
+        std::vector<double> weights;  // one per morph target
+        std::optional<std::vector<glm::dmat4>> joints;
+    };
+
+    void add_primitive(const tinygltf::Primitive& source, const std::string& where, const Deformation& deformation) {
         const std::optional<PrimitiveMode> mode = primitive_mode(source.mode);
         if (!mode) {
             context_.fail(where + " has mode " + std::to_string(source.mode) + ", which glTF does not define (0 to 6)");
@@ -150,10 +193,20 @@ private:
             return;
         }
         const std::uint32_t material = material_index(source.material, where);
-        if (!source.targets.empty()) morph_targets_.add(1, where);
 
-        const LocalTriangles local = read_triangles(source, *mode, where);
+        LocalTriangles local = read_triangles(source, *mode, where);
         warn_of_missing_texture_coordinates(material, local, where);
+        glm::dmat4 world = deformation.node_world;
+        if (source.extensions.count(gltf::draco_extension)) {
+            // Draco reorders vertices: the targets' uncompressed accessors no longer match them.
+            if (!source.targets.empty()) morph_targets_.add(1, where);
+        } else {
+            gltf::apply_morph_targets(context_, source, deformation.weights, where, local);
+        }
+        if (deformation.joints) {
+            world = glm::translate(glm::dmat4(1.0),
+                                   gltf::apply_skin(context_, source, *deformation.joints, deformation.node_world, where, local));
+        }
 
         PrimitiveRepairs repairs;
         Primitive primitive = make_world_primitive(local, world, material, repairs);
@@ -350,14 +403,8 @@ private:
         recomputed_normals_.warn(context_, "recomputed ", " zero-length or NaN normals from the geometry");
         degenerate_.warn(context_, "dropped ", " degenerate triangles, of zero area or with coincident corners");
         not_triangles_.warn(context_, "skipped ", " primitives of points or lines, which have no surface to shade");
-        morph_targets_.warn(context_, "morph targets are ignored: ", " primitives are drawn in their base shape");
-        skinned_nodes_.warn(context_, "skins are ignored: ", " nodes are placed by their node transforms only");
-        const std::vector<Animation>& animations = scene_.contents.animations;
-        if (!animations.empty()) {
-            context_.warn("animations are ignored: the scene is drawn at rest (" + std::to_string(animations.size()) +
-                          (animations.size() == 1 ? " animation" : " animations") + "; first: " +
-                          animations.front().name + ")");
-        }
+        morph_targets_.warn(context_, "morph targets of Draco-compressed primitives are ignored: ",
+                            " primitives are drawn in their base shape");
     }
 
     void place_cameras() {
@@ -396,23 +443,29 @@ private:
     };
 
     const gltf::LoadContext& context_;
+    const LoadOptions& options_;
     Scene& scene_;
+    gltf::ScenePose pose_;  // empty: at rest
+    std::vector<std::optional<glm::dmat4>> node_worlds_;
     std::vector<Placement> placements_;  // one per primitive
     std::optional<std::uint32_t> default_material_;
     std::vector<Light> area_lights_;
-    RepairTally missing_normals_, recomputed_normals_, degenerate_, not_triangles_, skinned_nodes_, morph_targets_;
+    RepairTally missing_normals_, recomputed_normals_, degenerate_, not_triangles_, morph_targets_;
 };
 
 }  // namespace
 
-Scene load_gltf_from_memory(std::span<const unsigned char> bytes, const std::filesystem::path& file) {
+Scene load_gltf_from_memory(std::span<const unsigned char> bytes, const std::filesystem::path& file,
+                            const LoadOptions& options) {
     Scene scene;
     scene.source = file;
     const gltf::LoadContext context{file, gltf::parse_document(bytes, file, scene.warnings), scene.warnings};
-    SceneAssembler(context, scene).assemble();
+    SceneAssembler(context, options, scene).assemble();
     return scene;
 }
 
-Scene load_gltf(const std::filesystem::path& file) { return load_gltf_from_memory(gltf::read_file(file), file); }
+Scene load_gltf(const std::filesystem::path& file, const LoadOptions& options) {
+    return load_gltf_from_memory(gltf::read_file(file), file, options);
+}
 
 }  // namespace xilight::scene

@@ -22,7 +22,9 @@ void check_finite(const LoadContext& context, int index, const std::vector<doubl
     }
 }
 
-glm::dmat4 local_transform(const LoadContext& context, int index) {
+// `animated` overrides the node's own translation, rotation and scale
+// (sample_animation refuses to animate a node given by a matrix).
+glm::dmat4 local_transform(const LoadContext& context, int index, const NodePose& animated) {
     const tinygltf::Node& node = context.model.nodes[std::size_t(index)];
     // Their lengths were checked on the JSON (gltf_schema.cpp); 1e999 parses as infinity.
     check_finite(context, index, node.matrix, "matrix");
@@ -36,17 +38,23 @@ glm::dmat4 local_transform(const LoadContext& context, int index) {
     check_finite(context, index, node.scale, "scale");
 
     glm::dmat4 transform(1.0);
-    if (!node.translation.empty()) {
+    if (animated.translation) {
+        transform = glm::translate(transform, *animated.translation);
+    } else if (!node.translation.empty()) {
         transform = glm::translate(transform, glm::dvec3(node.translation[0], node.translation[1], node.translation[2]));
     }
-    if (!node.rotation.empty()) {
+    if (animated.rotation) {
+        transform *= glm::mat4_cast(*animated.rotation);
+    } else if (!node.rotation.empty()) {
         // glTF stores x, y, z, w; unit length is required, so small drift is renormalised.
         const glm::dquat rotation(node.rotation[3], node.rotation[0], node.rotation[1], node.rotation[2]);
         const double length = glm::length(rotation);
         if (!(length > 0.0)) context.fail(node_name(context, index) + " has a zero-length rotation quaternion");
         transform *= glm::mat4_cast(rotation / length);
     }
-    if (!node.scale.empty()) {
+    if (animated.scale) {
+        transform = glm::scale(transform, *animated.scale);
+    } else if (!node.scale.empty()) {
         transform = glm::scale(transform, glm::dvec3(node.scale[0], node.scale[1], node.scale[2]));
     }
     return transform;
@@ -54,8 +62,8 @@ glm::dmat4 local_transform(const LoadContext& context, int index) {
 
 class HierarchyWalker {
 public:
-    explicit HierarchyWalker(const LoadContext& context)
-        : context_(context), state_(context.model.nodes.size(), State::unvisited) {}
+    HierarchyWalker(const LoadContext& context, const ScenePose& pose)
+        : context_(context), pose_(pose), state_(context.model.nodes.size(), State::unvisited) {}
 
     void visit(int index, const glm::dmat4& parent, int depth, std::vector<NodeInstance>& out) {
         const auto& nodes = context_.model.nodes;
@@ -71,7 +79,8 @@ public:
                                                        "twice as a root");
         }
         state_[std::size_t(index)] = State::on_path;
-        const glm::dmat4 world = parent * local_transform(context_, index);
+        const NodePose& animated = pose_.empty() ? at_rest : pose_[std::size_t(index)];
+        const glm::dmat4 world = parent * local_transform(context_, index, animated);
         out.push_back({index, world});
         for (int child : nodes[std::size_t(index)].children) visit(child, world, depth + 1, out);
         state_[std::size_t(index)] = State::done;
@@ -79,7 +88,9 @@ public:
 
 private:
     enum class State { unvisited, on_path, done };
+    static inline const NodePose at_rest{};
     const LoadContext& context_;
+    const ScenePose& pose_;
     std::vector<State> state_;
 };
 
@@ -129,12 +140,18 @@ std::vector<int> root_nodes(const LoadContext& context) {
 
 }  // namespace
 
-std::vector<NodeInstance> flatten_scene_nodes(const LoadContext& context) {
+std::vector<NodeInstance> flatten_scene_nodes(const LoadContext& context, const ScenePose& pose) {
     check_node_references(context);
-    HierarchyWalker walker(context);
+    HierarchyWalker walker(context, pose);
     std::vector<NodeInstance> instances;
     for (int root : root_nodes(context)) walker.visit(root, glm::dmat4(1.0), 0, instances);
     return instances;
+}
+
+std::vector<std::optional<glm::dmat4>> node_worlds(const LoadContext& context, const std::vector<NodeInstance>& instances) {
+    std::vector<std::optional<glm::dmat4>> worlds(context.model.nodes.size());
+    for (const NodeInstance& instance : instances) worlds[std::size_t(instance.node)] = instance.world;
+    return worlds;
 }
 
 }  // namespace xilight::scene::gltf

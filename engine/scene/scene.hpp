@@ -14,6 +14,7 @@
 #include <array>
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <span>
 #include <stdexcept>
 #include <string>
@@ -23,6 +24,13 @@ namespace xilight::scene {
 
 // Thrown for any file the loader cannot use; what() names the file and the problem.
 class SceneError : public std::runtime_error {
+public:
+    using std::runtime_error::runtime_error;
+};
+
+// Thrown when LoadOptions ask for a pose the file cannot give (an animation
+// it does not have): a mistake of the request, not of the file.
+class PoseError : public std::runtime_error {
 public:
     using std::runtime_error::runtime_error;
 };
@@ -192,9 +200,26 @@ struct FileContents {
     std::vector<std::string> orthographic_cameras;  // "camera 1 'Top'": not rendered
 };
 
+// Which pose of its animations a file is loaded in.
+struct PoseRequest {
+    std::optional<double> seconds;  // none: at rest, as the nodes are stored
+    std::string animation;          // a name or an index; empty: the first
+};
+
+struct LoadOptions {
+    PoseRequest pose;
+};
+
+// The animation a scene was posed by.
+struct Pose {
+    int animation = 0;     // its index in the file (contents.animations)
+    double seconds = 0.0;  // the time asked for; past the animation's end, it holds its last keys
+};
+
 struct Scene {
     std::filesystem::path source;
     FileContents contents;
+    std::optional<Pose> pose;  // none: at rest
     std::vector<Material> materials;    // never empty (a default white one when the file has none)
     std::vector<Primitive> primitives;  // never empty
     Camera camera;                      // the first of `cameras`, or a default one
@@ -230,12 +255,15 @@ inline glm::vec3 mean_emission(const Scene& scene, const Material& material) {
     return material.emission * mean_texture_color(scene, material.emissive_texture);
 }
 
-// Reads a .gltf or .glb file. Throws SceneError naming the file and the problem.
-Scene load_gltf(const std::filesystem::path& file);
+// Reads a .gltf or .glb file: skins and morph targets applied, in the pose
+// `options` ask for (at rest by default). Throws SceneError naming the file
+// and the problem, PoseError for an animation the file does not have.
+Scene load_gltf(const std::filesystem::path& file, const LoadOptions& options = {});
 
 // The same for a file's contents already in memory: `file` names it in
 // messages, and its folder is where external buffers are looked up.
-Scene load_gltf_from_memory(std::span<const unsigned char> bytes, const std::filesystem::path& file);
+Scene load_gltf_from_memory(std::span<const unsigned char> bytes, const std::filesystem::path& file,
+                            const LoadOptions& options = {});
 
 // Scenes larger than this many vertices (after node instancing) are refused:
 // the renderer indexes them with 32 bits, and a small file that instances a

@@ -59,7 +59,8 @@ std::filesystem::path running_binary() {
 
 std::string render_command_line(const std::filesystem::path& binary, const std::filesystem::path& scene,
                                 const std::filesystem::path& output, const render::RenderSettings& s,
-                                const image::Display& display, const glm::dvec3& origin) {
+                                const image::Display& display, const glm::dvec3& origin,
+                                const std::optional<scene::Pose>& pose) {
     // Paths absolute, so the line works from any folder; values after '=', so
     // that a negative number is not taken for an option.
     std::string line = shell_quote(binary.string()) + " render " +
@@ -85,6 +86,7 @@ std::string render_command_line(const std::filesystem::path& binary, const std::
         if (s.probes.tolerance != probe_defaults.tolerance) line += " --gi-tolerance=" + exact(s.probes.tolerance);
         if (s.probes.max_updates) line += " --gi-updates=" + std::to_string(*s.probes.max_updates);
     }
+    if (pose) line += " --animation=" + std::to_string(pose->animation) + " --time=" + exact(pose->seconds);
     if (s.camera) {
         line += " --camera-position=" + world_triple(s.camera->position, origin) +
                 " --camera-target=" + world_triple(s.camera->target, origin) +

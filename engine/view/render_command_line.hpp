@@ -5,8 +5,10 @@
 
 #include "image/display.hpp"
 #include "render/settings.hpp"
+#include "scene/scene.hpp"
 
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -15,10 +17,12 @@ namespace xilight::view {
 // `binary` starts the line, so the script runs without xilight on PATH. The
 // display is spelled out (its default depends on the scene). The settings'
 // points are in render space; the line gives them in the file's world space,
-// render space's `origin` (scene::Scene::origin) added back.
+// render space's `origin` (scene::Scene::origin) added back. A posed scene's
+// animation is named by its index, with its time.
 std::string render_command_line(const std::filesystem::path& binary, const std::filesystem::path& scene,
                                 const std::filesystem::path& output, const render::RenderSettings& settings,
-                                const image::Display& display = {}, const glm::dvec3& origin = glm::dvec3(0.0));
+                                const image::Display& display = {}, const glm::dvec3& origin = glm::dvec3(0.0),
+                                const std::optional<scene::Pose>& pose = std::nullopt);
 
 // The absolute path of the program running now (/proc/self/exe), or "xilight"
 // where it cannot be read.

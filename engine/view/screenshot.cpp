@@ -19,7 +19,7 @@ Screenshot save_screenshot(const gpu::Context& context, const scene::Scene& scen
     image::OutputFiles outputs;
     outputs.add_image(shot.image, frame.size, frame.rgba, std::nullopt, display);
     outputs.add_text(shot.command_file,
-                     render_command_line(running_binary(), scene_file, file, settings, display, scene.origin) + "\n");
+                     render_command_line(running_binary(), scene_file, file, settings, display, scene.origin, scene.pose) + "\n");
     outputs.commit();
     return shot;
 }

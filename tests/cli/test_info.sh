@@ -32,10 +32,10 @@ if [ ! -d "$samples" ]; then
 fi
 expect 0 "info on AnimatedMorphCube" -- "$xilight" info "$samples/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf"
 has "$work/out" "animation 0 'Square': 1 channel, 4.2 s" "the animation, its channels and its length"
-has "$work/out" "morph targets: on 1 primitives (ignored)" "the morph targets"
+has "$work/out" "morph targets: on 1 primitives" "the morph targets"
 has "$work/out" "cameras: 0 (a default one frames the scene)" "no camera of its own"
 has "$work/out" "lights: 0 (a default sun and sky light the scene)" "no light of its own"
-has "$work/err" "warning: animations are ignored: the scene is drawn at rest (1 animation; first: animation 0 'Square')" \
+has "$work/err" "warning: animations are not played: the scene is drawn at rest (1 animation; first: animation 0 'Square'); xilight render --time SECONDS poses it" \
   "the loader warns that the animation is not played"
 expect 0 "info on Cameras.gltf" -- "$xilight" info "$samples/cameras/Cameras.gltf"
 has "$work/out" "camera 1: orthographic, not rendered" "the orthographic camera is listed"

@@ -59,8 +59,8 @@ said ClearCoat-glTF/ClearCoatTest.gltf "KHR_materials_clearcoat.clearcoatTexture
 check "the specular-glossiness BoxTextured is converted, not dropped with a warning" \
   test "$(grep -c 'KHR_materials_pbrSpecularGlossiness' "$work/BoxTextured-glTF-pbrSpecularGlossiness_BoxTextured.gltf.err")" -eq 0
 said issue_3269/texcoord_crash.gltf "reads TEXCOORD_0, which the primitive lacks"
-said simple_skin/simple_skin.gltf "skins are ignored"
-said glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf "morph targets are ignored"
+said simple_skin/simple_skin.gltf "animations are not played: the scene is drawn at rest"
+said glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf "animations are not played: the scene is drawn at rest"
 said glTF-Asset-Generator/Mesh_PrimitiveMode/Mesh_PrimitiveMode_00.gltf "no triangles: its 1 primitives are points or lines"
 said wrongTypes/badUint.gltf "baseColorTexture.index is -1"
 
@@ -87,6 +87,18 @@ expect 0 "ClearCoatTest without its coat" -- "$xilight" render "$work/uncoated/C
   --size 200x200
 check "ClearCoatTest renders another image without its coat" \
   test "$("$xilight" diff "$work/uncoated.png" "$work/ClearCoat-glTF_ClearCoatTest.gltf.png" -q --fail 0.02 --failpercent 0.5 >/dev/null; echo $?)" -eq 2
+
+# The two animated samples at 1 s are another image than at rest, and say
+# which pose they show.
+for file in simple_skin/simple_skin.gltf glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf; do
+  expect 0 "$file at 1 s" -- "$xilight" render "$samples/$file" -o "$work/posed.png" --size 200x200 --time 1 -v \
+    --stats "$work/posed.json"
+  has "$work/err" "pose: animation 0" "$file says its pose"
+  check "$file: --stats records the pose" \
+    python3 -c 'import json, sys; p = json.load(open(sys.argv[1]))["pose"]; sys.exit(0 if p["index"] == 0 and p["seconds"] == 1 else 1)' "$work/posed.json"
+  check "$file at 1 s is another image than at rest" \
+    test "$("$xilight" diff "$work/${file//\//_}.png" "$work/posed.png" -q --fail 0.02 --failpercent 0.5 >/dev/null; echo $?)" -eq 2
+done
 
 # The Draco-compressed engine is the GLB one, as far as Draco's quantized
 # positions and normals let it be: they move silhouettes and shadow edges by a

@@ -80,6 +80,18 @@ xilight_add_golden_test(NAME khronos_draco_engine
                         DRIVER_FILE ${driver_file}
                         ARGS --size 192x192 --shadow-map 1024 --fit)
 
+# The morph-target cube posed by its animation at 1 s, and the skinned strip bent by its joint then.
+foreach(sample "morph_cube_at_1s;glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf"
+               "simple_skin_at_1s;simple_skin/simple_skin.gltf")
+  list(GET sample 0 name)
+  list(GET sample 1 file)
+  xilight_add_golden_test(NAME khronos_${name}
+                          SCENE ${khronos_samples}/${file}
+                          GOLDEN ${golden_dir}/khronos_${name}.png
+                          DRIVER_FILE ${driver_file}
+                          ARGS --size 192x192 --shadow-map 1024 --time 1)
+endforeach()
+
 # Goldens stay small: the folder must not grow past 2 MiB.
 add_test(NAME golden_budget
          COMMAND bash -c "size=$(du -sb '${golden_dir}' | cut -f1); echo \"goldens: $size bytes of 2097152\"; [ $size -le 2097152 ]")

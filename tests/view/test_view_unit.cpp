@@ -191,6 +191,11 @@ TEST(RenderCommandLine, QuotesForTheShellAndNamesEveryChangedSetting) {
     EXPECT_NE(far.find(" --camera-position=1048577,-2,-3145725 --camera-target=1048576,0.5,-3145728 --camera-up=0,1,0"),
               std::string::npos) << far;
     EXPECT_NE(far.find(" --light-position=1048574.5,2,-3145727.75"), std::string::npos) << far;
+    // A posed scene names its animation by index, with the time.
+    const std::string posed = render_command_line("/bin/xilight", "/s.gltf", "/o.png", s, {}, glm::dvec3(0.0),
+                                                  scene::Pose{.animation = 2, .seconds = 1.25});
+    EXPECT_NE(posed.find(" --animation=2 --time=1.25 "), std::string::npos) << posed;
+    EXPECT_EQ(moved.find("--time"), std::string::npos) << moved;
 }
 
 TEST(RenderCommandLine, DoublesReadBackExactly) {

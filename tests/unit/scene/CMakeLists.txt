@@ -11,6 +11,7 @@ xilight_add_unit_test(test_scene
     test_camera.cpp
     test_cornell_box.cpp
     test_default_framing.cpp
+    test_loader_animation.cpp
     test_loader_contents.cpp
     test_loader_data_uris.cpp
     test_loader_errors.cpp

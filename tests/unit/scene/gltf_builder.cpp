@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstring>
 #include <fstream>
 
@@ -52,6 +53,20 @@ int GltfBuilder::add_vec3(const std::vector<glm::vec3>& values) {
 
 int GltfBuilder::add_vec2(const std::vector<glm::vec2>& values) {
     return add_accessor(values.data(), values.size() * sizeof(glm::vec2), gl_float, "VEC2", values.size());
+}
+
+int GltfBuilder::add_floats(const std::vector<float>& values, const char* type) {
+    const std::string name = type;
+    const std::size_t width = name == "SCALAR" ? 1 : name == "VEC2" ? 2 : name == "VEC3" ? 3 : name == "VEC4" ? 4
+                              : name == "MAT4" ? 16 : 0;
+    return add_accessor(values.data(), values.size() * sizeof(float), gl_float, type, width ? values.size() / width : 0);
+}
+
+int GltfBuilder::add_key_times(const std::vector<float>& times) {
+    const int accessor = add_floats(times, "SCALAR");
+    json["accessors"][std::size_t(accessor)]["min"] = {*std::min_element(times.begin(), times.end())};
+    json["accessors"][std::size_t(accessor)]["max"] = {*std::max_element(times.begin(), times.end())};
+    return accessor;
 }
 
 int GltfBuilder::add_indices(const std::vector<std::uint32_t>& indices, int component_type) {

@@ -28,6 +28,10 @@ public:
 
     int add_vec3(const std::vector<glm::vec3>& values);  // float VEC3 accessor
     int add_vec2(const std::vector<glm::vec2>& values);  // float VEC2 accessor
+    // A float accessor of `type` ("SCALAR", "VEC4", "MAT4" ...), values element after element.
+    int add_floats(const std::vector<float>& values, const char* type);
+    // Float SCALARs with their "min" and "max", as glTF requires of an animation's key times.
+    int add_key_times(const std::vector<float>& times);
     int add_indices(const std::vector<std::uint32_t>& indices, int component_type);
     // An accessor of raw little-endian bytes, e.g. normalized unsigned bytes.
     int add_raw_accessor(const std::vector<unsigned char>& bytes, int component_type, const char* type,

@@ -7,7 +7,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cstring>
 
 namespace xilight::scene {
 namespace {
@@ -16,21 +15,11 @@ using test::GltfBuilder;
 
 Scene load(const GltfBuilder& builder) { return load_gltf(builder.write_gltf(test::fresh_test_directory() / "scene.gltf")); }
 
-// An accessor of float SCALARs with its "max", as glTF requires of an animation's key times.
-int add_key_times(GltfBuilder& builder, const std::vector<float>& times) {
-    std::vector<unsigned char> bytes(times.size() * sizeof(float));
-    std::memcpy(bytes.data(), times.data(), bytes.size());
-    const int accessor = builder.add_raw_accessor(bytes, test::gl_float, "SCALAR", times.size(), false);
-    builder.json["accessors"][std::size_t(accessor)]["min"] = {*std::min_element(times.begin(), times.end())};
-    builder.json["accessors"][std::size_t(accessor)]["max"] = {*std::max_element(times.begin(), times.end())};
-    return accessor;
-}
-
 TEST(LoaderContents, ListsAnimationsWithTheirChannelsAndLength) {
     GltfBuilder builder;
     const int node = builder.add_node({{"mesh", builder.add_triangle_mesh()}});
-    const int short_keys = add_key_times(builder, {0.0f, 0.5f});
-    const int long_keys = add_key_times(builder, {0.0f, 1.0f, 2.5f});
+    const int short_keys = builder.add_key_times({0.0f, 0.5f});
+    const int long_keys = builder.add_key_times({0.0f, 1.0f, 2.5f});
     const int moves = builder.add_vec3({{0, 0, 0}, {1, 0, 0}, {2, 0, 0}});
     builder.json["animations"] = {
         {{"name", "slide"},
@@ -48,7 +37,8 @@ TEST(LoaderContents, ListsAnimationsWithTheirChannelsAndLength) {
     EXPECT_EQ(scene.contents.animations[1].name, "animation 1");
     EXPECT_DOUBLE_EQ(scene.contents.animations[1].seconds, 0.5);
     const bool warned = std::any_of(scene.warnings.begin(), scene.warnings.end(), [](const std::string& w) {
-        return w == "animations are ignored: the scene is drawn at rest (2 animations; first: animation 0 'slide')";
+        return w == "animations are not played: the scene is drawn at rest (2 animations; first: animation 0 "
+                    "'slide'); xilight render --time SECONDS poses it";
     });
     EXPECT_TRUE(warned);
 }

@@ -272,11 +272,6 @@ TEST(LoaderFiles, FeaturesTheRendererIgnoresAreWarnedAbout) {
         const char* warning;
     };
     const Case cases[] = {
-        {"a morph target",
-         [](GltfBuilder& b, int mesh) {
-             b.json["meshes"][mesh]["primitives"][0]["targets"] = {{{"POSITION", b.add_vec3({{0, 0, 1}, {0, 0, 1}, {0, 0, 1}})}}};
-         },
-         "morph targets are ignored: 1 primitives"},
         {"a light's range",
          [](GltfBuilder& b, int) {
              b.json["extensionsUsed"] = {"KHR_lights_punctual"};
