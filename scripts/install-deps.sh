@@ -8,12 +8,13 @@ set -euo pipefail
 packages=(
   build-essential cmake ninja-build pkg-config python3
   libvulkan-dev mesa-vulkan-drivers vulkan-validationlayers glslang-tools
-  libglm-dev libtinygltf-dev libdraco-dev nlohmann-json3-dev libopenimageio-dev libcli11-dev libgtest-dev
+  libglm-dev libtinygltf-dev libdraco-dev libmeshoptimizer-dev nlohmann-json3-dev libopenimageio-dev libcli11-dev libgtest-dev
   libglfw3-dev glslang-dev libimgui-dev xvfb xauth
   python3-venv libllvm19
   openimageio-tools  # idiff: tests/cli/test_idiff.sh runs the same command lines through it
   git                # the evaluation's clean-tree check and the docs test read the checkout with it
   assimp-testmodels  # the Khronos glTF samples tests/cli/test_khronos_samples.sh renders
+  gltfpack           # it also renders them compressed by gltfpack (EXT_meshopt_compression)
 )
 case "${1:-}" in
   "") ;;

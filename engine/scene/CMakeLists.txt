@@ -18,6 +18,7 @@ add_library(xilight_scene STATIC
   gltf_file_contents.cpp
   gltf_loader.cpp
   gltf_material.cpp
+  gltf_meshopt.cpp
   gltf_node_objects.cpp
   gltf_nodes.cpp
   gltf_schema.cpp
@@ -32,10 +33,11 @@ add_library(xilight_scene STATIC
 add_library(xilight::scene ALIAS xilight_scene)
 find_package(nlohmann_json CONFIG REQUIRED)  # the JSON tinygltf itself parses with
 find_package(draco CONFIG REQUIRED)          # KHR_draco_mesh_compression (Debian's libdraco-dev)
+find_package(meshoptimizer CONFIG REQUIRED)  # EXT_meshopt_compression (Debian's libmeshoptimizer-dev)
 
 target_include_directories(xilight_scene PUBLIC "${CMAKE_CURRENT_LIST_DIR}/..")
 target_compile_features(xilight_scene PUBLIC cxx_std_20)
 target_link_libraries(xilight_scene
   PUBLIC glm::glm
-  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json draco::draco xilight::image
+  PRIVATE TinyGLTF::TinyGLTF nlohmann_json::nlohmann_json draco::draco meshoptimizer::meshoptimizer xilight::image
 )

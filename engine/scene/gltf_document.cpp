@@ -3,6 +3,7 @@
 #include "scene/gltf_context.hpp"
 #include "scene/gltf_draco.hpp"
 #include "scene/gltf_extensions.hpp"
+#include "scene/gltf_meshopt.hpp"
 #include "scene/gltf_textures.hpp"
 #include "scene/scene.hpp"
 
@@ -10,13 +11,16 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <cstdint>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <optional>
 #include <sstream>
+#include <string_view>
 
 namespace xilight::scene::gltf {
 
@@ -109,6 +113,43 @@ std::span<const unsigned char> glb_json(std::span<const unsigned char> bytes) {
 
 std::span<const unsigned char> json_of(std::span<const unsigned char> bytes, bool glb) {
     return glb ? glb_json(bytes) : bytes;
+}
+
+void write_u32_le(std::vector<unsigned char>& bytes, std::size_t at, std::uint32_t v) {
+    for (int b = 0; b < 4; ++b) bytes[at + std::size_t(b)] = static_cast<unsigned char>(v >> (8 * b));
+}
+
+// The file's bytes with `document` as their JSON: a .gltf is the JSON; a .glb
+// gets a new JSON chunk (padded with spaces to 4 bytes) before its old BIN chunk.
+std::vector<unsigned char> with_json(std::span<const unsigned char> bytes, bool glb, const nlohmann::json& document) {
+    std::string text = document.dump();
+    if (!glb) return std::vector<unsigned char>(text.begin(), text.end());
+    while (text.size() % 4 != 0) text.push_back(' ');
+    const std::size_t rest = glb_header_size + glb_chunk_header_size + glb_json(bytes).size();
+    std::vector<unsigned char> out(bytes.begin(), bytes.begin() + glb_header_size + glb_chunk_header_size);
+    out.insert(out.end(), text.begin(), text.end());
+    out.insert(out.end(), bytes.begin() + std::ptrdiff_t(std::min(rest, bytes.size())), bytes.end());
+    write_u32_le(out, 8, std::uint32_t(out.size()));
+    write_u32_le(out, glb_header_size, std::uint32_t(text.size()));
+    return out;
+}
+
+// What tinygltf would refuse in a file with compressed meshes, changed in a
+// copy of the document: the accessors of Draco primitives given a buffer view
+// (gltf_draco.hpp), meshopt's empty fallback buffers a stand-in
+// (gltf_meshopt.hpp). None when nothing needs it; the copy is made only for a
+// file that names either extension.
+std::optional<nlohmann::json> rewritten_for_tinygltf(std::span<const unsigned char> json, const nlohmann::json& document) {
+    const std::string_view text(reinterpret_cast<const char*>(json.data()), json.size());
+    if (!document.is_object() || (text.find(draco_extension) == std::string_view::npos &&
+                                  text.find(meshopt_extension) == std::string_view::npos)) {
+        return std::nullopt;
+    }
+    nlohmann::json rewritten = document;
+    const bool draco = place_draco_accessors(rewritten);
+    const bool meshopt = stand_in_for_meshopt_fallbacks(rewritten);
+    if (!draco && !meshopt) return std::nullopt;
+    return rewritten;
 }
 
 // File callbacks for tinygltf's external buffers and images: only regular
@@ -240,10 +281,10 @@ tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::
         check_json_nesting(file, json_text);  // before parsing: a deep nest would exhaust the stack
         const nlohmann::json document = nlohmann::json::parse(json_text.begin(), json_text.end(), nullptr, false);
         check_property_types(file, document);
-        std::vector<unsigned char> draco_placed;
-        if (auto placed = with_draco_accessors_placed(bytes, glb, document)) {
-            draco_placed = std::move(*placed);
-            bytes = draco_placed;
+        std::vector<unsigned char> rewritten_bytes;
+        if (const auto rewritten = rewritten_for_tinygltf(json_text, document)) {
+            rewritten_bytes = with_json(bytes, glb, *rewritten);
+            bytes = rewritten_bytes;
         }
         if (glb) {
             parsed = parser.LoadBinaryFromMemory(&model, &error, &warning, bytes.data(),
@@ -266,6 +307,7 @@ tinygltf::Model parse_document(std::span<const unsigned char> bytes, const std::
         throw_scene_error(file, why.empty() ? "glTF parse error" : join(why, "; "));
     }
     check_version(file, model);
+    decode_meshopt_buffer_views(file, model);
     for (auto& line : lines_of(warning)) warnings.push_back(std::move(line));
     warn_of_unread_extensions(model.extensionsUsed, warnings);
     return model;

@@ -8,20 +8,6 @@
 
 namespace xilight::scene::gltf {
 
-namespace {
-
-constexpr std::size_t glb_header_size = 12, glb_chunk_header_size = 8;
-
-std::uint32_t read_u32(std::span<const unsigned char> bytes, std::size_t at) {
-    std::uint32_t v;
-    std::memcpy(&v, bytes.data() + at, sizeof v);
-    return v;
-}
-
-void write_u32(std::vector<unsigned char>& bytes, std::size_t at, std::uint32_t v) { std::memcpy(bytes.data() + at, &v, sizeof v); }
-
-// Points each accessor of a compressed primitive without a buffer view at the
-// primitive's compressed one. False when there was none to place.
 bool place_draco_accessors(nlohmann::json& document) {
     bool placed = false;
     if (!document.contains("meshes") || !document["meshes"].is_array() || !document.contains("accessors")) return false;
@@ -50,30 +36,6 @@ bool place_draco_accessors(nlohmann::json& document) {
         }
     }
     return placed;
-}
-
-}  // namespace
-
-std::optional<std::vector<unsigned char>> with_draco_accessors_placed(std::span<const unsigned char> bytes, bool glb,
-                                                                      const nlohmann::json& document) {
-    const std::span<const unsigned char> json =
-        glb ? bytes.subspan(glb_header_size + glb_chunk_header_size, read_u32(bytes, glb_header_size)) : bytes;
-    const std::string_view text(reinterpret_cast<const char*>(json.data()), json.size());
-    // The copy is made only for a file that names the extension.
-    if (!document.is_object() || text.find(draco_extension) == std::string_view::npos) return std::nullopt;
-    nlohmann::json placed_document = document;
-    if (!place_draco_accessors(placed_document)) return std::nullopt;
-    std::string placed = placed_document.dump();
-    if (!glb) return std::vector<unsigned char>(placed.begin(), placed.end());
-    // A .glb: the new JSON chunk (padded with spaces to 4 bytes), then the old chunks after it.
-    while (placed.size() % 4 != 0) placed.push_back(' ');
-    const std::size_t rest = glb_header_size + glb_chunk_header_size + json.size();
-    std::vector<unsigned char> out(bytes.begin(), bytes.begin() + glb_header_size + glb_chunk_header_size);
-    out.insert(out.end(), placed.begin(), placed.end());
-    out.insert(out.end(), bytes.begin() + std::ptrdiff_t(std::min(rest, bytes.size())), bytes.end());
-    write_u32(out, 8, std::uint32_t(out.size()));
-    write_u32(out, glb_header_size, std::uint32_t(placed.size()));
-    return out;
 }
 
 LocalTriangles decode_draco_primitive(const LoadContext& context, const tinygltf::Value& draco, const std::string& where) {

@@ -8,21 +8,17 @@
 #include "scene/gltf_context.hpp"
 #include "scene/world_primitive.hpp"
 
-#include <optional>
-#include <span>
+#include <nlohmann/json.hpp>
+
 #include <string>
-#include <vector>
 
 namespace xilight::scene::gltf {
 
 inline constexpr const char* draco_extension = "KHR_draco_mesh_compression";
 
-// The file's bytes (a .gltf's JSON, or a whole .glb) with every accessor of a
-// compressed primitive that lacks a buffer view given the primitive's; none
-// when the document has no compressed primitive. `document` is the bytes'
-// JSON, parsed once by the caller.
-std::optional<std::vector<unsigned char>> with_draco_accessors_placed(std::span<const unsigned char> bytes, bool glb,
-                                                                      const nlohmann::json& document);
+// Gives every accessor of a compressed primitive that lacks a buffer view
+// the primitive's; false when there was none to place.
+bool place_draco_accessors(nlohmann::json& document);
 
 // The triangles of a primitive whose extension value is `draco`: its
 // compressed attributes (POSITION, NORMAL, TEXCOORD_0/1, COLOR_0, TANGENT)

@@ -15,13 +15,14 @@ constexpr std::array extensions = {
     ExtensionSupport{"KHR_lights_punctual", ""},
     ExtensionSupport{"KHR_materials_emissive_strength", ""},
     ExtensionSupport{"KHR_materials_pbrSpecularGlossiness", ""},  // converted: gltf_specular_glossiness.cpp
-    ExtensionSupport{"KHR_materials_unlit", ""},
+    ExtensionSupport{"KHR_materials_unlit", ""},  // the camera sees the base colour; the light sees a diffuse surface
     ExtensionSupport{"KHR_materials_clearcoat", ""},
     ExtensionSupport{"KHR_materials_ior", ""},
-    ExtensionSupport{"KHR_materials_specular", ""},  // its factors; each texture it names is a warning  // its factors; each texture it names is a warning  // the camera sees the base colour; the light sees a diffuse surface
+    ExtensionSupport{"KHR_materials_specular", ""},  // its factors; each texture it names is a warning
     ExtensionSupport{"KHR_texture_transform", ""},
     ExtensionSupport{"KHR_mesh_quantization", ""},
     ExtensionSupport{"KHR_draco_mesh_compression", ""},  // gltf_draco.cpp
+    ExtensionSupport{"EXT_meshopt_compression", ""},     // gltf_meshopt.cpp
     ExtensionSupport{"KHR_xmp_json_ld", ""},  // metadata: nothing to draw
     ExtensionSupport{"KHR_materials_sheen", "the sheen layer"},
     ExtensionSupport{"KHR_materials_transmission", "transmission: the surfaces are drawn opaque"},
@@ -33,9 +34,8 @@ constexpr std::array extensions = {
     ExtensionSupport{"KHR_texture_basisu", "KTX2 textures: a texture without a PNG or JPEG source is left out"},
     ExtensionSupport{"EXT_texture_webp", "WebP textures: a texture without a PNG or JPEG source is left out"},
     ExtensionSupport{"EXT_texture_avif", "AVIF textures: a texture without a PNG or JPEG source is left out"},
-    ExtensionSupport{"EXT_meshopt_compression", "meshoptimizer-compressed buffers: their uncompressed fallbacks are read"},
     ExtensionSupport{"EXT_mesh_gpu_instancing", "the instances: each mesh is drawn once, at its node"},
-    ExtensionSupport{"KHR_animation_pointer", "the animations (xilight draws the scene at rest)"},
+    ExtensionSupport{"KHR_animation_pointer", "the animations of anything but nodes' transforms and morph weights"},
     ExtensionSupport{"KHR_techniques_webgl", "the shader techniques: the materials' PBR values are drawn"},
     ExtensionSupport{"KHR_technique_webgl", "the shader techniques: the materials' PBR values are drawn"},
 };

@@ -7,8 +7,9 @@
 # nothing. A
 # table of every file's outcome is printed. Then the files whose features
 # xilight does not draw say so, the triangle strips and fans render the
-# square the triangle lists render, and the Draco-compressed engine renders
-# the uncompressed one.
+# square the triangle lists render, the animated samples pose at 1 s, the
+# Draco-compressed engine renders the uncompressed one, and gltfpack's
+# meshopt-compressed copies render the originals.
 # Usage: test_khronos_samples.sh XILIGHT_BINARY SOURCE_DIR GOLDEN_TOLERANCE...
 set -u
 xilight=$1
@@ -98,6 +99,24 @@ for file in simple_skin/simple_skin.gltf glTF-Sample-Models/AnimatedMorphCube-gl
     python3 -c 'import json, sys; p = json.load(open(sys.argv[1]))["pose"]; sys.exit(0 if p["index"] == 0 and p["seconds"] == 1 else 1)' "$work/posed.json"
   check "$file at 1 s is another image than at rest" \
     test "$("$xilight" diff "$work/${file//\//_}.png" "$work/posed.png" -q --fail 0.02 --failpercent 0.5 >/dev/null; echo $?)" -eq 2
+done
+
+# EXT_meshopt_compression as gltfpack writes it (-c: meshopt-compressed
+# buffers with empty fallbacks, KHR_mesh_quantization, filtered normals and
+# animation keys): the compressed samples render under the validation layers
+# as the originals do, as far as gltfpack's quantization (14-bit positions,
+# 12-bit texture coordinates) lets them. Measured at 200x200: the textured
+# box 0.25% of its pixels over 0.02 (texture edges), PSNR 42.0 dB; the morph
+# cube at 1 s 0.15%, 56.8 dB; the skinned strip at 1 s 0.03%, 49.8 dB.
+require_tool gltfpack "gltfpack (Debian's gltfpack)"
+for file in BoxTextured-glTF-Binary/BoxTextured.glb glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf \
+            simple_skin/simple_skin.gltf; do
+  expect 0 "gltfpack -c $file" -- gltfpack -i "$samples/$file" -o "$work/packed.glb" -c
+  check "$file packed: it uses EXT_meshopt_compression" grep -qa EXT_meshopt_compression "$work/packed.glb"
+  expect 0 "$file as meshopt" -- "$xilight" render "$work/packed.glb" -o "$work/packed.png" --size 200x200 --time 1 --validate
+  expect 0 "$file at 1 s" -- "$xilight" render "$samples/$file" -o "$work/unpacked.png" --size 200x200 --time 1
+  check "$file compressed by gltfpack renders the original's image, within its quantization" \
+    within "$work/unpacked.png" "$work/packed.png" --fail 0.02 --failpercent 1 --psnr-min 40
 done
 
 # The Draco-compressed engine is the GLB one, as far as Draco's quantized

@@ -9,6 +9,7 @@ if(NOT TARGET xilight_scene)
 endif()
 find_package(nlohmann_json CONFIG REQUIRED)
 find_package(draco CONFIG REQUIRED)  # gltf_draco.cpp decodes with libdraco, which is not instrumented
+find_package(meshoptimizer CONFIG REQUIRED)  # gltf_meshopt.cpp, with libmeshoptimizer (not instrumented either)
 
 get_target_property(scene_sources xilight_scene SOURCES)
 get_target_property(scene_dir xilight_scene SOURCE_DIR)
@@ -20,6 +21,7 @@ target_include_directories(fuzz_load_gltf PRIVATE "${scene_dir}/..")
 # Every file sees tinygltf the same way (its inline constructor depends on these).
 target_compile_definitions(fuzz_load_gltf PRIVATE TINYGLTF_NO_STB_IMAGE TINYGLTF_NO_STB_IMAGE_WRITE)
 # Textures are decoded by xilight::image (OpenImageIO), linked as it is built.
-target_link_libraries(fuzz_load_gltf PRIVATE glm::glm nlohmann_json::nlohmann_json draco::draco xilight::image)
+target_link_libraries(fuzz_load_gltf PRIVATE glm::glm nlohmann_json::nlohmann_json draco::draco
+                      meshoptimizer::meshoptimizer xilight::image)
 target_compile_options(fuzz_load_gltf PRIVATE ${fuzz_flags})
 target_link_options(fuzz_load_gltf PRIVATE ${fuzz_flags})

@@ -117,6 +117,7 @@ std::filesystem::path GltfBuilder::write_gltf(const std::filesystem::path& file)
     if (!binary_.empty() && !document.contains("buffers")) {
         document["buffers"] = {{{"byteLength", binary_.size()},
                                 {"uri", "data:application/octet-stream;base64," + base64_encode(binary_)}}};
+        for (const auto& buffer : extra_buffers) document["buffers"].push_back(buffer);
     }
     std::ofstream(file, std::ios::binary) << document.dump(2);
     return file;
@@ -125,7 +126,10 @@ std::filesystem::path GltfBuilder::write_gltf(const std::filesystem::path& file)
 std::vector<unsigned char> GltfBuilder::glb_bytes() const {
     nlohmann::json document = json;
     std::vector<unsigned char> bin = binary_;
-    if (!bin.empty() && !document.contains("buffers")) document["buffers"] = {{{"byteLength", bin.size()}}};
+    if (!bin.empty() && !document.contains("buffers")) {
+        document["buffers"] = {{{"byteLength", bin.size()}}};
+        for (const auto& buffer : extra_buffers) document["buffers"].push_back(buffer);
+    }
     std::string text = document.dump();
     while (text.size() % 4 != 0) text.push_back(' ');
     while (bin.size() % 4 != 0) bin.push_back(0);

@@ -25,6 +25,8 @@ public:
 
     // The document, editable: tests break it on purpose.
     nlohmann::json json;
+    // Buffers written after the binary one (buffer 0), e.g. a meshopt fallback.
+    nlohmann::json extra_buffers = nlohmann::json::array();
 
     int add_vec3(const std::vector<glm::vec3>& values);  // float VEC3 accessor
     int add_vec2(const std::vector<glm::vec2>& values);  // float VEC2 accessor
