@@ -83,7 +83,7 @@ void main() {
     // Shadows and irradiance use the geometric normal: a normal texture
     // bends the reflection, not the surface the maps and probes saw.
     vec3 n = geometric_n;
-    vec3 v = normalize(frame.camera_position.xyz - p);
+    vec3 v = towards_viewer(p);
     bool glossy = has_specular && !surface.lambertian;
     float clearcoat = material.clearcoat.x, clearcoat_roughness = material.clearcoat.y;
     vec3 dielectric_f0 = material.specular.rgb;  // KHR_materials_ior and _specular

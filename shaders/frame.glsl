@@ -25,6 +25,7 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     mat4 light_views[MAX_SHADOW_LAYERS];  // world -> view space (looks down -z) of each shadow-map layer (light_view.hpp; a cascade's is zoomed across)
     vec4 layer_eye[MAX_SHADOW_LAYERS];     // xyz: where each layer looks from; w: its light
     vec4 camera_position;  // xyz
+    vec4 camera_forward;   // xyz: the view direction; w: 1 orthographic (every view ray parallel to it), 0 perspective
     vec4 ambient;          // rgb: constant ambient irradiance
     vec4 seed;             // x: hemisphere radius, y: sample count; z: pcf's kernel, texels across
     ivec4 counts;          // x: lights
@@ -39,3 +40,15 @@ layout(set = 0, binding = 0, std140) uniform Frame {
     vec4 probe_atlas_size; // xy: the irradiance atlas in texels; zw: 0
     vec4 gi;               // x: convergence tolerance; y: most updates a still frame runs; zw: image size
 } frame;
+
+// The unit direction from `p` towards the viewer: to the camera, or against
+// an orthographic camera's view direction.
+vec3 towards_viewer(vec3 p) {
+    return frame.camera_forward.w != 0.0 ? -frame.camera_forward.xyz : normalize(frame.camera_position.xyz - p);
+}
+
+// How far the viewer is from `p`: to the camera, or along an orthographic camera's view direction.
+float viewer_distance(vec3 p) {
+    return frame.camera_forward.w != 0.0 ? dot(p - frame.camera_position.xyz, frame.camera_forward.xyz)
+                                         : length(frame.camera_position.xyz - p);
+}

@@ -27,9 +27,10 @@ void main() {
         imageStore(gathered_plane, texel, vec4(0.0));
         return;
     }
-    vec3 to_camera = frame.camera_position.xyz - p.xyz;
-    float reach = length(to_camera);
-    vec3 e = probe_irradiance_at(p.xyz, n, to_camera / reach, reach);
+    float reach = viewer_distance(p.xyz);
+    // As towards_viewer(), divided by the distance already taken.
+    vec3 v = frame.camera_forward.w != 0.0 ? -frame.camera_forward.xyz : (frame.camera_position.xyz - p.xyz) / reach;
+    vec3 e = probe_irradiance_at(p.xyz, n, v, reach);
     imageStore(gathered_irradiance, texel, vec4(e, dot(n, p.xyz)));
     imageStore(gathered_plane, texel, vec4(n, 1.0));
 }

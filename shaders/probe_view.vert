@@ -21,7 +21,7 @@ void main() {
     probe_on = data.w;
     vec3 spacing = frame.probe_spacing.xyz;
     float radius = (data.w != 0.0 ? 0.12 : 0.05) * min(spacing.x, min(spacing.y, spacing.z));
-    towards_camera = normalize(frame.camera_position.xyz - data.xyz);
+    towards_camera = towards_viewer(data.xyz);
     vec3 side = abs(towards_camera.y) < 0.99 ? vec3(0, 1, 0) : vec3(1, 0, 0);
     right_axis = normalize(cross(side, towards_camera));
     up_axis = cross(towards_camera, right_axis);

@@ -34,6 +34,7 @@ std::optional<std::string> camera_option_error(const RenderOptions& o) {
         const auto up = parse_point(o.camera_up);
         if (!up || glm::vec3(*up) == glm::vec3(0.0f)) return "--camera-up: expected a non-zero X,Y,Z, got '" + o.camera_up + "'";
     }
+    if (o.fov > 0.0f && o.orthographic > 0.0f) return "--fov and --orthographic exclude each other: a camera has one lens";
     return std::nullopt;
 }
 
@@ -62,7 +63,7 @@ void complete_camera(RenderOptions& o, scene::Scene& scene) {
                                             : "--camera-target must differ from --camera-position");
         }
         o.settings.camera = render::CameraPose{.position = position, .target = target};
-    } else if (o.fit || o.fov > 0.0f || !o.camera_up.empty()) {
+    } else if (o.fit || o.fov > 0.0f || o.orthographic > 0.0f || !o.camera_up.empty()) {
         o.settings.camera = render::pose_of(scene_camera);
     }
     if (!o.settings.camera) return;
@@ -73,15 +74,21 @@ void complete_camera(RenderOptions& o, scene::Scene& scene) {
     const glm::vec3 y_up(0.0f, 1.0f, 0.0f);
     if (placed && o.camera_up.empty() && glm::length(glm::cross(pose.target - pose.position, y_up)) > 0.0f) pose.up = y_up;
     pose.yfov_degrees = o.fov > 0.0f ? o.fov : glm::degrees(scene_camera.yfov);
+    // The lens: --orthographic's, else perspective where --fov asks, else the scene camera's.
+    pose.ymag = o.orthographic > 0.0f ? o.orthographic : o.fov > 0.0f ? 0.0f : scene_camera.ymag;
     if (glm::length(glm::cross(pose.target - pose.position, pose.up)) == 0.0f) {
         throw std::invalid_argument("--camera-up must not be parallel to the view direction");
     }
     if (o.fit) {
         const glm::vec2 size(o.settings.size);
-        const scene::Camera framed = scene::framing_camera(scene.bounds, pose.target - pose.position, pose.up,
-                                                           glm::radians(pose.yfov_degrees), size.x / size.y);
+        const glm::vec3 forward = pose.target - pose.position;
+        const scene::Camera framed =
+            pose.ymag > 0.0f ? scene::framing_orthographic_camera(scene.bounds, forward, pose.up, size.x / size.y)
+                             : scene::framing_camera(scene.bounds, forward, pose.up, glm::radians(pose.yfov_degrees),
+                                                     size.x / size.y);
         pose.position = framed.position;
         pose.target = scene.bounds.center();
+        if (pose.ymag > 0.0f) pose.ymag = framed.ymag;
     }
 }
 
@@ -101,7 +108,7 @@ void choose_camera(RenderOptions& o, scene::Scene& scene) {
             known += (i ? ", " : "") + std::to_string(i) + (cameras[i].name.empty() ? "" : " '" + cameras[i].name + "'");
         }
         throw std::invalid_argument("--camera: the scene has no camera '" + o.camera + "'" +
-                                    (cameras.empty() ? " (it has none of its own; orthographic ones are not rendered)"
+                                    (cameras.empty() ? " (it has none of its own)"
                                                      : "; its cameras: " + known));
     }
     scene.camera = *chosen;

@@ -3,8 +3,9 @@
 // space (scene::Scene::origin). --camera-position alone aims at the centre of
 // the scene's bounds, --camera-target alone looks from the scene camera's
 // position, and either stands the camera upright (+y up); --fit frames the
-// bounds from the view direction, and --camera-up and --fov adjust whichever
-// camera results.
+// bounds from the view direction, and --camera-up, --fov and --orthographic
+// adjust whichever camera results (--fov makes it perspective,
+// --orthographic orthographic).
 #pragma once
 
 #include "app/render_command.hpp"

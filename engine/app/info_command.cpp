@@ -62,8 +62,10 @@ void print_geometry(const scene::Scene& scene) {
 }
 
 void print_camera(const scene::Scene& scene, const scene::Camera& camera, const std::string& label) {
-    std::printf("  %s: at %s looking along %s, up %s, fov %g\n", label.c_str(), point(scene, camera.position).c_str(),
-                triple(camera.forward).c_str(), triple(camera.up).c_str(), double(glm::degrees(camera.yfov)));
+    const std::string lens = camera.orthographic() ? format("orthographic, %g units tall", 2.0 * double(camera.ymag))
+                                                   : format("fov %g", double(glm::degrees(camera.yfov)));
+    std::printf("  %s: at %s looking along %s, up %s, %s\n", label.c_str(), point(scene, camera.position).c_str(),
+                triple(camera.forward).c_str(), triple(camera.up).c_str(), lens.c_str());
 }
 
 void print_cameras(const scene::Scene& scene) {
@@ -73,9 +75,6 @@ void print_cameras(const scene::Scene& scene) {
         print_camera(scene, cameras[i], std::to_string(i) + quoted(cameras[i].name) + (i == 0 ? " (used unless --camera picks another)" : ""));
     }
     if (cameras.empty()) print_camera(scene, scene.camera, "default, square image");
-    for (const std::string& name : scene.contents.orthographic_cameras) {
-        std::printf("  %s: orthographic, not rendered\n", name.c_str());
-    }
 }
 
 void print_lights(const scene::Scene& scene) {

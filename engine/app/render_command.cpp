@@ -148,8 +148,15 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
                  "Frame the scene's bounds: keep the view direction, up and field of view, move the camera so "
                  "the whole scene fits the image");
     cmd.add_option("--camera-up", o.camera_up, "Camera up direction X,Y,Z; default: the scene camera's");
-    cmd.add_option("--fov", o.fov, "Vertical field of view in degrees; default: the scene camera's")
+    cmd.add_option("--fov", o.fov,
+                   "Vertical field of view in degrees (a perspective camera, whichever the scene's is); default: the "
+                   "scene camera's")
         ->check(number_in(0.01, 179.0, "from 0.01 to 179"));
+    cmd.add_option("--orthographic", o.orthographic,
+                   "Look through an orthographic camera whose view is twice this many scene units tall (glTF's ymag; "
+                   "the width follows the image), from the camera's place and direction; with --fit, the height that "
+                   "frames the scene")
+        ->check(number_in(1e-30, 1e18, "> 0, at most 1e18"));
     cmd.add_option("--light-position", o.light_position,
                    "Move the scene's first light to X,Y,Z (an area light's emitter with it; a directional light "
                    "then shines from there towards the scene's centre)");

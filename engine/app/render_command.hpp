@@ -32,6 +32,7 @@ struct RenderOptions {
     bool fit = false;                                       // --fit: frame the scene's bounds
     scene::PoseRequest pose;                                // --time, --animation
     float fov = -1.0f;                                      // degrees; < 0: the scene camera's
+    float orthographic = -1.0f;                             // half height in scene units; < 0: the scene camera's lens
     std::string light_position;                             // "x,y,z"; empty: the scene's
     render::RenderSettings settings;
     float radius = -1.0f;  // < 0: default

@@ -73,7 +73,8 @@ void report_render(const render::Renderer& renderer, const render::FrameResult& 
     const char* whose = s.camera ? "" : camera.is_default ? "the default (the file has none), " : "the scene's, ";
     detail(std::string("camera: ") + whose + world_point(camera.position, scene.origin) +
            " looking along " + triple(camera.forward) + ", up " + triple(camera.up) +
-           format(", fov %g", double(glm::degrees(camera.yfov))));
+           (camera.orthographic() ? format(", orthographic, %g units tall", 2.0 * double(camera.ymag))
+                                  : format(", fov %g", double(glm::degrees(camera.yfov)))));
     double total = 0.0;
     for (const auto& p : frame.pass_ms) {
         detail(format("GPU %-26s %9.3f ms", p.pass.c_str(), p.milliseconds));

@@ -44,7 +44,8 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
     // the file's world space.
     const scene::Camera camera = render::camera_for(renderer.scene(), s.camera);
     j["camera"] = {{"position", vec(renderer.scene().to_world(camera.position))}, {"forward", vec(camera.forward)}, {"up", vec(camera.up)},
-                   {"yfov", camera.yfov}, {"default", camera.is_default}};
+                   {"yfov", camera.yfov}, {"ymag", camera.orthographic() ? nlohmann::ordered_json(camera.ymag) : nlohmann::ordered_json(nullptr)},
+                   {"default", camera.is_default}};
     const scene::Scene& scene = renderer.scene();
     j["pose"] = scene.pose ? nlohmann::ordered_json{{"animation", scene.contents.animations[std::size_t(scene.pose->animation)].name},
                                                     {"index", scene.pose->animation},

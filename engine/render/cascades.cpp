@@ -6,6 +6,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <limits>
 #include <optional>
@@ -32,12 +33,27 @@ glm::vec4 deeper_than_depth(float near) { return {0, 0, -1, -near}; }
 
 // Every triangle clipped to the camera's frustum between depths `near` and
 // `far`, and `visit` called with each clipped polygon in camera view space.
+struct CameraFrame {
+    glm::mat4 view;
+    glm::mat4 to_world;
+    std::array<glm::vec4, 4> sides;  // the frustum's side planes in view space, inside where positive
+};
+
+CameraFrame camera_frame(const scene::Camera& camera, float aspect) {
+    const glm::mat4 view = scene::view_matrix(camera);
+    if (camera.orthographic()) {  // a box: |x| <= ymag * aspect, |y| <= ymag
+        const float x = camera.ymag * aspect, y = camera.ymag;
+        return {view, glm::inverse(view), {{{-1, 0, 0, x}, {1, 0, 0, x}, {0, -1, 0, y}, {0, 1, 0, y}}}};
+    }
+    const float tan_y = std::tan(0.5f * camera.yfov), tan_x = tan_y * aspect;
+    return {view, glm::inverse(view), {{{-1, 0, -tan_x, 0}, {1, 0, -tan_x, 0}, {0, -1, -tan_y, 0}, {0, 1, -tan_y, 0}}}};
+}
+
 template <typename Visit>
-void visible_polygons(const scene::Scene& scene, const glm::mat4& camera_view, glm::vec2 tan_half, float near,
-                      float far, Visit visit) {
-    const glm::vec4 planes[] = {deeper_than_depth(near),   nearer_than_depth(far),
-                                {-1, 0, -tan_half.x, 0},   {1, 0, -tan_half.x, 0},
-                                {0, -1, -tan_half.y, 0},   {0, 1, -tan_half.y, 0}};
+void visible_polygons(const scene::Scene& scene, const CameraFrame& camera, float near, float far, Visit visit) {
+    const glm::vec4 planes[] = {deeper_than_depth(near), nearer_than_depth(far), camera.sides[0], camera.sides[1],
+                                camera.sides[2],         camera.sides[3]};
+    const glm::mat4& camera_view = camera.view;
     for (const auto& prim : scene.primitives) {
         for (std::size_t i = 0; i + 2 < prim.indices.size(); i += 3) {
             ConvexPolygon polygon;
@@ -51,18 +67,6 @@ void visible_polygons(const scene::Scene& scene, const glm::mat4& camera_view, g
     }
 }
 
-struct CameraFrame {
-    glm::mat4 view;
-    glm::mat4 to_world;
-    glm::vec2 tan_half;
-};
-
-CameraFrame camera_frame(const scene::Camera& camera, float aspect) {
-    const glm::mat4 view = scene::view_matrix(camera);
-    const float tan_y = std::tan(0.5f * camera.yfov);
-    return {view, glm::inverse(view), {tan_y * aspect, tan_y}};
-}
-
 // For each slice between consecutive `depths`, what the camera sees in it as
 // the light sees it. One pass over the scene: each triangle is clipped to the
 // whole range once, then to each slice.
@@ -70,7 +74,7 @@ std::vector<Rectangle> seen_from_light(const scene::Scene& scene, const CameraFr
                                        const std::vector<float>& depths) {
     std::vector<Rectangle> slices(depths.size() - 1);
     const glm::mat4 to_light = light_view * camera.to_world;
-    visible_polygons(scene, camera.view, camera.tan_half, depths.front(), depths.back(), [&](const ConvexPolygon& seen) {
+    visible_polygons(scene, camera, depths.front(), depths.back(), [&](const ConvexPolygon& seen) {
         for (std::size_t s = 0; s < slices.size(); ++s) {
             const ConvexPolygon part = clipped(clipped(seen, deeper_than_depth(depths[s])), nearer_than_depth(depths[s + 1]));
             for (int c = 0; c < part.count; ++c) {
@@ -86,7 +90,7 @@ std::vector<Rectangle> seen_from_light(const scene::Scene& scene, const CameraFr
 // The nearest and farthest depth at which the camera sees a surface.
 std::optional<glm::vec2> visible_depths(const scene::Scene& scene, const scene::Camera& camera, const CameraFrame& frame) {
     float lo = std::numeric_limits<float>::max(), hi = 0.0f;
-    visible_polygons(scene, frame.view, frame.tan_half, camera.znear, camera.zfar, [&](const ConvexPolygon& seen) {
+    visible_polygons(scene, frame, camera.znear, camera.zfar, [&](const ConvexPolygon& seen) {
         for (int c = 0; c < seen.count; ++c) {
             lo = std::min(lo, -seen.corners[c].z);
             hi = std::max(hi, -seen.corners[c].z);
@@ -134,11 +138,14 @@ void fit_cascades(LightView& lv, const scene::Scene& scene, const scene::Camera&
     const auto cascades = static_cast<std::uint32_t>(lv.layers() - 1);
     for (std::uint32_t c = 0; c < cascades; ++c) lv.views[c] = whole;  // where the camera sees nothing in a slice
     if (!depths) return;
+    // An orthographic camera sees as finely far as near: even slices (its nearest depth may be 0).
+    const float log_part = camera.orthographic() ? 0.0f : log_weight;
     std::vector<float> splits = {depths->x};
     for (std::uint32_t c = 1; c <= cascades; ++c) {
         const float t = static_cast<float>(c) / static_cast<float>(cascades);
-        splits.push_back(log_weight * depths->x * std::pow(depths->y / depths->x, t) +
-                         (1.0f - log_weight) * (depths->x + (depths->y - depths->x) * t));
+        const float even = depths->x + (depths->y - depths->x) * t;
+        splits.push_back(log_part > 0.0f ? log_part * depths->x * std::pow(depths->y / depths->x, t) + (1.0f - log_part) * even
+                                         : even);
     }
     const std::vector<Rectangle> slices = seen_from_light(scene, frame, whole, splits);
     for (std::uint32_t c = 0; c < cascades; ++c) {

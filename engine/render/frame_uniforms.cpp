@@ -38,6 +38,7 @@ scene::Camera camera_for(const scene::Scene& scene, const std::optional<CameraPo
     const glm::vec3 right = glm::normalize(glm::cross(camera.forward, pose->up));
     camera.up = glm::cross(right, camera.forward);
     camera.yfov = glm::radians(pose->yfov_degrees);
+    camera.ymag = pose->ymag;
     const float reach = glm::distance(pose->position, scene.bounds.center()) + glm::length(scene.bounds.extent());
     camera.zfar = std::max(scene.camera.zfar, reach);
     camera.is_default = false;
@@ -45,7 +46,7 @@ scene::Camera camera_for(const scene::Scene& scene, const std::optional<CameraPo
 }
 
 CameraPose pose_of(const scene::Camera& camera) {
-    return {camera.position, camera.position + camera.forward, camera.up, glm::degrees(camera.yfov)};
+    return {camera.position, camera.position + camera.forward, camera.up, glm::degrees(camera.yfov), camera.ymag};
 }
 
 FrameUniforms make_frame_uniforms(const scene::Scene& scene, std::span<const LightView> light_views,
@@ -59,6 +60,7 @@ FrameUniforms make_frame_uniforms(const scene::Scene& scene, std::span<const Lig
     FrameUniforms u{};
     u.camera_view_proj = scene::projection_matrix(camera, aspect) * scene::view_matrix(camera);
     u.camera_position = glm::vec4(camera.position, 1.0f);
+    u.camera_forward = glm::vec4(camera.forward, camera.orthographic() ? 1.0f : 0.0f);
     u.ambient = glm::vec4(ambient, 0.0f);
     u.seed = glm::vec4(radius, static_cast<float>(settings.samples), static_cast<float>(settings.pcf_size), 0.0f);
     u.counts.x = static_cast<int>(light_views.size());

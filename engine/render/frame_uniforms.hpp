@@ -36,6 +36,7 @@ struct FrameUniforms {
     glm::mat4 light_views[max_shadow_layers];
     glm::vec4 layer_eye[max_shadow_layers];  // xyz: where each layer looks from, w: its light
     glm::vec4 camera_position;
+    glm::vec4 camera_forward;   // view direction; w: 1 orthographic
     glm::vec4 ambient;
     glm::vec4 seed;             // radius, samples, pcf kernel
     glm::ivec4 counts;          // lights
@@ -50,7 +51,7 @@ struct FrameUniforms {
     glm::vec4 probe_atlas_size;
     glm::vec4 gi;
 };
-static_assert(sizeof(FrameUniforms) == 64 + max_shadow_layers * (64 + 16) + 4 * 16 + sizeof(LightUniforms) * max_lights +
+static_assert(sizeof(FrameUniforms) == 64 + max_shadow_layers * (64 + 16) + 5 * 16 + sizeof(LightUniforms) * max_lights +
                                             3 * max_emitter_triangles * 16 + 7 * 16);
 
 class ProbeVolume;

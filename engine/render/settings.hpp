@@ -53,6 +53,7 @@ struct CameraPose {
     glm::vec3 target{0.0f, 0.0f, -1.0f};
     glm::vec3 up{0.0f, 1.0f, 0.0f};  // need not be orthogonal to the view direction
     float yfov_degrees = 45.0f;      // vertical field of view
+    float ymag = 0.0f;               // > 0: orthographic, half the view's height (scene::Camera::ymag)
     friend bool operator==(const CameraPose&, const CameraPose&) = default;
 };
 

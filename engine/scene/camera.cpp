@@ -9,7 +9,10 @@ glm::mat4 view_matrix(const Camera& camera) {
 }
 
 glm::mat4 projection_matrix(const Camera& camera, float aspect) {
-    glm::mat4 projection = glm::perspectiveRH_ZO(camera.yfov, aspect, camera.znear, camera.zfar);
+    glm::mat4 projection =
+        camera.orthographic()
+            ? glm::orthoRH_ZO(-camera.ymag * aspect, camera.ymag * aspect, -camera.ymag, camera.ymag, camera.znear, camera.zfar)
+            : glm::perspectiveRH_ZO(camera.yfov, aspect, camera.znear, camera.zfar);
     projection[1][1] = -projection[1][1];  // Vulkan's y points down the framebuffer
     return projection;
 }

@@ -20,12 +20,13 @@ namespace xilight::scene {
 // World to view space (a right-handed look-at along camera.forward).
 glm::mat4 view_matrix(const Camera& camera);
 
-// View space to Vulkan clip space; `aspect` is width / height, yfov is vertical.
+// View space to Vulkan clip space; `aspect` is width / height, yfov (or an
+// orthographic camera's ymag) is vertical.
 glm::mat4 projection_matrix(const Camera& camera, float aspect);
 
 // Where a world-space point lands on an image of `image_size` pixels seen
 // through `camera` (aspect = width / height). The point must be in front of
-// the camera.
+// a perspective camera.
 glm::vec2 project_to_pixel(const Camera& camera, glm::uvec2 image_size, glm::vec3 world);
 
 }  // namespace xilight::scene

@@ -44,11 +44,6 @@ FileContents file_contents(const LoadContext& context) {
         contents.animations.push_back({describe("animation", int(i), animation.name), animation.channels.size(),
                                        animation_seconds(model, animation)});
     }
-    for (std::size_t i = 0; i < model.cameras.size(); ++i) {
-        if (model.cameras[i].type == "orthographic") {
-            contents.orthographic_cameras.push_back(describe("camera", int(i), model.cameras[i].name));
-        }
-    }
     return contents;
 }
 

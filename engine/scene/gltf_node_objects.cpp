@@ -66,19 +66,33 @@ std::optional<Camera> node_camera(const LoadContext& context, const NodeInstance
     }
     const tinygltf::Camera& source = context.model.cameras[std::size_t(index)];
     const std::string name = describe("camera", index, source.name);
-    if (source.type == "orthographic") {
-        context.warn(name + " on " + node_name(context, instance) + " is orthographic; ignored");
-        return std::nullopt;
-    }
-    if (source.type != "perspective") context.fail(name + " has unknown type '" + source.type + "'");
-
-    const tinygltf::PerspectiveCamera& lens = source.perspective;
-    if (!(lens.yfov > 0.0 && lens.yfov < glm::pi<double>())) context.fail(name + ": yfov must be in (0, pi) radians");
-    if (!(lens.znear > 0.0) || !is_finite(lens.znear)) context.fail(name + ": znear must be a positive number");
-    if (lens.zfar != 0.0 && !is_finite(lens.zfar)) context.fail(name + ": zfar is beyond single precision (3.4e38)");
-    if (lens.zfar != 0.0 && !(lens.zfar > lens.znear)) context.fail(name + ": zfar must be greater than znear");
+    const bool orthographic = source.type == "orthographic";
+    if (!orthographic && source.type != "perspective") context.fail(name + " has unknown type '" + source.type + "'");
 
     Camera camera;
+    if (orthographic) {
+        const tinygltf::OrthographicCamera& box = source.orthographic;
+        // glTF: xmag and ymag must not be zero; the image's aspect ratio decides the width.
+        if (!(box.ymag != 0.0) || !is_finite(box.ymag) || !(std::abs(box.ymag) <= max_scene_value)) {
+            context.fail(name + ": ymag must be a non-zero number up to 1e18");
+        }
+        if (!(box.znear >= 0.0) || !is_finite(box.znear)) context.fail(name + ": znear must be a number >= 0");
+        if (!is_finite(box.zfar) || !(box.zfar > box.znear)) {
+            context.fail(name + ": zfar must be greater than znear (an orthographic camera needs one)");
+        }
+        camera.ymag = float(std::abs(box.ymag));
+        camera.znear = float(box.znear);
+        camera.zfar = float(box.zfar);
+    } else {
+        const tinygltf::PerspectiveCamera& lens = source.perspective;
+        if (!(lens.yfov > 0.0 && lens.yfov < glm::pi<double>())) context.fail(name + ": yfov must be in (0, pi) radians");
+        if (!(lens.znear > 0.0) || !is_finite(lens.znear)) context.fail(name + ": znear must be a positive number");
+        if (lens.zfar != 0.0 && !is_finite(lens.zfar)) context.fail(name + ": zfar is beyond single precision (3.4e38)");
+        if (lens.zfar != 0.0 && !(lens.zfar > lens.znear)) context.fail(name + ": zfar must be greater than znear");
+        camera.yfov = float(lens.yfov);
+        camera.znear = float(lens.znear);
+        camera.zfar = float(lens.zfar);
+    }
     camera.position = node_position(instance, origin);
     camera.forward = node_forward(context, instance);
     // Gram-Schmidt: a sheared node transform may tilt +Y off the view plane.
@@ -89,9 +103,6 @@ std::optional<Camera> node_camera(const LoadContext& context, const NodeInstance
                                                     "its view direction");
     }
     camera.up = glm::normalize(orthogonal_up);
-    camera.yfov = float(lens.yfov);
-    camera.znear = float(lens.znear);
-    camera.zfar = float(lens.zfar);
     camera.name = !source.name.empty() ? source.name : context.model.nodes[std::size_t(instance.node)].name;
     return camera;
 }

@@ -9,11 +9,11 @@
 
 namespace xilight::scene::gltf {
 
-// The node's perspective camera, placed by the node's world transform: it looks
-// down the node's -Z with +Y up. zfar is 0 when the file gives none (an
-// infinite projection in glTF); the caller derives one from the bounds.
-// An orthographic camera gives a warning and no camera. Positions are in
-// render space: world space less `origin`.
+// The node's camera, perspective or orthographic, placed by the node's world
+// transform: it looks down the node's -Z with +Y up. A perspective camera's
+// zfar is 0 when the file gives none (an infinite projection in glTF); the
+// caller derives one from the bounds. Positions are in render space: world
+// space less `origin`.
 std::optional<Camera> node_camera(const LoadContext& context, const NodeInstance& instance, const glm::dvec3& origin);
 
 // The node's KHR_lights_punctual light: position from the node, direction its

@@ -114,7 +114,11 @@ const std::vector<Field> material = {{"name", Kind::string},
                                      {"extensions", Kind::object, &material_extensions}};
 const std::vector<Field> perspective = {{"yfov", Kind::positive}, {"znear", Kind::positive},
                                         {"zfar", Kind::positive}, {"aspectRatio", Kind::positive}};
-const std::vector<Field> camera = {{"type", Kind::string}, {"perspective", Kind::object, &perspective}};
+const std::vector<Field> orthographic = {{"xmag", Kind::number}, {"ymag", Kind::number}, {"znear", Kind::number},
+                                         {"zfar", Kind::positive}};
+const std::vector<Field> camera = {{"type", Kind::string},
+                                   {"perspective", Kind::object, &perspective},
+                                   {"orthographic", Kind::object, &orthographic}};
 const std::vector<Field> scene = {{"name", Kind::string}, {"nodes", Kind::indices}};
 const std::vector<Field> asset = {{"version", Kind::string}, {"minVersion", Kind::string}};
 const std::vector<Field> root = {{"asset", Kind::object, &asset},

@@ -146,11 +146,17 @@ struct Camera {
     glm::vec3 position{0.0f};
     glm::vec3 forward{0.0f, 0.0f, -1.0f};  // unit
     glm::vec3 up{0.0f, 1.0f, 0.0f};        // unit, orthogonal to forward
-    float yfov = 0.785398f;                // radians, vertical field of view
+    float yfov = 0.785398f;                // radians, vertical field of view (perspective)
+    // > 0: orthographic, every view ray parallel to `forward`, and this half
+    // the view's height in scene units (glTF's ymag; the width follows the
+    // image's aspect ratio); yfov is then unused.
+    float ymag = 0.0f;
     float znear = 0.1f;
     float zfar = 1000.0f;                  // finite; derived from the bounds when glTF gives none
     bool is_default = false;               // true when the file has no camera and one was made
     std::string name;                      // the glTF camera's name, else its node's; empty for a default camera
+
+    bool orthographic() const { return ymag > 0.0f; }
 };
 
 enum class LightType { area, point, spot, directional };
@@ -197,7 +203,6 @@ struct FileContents {
     std::vector<std::string> extensions_unread;  // those of extensions_used xilight does not read in full
     std::size_t nodes = 0, meshes = 0, skins = 0, morphed_primitives = 0;
     std::vector<Animation> animations;
-    std::vector<std::string> orthographic_cameras;  // "camera 1 'Top'": not rendered
 };
 
 // Which pose of its animations a file is loaded in.
@@ -223,7 +228,7 @@ struct Scene {
     std::vector<Material> materials;    // never empty (a default white one when the file has none)
     std::vector<Primitive> primitives;  // never empty
     Camera camera;                      // the first of `cameras`, or a default one
-    std::vector<Camera> cameras;        // the file's perspective cameras, in the order of their nodes
+    std::vector<Camera> cameras;        // the file's cameras, perspective and orthographic, in the order of their nodes
     std::vector<Light> lights;          // never empty; area lights first
     std::vector<Image> images;          // those the materials' textures use (others are left empty)
     std::vector<Texture> textures;

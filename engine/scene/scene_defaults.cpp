@@ -41,12 +41,26 @@ ViewSide default_view_side(const Bounds& bounds, const std::vector<Primitive>& p
     return {{std::cos(up) * std::sin(around), std::sin(up), std::cos(up) * std::cos(around)}, {0.0f, 1.0f, 0.0f}};
 }
 
+namespace {
+
+// Points `camera` along `forward` with `up` made orthogonal to it; returns its right.
+glm::vec3 aim(Camera& camera, glm::vec3 forward, glm::vec3 up) {
+    camera.forward = glm::normalize(forward);
+    camera.up = glm::normalize(glm::cross(glm::cross(camera.forward, up), camera.forward));
+    return glm::cross(camera.forward, camera.up);
+}
+
+glm::vec3 box_corner(const Bounds& bounds, int c) {
+    const glm::vec3 half = 0.5f * bounds.extent();
+    return {(c & 1) ? half.x : -half.x, (c & 2) ? half.y : -half.y, (c & 4) ? half.z : -half.z};
+}
+
+}  // namespace
+
 Camera framing_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, float yfov, float aspect) {
     Camera camera;
     camera.yfov = yfov;
-    camera.forward = glm::normalize(forward);
-    camera.up = glm::normalize(glm::cross(glm::cross(camera.forward, up), camera.forward));
-    const glm::vec3 right = glm::cross(camera.forward, camera.up);
+    const glm::vec3 right = aim(camera, forward, up);
     // The tangents of the half fields of view less the margin.
     const float fill = 1.0f - framing_margin;
     const float tan_y = std::tan(0.5f * yfov) * fill, tan_x = std::tan(0.5f * yfov) * aspect * fill;
@@ -55,11 +69,11 @@ Camera framing_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, flo
     // needs distance + f >= |x| / tan_x and >= |y| / tan_y. The box's
     // corners bound every vertex, and fitting them (not the bounding sphere)
     // fills the image without touching its edges.
-    const glm::vec3 center = bounds.center(), half = 0.5f * bounds.extent();
+    const glm::vec3 center = bounds.center();
     const float radius = std::max(bounding_radius(bounds), 1e-6f);
     float distance = 0.0f, nearest_along = 0.0f;
     for (int c = 0; c < 8; ++c) {
-        const glm::vec3 corner = glm::vec3((c & 1) ? half.x : -half.x, (c & 2) ? half.y : -half.y, (c & 4) ? half.z : -half.z);
+        const glm::vec3 corner = box_corner(bounds, c);
         const float across_x = std::abs(glm::dot(corner, right)), across_y = std::abs(glm::dot(corner, camera.up));
         const float along = glm::dot(corner, camera.forward);
         distance = std::max({distance, across_x / tan_x - along, across_y / tan_y - along});
@@ -72,6 +86,23 @@ Camera framing_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, flo
     // The box lies between `nearest` and distance + radius; leave margins both ways.
     camera.znear = 0.5f * nearest;
     camera.zfar = distance + 2.0f * radius;
+    return camera;
+}
+
+Camera framing_orthographic_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, float aspect) {
+    Camera camera;
+    const glm::vec3 right = aim(camera, forward, up);
+    float half_height = 0.0f;
+    for (int c = 0; c < 8; ++c) {
+        const glm::vec3 corner = box_corner(bounds, c);
+        half_height = std::max({half_height, std::abs(glm::dot(corner, camera.up)), std::abs(glm::dot(corner, right)) / aspect});
+    }
+    const float radius = std::max(bounding_radius(bounds), 1e-6f);
+    camera.ymag = std::max(half_height, 1e-6f * radius) / (1.0f - framing_margin);
+    // Any distance sees the same image: two radii keep the whole box between the planes.
+    camera.position = bounds.center() - 2.0f * radius * camera.forward;
+    camera.znear = 0.5f * radius;
+    camera.zfar = 4.0f * radius;
     return camera;
 }
 

@@ -31,6 +31,11 @@ inline constexpr float framing_margin = 0.1f;
 // Its planes bracket the bounds.
 Camera framing_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, float yfov, float aspect);
 
+// The same for an orthographic camera: the least ymag that holds every
+// corner of `bounds` with framing_margin to spare, two bounding radii from
+// the bounds' centre.
+Camera framing_orthographic_camera(const Bounds& bounds, glm::vec3 forward, glm::vec3 up, float aspect);
+
 // The view of default_view_side() with a 45 degree vertical field of view,
 // framing the bounds for square images (xilight render and view frame it
 // again for the image's aspect ratio: app/camera_options.hpp). is_default is set.

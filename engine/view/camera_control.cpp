@@ -38,6 +38,11 @@ void CameraControl::orbit(float yaw_degrees, float pitch_degrees) {
 }
 
 void CameraControl::zoom(float steps) {
+    if (pose_.ymag > 0.0f) {  // orthographic: nearer changes nothing; the view narrows instead
+        pose_.ymag = std::max(pose_.ymag * std::pow(0.9f, steps), 1e-6f * scene_size_);
+        moved_ = true;
+        return;
+    }
     const glm::vec3 offset = (pose_.position - pose_.target) * std::pow(0.9f, steps);
     const float nearest = 1e-3f * scene_size_;
     pose_.position = pose_.target + (glm::length(offset) < nearest ? glm::normalize(offset) * nearest : offset);

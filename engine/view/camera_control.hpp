@@ -19,7 +19,8 @@ public:
     // Turns the camera around its target: yaw about +y, pitch towards the
     // poles (stopping 1 degree short of them). Degrees.
     void orbit(float yaw_degrees, float pitch_degrees);
-    // Closer to the target (steps > 0) or away; each step is 10% of the distance.
+    // Closer to the target (steps > 0) or away; each step is 10% of the distance
+    // (of an orthographic view's height: moving nearer would change nothing).
     void zoom(float steps);
     // Moves camera and target together; x right, y up, z forward, in steps of
     // 5% of the scene's size.

@@ -90,7 +90,8 @@ std::string render_command_line(const std::filesystem::path& binary, const std::
     if (s.camera) {
         line += " --camera-position=" + world_triple(s.camera->position, origin) +
                 " --camera-target=" + world_triple(s.camera->target, origin) +
-                " --camera-up=" + triple(s.camera->up) + " --fov=" + exact(s.camera->yfov_degrees);
+                " --camera-up=" + triple(s.camera->up) +
+                (s.camera->ymag > 0.0f ? " --orthographic=" + exact(s.camera->ymag) : " --fov=" + exact(s.camera->yfov_degrees));
     }
     if (s.light_position) line += " --light-position=" + world_triple(*s.light_position, origin);
     if (s.light_radius) line += " --light-radius=" + exact(*s.light_radius);

@@ -38,7 +38,8 @@ has "$work/out" "lights: 0 (a default sun and sky light the scene)" "no light of
 has "$work/err" "warning: animations are not played: the scene is drawn at rest (1 animation; first: animation 0 'Square'); xilight render --time SECONDS poses it" \
   "the loader warns that the animation is not played"
 expect 0 "info on Cameras.gltf" -- "$xilight" info "$samples/cameras/Cameras.gltf"
-has "$work/out" "camera 1: orthographic, not rendered" "the orthographic camera is listed"
+has "$work/out" "1: at 0.5, 0.5, 3 looking along 0, 0, -1, up 0, 1, 0, orthographic, 2 units tall" \
+  "the orthographic camera is listed with its height"
 expect 0 "info on ClearCoatTest" -- "$xilight" info "$samples/ClearCoat-glTF/ClearCoatTest.gltf"
 has "$work/out" "1 'Simple_Coated': base colour 0.5, 0.02, 0.01, metallic 0, roughness 0.44, clear coat 1 of roughness 0.03" \
   "a material's clear coat"

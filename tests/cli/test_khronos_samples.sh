@@ -89,6 +89,20 @@ expect 0 "ClearCoatTest without its coat" -- "$xilight" render "$work/uncoated/C
 check "ClearCoatTest renders another image without its coat" \
   test "$("$xilight" diff "$work/uncoated.png" "$work/ClearCoat-glTF_ClearCoatTest.gltf.png" -q --fail 0.02 --failpercent 0.5 >/dev/null; echo $?)" -eq 2
 
+# Cameras.gltf's orthographic camera: every view ray parallel, so the image
+# is the same from ten times as far along the view; --fov and --orthographic
+# together are a usage error.
+cameras=$samples/cameras/Cameras.gltf
+expect 0 "Cameras.gltf through its orthographic camera" -- "$xilight" render "$cameras" -o "$work/ortho.png" \
+  --size 200x200 --camera 1 -v
+has "$work/err" "orthographic, 2 units tall" "-v names the orthographic camera"
+expect 0 "the orthographic camera ten times as far" -- "$xilight" render "$cameras" -o "$work/ortho_far.png" \
+  --size 200x200 --camera 1 --camera-position 0.5,0.5,30 --camera-target 0.5,0.5,0
+check "an orthographic view is the same image from ten times as far" \
+  within "$work/ortho.png" "$work/ortho_far.png" "${tolerance[@]}"
+expect 64 "--fov with --orthographic" -- "$xilight" render "$cameras" -o "$work/both.png" --fov 30 --orthographic 1
+has "$work/err" "--fov and --orthographic exclude each other" "the usage error says why"
+
 # The two animated samples at 1 s are another image than at rest, and say
 # which pose they show.
 for file in simple_skin/simple_skin.gltf glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf; do

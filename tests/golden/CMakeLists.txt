@@ -80,6 +80,13 @@ xilight_add_golden_test(NAME khronos_draco_engine
                         DRIVER_FILE ${driver_file}
                         ARGS --size 192x192 --shadow-map 1024 --fit)
 
+# Cameras.gltf through its orthographic camera.
+xilight_add_golden_test(NAME khronos_cameras_orthographic
+                        SCENE ${khronos_samples}/cameras/Cameras.gltf
+                        GOLDEN ${golden_dir}/khronos_cameras_orthographic.png
+                        DRIVER_FILE ${driver_file}
+                        ARGS --size 192x192 --shadow-map 1024 --camera 1)
+
 # The morph-target cube posed by its animation at 1 s, and the skinned strip bent by its joint then.
 foreach(sample "morph_cube_at_1s;glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf"
                "simple_skin_at_1s;simple_skin/simple_skin.gltf")

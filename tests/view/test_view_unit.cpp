@@ -135,6 +135,16 @@ TEST(CameraControl, OrbitsAboutTheSceneCentreAndZoomsByTenPercentAStep) {
     EXPECT_LT(control.pose()->position.y / glm::length(control.pose()->position), 1.0f);
 }
 
+TEST(CameraControl, ZoomingAnOrthographicViewNarrowsIt) {
+    scene::Scene scene = box_scene();
+    scene.camera.ymag = 2.0f;
+    CameraControl control(scene, std::nullopt);
+    control.zoom(2.0f);
+    ASSERT_TRUE(control.pose());
+    EXPECT_NEAR(control.pose()->ymag, 2.0f * 0.81f, 1e-5f);
+    EXPECT_NEAR(control.pose()->position.z, 5.0f, 1e-5f);  // where it was: nearer would show the same
+}
+
 TEST(CameraControl, FlyMovesCameraAndTargetTogether) {
     CameraControl control(box_scene(), std::nullopt);
     control.fly({0.0f, 0.0f, 1.0f});
@@ -195,6 +205,11 @@ TEST(RenderCommandLine, QuotesForTheShellAndNamesEveryChangedSetting) {
     const std::string posed = render_command_line("/bin/xilight", "/s.gltf", "/o.png", s, {}, glm::dvec3(0.0),
                                                   scene::Pose{.animation = 2, .seconds = 1.25});
     EXPECT_NE(posed.find(" --animation=2 --time=1.25 "), std::string::npos) << posed;
+    // An orthographic view gives its height instead of a field of view.
+    s.camera->ymag = 1.5f;
+    const std::string flat = render_command_line("/bin/xilight", "/s.gltf", "/o.png", s);
+    EXPECT_NE(flat.find(" --camera-up=0,1,0 --orthographic=1.5"), std::string::npos) << flat;
+    EXPECT_EQ(flat.find("--fov"), std::string::npos) << flat;
     EXPECT_EQ(moved.find("--time"), std::string::npos) << moved;
 }
 

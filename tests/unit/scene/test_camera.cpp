@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace xilight::scene {
@@ -52,6 +53,43 @@ TEST(CameraProjection, DepthIsZeroAtNearAndOneAtFar) {
     const glm::vec4 far_point = clip_from_world * glm::vec4(0.0f, 0.0f, -camera.zfar, 1.0f);
     EXPECT_NEAR(near_point.z / near_point.w, 0.0f, 1e-6f);
     EXPECT_NEAR(far_point.z / far_point.w, 1.0f, 1e-6f);
+}
+
+TEST(CameraProjection, AnOrthographicCameraMapsYmagToTheImageEdgesAtEveryDepth) {
+    Camera camera = camera_at_origin_looking_down_minus_z();
+    camera.ymag = 2.0f;
+    camera.znear = 0.0f;
+    for (float depth : {0.5f, 5.0f, 80.0f}) {
+        const glm::vec2 top = project_to_pixel(camera, {640, 480}, {0.0f, 2.0f, -depth});
+        const glm::vec2 right = project_to_pixel(camera, {640, 480}, {2.0f * 640.0f / 480.0f, 0.0f, -depth});
+        EXPECT_NEAR(top.y, 0.0f, 1e-3f) << depth;
+        EXPECT_NEAR(top.x, 320.0f, 1e-3f) << depth;
+        EXPECT_NEAR(right.x, 640.0f, 1e-3f) << depth;
+    }
+    const glm::mat4 clip_from_world = projection_matrix(camera, 1.0f) * view_matrix(camera);
+    EXPECT_NEAR((clip_from_world * glm::vec4(0.0f, 0.0f, 0.0f, 1.0f)).z, 0.0f, 1e-6f);
+    EXPECT_NEAR((clip_from_world * glm::vec4(0.0f, 0.0f, -camera.zfar, 1.0f)).z, 1.0f, 1e-6f);
+}
+
+TEST(Framing, AnOrthographicFramingHoldsEveryCornerWithTheMargin) {
+    const Bounds bounds{{-1.0f, -0.5f, -2.0f}, {3.0f, 1.5f, 0.0f}};
+    for (float aspect : {0.5f, 1.0f, 2.0f}) {
+        const Camera camera = framing_orthographic_camera(bounds, {1.0f, -1.0f, -1.0f}, {0.0f, 1.0f, 0.0f}, aspect);
+        ASSERT_TRUE(camera.orthographic());
+        const glm::uvec2 size(unsigned(400 * aspect), 400u);
+        float nearest_edge = 1.0f;
+        for (int c = 0; c < 8; ++c) {
+            const glm::vec3 corner((c & 1) ? bounds.max.x : bounds.min.x, (c & 2) ? bounds.max.y : bounds.min.y,
+                                   (c & 4) ? bounds.max.z : bounds.min.z);
+            const glm::vec2 p = project_to_pixel(camera, size, corner) / glm::vec2(size);
+            nearest_edge = std::min({nearest_edge, p.x, p.y, 1.0f - p.x, 1.0f - p.y});
+            const float depth = glm::dot(corner - camera.position, camera.forward);
+            EXPECT_GT(depth, camera.znear);
+            EXPECT_LT(depth, camera.zfar);
+        }
+        // The tightest side keeps 5% of the image free, and no more.
+        EXPECT_NEAR(nearest_edge, 0.5f * framing_margin, 1e-4f) << aspect;
+    }
 }
 
 TEST(CameraProjection, ViewMatrixMovesTheCameraToTheOrigin) {

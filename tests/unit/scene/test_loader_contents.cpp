@@ -1,5 +1,5 @@
 // load_gltf's FileContents: what a file holds beyond what is drawn, for
-// `xilight info` (animations, skins, morph targets, orthographic cameras,
+// `xilight info` (animations, skins, morph targets, cameras,
 // extensions read or not), and the warning that animations are not played.
 #include "gltf_builder.hpp"
 #include "scene/scene.hpp"
@@ -43,7 +43,7 @@ TEST(LoaderContents, ListsAnimationsWithTheirChannelsAndLength) {
     EXPECT_TRUE(warned);
 }
 
-TEST(LoaderContents, CountsNodesMeshesAndOrthographicCameras) {
+TEST(LoaderContents, CountsNodesMeshesAndCamerasOfBothKinds) {
     GltfBuilder builder;
     builder.add_node({{"mesh", builder.add_triangle_mesh()}});
     builder.json["cameras"] = {{{"type", "perspective"}, {"perspective", {{"yfov", 0.8}, {"znear", 0.1}}}},
@@ -54,8 +54,9 @@ TEST(LoaderContents, CountsNodesMeshesAndOrthographicCameras) {
     const Scene scene = load(builder);
     EXPECT_EQ(scene.contents.nodes, 3u);
     EXPECT_EQ(scene.contents.meshes, 1u);
-    EXPECT_EQ(scene.contents.orthographic_cameras, std::vector<std::string>{"camera 1 'top'"});
-    EXPECT_EQ(scene.cameras.size(), 1u);
+    ASSERT_EQ(scene.cameras.size(), 2u);
+    EXPECT_FALSE(scene.cameras[0].orthographic());
+    EXPECT_TRUE(scene.cameras[1].orthographic());
     EXPECT_TRUE(scene.contents.animations.empty());
 }
 

@@ -190,15 +190,29 @@ TEST(LoaderCameras, MissingZfarIsDerivedFromTheBounds) {
     EXPECT_TRUE(test::has_warning(scene, "no zfar")) << test::all_warnings(scene);
 }
 
-TEST(LoaderCameras, OrthographicCamerasAreIgnoredWithAWarning) {
+TEST(LoaderCameras, OrthographicCamerasKeepTheirHeightAndPlanes) {
     GltfBuilder builder;
     builder.add_node({{"mesh", builder.add_triangle_mesh()}});
-    builder.json["cameras"] = {
-        {{"type", "orthographic"}, {"orthographic", {{"xmag", 1.0}, {"ymag", 1.0}, {"znear", 0.1}, {"zfar", 10.0}}}}};
-    builder.add_node({{"camera", 0}});
+    builder.json["cameras"] = {{{"name", "top"},
+                                {"type", "orthographic"},
+                                {"orthographic", {{"xmag", 3.0}, {"ymag", -1.5}, {"znear", 0.0}, {"zfar", 10.0}}}}};
+    builder.add_node({{"camera", 0}, {"translation", {0, 0, 5}}});
     const Scene scene = load(builder);
-    EXPECT_TRUE(scene.camera.is_default);
-    EXPECT_TRUE(test::has_warning(scene, "is orthographic; ignored")) << test::all_warnings(scene);
+    EXPECT_FALSE(scene.camera.is_default);
+    EXPECT_TRUE(scene.camera.orthographic());
+    EXPECT_FLOAT_EQ(scene.camera.ymag, 1.5f);  // its size; glTF's sign says nothing the image needs
+    EXPECT_FLOAT_EQ(scene.camera.znear, 0.0f);
+    EXPECT_FLOAT_EQ(scene.camera.zfar, 10.0f);
+    EXPECT_EQ(scene.camera.name, "top");
+    EXPECT_FALSE(test::has_warning(scene, "orthographic")) << test::all_warnings(scene);
+
+    builder.json["cameras"][0]["orthographic"]["znear"] = 20.0;
+    test::expect_scene_error(builder.write_gltf(test::fresh_test_directory() / "flat.gltf"),
+                             {"camera 0 'top': zfar must be greater than znear"});
+    builder.json["cameras"][0]["orthographic"]["znear"] = 0.0;
+    builder.json["cameras"][0]["orthographic"]["ymag"] = 0.0;
+    test::expect_scene_error(builder.write_gltf(test::fresh_test_directory() / "zero.gltf"),
+                             {"camera 0 'top': ymag must be a non-zero number"});
 }
 
 TEST(LoaderCameras, NoCameraGivesAThreeQuarterViewFramingTheBoundsWithAWarning) {
