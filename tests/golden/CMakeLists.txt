@@ -59,44 +59,29 @@ endforeach()
 
 # Khronos samples from Debian's assimp-testmodels (scripts/install-deps.sh installs it): a GLB's
 # embedded textures, KHR_texture_transform's test card seen straight on (a flat model), the clear
-# coat's test card, a specular-glossiness box (converted) and the Draco-compressed engine.
+# coat's test card, a specular-glossiness box (converted), the Draco-compressed engine framed whole
+# (its own camera's 18 degrees crop it), Cameras.gltf through its orthographic camera, and the
+# morph-target cube and the skinned strip posed by their animations at 1 s.
+# Each entry: name|file|the arguments it adds.
 set(khronos_samples /usr/share/assimp/models/glTF2)
-foreach(sample "box_textured_glb;BoxTextured-glTF-Binary/BoxTextured.glb"
-               "texture_transform;textureTransform/TextureTransformTest.gltf"
-               "clear_coat;ClearCoat-glTF/ClearCoatTest.gltf"
-               "spec_gloss_box;BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf")
-  list(GET sample 0 name)
-  list(GET sample 1 file)
+foreach(sample "box_textured_glb|BoxTextured-glTF-Binary/BoxTextured.glb|"
+               "texture_transform|textureTransform/TextureTransformTest.gltf|"
+               "clear_coat|ClearCoat-glTF/ClearCoatTest.gltf|"
+               "spec_gloss_box|BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf|"
+               "draco_engine|draco/2CylinderEngine.gltf|--fit"
+               "cameras_orthographic|cameras/Cameras.gltf|--camera 1"
+               "morph_cube_at_1s|glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf|--time 1"
+               "simple_skin_at_1s|simple_skin/simple_skin.gltf|--time 1")
+  string(REPLACE "|" ";" fields "${sample}")
+  list(GET fields 0 name)
+  list(GET fields 1 file)
+  list(GET fields 2 added)
+  separate_arguments(added UNIX_COMMAND "${added}")
   xilight_add_golden_test(NAME khronos_${name}
                           SCENE ${khronos_samples}/${file}
                           GOLDEN ${golden_dir}/khronos_${name}.png
                           DRIVER_FILE ${driver_file}
-                          ARGS --size 192x192 --shadow-map 1024)
-endforeach()
-# The Draco-compressed engine, framed whole (its own camera's 18 degrees crop it).
-xilight_add_golden_test(NAME khronos_draco_engine
-                        SCENE ${khronos_samples}/draco/2CylinderEngine.gltf
-                        GOLDEN ${golden_dir}/khronos_draco_engine.png
-                        DRIVER_FILE ${driver_file}
-                        ARGS --size 192x192 --shadow-map 1024 --fit)
-
-# Cameras.gltf through its orthographic camera.
-xilight_add_golden_test(NAME khronos_cameras_orthographic
-                        SCENE ${khronos_samples}/cameras/Cameras.gltf
-                        GOLDEN ${golden_dir}/khronos_cameras_orthographic.png
-                        DRIVER_FILE ${driver_file}
-                        ARGS --size 192x192 --shadow-map 1024 --camera 1)
-
-# The morph-target cube posed by its animation at 1 s, and the skinned strip bent by its joint then.
-foreach(sample "morph_cube_at_1s;glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf"
-               "simple_skin_at_1s;simple_skin/simple_skin.gltf")
-  list(GET sample 0 name)
-  list(GET sample 1 file)
-  xilight_add_golden_test(NAME khronos_${name}
-                          SCENE ${khronos_samples}/${file}
-                          GOLDEN ${golden_dir}/khronos_${name}.png
-                          DRIVER_FILE ${driver_file}
-                          ARGS --size 192x192 --shadow-map 1024 --time 1)
+                          ARGS --size 192x192 --shadow-map 1024 ${added})
 endforeach()
 
 # Goldens stay small: the folder must not grow past 2 MiB.
