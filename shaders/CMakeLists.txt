@@ -2,7 +2,7 @@
 # C header (uint32_t array) that the renderer compiles in, so the binary needs
 # no shader files at run time.
 set(XILIGHT_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/include)
-set(_includes brdf.glsl material.glsl frame.glsl irradiance.glsl shadow_test.glsl octahedral.glsl probe_layout.glsl bvh.glsl probes.glsl gi_status.glsl gi_hits.glsl indirect_upsample.glsl)
+set(_includes brdf.glsl sheen_albedo_table.glsl material.glsl frame.glsl irradiance.glsl shadow_test.glsl octahedral.glsl probe_layout.glsl bvh.glsl probes.glsl gi_status.glsl gi_hits.glsl indirect_upsample.glsl)
 list(TRANSFORM _includes PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 
 # xilight_shader(SOURCE symbol [DEFINES ...]): shaders/SOURCE -> include/spirv/symbol.h

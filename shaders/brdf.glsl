@@ -149,16 +149,14 @@ XILIGHT_BRDF_FUNCTION vec3 gltf_brdf(vec3 base_color, float metallic, float roug
 }
 
 // KHR_materials_clearcoat's dielectric coat (ior 1.5, so f0 = 0.04) over the
-// material, as the extension writes it, mix(f, coat, clearcoat Fc):
+// material's BRDF value f, as the extension writes it, mix(f, coat, clearcoat Fc):
 //   f_coated = f (1 - clearcoat Fc) + clearcoat Fc D_c Vis_c,
 //   Fc       = 0.04 + 0.96 (1 - |v.h|)^5,
 // D_c and Vis_c those of gltf_brdf at the coat's roughness (the coat shares
-// the shading normal here). clearcoat = 0 returns gltf_brdf's value exactly.
-XILIGHT_BRDF_FUNCTION vec3 gltf_coated_brdf(vec3 base_color, float metallic, float roughness, vec3 dielectric_f0,
-                                            float specular_factor, float clearcoat, float clearcoat_roughness, vec3 n,
-                                            vec3 l, vec3 v)
+// the shading normal here). clearcoat = 0 returns f exactly.
+XILIGHT_BRDF_FUNCTION vec3 gltf_clearcoat_over(vec3 f, float clearcoat, float clearcoat_roughness, vec3 n, vec3 l,
+                                               vec3 v)
 {
-    vec3 f = gltf_specular_brdf(base_color, metallic, roughness, dielectric_f0, specular_factor, n, l, v);
     if (clearcoat <= 0.0) return f;
     vec3 sum = l + v;
     float sum_length_squared = dot(sum, sum);
@@ -222,6 +220,140 @@ XILIGHT_BRDF_FUNCTION vec3 gltf_ambient_specular(vec3 f0, float roughness, float
     e1 = gltf_brdf_saturate(e1);
     b = min(gltf_brdf_saturate(b), e1);
     return mix(vec3(b), vec3(e1), f0);
+}
+
+// KHR_materials_sheen's roughness, at least 0.07 (as the Khronos sample
+// viewer clamps it): below, the Charlie lobe is a spike at grazing half
+// vectors that no float sample resolves. alpha = roughness^2.
+XILIGHT_BRDF_FUNCTION float gltf_sheen_roughness(float sheen_roughness)
+{
+    return max(gltf_brdf_saturate(sheen_roughness), float(0.07));
+}
+
+XILIGHT_BRDF_FUNCTION float gltf_sheen_alpha(float sheen_roughness)
+{
+    float r = gltf_sheen_roughness(sheen_roughness);
+    return r * r;
+}
+
+// Estevez and Kulla's fitted Lambda of the Charlie distribution ("Production
+// Friendly Microfacet Sheen BRDF", 2017), its two roughness ends mixed by
+// (1 - alpha)^2, as the Khronos sample viewer evaluates it.
+XILIGHT_BRDF_FUNCTION float gltf_sheen_lambda_exponent(float x, float alpha)
+{
+    float t = (1.0 - alpha) * (1.0 - alpha);
+    float a = 21.5473 + t * (25.3245 - 21.5473);
+    float b = 3.82987 + t * (3.32435 - 3.82987);
+    float c = 0.19823 + t * (0.16801 - 0.19823);
+    float d = -1.97760 + t * (-1.27393 + 1.97760);
+    float e = -4.32054 + t * (-4.85967 + 4.32054);
+    return a / (1.0 + b * pow(x, c)) + d * x + e;
+}
+
+XILIGHT_BRDF_FUNCTION float gltf_sheen_lambda(float cos_theta, float alpha)
+{
+    if (cos_theta < 0.5) return exp(gltf_sheen_lambda_exponent(cos_theta, alpha));
+    return exp(2.0 * gltf_sheen_lambda_exponent(0.5, alpha) - gltf_sheen_lambda_exponent(1.0 - cos_theta, alpha));
+}
+
+// The sheen lobe for a white sheen colour, without the cosine n.l, as the
+// extension defines it with the Charlie distribution and visibility:
+//   D = (2 + 1/alpha) sin(theta_h)^(1/alpha) / (2 pi),
+//   V = min(1 / ((1 + Lambda(n.v) + Lambda(n.l)) 4 n.l n.v), 1),   f_sheen = D V.
+// Zero when l or v is on or below the surface.
+XILIGHT_BRDF_FUNCTION float gltf_sheen_lobe(float sheen_roughness, vec3 n, vec3 l, vec3 v)
+{
+    float n_dot_l = dot(n, l);
+    float n_dot_v = dot(n, v);
+    if (n_dot_l <= 0.0 || n_dot_v <= 0.0) return 0.0;
+    vec3 sum = l + v;
+    float sum_length_squared = dot(sum, sum);
+    if (sum_length_squared <= 1e-30) return 0.0;
+    vec3 h = sum / sqrt(sum_length_squared);
+    // sin^2 of the half vector's angle from n, as |n x h|^2 (exact near n).
+    vec3 n_cross_h = cross(n, h);
+    float sin2 = dot(n_cross_h, n_cross_h);
+    float alpha = gltf_sheen_alpha(sheen_roughness);
+    float distribution = (2.0 + 1.0 / alpha) * pow(sin2, float(0.5) / alpha) / (2.0 * XILIGHT_BRDF_PI);
+    float denominator = (1.0 + gltf_sheen_lambda(n_dot_v, alpha) + gltf_sheen_lambda(n_dot_l, alpha)) *
+                        (4.0 * n_dot_l * n_dot_v);
+    float inverse = 1.0 / denominator;
+    float visibility = min(inverse, float(1.0));
+    return distribution * visibility;
+}
+
+// Two tables of the sheen for a white sheen colour, written by
+// scripts/sheen_albedo_table.py, each 25 x 25 with rows in log(roughness) from
+// 0.07 to 1 and columns in sqrt(n.v) (where they change fastest), interpolated
+// bilinearly; test_sheen.cpp checks them off the grid against the integrals.
+//   values 0 to 624:   E(n.v), the lobe's directional albedo, integral over l
+//                      of D V (n.l), clamped to 1;
+//   values 625 to 1249: M(n.v), the integral over l of max(E(n.v), E(n.l))
+//                      (n.l) / pi: what albedo scaling takes from a Lambertian
+//                      layer below in a uniform environment.
+// In C++ they are this array; in GLSL a uniform buffer that the renderer
+// fills from it (material.glsl's gltf_sheen_table_value, set 1 binding 2): a
+// constant array of 1250 values makes Mesa's lavapipe spend minutes compiling
+// the forward shader. The values are one file.
+#ifdef __cplusplus
+constexpr float gltf_sheen_tables[1250] = {
+#include "sheen_albedo_table.glsl"
+};
+XILIGHT_BRDF_FUNCTION float gltf_sheen_table_value(int k)
+{
+    return gltf_sheen_tables[k];
+}
+#else
+float gltf_sheen_table_value(int k);  // material.glsl
+#endif
+
+// Table `first` (0: E, 625: M) at the sheen's roughness and n.v.
+XILIGHT_BRDF_FUNCTION float gltf_sheen_table(int first, float sheen_roughness, float n_dot_v)
+{
+    float row = log(gltf_sheen_roughness(sheen_roughness) / float(0.07)) / log(float(1.0 / 0.07)) * 24.0;
+    float column = sqrt(gltf_brdf_saturate(n_dot_v)) * 24.0;
+    int i = min(int(row), 23);
+    int j = min(int(column), 23);
+    float s = column - float(j);
+    float t = row - float(i);
+    int k = first + i * 25 + j;
+    float below = mix(gltf_sheen_table_value(k), gltf_sheen_table_value(k + 1), s);
+    float above = mix(gltf_sheen_table_value(k + 25), gltf_sheen_table_value(k + 26), s);
+    return mix(below, above, t);
+}
+
+// The sheen lobe's directional albedo E(n.v) for a white sheen colour.
+XILIGHT_BRDF_FUNCTION float gltf_sheen_albedo(float sheen_roughness, float n_dot_v)
+{
+    return gltf_sheen_table(0, sheen_roughness, n_dot_v);
+}
+
+// The largest of a colour's channels: how much of the layer below the sheen hides.
+XILIGHT_BRDF_FUNCTION float gltf_max3(vec3 c)
+{
+    return max(c.x, max(c.y, c.z));
+}
+
+// KHR_materials_sheen over the material's BRDF value f, as the extension
+// layers it by albedo scaling:
+//   f_sheened = f min(1 - max3(c) E(n.v), 1 - max3(c) E(n.l)) + c f_sheen.
+// A black sheen colour returns f exactly.
+XILIGHT_BRDF_FUNCTION vec3 gltf_sheen_over(vec3 f, vec3 sheen_color, float sheen_roughness, vec3 n, vec3 l, vec3 v)
+{
+    float strength = gltf_max3(sheen_color);
+    if (strength <= 0.0) return f;
+    float scaling = min(1.0 - strength * gltf_sheen_albedo(sheen_roughness, dot(n, v)),
+                        1.0 - strength * gltf_sheen_albedo(sheen_roughness, dot(n, l)));
+    return f * scaling + sheen_color * gltf_sheen_lobe(sheen_roughness, n, l, v);
+}
+
+// The sheen in a uniform environment: a Lambertian layer below keeps this
+// share of what it reflects towards v, 1 - max3(c) M(n.v) (gltf_sheen_over
+// integrated over l, since min(1 - sE(v), 1 - sE(l)) = 1 - s max(E(v), E(l))),
+// and the sheen adds its colour times its albedo E(n.v).
+XILIGHT_BRDF_FUNCTION float gltf_sheen_ambient_weight(vec3 sheen_color, float sheen_roughness, float n_dot_v)
+{
+    return 1.0 - gltf_max3(sheen_color) * gltf_sheen_table(625, sheen_roughness, n_dot_v);
 }
 
 #endif  // XILIGHT_BRDF_GLSL

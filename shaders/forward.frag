@@ -88,6 +88,8 @@ void main() {
     float clearcoat = material.clearcoat.x, clearcoat_roughness = material.clearcoat.y;
     vec3 dielectric_f0 = material.specular.rgb;  // KHR_materials_ior and _specular
     float specular_factor = material.specular.a;
+    vec3 sheen_color = material.sheen.rgb;
+    float sheen_roughness = material.sheen.a;
     vec3 albedo = glossy ? gltf_diffuse_color(surface.base_color, surface.metallic) : surface.base_color;
 #if PROBES
     vec3 ambient_irradiance = indirect_irradiance(p, n, gl_FragCoord.xy);
@@ -101,6 +103,10 @@ void main() {
         // The weight first: 1 for glTF's default specular leaves the product's rounding as it was.
         ambient += gltf_ambient_specular(f0, surface.roughness, n_dot_v) *
                    gltf_specular_weight(specular_factor, surface.metallic) * ambient_irradiance / PI;
+        if (sheen_color != vec3(0.0)) {
+            ambient = ambient * gltf_sheen_ambient_weight(sheen_color, sheen_roughness, n_dot_v) +
+                      sheen_color * gltf_sheen_albedo(sheen_roughness, n_dot_v) * ambient_irradiance / PI;
+        }
         if (clearcoat > 0.0) {
             ambient = ambient * gltf_clearcoat_ambient_weight(clearcoat, n_dot_v) +
                       clearcoat * gltf_ambient_specular(vec3(0.04), clearcoat_roughness, n_dot_v) * ambient_irradiance / PI;
@@ -119,8 +125,10 @@ void main() {
         if (glossy) {  // the whole BRDF at the shading normal, minus the diffuse part counted above
             vec3 l = light_vector(light, p);
             float n_dot_l = dot(n, l);
-            vec3 f = gltf_coated_brdf(surface.base_color, surface.metallic, surface.roughness, dielectric_f0,
-                                      specular_factor, clearcoat, clearcoat_roughness, surface.normal, l, v);
+            vec3 f = gltf_specular_brdf(surface.base_color, surface.metallic, surface.roughness, dielectric_f0,
+                                        specular_factor, surface.normal, l, v);
+            f = gltf_sheen_over(f, sheen_color, sheen_roughness, surface.normal, l, v);  // the sheen under the coat
+            f = gltf_clearcoat_over(f, clearcoat, clearcoat_roughness, surface.normal, l, v);
             vec3 reflected = n_dot_l > 0.0 ? f * (e / n_dot_l) * max(dot(surface.normal, l), 0.0) : vec3(0.0);
             specular = reflected - diffuse;
         }

@@ -26,8 +26,18 @@ layout(set = 1, binding = 1, std140) uniform MaterialBlock {
     ivec4 flags;        // x bit t: texture t is present; y bit t: it reads TEXCOORD_1; z 1: Lambertian; w 1: unlit
     vec4 clearcoat;     // x KHR_materials_clearcoat's factor (0: no coat), y its roughness
     vec4 specular;      // rgb a dielectric's f0 (KHR_materials_ior, _specular; 0.04 by default), a specularFactor
+    vec4 sheen;         // rgb KHR_materials_sheen's colour (black: none), a its roughness
     vec4 transform[10]; // texture t: rows 2t, 2t+1 of its KHR_texture_transform (uv' = M (uv, 1))
 } material;
+
+// brdf.glsl's gltf_sheen_tables, four to a vec4 (1250 values, 313 vec4s).
+// Bound to every material; filled when the scene has a sheen and read only
+// for a material with one (engine/render/material_set.cpp).
+layout(set = 1, binding = 2, std140) uniform SheenTables {
+    vec4 values[313];
+} sheen_tables;
+
+float gltf_sheen_table_value(int k) { return sheen_tables.values[k >> 2][k & 3]; }
 
 struct Surface {
     vec3 base_color;  // linear, times the vertex colour

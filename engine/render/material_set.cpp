@@ -1,9 +1,11 @@
 #include "render/material_set.hpp"
 
 #include "gpu/layouts.hpp"
+#include "lighting/brdf.hpp"
 
 #include <algorithm>
 #include <array>
+#include <iterator>
 #include <stdexcept>
 #include <string>
 
@@ -19,6 +21,15 @@ VkDeviceSize block_stride(const gpu::Context& context) {
     vkGetPhysicalDeviceProperties(context.physical_device(), &properties);
     const VkDeviceSize align = std::max<VkDeviceSize>(properties.limits.minUniformBufferOffsetAlignment, 16);
     return (sizeof(MaterialBlock) + align - 1) / align * align;
+}
+
+// material.glsl's SheenTables: brdf.glsl's tables, four values to a vec4.
+constexpr std::size_t sheen_table_values = std::size(shading::gltf_sheen_tables);
+constexpr VkDeviceSize sheen_tables_size = (sheen_table_values + 3) / 4 * sizeof(glm::vec4);
+
+bool has_sheen(const scene::Scene& scene) {
+    return std::any_of(scene.materials.begin(), scene.materials.end(),
+                       [](const scene::Material& m) { return m.sheen_color != glm::vec3(0.0f); });
 }
 
 }  // namespace
@@ -38,6 +49,7 @@ MaterialBlock material_block(const scene::Material& m) {
     block.flags = glm::ivec4(0, 0, m.is_lambertian() ? 1 : 0, m.unlit ? 1 : 0);
     block.clearcoat = glm::vec4(m.clearcoat, m.clearcoat_roughness, 0.0f, 0.0f);
     block.specular = glm::vec4(m.dielectric_f0(), m.specular);
+    block.sheen = glm::vec4(m.sheen_color, m.sheen_roughness);
     const auto slots = texture_slots(m);
     for (std::uint32_t t = 0; t < material_texture_slots; ++t) {
         const scene::TextureRef& ref = *slots[t];
@@ -59,20 +71,33 @@ MaterialSet::MaterialSet(const gpu::Context& context, const scene::Scene& scene)
 
         const VkDeviceSize stride = block_stride(context);
         const std::size_t count = scene.materials.size();
-        blocks_ = std::make_unique<gpu::Buffer>(context, stride * count, VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT,
-                                                "material blocks");
+        // The sheen's tables follow the blocks when a material has a sheen.
+        // Otherwise binding 2 is given the first block, which no shader reads
+        // there: the tables are read only for a material with a sheen colour.
+        const bool sheen = has_sheen(scene);
+        const VkDeviceSize tables_offset = stride * count;
+        blocks_ = std::make_unique<gpu::Buffer>(context, tables_offset + (sheen ? sheen_tables_size : 0),
+                                                VK_BUFFER_USAGE_UNIFORM_BUFFER_BIT, "material blocks");
         for (std::size_t i = 0; i < count; ++i) {
             const MaterialBlock block = material_block(scene.materials[i]);
             blocks_->upload(std::span<const MaterialBlock>(&block, 1), stride * i);
         }
+        if (sheen) {
+            std::vector<float> tables(sheen_tables_size / sizeof(float), 0.0f);
+            std::copy(std::begin(shading::gltf_sheen_tables), std::end(shading::gltf_sheen_tables), tables.begin());
+            blocks_->upload(std::span<const float>(tables), tables_offset);
+        }
+        const VkDescriptorBufferInfo tables = sheen ? VkDescriptorBufferInfo{blocks_->handle(), tables_offset, sheen_tables_size}
+                                                    : VkDescriptorBufferInfo{blocks_->handle(), 0, sizeof(MaterialBlock)};
 
-        const std::array<VkDescriptorSetLayoutBinding, 2> bindings{{
+        const std::array<VkDescriptorSetLayoutBinding, 3> bindings{{
             {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, material_texture_slots, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-            {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}};
+            {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+            {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}};
         layout_ = gpu::create_set_layout(device_, {bindings.begin(), bindings.end()}, "materials");
         const std::array<VkDescriptorPoolSize, 2> sizes{{
             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, std::uint32_t(count) * material_texture_slots},
-            {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, std::uint32_t(count)}}};
+            {VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 2 * std::uint32_t(count)}}};
         const VkDescriptorPoolCreateInfo pool_info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_POOL_CREATE_INFO,
                                                    .maxSets = std::uint32_t(count),
                                                    .poolSizeCount = std::uint32_t(sizes.size()),
@@ -100,12 +125,14 @@ MaterialSet::MaterialSet(const gpu::Context& context, const scene::Scene& scene)
                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             }
             const VkDescriptorBufferInfo block{blocks_->handle(), stride * i, sizeof(MaterialBlock)};
-            const std::array<VkWriteDescriptorSet, 2> writes{{
+            const std::array<VkWriteDescriptorSet, 3> writes{{
                 {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = sets_[i], .dstBinding = 0,
                  .descriptorCount = material_texture_slots, .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                  .pImageInfo = images.data()},
                 {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = sets_[i], .dstBinding = 1,
-                 .descriptorCount = 1, .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, .pBufferInfo = &block}}};
+                 .descriptorCount = 1, .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, .pBufferInfo = &block},
+                {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = sets_[i], .dstBinding = 2,
+                 .descriptorCount = 1, .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, .pBufferInfo = &tables}}};
             vkUpdateDescriptorSets(device_, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
         }
     } catch (...) {

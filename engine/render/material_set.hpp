@@ -1,5 +1,6 @@
 // Set 1 of the forward pass: each glTF material's factors and textures
-// (shaders/material.glsl's MaterialBlock and material_textures), one
+// (shaders/material.glsl's MaterialBlock and material_textures) and the
+// sheen's tables (SheenTables), one
 // descriptor set per material. Made once with the renderer: the textures are
 // immutable after their upload, so, like the pipelines, they live outside the
 // frame graph, which synchronises what the frame writes.
@@ -32,6 +33,7 @@ struct MaterialBlock {
     glm::ivec4 flags;   // textures present, which read TEXCOORD_1, Lambertian, unlit
     glm::vec4 clearcoat;  // factor, roughness
     glm::vec4 specular;   // dielectric f0, specular factor
+    glm::vec4 sheen;      // colour, roughness
     glm::vec4 transform[2 * material_texture_slots];
 };
 

@@ -19,12 +19,12 @@ constexpr std::array extensions = {
     ExtensionSupport{"KHR_materials_clearcoat", ""},
     ExtensionSupport{"KHR_materials_ior", ""},
     ExtensionSupport{"KHR_materials_specular", ""},  // its factors; each texture it names is a warning
+    ExtensionSupport{"KHR_materials_sheen", ""},     // its factors; each texture it names is a warning
     ExtensionSupport{"KHR_texture_transform", ""},
     ExtensionSupport{"KHR_mesh_quantization", ""},
     ExtensionSupport{"KHR_draco_mesh_compression", ""},  // gltf_draco.cpp
     ExtensionSupport{"EXT_meshopt_compression", ""},     // gltf_meshopt.cpp
     ExtensionSupport{"KHR_xmp_json_ld", ""},  // metadata: nothing to draw
-    ExtensionSupport{"KHR_materials_sheen", "the sheen layer"},
     ExtensionSupport{"KHR_materials_transmission", "transmission: the surfaces are drawn opaque"},
     ExtensionSupport{"KHR_materials_volume", "the volume's thickness and absorption"},
     ExtensionSupport{"KHR_materials_iridescence", "iridescence"},

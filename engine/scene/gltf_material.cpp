@@ -14,6 +14,7 @@ namespace {
 constexpr const char* emissive_strength_extension = "KHR_materials_emissive_strength";
 constexpr const char* unlit_extension = "KHR_materials_unlit";
 constexpr const char* clearcoat_extension = "KHR_materials_clearcoat";
+constexpr const char* sheen_extension = "KHR_materials_sheen";
 constexpr const char* ior_extension = "KHR_materials_ior";
 constexpr const char* specular_extension = "KHR_materials_specular";
 
@@ -44,6 +45,20 @@ void read_clearcoat(const LoadContext& context, const tinygltf::Material& source
     warn_of_unread_textures(context, extension, clearcoat_extension,
                             {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}, name,
                             "the coat's factors cover the whole surface");
+}
+
+// KHR_materials_sheen's factors into `material`; its textures are a warning each.
+void read_sheen(const LoadContext& context, const tinygltf::Material& source, const std::string& name,
+                Material& material) {
+    const auto found = source.extensions.find(sheen_extension);
+    if (found == source.extensions.end()) return;
+    const tinygltf::Value& extension = found->second;  // the types are checked in gltf_schema.cpp
+    for (int c = 0; c < 3; ++c) {
+        material.sheen_color[c] = unit_factor(context, extension, sheen_extension, "sheenColorFactor", 0.0f, name, c);
+    }
+    material.sheen_roughness = unit_factor(context, extension, sheen_extension, "sheenRoughnessFactor", 0.0f, name);
+    warn_of_unread_textures(context, extension, sheen_extension, {"sheenColorTexture", "sheenRoughnessTexture"}, name,
+                            "the sheen's factors cover the whole surface");
 }
 
 // KHR_materials_ior's ior (at least 1; the extension's 0, a perfect
@@ -120,6 +135,7 @@ Material convert(const LoadContext& context, int index, std::vector<SpecularGlos
     material.emissive_texture = texture_ref(context, source.emissiveTexture, name + " emissiveTexture");
     material.unlit = source.extensions.count(unlit_extension) > 0;  // an object: gltf_schema.cpp checks it
     read_clearcoat(context, source, name, material);
+    read_sheen(context, source, name, material);
     read_ior_and_specular(context, source, name, material);
     if (auto converted = read_specular_glossiness(context, index, name)) {
         apply_factors(*converted, material);

@@ -97,7 +97,12 @@ const std::vector<Field> specular = {{"specularFactor", Kind::number},
                                      {"specularColorFactor", Kind::numbers, nullptr, 3},
                                      {"specularTexture", Kind::object, &texture_info},
                                      {"specularColorTexture", Kind::object, &texture_info}};
+const std::vector<Field> sheen = {{"sheenColorFactor", Kind::numbers, nullptr, 3},
+                                  {"sheenRoughnessFactor", Kind::number},
+                                  {"sheenColorTexture", Kind::object, &texture_info},
+                                  {"sheenRoughnessTexture", Kind::object, &texture_info}};
 const std::vector<Field> material_extensions = {{"KHR_materials_clearcoat", Kind::object, &clearcoat},
+                                                {"KHR_materials_sheen", Kind::object, &sheen},
                                                 {"KHR_materials_ior", Kind::object, &ior},
                                                 {"KHR_materials_specular", Kind::object, &specular},
                                                 {"KHR_materials_emissive_strength", Kind::object, &emissive_strength},

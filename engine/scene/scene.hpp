@@ -95,9 +95,13 @@ struct Material {
     // the gather still see a diffuse surface of that colour.
     bool unlit = false;
     // KHR_materials_clearcoat: a dielectric coat of this strength (0: none)
-    // and roughness over the material (lighting/brdf.hpp's gltf_coated_brdf).
+    // and roughness over the material (lighting/brdf.hpp's gltf_clearcoat_over).
     float clearcoat = 0.0f;
     float clearcoat_roughness = 0.0f;
+    // KHR_materials_sheen: a sheen layer of this colour (black: none) and
+    // roughness over the material, under the coat (gltf_sheen_over).
+    glm::vec3 sheen_color{0.0f};
+    float sheen_roughness = 0.0f;
     // KHR_materials_ior and KHR_materials_specular: a dielectric's index of
     // refraction and the strength and colour of its specular reflection.
     float ior = 1.5f;
@@ -131,7 +135,7 @@ struct Material {
     // Lambertian reflection the thesis's scenes use, with no specular lobe.
     bool is_lambertian() const {
         return roughness == 1.0f && metallic == 0.0f && !metallic_roughness_texture.present() && clearcoat == 0.0f &&
-               ior == 1.5f && specular == 1.0f && specular_color == glm::vec3(1.0f);
+               sheen_color == glm::vec3(0.0f) && ior == 1.5f && specular == 1.0f && specular_color == glm::vec3(1.0f);
     }
 };
 

@@ -43,14 +43,14 @@ has "$work/out" "1: at 0.5, 0.5, 3 looking along 0, 0, -1, up 0, 1, 0, orthograp
 expect 0 "info on ClearCoatTest" -- "$xilight" info "$samples/ClearCoat-glTF/ClearCoatTest.gltf"
 has "$work/out" "1 'Simple_Coated': base colour 0.5, 0.02, 0.01, metallic 0, roughness 0.44, clear coat 1 of roughness 0.03" \
   "a material's clear coat"
-python3 - "$src/scenes/cornell_box.gltf" "$work/sheen.gltf" <<'PY'
+python3 - "$src/scenes/cornell_box.gltf" "$work/unread.gltf" <<'PY'
 import json, sys
 document = json.load(open(sys.argv[1]))
-document["extensionsUsed"].append("KHR_materials_sheen")
+document["extensionsUsed"].append("KHR_materials_transmission")
 json.dump(document, open(sys.argv[2], "w"))
 PY
-expect 0 "info on a file using an extension xilight does not read" -- "$xilight" info "$work/sheen.gltf"
-has "$work/out" "extensions not read: KHR_materials_sheen" "the extensions xilight does not read"
+expect 0 "info on a file using an extension xilight does not read" -- "$xilight" info "$work/unread.gltf"
+has "$work/out" "extensions not read: KHR_materials_transmission" "the extensions xilight does not read"
 expect 0 "info on the specular-glossiness BoxTextured" -- "$xilight" info \
   "$samples/BoxTextured-glTF-pbrSpecularGlossiness/BoxTextured.gltf"
 has "$work/out" "0 'Texture': base colour 1, 1, 1, metallic 1, roughness 1; textures: baseColorTexture, metallicRoughnessTexture" \

@@ -8,7 +8,7 @@
 # table of every file's outcome is printed. Then the files whose features
 # xilight does not draw say so, the triangle strips and fans render the
 # square the triangle lists render, the animated samples pose at 1 s, the
-# Draco-compressed engine renders the uncompressed one, and gltfpack's
+# Draco-compressed engine renders the uncompressed one, a sheen is drawn, and gltfpack's
 # meshopt-compressed copies render the originals.
 # Usage: test_khronos_samples.sh XILIGHT_BINARY SOURCE_DIR GOLDEN_TOLERANCE...
 set -u
@@ -88,6 +88,23 @@ expect 0 "ClearCoatTest without its coat" -- "$xilight" render "$work/uncoated/C
   --size 200x200
 check "ClearCoatTest renders another image without its coat" \
   test "$("$xilight" diff "$work/uncoated.png" "$work/ClearCoat-glTF_ClearCoatTest.gltf.png" -q --fail 0.02 --failpercent 0.5 >/dev/null; echo $?)" -eq 2
+
+# A sheen is drawn: the uncoated ClearCoatTest under a white sheen is another
+# image, and info names it.
+python3 - "$work/uncoated/ClearCoatTest.gltf" "$work/uncoated/sheen.gltf" <<'PY'
+import json, sys
+document = json.load(open(sys.argv[1]))
+for material in document["materials"]:
+    material.setdefault("extensions", {})["KHR_materials_sheen"] = {"sheenColorFactor": [1, 1, 1], "sheenRoughnessFactor": 0.5}
+document.setdefault("extensionsUsed", []).append("KHR_materials_sheen")
+json.dump(document, open(sys.argv[2], "w"))
+PY
+expect 0 "the uncoated ClearCoatTest under a sheen" -- "$xilight" render "$work/uncoated/sheen.gltf" -o "$work/sheen.png" \
+  --size 200x200
+check "a sheen renders another image" \
+  test "$("$xilight" diff "$work/uncoated.png" "$work/sheen.png" -q --fail 0.02 --failpercent 0.5 >/dev/null; echo $?)" -eq 2
+expect 0 "info on a sheen" -- "$xilight" info "$work/uncoated/sheen.gltf"
+has "$work/out" "sheen 1, 1, 1 of roughness 0.5" "info names a material's sheen"
 
 # Cameras.gltf's orthographic camera: every view ray parallel, so the image
 # is the same from ten times as far along the view; --fov and --orthographic

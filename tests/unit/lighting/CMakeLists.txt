@@ -7,6 +7,7 @@ xilight_add_unit_test(test_lighting
     test_light_samples.cpp
     test_brdf.cpp
     test_clearcoat.cpp
+    test_sheen.cpp
     test_specular_extensions.cpp
     test_shadow_casting.cpp
   LIBS xilight::lighting

@@ -1,4 +1,4 @@
-// KHR_materials_clearcoat in brdf.glsl (gltf_coated_brdf and the ambient
+// KHR_materials_clearcoat in brdf.glsl (gltf_clearcoat_over and the ambient
 // weight), compiled as C++:
 // - no coat is gltf_brdf exactly, so materials without one render as before;
 // - white furnace: a white metal under a coat of any strength and roughness
@@ -24,11 +24,19 @@ namespace {
 
 using namespace test;
 
+// The coat over glTF's BRDF, as the forward pass layers it.
+glm::vec3 coated_brdf(glm::vec3 base, float metallic, float roughness, float clearcoat, float coat_roughness, glm::vec3 n,
+                      glm::vec3 l, glm::vec3 v)
+{
+    return shading::gltf_clearcoat_over(shading::gltf_brdf(base, metallic, roughness, n, l, v), clearcoat, coat_roughness,
+                                        n, l, v);
+}
+
 dvec3 coated_albedo(glm::vec3 base, float metallic, float roughness, float clearcoat, float coat_roughness, double theta)
 {
     return directional_albedo(
         [&](glm::vec3 n, glm::vec3 l, glm::vec3 v) {
-            return shading::gltf_coated_brdf(base, metallic, roughness, glm::vec3(0.04f), 1.0f, clearcoat, coat_roughness, n, l, v);
+            return coated_brdf(base, metallic, roughness, clearcoat, coat_roughness, n, l, v);
         },
         {reference_alpha(roughness), reference_alpha(coat_roughness)}, theta);
 }
@@ -42,7 +50,7 @@ TEST(Clearcoat, NoCoatIsTheBaseBrdfExactly)
             for (const float roughness : {0.0f, 0.3f, 1.0f}) {
                 const glm::vec3 base = shading::gltf_brdf(glm::vec3(0.8f, 0.5f, 0.2f), 0.5f, roughness, n, l, v);
                 const glm::vec3 coated =
-                    shading::gltf_coated_brdf(glm::vec3(0.8f, 0.5f, 0.2f), 0.5f, roughness, glm::vec3(0.04f), 1.0f, 0.0f, 0.2f, n, l, v);
+                    coated_brdf(glm::vec3(0.8f, 0.5f, 0.2f), 0.5f, roughness, 0.0f, 0.2f, n, l, v);
                 EXPECT_EQ(base, coated) << theta_l << " " << theta_v << " " << roughness;
             }
         }
@@ -92,7 +100,9 @@ TEST(Clearcoat, TheAmbientSplitMatchesTheIntegratedAlbedo)
             const double white_base = coated_albedo(glm::vec3(1.0f), 1.0f, 0.5f, 0.0f, coat_roughness, theta).x;
             EXPECT_NEAR(white, weight * white_base + coat, 0.015);
             worst = std::max({worst, std::abs(black - weight * black_base - coat), std::abs(white - weight * white_base - coat)});
-            if (theta == 0.0 && coat_roughness <= 0.3f) EXPECT_NEAR(black - black_base, 0.04, 0.01) << "a 4% coat";
+            if (theta == 0.0 && coat_roughness <= 0.3f) {
+                EXPECT_NEAR(black - black_base, 0.04, 0.01) << "a 4% coat";
+            }
         }
     }
     std::printf("ambient split: largest error %.4f up to 60 degrees; %.4f at 80 degrees over a white metal of roughness 0.5\n",

@@ -63,10 +63,10 @@ TEST(LoaderContents, CountsNodesMeshesAndCamerasOfBothKinds) {
 TEST(LoaderContents, SaysWhichUsedExtensionsAreNotRead) {
     GltfBuilder builder;
     builder.add_node({{"mesh", builder.add_triangle_mesh()}});
-    builder.json["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_sheen", "VENDOR_unknown"};
+    builder.json["extensionsUsed"] = {"KHR_texture_transform", "KHR_materials_transmission", "VENDOR_unknown"};
     const Scene scene = load(builder);
     EXPECT_EQ(scene.contents.extensions_used.size(), 3u);
-    EXPECT_EQ(scene.contents.extensions_unread, (std::vector<std::string>{"KHR_materials_sheen", "VENDOR_unknown"}));
+    EXPECT_EQ(scene.contents.extensions_unread, (std::vector<std::string>{"KHR_materials_transmission", "VENDOR_unknown"}));
     EXPECT_TRUE(scene.contents.extensions_required.empty());
 }
 

@@ -280,8 +280,9 @@ TEST(LoaderFiles, FeaturesTheRendererIgnoresAreWarnedAbout) {
          },
          "light 0: range is ignored"},
         {"an extension xilight does not read",
-         [](GltfBuilder& b, int) { b.json["extensionsUsed"] = {"KHR_materials_sheen", "KHR_texture_transform"}; },
-         "uses the glTF extension KHR_materials_sheen, which xilight does not read; lost: the sheen layer"},
+         [](GltfBuilder& b, int) { b.json["extensionsUsed"] = {"KHR_materials_transmission", "KHR_texture_transform"}; },
+         "uses the glTF extension KHR_materials_transmission, which xilight does not read; lost: transmission: the "
+         "surfaces are drawn opaque"},
         {"an extension xilight does not know",
          [](GltfBuilder& b, int) { b.json["extensionsUsed"] = {"EXT_made_up"}; },
          "uses the glTF extension EXT_made_up, which xilight does not read; lost: whatever it adds to the scene"},
@@ -341,6 +342,35 @@ TEST(LoaderMaterials, FactorsAndEmissiveStrengthAreRead) {
     EXPECT_TRUE(lamp.double_sided);
     expect_near(lamp.emission, {4.0f, 2.0f, 1.0f});
     EXPECT_FALSE(lamp.unlit);
+}
+
+// KHR_materials_sheen: its factors are read, a texture is a warning, and a
+// factor outside [0, 1] is an error naming the material.
+TEST(LoaderMaterials, SheenIsRead) {
+    GltfBuilder builder;
+    const int material = builder.add_material(
+        {{"name", "velvet"},
+         {"extensions", {{"KHR_materials_sheen", {{"sheenColorFactor", {0.9, 0.2, 0.4}}, {"sheenRoughnessFactor", 0.6},
+                                                  {"sheenColorTexture", {{"index", 0}}}}}}}});
+    builder.json["extensionsUsed"] = {"KHR_materials_sheen"};
+    builder.add_node({{"mesh", builder.add_triangle_mesh(material)}});
+    const Scene scene = load(builder);
+    const Material& velvet = scene.materials.at(0);
+    expect_near(velvet.sheen_color, {0.9f, 0.2f, 0.4f});
+    EXPECT_EQ(velvet.sheen_roughness, 0.6f);
+    EXPECT_FALSE(velvet.is_lambertian()) << "a rough white diffuse with a sheen has a lobe";
+    EXPECT_TRUE(test::has_warning(scene, "material 0 'velvet': KHR_materials_sheen.sheenColorTexture is not read"));
+    EXPECT_FALSE(test::has_warning(scene, "which xilight does not read"));
+
+    builder.json["materials"][0]["extensions"]["KHR_materials_sheen"]["sheenRoughnessFactor"] = 1.5;
+    try {
+        load(builder);
+        ADD_FAILURE() << "expected a SceneError";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("material 0 'velvet': KHR_materials_sheen.sheenRoughnessFactor is outside [0, 1]"),
+                  std::string::npos)
+            << e.what();
+    }
 }
 
 // KHR_materials_ior and KHR_materials_specular: their factors are read, a
