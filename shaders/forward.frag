@@ -85,7 +85,7 @@ void main() {
     vec3 n = geometric_n;
     vec3 v = towards_viewer(p);
     bool glossy = has_specular && !surface.lambertian;
-    float clearcoat = material.clearcoat.x, clearcoat_roughness = material.clearcoat.y;
+    float clearcoat = surface.clearcoat, clearcoat_roughness = surface.clearcoat_roughness;
     vec3 dielectric_f0 = material.specular.rgb;  // KHR_materials_ior and _specular
     float specular_factor = material.specular.a;
     vec3 sheen_color = material.sheen.rgb;

@@ -6,6 +6,9 @@
 #define TEXTURE_NORMAL 2
 #define TEXTURE_OCCLUSION 3
 #define TEXTURE_EMISSIVE 4
+#define TEXTURE_CLEARCOAT 5
+#define TEXTURE_CLEARCOAT_ROUGHNESS 6
+#define TEXTURE_SLOTS 7  // render::material_texture_slots
 #define ALPHA_OPAQUE 0
 #define ALPHA_MASK 1
 #define ALPHA_BLEND 2
@@ -17,7 +20,7 @@ layout(constant_id = 1) const bool has_textures = true;       // some material h
 layout(constant_id = 2) const bool has_vertex_colors = true;  // some vertex has a colour other than white
 
 // Absent textures are bound to a 1x1 texel that the flags keep unread.
-layout(set = 1, binding = 0) uniform sampler2D material_textures[5];
+layout(set = 1, binding = 0) uniform sampler2D material_textures[TEXTURE_SLOTS];
 layout(set = 1, binding = 1, std140) uniform MaterialBlock {
     vec4 base_color;    // rgba factor (linear)
     vec4 emission;      // rgb radiance factor
@@ -27,7 +30,7 @@ layout(set = 1, binding = 1, std140) uniform MaterialBlock {
     vec4 clearcoat;     // x KHR_materials_clearcoat's factor (0: no coat), y its roughness
     vec4 specular;      // rgb a dielectric's f0 (KHR_materials_ior, _specular; 0.04 by default), a specularFactor
     vec4 sheen;         // rgb KHR_materials_sheen's colour (black: none), a its roughness
-    vec4 transform[10]; // texture t: rows 2t, 2t+1 of its KHR_texture_transform (uv' = M (uv, 1))
+    vec4 transform[2 * TEXTURE_SLOTS]; // texture t: rows 2t, 2t+1 of its KHR_texture_transform (uv' = M (uv, 1))
 } material;
 
 // brdf.glsl's gltf_sheen_tables, four to a vec4 (1250 values, 313 vec4s).
@@ -44,6 +47,8 @@ struct Surface {
     float alpha;
     float metallic;
     float roughness;
+    float clearcoat;            // KHR_materials_clearcoat's strength, 0: no coat
+    float clearcoat_roughness;
     vec3 emission;
     float occlusion;  // of the ambient and indirect light, 1: none
     vec3 normal;      // shading normal, unit, towards the viewer's side
@@ -91,6 +96,15 @@ Surface surface_at(vec3 p, vec3 n, vec2 uv0, vec2 uv1, vec4 color, vec4 tangent)
         vec4 mr = texture(material_textures[TEXTURE_METALLIC_ROUGHNESS], texture_uv(TEXTURE_METALLIC_ROUGHNESS, uv0, uv1));
         s.roughness *= mr.g;
         s.metallic *= mr.b;
+    }
+    s.clearcoat = material.clearcoat.x;
+    s.clearcoat_roughness = material.clearcoat.y;
+    if (has_texture(TEXTURE_CLEARCOAT)) {  // KHR_materials_clearcoat: strength in R
+        s.clearcoat *= texture(material_textures[TEXTURE_CLEARCOAT], texture_uv(TEXTURE_CLEARCOAT, uv0, uv1)).r;
+    }
+    if (has_texture(TEXTURE_CLEARCOAT_ROUGHNESS)) {  // roughness in G
+        s.clearcoat_roughness *=
+            texture(material_textures[TEXTURE_CLEARCOAT_ROUGHNESS], texture_uv(TEXTURE_CLEARCOAT_ROUGHNESS, uv0, uv1)).g;
     }
     s.emission = material.emission.rgb;
     if (has_texture(TEXTURE_EMISSIVE)) {

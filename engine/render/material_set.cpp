@@ -13,8 +13,9 @@ namespace xilight::render {
 
 namespace {
 
-// glTF: base colour and emissive textures are sRGB-encoded colour, the others data.
-constexpr std::array<bool, material_texture_slots> slot_is_srgb{true, false, false, false, true};
+// glTF: base colour and emissive textures are sRGB-encoded colour, the others
+// (the clear coat's included) data.
+constexpr std::array<bool, material_texture_slots> slot_is_srgb{true, false, false, false, true, false, false};
 
 VkDeviceSize block_stride(const gpu::Context& context) {
     VkPhysicalDeviceProperties properties{};

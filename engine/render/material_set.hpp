@@ -16,13 +16,16 @@
 
 #include <map>
 #include <memory>
+#include <tuple>
 #include <utility>
 #include <vector>
 
 namespace xilight::render {
 
-// The texture slots, in material.glsl's TEXTURE_* order.
-inline constexpr std::uint32_t material_texture_slots = 5;
+// The texture slots, scene::Material::texture_slots() in material.glsl's
+// TEXTURE_* order.
+inline constexpr std::uint32_t material_texture_slots =
+    std::tuple_size_v<decltype(std::declval<scene::Material>().texture_slots())>;
 
 // std140 twin of material.glsl's MaterialBlock.
 struct MaterialBlock {

@@ -25,6 +25,21 @@ inline float unit_factor(const LoadContext& context, const tinygltf::Value& exte
     return float(number);
 }
 
+// extension[key], a texture info object, as tinygltf's own type for
+// texture_ref (an absent one has index -1).
+inline tinygltf::TextureInfo texture_info(const tinygltf::Value& extension, const char* key) {
+    tinygltf::TextureInfo info;
+    if (!extension.Has(key)) return info;
+    const tinygltf::Value& value = extension.Get(key);
+    info.index = value.Get("index").GetNumberAsInt();
+    if (value.Has("texCoord")) info.texCoord = value.Get("texCoord").GetNumberAsInt();
+    if (value.Has("extensions") && value.Get("extensions").IsObject()) {
+        const tinygltf::Value& extensions = value.Get("extensions");
+        for (const std::string& name : extensions.Keys()) info.extensions[name] = extensions.Get(name);
+    }
+    return info;
+}
+
 // One warning for each of `textures` the extension names: "WHERE:
 // EXTENSION.TEXTURE is not read; CONSEQUENCE".
 inline void warn_of_unread_textures(const LoadContext& context, const tinygltf::Value& extension, const char* extension_name,

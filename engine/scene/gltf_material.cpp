@@ -32,9 +32,8 @@ float emissive_strength(const LoadContext& context, const tinygltf::Material& ma
     return float(value);
 }
 
-// KHR_materials_clearcoat's factors into `material`. Its textures are not
-// read: each one present is a warning naming it (the factors then cover the
-// whole surface).
+// KHR_materials_clearcoat's factors and its strength (R) and roughness (G)
+// textures into `material`. Its normal texture is not read: a warning.
 void read_clearcoat(const LoadContext& context, const tinygltf::Material& source, const std::string& name,
                     Material& material) {
     const auto found = source.extensions.find(clearcoat_extension);
@@ -42,9 +41,12 @@ void read_clearcoat(const LoadContext& context, const tinygltf::Material& source
     const tinygltf::Value& extension = found->second;  // an object: gltf_schema.cpp checks the types
     material.clearcoat = unit_factor(context, extension, clearcoat_extension, "clearcoatFactor", 0.0f, name);
     material.clearcoat_roughness = unit_factor(context, extension, clearcoat_extension, "clearcoatRoughnessFactor", 0.0f, name);
-    warn_of_unread_textures(context, extension, clearcoat_extension,
-                            {"clearcoatTexture", "clearcoatRoughnessTexture", "clearcoatNormalTexture"}, name,
-                            "the coat's factors cover the whole surface");
+    material.clearcoat_texture = texture_ref(context, texture_info(extension, "clearcoatTexture"),
+                                             name + " clearcoatTexture");
+    material.clearcoat_roughness_texture = texture_ref(context, texture_info(extension, "clearcoatRoughnessTexture"),
+                                                       name + " clearcoatRoughnessTexture");
+    warn_of_unread_textures(context, extension, clearcoat_extension, {"clearcoatNormalTexture"}, name,
+                            "the coat takes the material's shading normal");
 }
 
 // KHR_materials_sheen's factors into `material`; its textures are a warning each.

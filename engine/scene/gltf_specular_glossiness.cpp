@@ -19,20 +19,6 @@ glm::vec<n, float> factor(const LoadContext& context, const tinygltf::Value& ext
     return value;
 }
 
-// A texture info object of the extension as tinygltf's own type, for texture_ref.
-tinygltf::TextureInfo texture_info(const tinygltf::Value& extension, const char* key) {
-    tinygltf::TextureInfo info;
-    if (!extension.Has(key)) return info;
-    const tinygltf::Value& value = extension.Get(key);
-    info.index = value.Get("index").GetNumberAsInt();
-    if (value.Has("texCoord")) info.texCoord = value.Get("texCoord").GetNumberAsInt();
-    if (value.Has("extensions") && value.Get("extensions").IsObject()) {
-        const tinygltf::Value& extensions = value.Get("extensions");
-        for (const std::string& name : extensions.Keys()) info.extensions[name] = extensions.Get(name);
-    }
-    return info;
-}
-
 bool same_mapping(const TextureRef& a, const TextureRef& b) { return a.texcoord == b.texcoord && a.transform == b.transform; }
 
 // The texel of `image` nearest to (u, v) in [0, 1]^2, as four bytes.

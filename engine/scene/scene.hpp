@@ -95,7 +95,8 @@ struct Material {
     // the gather still see a diffuse surface of that colour.
     bool unlit = false;
     // KHR_materials_clearcoat: a dielectric coat of this strength (0: none)
-    // and roughness over the material (lighting/brdf.hpp's gltf_clearcoat_over).
+    // and roughness over the material (lighting/brdf.hpp's gltf_clearcoat_over),
+    // times clearcoat_texture's R and clearcoat_roughness_texture's G.
     float clearcoat = 0.0f;
     float clearcoat_roughness = 0.0f;
     // KHR_materials_sheen: a sheen layer of this colour (black: none) and
@@ -115,15 +116,18 @@ struct Material {
         return glm::min(r * r * specular_color, glm::vec3(1.0f));
     }
     TextureRef base_color_texture, metallic_roughness_texture, normal_texture, occlusion_texture, emissive_texture;
+    TextureRef clearcoat_texture, clearcoat_roughness_texture;
 
     bool is_emissive() const { return emission != glm::vec3(0.0f); }
-    // The five textures, in the order of the shaders' texture slots (render/material_set.hpp).
-    std::array<TextureSlot, 5> texture_slots() const {
+    // The textures, in the order of the shaders' texture slots (render/material_set.hpp).
+    std::array<TextureSlot, 7> texture_slots() const {
         return {{{"baseColorTexture", &base_color_texture},
                  {"metallicRoughnessTexture", &metallic_roughness_texture},
                  {"normalTexture", &normal_texture},
                  {"occlusionTexture", &occlusion_texture},
-                 {"emissiveTexture", &emissive_texture}}};
+                 {"emissiveTexture", &emissive_texture},
+                 {"clearcoatTexture", &clearcoat_texture},
+                 {"clearcoatRoughnessTexture", &clearcoat_roughness_texture}}};
     }
     bool is_textured() const {
         for (const TextureSlot& slot : texture_slots()) {

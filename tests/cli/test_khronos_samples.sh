@@ -56,7 +56,7 @@ done
 said() {  # said FILE TEXT: FILE's render said TEXT
   has "$work/${1//\//_}.err" "$2" "$1 says what it loses"
 }
-said ClearCoat-glTF/ClearCoatTest.gltf "KHR_materials_clearcoat.clearcoatTexture is not read"
+said ClearCoat-glTF/ClearCoatTest.gltf "KHR_materials_clearcoat.clearcoatNormalTexture is not read"
 check "the specular-glossiness BoxTextured is converted, not dropped with a warning" \
   test "$(grep -c 'KHR_materials_pbrSpecularGlossiness' "$work/BoxTextured-glTF-pbrSpecularGlossiness_BoxTextured.gltf.err")" -eq 0
 said issue_3269/texcoord_crash.gltf "reads TEXCOORD_0, which the primitive lacks"
@@ -99,7 +99,7 @@ for material in document["materials"]:
 document.setdefault("extensionsUsed", []).append("KHR_materials_sheen")
 json.dump(document, open(sys.argv[2], "w"))
 PY
-expect 0 "the uncoated ClearCoatTest under a sheen" -- "$xilight" render "$work/uncoated/sheen.gltf" -o "$work/sheen.png" \
+expect 0 "the uncoated ClearCoatTest under a sheen" -- "$xilight" render "$work/uncoated/sheen.gltf" -o "$work/sheen.png" --validate \
   --size 200x200
 check "a sheen renders another image" \
   test "$("$xilight" diff "$work/uncoated.png" "$work/sheen.png" -q --fail 0.02 --failpercent 0.5 >/dev/null; echo $?)" -eq 2

@@ -54,6 +54,46 @@ TEST(LoaderTextures, ATextureReadingACoordinateSetThePrimitiveLacksIsWarnedAbout
     EXPECT_FALSE(has_warning(load_gltf_of(textured_triangle({{"uri", data_uri(encode_png(2, 2, pixels))}})), "lacks"));
 }
 
+// KHR_materials_clearcoat: its factors and its strength and roughness
+// textures (with their coordinate set and transform) are read; its normal
+// texture is a warning, and the image is decoded once for every use.
+TEST(LoaderTextures, ClearcoatTexturesAreRead) {
+    GltfBuilder builder = textured_triangle({{"uri", data_uri(encode_png(2, 2, pixels))}});
+    builder.json["materials"][0]["name"] = "lacquer";
+    builder.json["materials"][0]["extensions"] = {
+        {"KHR_materials_clearcoat",
+         {{"clearcoatFactor", 0.75},
+          {"clearcoatRoughnessFactor", 0.25},
+          {"clearcoatTexture", {{"index", 0}}},
+          {"clearcoatRoughnessTexture",
+           {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {2.0, 2.0}}}}}}}},
+          {"clearcoatNormalTexture", {{"index", 0}}}}}};
+    builder.json["extensionsUsed"] = {"KHR_materials_clearcoat", "KHR_texture_transform"};
+    const Scene scene = load_gltf_of(builder);
+    const Material& lacquer = scene.materials.at(0);
+    EXPECT_EQ(lacquer.clearcoat, 0.75f);
+    EXPECT_EQ(lacquer.clearcoat_roughness, 0.25f);
+    EXPECT_EQ(lacquer.clearcoat_texture.texture, 0);
+    EXPECT_EQ(lacquer.clearcoat_roughness_texture.texture, 0);
+    EXPECT_EQ(lacquer.clearcoat_roughness_texture.transform[0][0], 2.0f);
+    EXPECT_EQ(lacquer.clearcoat_texture.transform[0][0], 1.0f);
+    EXPECT_TRUE(has_warning(scene, "material 0 'lacquer': KHR_materials_clearcoat.clearcoatNormalTexture is not read"))
+        << all_warnings(scene);
+    EXPECT_FALSE(has_warning(scene, "clearcoatTexture is not read")) << all_warnings(scene);
+    expect_pixels(scene);
+
+    builder.json["materials"][0]["extensions"]["KHR_materials_clearcoat"]["clearcoatTexture"]["index"] = 3;
+    try {
+        load_gltf_of(builder);
+        ADD_FAILURE() << "expected a SceneError";
+    } catch (const SceneError& e) {
+        EXPECT_NE(std::string(e.what()).find("material 0 'lacquer' clearcoatTexture refers to texture 3, but the file has 1 "
+                                             "textures"),
+                  std::string::npos)
+            << e.what();
+    }
+}
+
 TEST(LoaderTextures, EmbeddedImageIsDecodedWithItsSampler) {
     const Scene scene = load_gltf_of(textured_triangle({{"uri", data_uri(encode_png(2, 2, pixels))}}));
     expect_pixels(scene);
