@@ -86,10 +86,10 @@ void main() {
     vec3 v = towards_viewer(p);
     bool glossy = has_specular && !surface.lambertian;
     float clearcoat = surface.clearcoat, clearcoat_roughness = surface.clearcoat_roughness;
-    vec3 dielectric_f0 = material.specular.rgb;  // KHR_materials_ior and _specular
-    float specular_factor = material.specular.a;
-    vec3 sheen_color = material.sheen.rgb;
-    float sheen_roughness = material.sheen.a;
+    vec3 dielectric_f0 = surface.dielectric_f0;  // KHR_materials_ior and _specular
+    float specular_factor = surface.specular_factor;
+    vec3 sheen_color = surface.sheen_color;
+    float sheen_roughness = surface.sheen_roughness;
     vec3 albedo = glossy ? gltf_diffuse_color(surface.base_color, surface.metallic) : surface.base_color;
 #if PROBES
     vec3 ambient_irradiance = indirect_irradiance(p, n, gl_FragCoord.xy);

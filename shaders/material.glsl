@@ -8,7 +8,11 @@
 #define TEXTURE_EMISSIVE 4
 #define TEXTURE_CLEARCOAT 5
 #define TEXTURE_CLEARCOAT_ROUGHNESS 6
-#define TEXTURE_SLOTS 7  // render::material_texture_slots
+#define TEXTURE_SHEEN_COLOR 7
+#define TEXTURE_SHEEN_ROUGHNESS 8
+#define TEXTURE_SPECULAR 9
+#define TEXTURE_SPECULAR_COLOR 10
+#define TEXTURE_SLOTS 11  // render::material_texture_slots
 #define ALPHA_OPAQUE 0
 #define ALPHA_MASK 1
 #define ALPHA_BLEND 2
@@ -49,6 +53,10 @@ struct Surface {
     float roughness;
     float clearcoat;            // KHR_materials_clearcoat's strength, 0: no coat
     float clearcoat_roughness;
+    vec3 sheen_color;           // KHR_materials_sheen's colour, black: no sheen
+    float sheen_roughness;
+    vec3 dielectric_f0;         // KHR_materials_ior and _specular: 0.04 by default
+    float specular_factor;
     vec3 emission;
     float occlusion;  // of the ambient and indirect light, 1: none
     vec3 normal;      // shading normal, unit, towards the viewer's side
@@ -105,6 +113,24 @@ Surface surface_at(vec3 p, vec3 n, vec2 uv0, vec2 uv1, vec4 color, vec4 tangent)
     if (has_texture(TEXTURE_CLEARCOAT_ROUGHNESS)) {  // roughness in G
         s.clearcoat_roughness *=
             texture(material_textures[TEXTURE_CLEARCOAT_ROUGHNESS], texture_uv(TEXTURE_CLEARCOAT_ROUGHNESS, uv0, uv1)).g;
+    }
+    s.sheen_color = material.sheen.rgb;
+    s.sheen_roughness = material.sheen.a;
+    if (has_texture(TEXTURE_SHEEN_COLOR)) {
+        s.sheen_color *= texture(material_textures[TEXTURE_SHEEN_COLOR], texture_uv(TEXTURE_SHEEN_COLOR, uv0, uv1)).rgb;
+    }
+    if (has_texture(TEXTURE_SHEEN_ROUGHNESS)) {  // roughness in A
+        s.sheen_roughness *=
+            texture(material_textures[TEXTURE_SHEEN_ROUGHNESS], texture_uv(TEXTURE_SHEEN_ROUGHNESS, uv0, uv1)).a;
+    }
+    s.dielectric_f0 = material.specular.rgb;
+    s.specular_factor = material.specular.a;
+    if (has_texture(TEXTURE_SPECULAR)) {  // strength in A
+        s.specular_factor *= texture(material_textures[TEXTURE_SPECULAR], texture_uv(TEXTURE_SPECULAR, uv0, uv1)).a;
+    }
+    if (has_texture(TEXTURE_SPECULAR_COLOR)) {  // the f0 the block holds, already clamped to 1, times the colour
+        vec3 colour = texture(material_textures[TEXTURE_SPECULAR_COLOR], texture_uv(TEXTURE_SPECULAR_COLOR, uv0, uv1)).rgb;
+        s.dielectric_f0 = min(s.dielectric_f0 * colour, vec3(1.0));
     }
     s.emission = material.emission.rgb;
     if (has_texture(TEXTURE_EMISSIVE)) {

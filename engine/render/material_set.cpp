@@ -13,9 +13,10 @@ namespace xilight::render {
 
 namespace {
 
-// glTF: base colour and emissive textures are sRGB-encoded colour, the others
-// (the clear coat's included) data.
-constexpr std::array<bool, material_texture_slots> slot_is_srgb{true, false, false, false, true, false, false};
+// glTF: the colour textures (base colour, emissive, sheen colour, specular
+// colour) are sRGB-encoded, the others data.
+constexpr std::array<bool, material_texture_slots> slot_is_srgb{true, false, false, false, true, false,
+                                                                false, true, false, false, true};
 
 VkDeviceSize block_stride(const gpu::Context& context) {
     VkPhysicalDeviceProperties properties{};

@@ -49,7 +49,7 @@ void read_clearcoat(const LoadContext& context, const tinygltf::Material& source
                             "the coat takes the material's shading normal");
 }
 
-// KHR_materials_sheen's factors into `material`; its textures are a warning each.
+// KHR_materials_sheen's factors and textures (colour in RGB, roughness in A) into `material`.
 void read_sheen(const LoadContext& context, const tinygltf::Material& source, const std::string& name,
                 Material& material) {
     const auto found = source.extensions.find(sheen_extension);
@@ -59,13 +59,15 @@ void read_sheen(const LoadContext& context, const tinygltf::Material& source, co
         material.sheen_color[c] = unit_factor(context, extension, sheen_extension, "sheenColorFactor", 0.0f, name, c);
     }
     material.sheen_roughness = unit_factor(context, extension, sheen_extension, "sheenRoughnessFactor", 0.0f, name);
-    warn_of_unread_textures(context, extension, sheen_extension, {"sheenColorTexture", "sheenRoughnessTexture"}, name,
-                            "the sheen's factors cover the whole surface");
+    material.sheen_color_texture = texture_ref(context, texture_info(extension, "sheenColorTexture"),
+                                               name + " sheenColorTexture");
+    material.sheen_roughness_texture = texture_ref(context, texture_info(extension, "sheenRoughnessTexture"),
+                                                   name + " sheenRoughnessTexture");
 }
 
 // KHR_materials_ior's ior (at least 1; the extension's 0, a perfect
-// reflector, is refused) and KHR_materials_specular's factors. The latter's
-// textures are not read: each one is a warning naming it.
+// reflector, is refused) and KHR_materials_specular's factors and textures
+// (strength in A, colour in RGB).
 void read_ior_and_specular(const LoadContext& context, const tinygltf::Material& source, const std::string& name,
                            Material& material) {
     if (const auto ior = source.extensions.find(ior_extension); ior != source.extensions.end() && ior->second.Has("ior")) {
@@ -86,8 +88,9 @@ void read_ior_and_specular(const LoadContext& context, const tinygltf::Material&
             material.specular_color[c] = float(value);
         }
     }
-    warn_of_unread_textures(context, extension, specular_extension, {"specularTexture", "specularColorTexture"}, name,
-                            "the factors cover the whole surface");
+    material.specular_texture = texture_ref(context, texture_info(extension, "specularTexture"), name + " specularTexture");
+    material.specular_color_texture =
+        texture_ref(context, texture_info(extension, "specularColorTexture"), name + " specularColorTexture");
 }
 
 AlphaMode alpha_mode(const LoadContext& context, const tinygltf::Material& material, const std::string& name) {

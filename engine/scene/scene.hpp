@@ -100,11 +100,13 @@ struct Material {
     float clearcoat = 0.0f;
     float clearcoat_roughness = 0.0f;
     // KHR_materials_sheen: a sheen layer of this colour (black: none) and
-    // roughness over the material, under the coat (gltf_sheen_over).
+    // roughness over the material, under the coat (gltf_sheen_over), times
+    // sheen_color_texture's RGB and sheen_roughness_texture's A.
     glm::vec3 sheen_color{0.0f};
     float sheen_roughness = 0.0f;
     // KHR_materials_ior and KHR_materials_specular: a dielectric's index of
-    // refraction and the strength and colour of its specular reflection.
+    // refraction and the strength and colour of its specular reflection,
+    // times specular_texture's A and specular_color_texture's RGB.
     float ior = 1.5f;
     float specular = 1.0f;
     glm::vec3 specular_color{1.0f};
@@ -117,17 +119,23 @@ struct Material {
     }
     TextureRef base_color_texture, metallic_roughness_texture, normal_texture, occlusion_texture, emissive_texture;
     TextureRef clearcoat_texture, clearcoat_roughness_texture;
+    TextureRef sheen_color_texture, sheen_roughness_texture;
+    TextureRef specular_texture, specular_color_texture;
 
     bool is_emissive() const { return emission != glm::vec3(0.0f); }
     // The textures, in the order of the shaders' texture slots (render/material_set.hpp).
-    std::array<TextureSlot, 7> texture_slots() const {
+    std::array<TextureSlot, 11> texture_slots() const {
         return {{{"baseColorTexture", &base_color_texture},
                  {"metallicRoughnessTexture", &metallic_roughness_texture},
                  {"normalTexture", &normal_texture},
                  {"occlusionTexture", &occlusion_texture},
                  {"emissiveTexture", &emissive_texture},
                  {"clearcoatTexture", &clearcoat_texture},
-                 {"clearcoatRoughnessTexture", &clearcoat_roughness_texture}}};
+                 {"clearcoatRoughnessTexture", &clearcoat_roughness_texture},
+                 {"sheenColorTexture", &sheen_color_texture},
+                 {"sheenRoughnessTexture", &sheen_roughness_texture},
+                 {"specularTexture", &specular_texture},
+                 {"specularColorTexture", &specular_color_texture}}};
     }
     bool is_textured() const {
         for (const TextureSlot& slot : texture_slots()) {
@@ -139,7 +147,8 @@ struct Material {
     // Lambertian reflection the thesis's scenes use, with no specular lobe.
     bool is_lambertian() const {
         return roughness == 1.0f && metallic == 0.0f && !metallic_roughness_texture.present() && clearcoat == 0.0f &&
-               sheen_color == glm::vec3(0.0f) && ior == 1.5f && specular == 1.0f && specular_color == glm::vec3(1.0f);
+               sheen_color == glm::vec3(0.0f) && ior == 1.5f && specular == 1.0f && specular_color == glm::vec3(1.0f) &&
+               !specular_texture.present() && !specular_color_texture.present();
     }
 };
 

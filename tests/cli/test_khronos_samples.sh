@@ -105,6 +105,18 @@ check "a sheen renders another image" \
   test "$("$xilight" diff "$work/uncoated.png" "$work/sheen.png" -q --fail 0.02 --failpercent 0.5 >/dev/null; echo $?)" -eq 2
 expect 0 "info on a sheen" -- "$xilight" info "$work/uncoated/sheen.gltf"
 has "$work/out" "sheen 1, 1, 1 of roughness 0.5" "info names a material's sheen"
+# The sheen's colour texture (the sample's partial-coat texture) is read.
+python3 - "$work/uncoated/sheen.gltf" "$work/uncoated/sheen_textured.gltf" <<'PY'
+import json, sys
+document = json.load(open(sys.argv[1]))
+for material in document["materials"]:
+    material["extensions"]["KHR_materials_sheen"]["sheenColorTexture"] = {"index": 0}
+json.dump(document, open(sys.argv[2], "w"))
+PY
+expect 0 "a sheen with a colour texture" -- "$xilight" render "$work/uncoated/sheen_textured.gltf" \
+  -o "$work/sheen_textured.png" --validate --size 200x200
+check "a sheen's colour texture renders another image" \
+  test "$("$xilight" diff "$work/sheen.png" "$work/sheen_textured.png" -q --fail 0.02 --failpercent 0.5 >/dev/null; echo $?)" -eq 2
 
 # Cameras.gltf's orthographic camera: every view ray parallel, so the image
 # is the same from ten times as far along the view; --fov and --orthographic

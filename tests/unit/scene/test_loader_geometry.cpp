@@ -344,14 +344,13 @@ TEST(LoaderMaterials, FactorsAndEmissiveStrengthAreRead) {
     EXPECT_FALSE(lamp.unlit);
 }
 
-// KHR_materials_sheen: its factors are read, a texture is a warning, and a
-// factor outside [0, 1] is an error naming the material.
+// KHR_materials_sheen: its factors are read, and a factor outside [0, 1] is
+// an error naming the material (its textures: test_loader_textures.cpp).
 TEST(LoaderMaterials, SheenIsRead) {
     GltfBuilder builder;
     const int material = builder.add_material(
         {{"name", "velvet"},
-         {"extensions", {{"KHR_materials_sheen", {{"sheenColorFactor", {0.9, 0.2, 0.4}}, {"sheenRoughnessFactor", 0.6},
-                                                  {"sheenColorTexture", {{"index", 0}}}}}}}});
+         {"extensions", {{"KHR_materials_sheen", {{"sheenColorFactor", {0.9, 0.2, 0.4}}, {"sheenRoughnessFactor", 0.6}}}}}});
     builder.json["extensionsUsed"] = {"KHR_materials_sheen"};
     builder.add_node({{"mesh", builder.add_triangle_mesh(material)}});
     const Scene scene = load(builder);
@@ -359,7 +358,6 @@ TEST(LoaderMaterials, SheenIsRead) {
     expect_near(velvet.sheen_color, {0.9f, 0.2f, 0.4f});
     EXPECT_EQ(velvet.sheen_roughness, 0.6f);
     EXPECT_FALSE(velvet.is_lambertian()) << "a rough white diffuse with a sheen has a lobe";
-    EXPECT_TRUE(test::has_warning(scene, "material 0 'velvet': KHR_materials_sheen.sheenColorTexture is not read"));
     EXPECT_FALSE(test::has_warning(scene, "which xilight does not read"));
 
     builder.json["materials"][0]["extensions"]["KHR_materials_sheen"]["sheenRoughnessFactor"] = 1.5;
@@ -373,15 +371,15 @@ TEST(LoaderMaterials, SheenIsRead) {
     }
 }
 
-// KHR_materials_ior and KHR_materials_specular: their factors are read, a
-// texture is a warning, and an ior below 1 is an error naming the material.
+// KHR_materials_ior and KHR_materials_specular: their factors are read, and
+// an ior below 1 is an error naming the material (the specular textures:
+// test_loader_textures.cpp).
 TEST(LoaderMaterials, IorAndSpecularAreRead) {
     GltfBuilder builder;
     const int material = builder.add_material(
         {{"name", "glass"},
          {"extensions", {{"KHR_materials_ior", {{"ior", 2.0}}},
-                         {"KHR_materials_specular", {{"specularFactor", 0.5}, {"specularColorFactor", {1.0, 0.5, 0.25}},
-                                                     {"specularTexture", {{"index", 0}}}}}}}});
+                         {"KHR_materials_specular", {{"specularFactor", 0.5}, {"specularColorFactor", {1.0, 0.5, 0.25}}}}}}});
     builder.json["extensionsUsed"] = {"KHR_materials_ior", "KHR_materials_specular"};
     builder.add_node({{"mesh", builder.add_triangle_mesh(material)}});
     const Scene scene = load(builder);
@@ -391,7 +389,6 @@ TEST(LoaderMaterials, IorAndSpecularAreRead) {
     expect_near(glass.specular_color, {1.0f, 0.5f, 0.25f});
     expect_near(glass.dielectric_f0(), glm::vec3(1.0f, 0.5f, 0.25f) / 9.0f);  // ((2 - 1) / (2 + 1))^2 = 1/9
     EXPECT_FALSE(glass.is_lambertian());
-    EXPECT_TRUE(test::has_warning(scene, "material 0 'glass': KHR_materials_specular.specularTexture is not read"));
     EXPECT_FALSE(test::has_warning(scene, "which xilight does not read"));
     EXPECT_EQ(Material{}.dielectric_f0(), glm::vec3(0.04f)) << "glTF's defaults give exactly 0.04";
 
