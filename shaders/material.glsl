@@ -70,6 +70,11 @@ vec2 texture_uv(int t, vec2 uv0, vec2 uv1) {
     return vec2(dot(material.transform[2 * t].xyz, uv), dot(material.transform[2 * t + 1].xyz, uv));
 }
 
+// Texture t at the point, or white where the material has none.
+vec4 texel_or_white(int t, vec2 uv0, vec2 uv1) {
+    return has_texture(t) ? texture(material_textures[t], texture_uv(t, uv0, uv1)) : vec4(1.0);
+}
+
 // Tangent space of the normal texture. With TANGENT: Gram-Schmidt against
 // n, the bitangent from its sign. Without: the cotangent frame of the
 // position and texture coordinates' screen-space derivatives (Schuler 2013),
@@ -105,33 +110,14 @@ Surface surface_at(vec3 p, vec3 n, vec2 uv0, vec2 uv1, vec4 color, vec4 tangent)
         s.roughness *= mr.g;
         s.metallic *= mr.b;
     }
-    s.clearcoat = material.clearcoat.x;
-    s.clearcoat_roughness = material.clearcoat.y;
-    if (has_texture(TEXTURE_CLEARCOAT)) {  // KHR_materials_clearcoat: strength in R
-        s.clearcoat *= texture(material_textures[TEXTURE_CLEARCOAT], texture_uv(TEXTURE_CLEARCOAT, uv0, uv1)).r;
-    }
-    if (has_texture(TEXTURE_CLEARCOAT_ROUGHNESS)) {  // roughness in G
-        s.clearcoat_roughness *=
-            texture(material_textures[TEXTURE_CLEARCOAT_ROUGHNESS], texture_uv(TEXTURE_CLEARCOAT_ROUGHNESS, uv0, uv1)).g;
-    }
-    s.sheen_color = material.sheen.rgb;
-    s.sheen_roughness = material.sheen.a;
-    if (has_texture(TEXTURE_SHEEN_COLOR)) {
-        s.sheen_color *= texture(material_textures[TEXTURE_SHEEN_COLOR], texture_uv(TEXTURE_SHEEN_COLOR, uv0, uv1)).rgb;
-    }
-    if (has_texture(TEXTURE_SHEEN_ROUGHNESS)) {  // roughness in A
-        s.sheen_roughness *=
-            texture(material_textures[TEXTURE_SHEEN_ROUGHNESS], texture_uv(TEXTURE_SHEEN_ROUGHNESS, uv0, uv1)).a;
-    }
-    s.dielectric_f0 = material.specular.rgb;
-    s.specular_factor = material.specular.a;
-    if (has_texture(TEXTURE_SPECULAR)) {  // strength in A
-        s.specular_factor *= texture(material_textures[TEXTURE_SPECULAR], texture_uv(TEXTURE_SPECULAR, uv0, uv1)).a;
-    }
-    if (has_texture(TEXTURE_SPECULAR_COLOR)) {  // the f0 the block holds, already clamped to 1, times the colour
-        vec3 colour = texture(material_textures[TEXTURE_SPECULAR_COLOR], texture_uv(TEXTURE_SPECULAR_COLOR, uv0, uv1)).rgb;
-        s.dielectric_f0 = min(s.dielectric_f0 * colour, vec3(1.0));
-    }
+    // The extensions' textures multiply their factors (white where absent).
+    s.clearcoat = material.clearcoat.x * texel_or_white(TEXTURE_CLEARCOAT, uv0, uv1).r;  // KHR_materials_clearcoat
+    s.clearcoat_roughness = material.clearcoat.y * texel_or_white(TEXTURE_CLEARCOAT_ROUGHNESS, uv0, uv1).g;
+    s.sheen_color = material.sheen.rgb * texel_or_white(TEXTURE_SHEEN_COLOR, uv0, uv1).rgb;  // KHR_materials_sheen
+    s.sheen_roughness = material.sheen.a * texel_or_white(TEXTURE_SHEEN_ROUGHNESS, uv0, uv1).a;
+    s.specular_factor = material.specular.a * texel_or_white(TEXTURE_SPECULAR, uv0, uv1).a;  // KHR_materials_specular
+    // The block's f0 is clamped to 1 already; times the colour, it stays so.
+    s.dielectric_f0 = min(material.specular.rgb * texel_or_white(TEXTURE_SPECULAR_COLOR, uv0, uv1).rgb, vec3(1.0));
     s.emission = material.emission.rgb;
     if (has_texture(TEXTURE_EMISSIVE)) {
         s.emission *= texture(material_textures[TEXTURE_EMISSIVE], texture_uv(TEXTURE_EMISSIVE, uv0, uv1)).rgb;
