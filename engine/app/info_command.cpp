@@ -117,7 +117,7 @@ void print_materials(const scene::Scene& scene) {
         if (m.alpha != 1.0f) line += format(", alpha %g", double(m.alpha));
         line += format(", metallic %g, roughness %g", double(m.metallic), double(m.roughness));
         if (m.is_emissive()) line += ", emission " + triple(m.emission);
-        if (m.sheen_color != glm::vec3(0.0f)) {
+        if (m.has_sheen()) {
             line += ", sheen " + triple(m.sheen_color) + format(" of roughness %g", double(m.sheen_roughness));
         }
         if (m.clearcoat > 0.0f) line += format(", clear coat %g of roughness %g", double(m.clearcoat), double(m.clearcoat_roughness));

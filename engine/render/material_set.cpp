@@ -13,11 +13,6 @@ namespace xilight::render {
 
 namespace {
 
-// glTF: the colour textures (base colour, emissive, sheen colour, specular
-// colour) are sRGB-encoded, the others data.
-constexpr std::array<bool, material_texture_slots> slot_is_srgb{true, false, false, false, true, false,
-                                                                false, true, false, false, true};
-
 VkDeviceSize block_stride(const gpu::Context& context) {
     VkPhysicalDeviceProperties properties{};
     vkGetPhysicalDeviceProperties(context.physical_device(), &properties);
@@ -30,17 +25,10 @@ constexpr std::size_t sheen_table_values = std::size(shading::gltf_sheen_tables)
 constexpr VkDeviceSize sheen_tables_size = (sheen_table_values + 3) / 4 * sizeof(glm::vec4);
 
 bool has_sheen(const scene::Scene& scene) {
-    return std::any_of(scene.materials.begin(), scene.materials.end(),
-                       [](const scene::Material& m) { return m.sheen_color != glm::vec3(0.0f); });
+    return std::any_of(scene.materials.begin(), scene.materials.end(), [](const scene::Material& m) { return m.has_sheen(); });
 }
 
 }  // namespace
-
-std::vector<const scene::TextureRef*> texture_slots(const scene::Material& m) {
-    std::vector<const scene::TextureRef*> refs;
-    for (const scene::TextureSlot& slot : m.texture_slots()) refs.push_back(slot.ref);
-    return refs;
-}
 
 MaterialBlock material_block(const scene::Material& m) {
     MaterialBlock block{};
@@ -52,9 +40,9 @@ MaterialBlock material_block(const scene::Material& m) {
     block.clearcoat = glm::vec4(m.clearcoat, m.clearcoat_roughness, 0.0f, 0.0f);
     block.specular = glm::vec4(m.dielectric_f0(), m.specular);
     block.sheen = glm::vec4(m.sheen_color, m.sheen_roughness);
-    const auto slots = texture_slots(m);
+    const auto slots = m.texture_slots();
     for (std::uint32_t t = 0; t < material_texture_slots; ++t) {
-        const scene::TextureRef& ref = *slots[t];
+        const scene::TextureRef& ref = *slots[t].ref;
         if (ref.present()) block.flags.x |= 1 << t;
         if (ref.present() && ref.texcoord == 1) block.flags.y |= 1 << t;
         // glm is column-major: a row of the affine transform is (m[0][r], m[1][r], m[2][r]).
@@ -84,11 +72,7 @@ MaterialSet::MaterialSet(const gpu::Context& context, const scene::Scene& scene)
             const MaterialBlock block = material_block(scene.materials[i]);
             blocks_->upload(std::span<const MaterialBlock>(&block, 1), stride * i);
         }
-        if (sheen) {
-            std::vector<float> tables(sheen_tables_size / sizeof(float), 0.0f);
-            std::copy(std::begin(shading::gltf_sheen_tables), std::end(shading::gltf_sheen_tables), tables.begin());
-            blocks_->upload(std::span<const float>(tables), tables_offset);
-        }
+        if (sheen) blocks_->upload(std::span<const float>(shading::gltf_sheen_tables), tables_offset);
         const VkDescriptorBufferInfo tables = sheen ? VkDescriptorBufferInfo{blocks_->handle(), tables_offset, sheen_tables_size}
                                                     : VkDescriptorBufferInfo{blocks_->handle(), 0, sizeof(MaterialBlock)};
 
@@ -114,16 +98,16 @@ MaterialSet::MaterialSet(const gpu::Context& context, const scene::Scene& scene)
         gpu::check(vkAllocateDescriptorSets(device_, &allocate, sets_.data()), "allocating the materials' descriptor sets");
 
         for (std::size_t i = 0; i < count; ++i) {
-            const auto slots = texture_slots(scene.materials[i]);
+            const auto slots = scene.materials[i].texture_slots();
             std::array<VkDescriptorImageInfo, material_texture_slots> images{};
             for (std::uint32_t t = 0; t < material_texture_slots; ++t) {
-                const scene::TextureRef& ref = *slots[t];
+                const scene::TextureRef& ref = *slots[t].ref;
                 if (!ref.present()) {
                     images[t] = {sampler(context, {}).handle(), blank_->view(), VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
                     continue;
                 }
                 const scene::Texture& source = scene.textures.at(std::size_t(ref.texture));
-                images[t] = {sampler(context, source).handle(), texture(context, scene, source.image, slot_is_srgb[t]).view(),
+                images[t] = {sampler(context, source).handle(), texture(context, scene, source.image, slots[t].srgb).view(),
                              VK_IMAGE_LAYOUT_SHADER_READ_ONLY_OPTIMAL};
             }
             const VkDescriptorBufferInfo block{blocks_->handle(), stride * i, sizeof(MaterialBlock)};

@@ -43,9 +43,6 @@ struct MaterialBlock {
 // What the shader reads of `material` (pure; the unit tests check it).
 MaterialBlock material_block(const scene::Material& material);
 
-// The material's texture references in slot order.
-std::vector<const scene::TextureRef*> texture_slots(const scene::Material& material);
-
 class MaterialSet {
 public:
     // Throws naming the scene file and the image when a texture is larger

@@ -18,8 +18,8 @@ constexpr std::array extensions = {
     ExtensionSupport{"KHR_materials_unlit", ""},  // the camera sees the base colour; the light sees a diffuse surface
     ExtensionSupport{"KHR_materials_clearcoat", ""},
     ExtensionSupport{"KHR_materials_ior", ""},
-    ExtensionSupport{"KHR_materials_specular", ""},  // its factors; each texture it names is a warning
-    ExtensionSupport{"KHR_materials_sheen", ""},     // its factors; each texture it names is a warning
+    ExtensionSupport{"KHR_materials_specular", ""},
+    ExtensionSupport{"KHR_materials_sheen", ""},
     ExtensionSupport{"KHR_texture_transform", ""},
     ExtensionSupport{"KHR_mesh_quantization", ""},
     ExtensionSupport{"KHR_draco_mesh_compression", ""},  // gltf_draco.cpp

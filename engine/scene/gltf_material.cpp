@@ -32,6 +32,12 @@ float emissive_strength(const LoadContext& context, const tinygltf::Material& ma
     return float(value);
 }
 
+// extension[key], a texture info, as a reference named "NAME KEY" in messages.
+TextureRef extension_texture(const LoadContext& context, const tinygltf::Value& extension, const char* key,
+                             const std::string& name) {
+    return texture_ref(context, texture_info(extension, key), name + " " + key);
+}
+
 // KHR_materials_clearcoat's factors and its strength (R) and roughness (G)
 // textures into `material`. Its normal texture is not read: a warning.
 void read_clearcoat(const LoadContext& context, const tinygltf::Material& source, const std::string& name,
@@ -41,10 +47,8 @@ void read_clearcoat(const LoadContext& context, const tinygltf::Material& source
     const tinygltf::Value& extension = found->second;  // an object: gltf_schema.cpp checks the types
     material.clearcoat = unit_factor(context, extension, clearcoat_extension, "clearcoatFactor", 0.0f, name);
     material.clearcoat_roughness = unit_factor(context, extension, clearcoat_extension, "clearcoatRoughnessFactor", 0.0f, name);
-    material.clearcoat_texture = texture_ref(context, texture_info(extension, "clearcoatTexture"),
-                                             name + " clearcoatTexture");
-    material.clearcoat_roughness_texture = texture_ref(context, texture_info(extension, "clearcoatRoughnessTexture"),
-                                                       name + " clearcoatRoughnessTexture");
+    material.clearcoat_texture = extension_texture(context, extension, "clearcoatTexture", name);
+    material.clearcoat_roughness_texture = extension_texture(context, extension, "clearcoatRoughnessTexture", name);
     warn_of_unread_textures(context, extension, clearcoat_extension, {"clearcoatNormalTexture"}, name,
                             "the coat takes the material's shading normal");
 }
@@ -59,10 +63,8 @@ void read_sheen(const LoadContext& context, const tinygltf::Material& source, co
         material.sheen_color[c] = unit_factor(context, extension, sheen_extension, "sheenColorFactor", 0.0f, name, c);
     }
     material.sheen_roughness = unit_factor(context, extension, sheen_extension, "sheenRoughnessFactor", 0.0f, name);
-    material.sheen_color_texture = texture_ref(context, texture_info(extension, "sheenColorTexture"),
-                                               name + " sheenColorTexture");
-    material.sheen_roughness_texture = texture_ref(context, texture_info(extension, "sheenRoughnessTexture"),
-                                                   name + " sheenRoughnessTexture");
+    material.sheen_color_texture = extension_texture(context, extension, "sheenColorTexture", name);
+    material.sheen_roughness_texture = extension_texture(context, extension, "sheenRoughnessTexture", name);
 }
 
 // KHR_materials_ior's ior (at least 1; the extension's 0, a perfect
@@ -88,9 +90,8 @@ void read_ior_and_specular(const LoadContext& context, const tinygltf::Material&
             material.specular_color[c] = float(value);
         }
     }
-    material.specular_texture = texture_ref(context, texture_info(extension, "specularTexture"), name + " specularTexture");
-    material.specular_color_texture =
-        texture_ref(context, texture_info(extension, "specularColorTexture"), name + " specularColorTexture");
+    material.specular_texture = extension_texture(context, extension, "specularTexture", name);
+    material.specular_color_texture = extension_texture(context, extension, "specularColorTexture", name);
 }
 
 AlphaMode alpha_mode(const LoadContext& context, const tinygltf::Material& material, const std::string& name) {

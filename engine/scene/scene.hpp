@@ -76,6 +76,7 @@ enum class AlphaMode { opaque, mask, blend };
 struct TextureSlot {
     const char* name;  // "baseColorTexture", ...
     const TextureRef* ref;
+    bool srgb;  // glTF: a colour texture (base colour, emissive, sheen and specular colour) is sRGB-encoded
 };
 
 struct Material {
@@ -123,19 +124,20 @@ struct Material {
     TextureRef specular_texture, specular_color_texture;
 
     bool is_emissive() const { return emission != glm::vec3(0.0f); }
+    bool has_sheen() const { return sheen_color != glm::vec3(0.0f); }
     // The textures, in the order of the shaders' texture slots (render/material_set.hpp).
     std::array<TextureSlot, 11> texture_slots() const {
-        return {{{"baseColorTexture", &base_color_texture},
-                 {"metallicRoughnessTexture", &metallic_roughness_texture},
-                 {"normalTexture", &normal_texture},
-                 {"occlusionTexture", &occlusion_texture},
-                 {"emissiveTexture", &emissive_texture},
-                 {"clearcoatTexture", &clearcoat_texture},
-                 {"clearcoatRoughnessTexture", &clearcoat_roughness_texture},
-                 {"sheenColorTexture", &sheen_color_texture},
-                 {"sheenRoughnessTexture", &sheen_roughness_texture},
-                 {"specularTexture", &specular_texture},
-                 {"specularColorTexture", &specular_color_texture}}};
+        return {{{"baseColorTexture", &base_color_texture, true},
+                 {"metallicRoughnessTexture", &metallic_roughness_texture, false},
+                 {"normalTexture", &normal_texture, false},
+                 {"occlusionTexture", &occlusion_texture, false},
+                 {"emissiveTexture", &emissive_texture, true},
+                 {"clearcoatTexture", &clearcoat_texture, false},
+                 {"clearcoatRoughnessTexture", &clearcoat_roughness_texture, false},
+                 {"sheenColorTexture", &sheen_color_texture, true},
+                 {"sheenRoughnessTexture", &sheen_roughness_texture, false},
+                 {"specularTexture", &specular_texture, false},
+                 {"specularColorTexture", &specular_color_texture, true}}};
     }
     bool is_textured() const {
         for (const TextureSlot& slot : texture_slots()) {
@@ -147,7 +149,7 @@ struct Material {
     // Lambertian reflection the thesis's scenes use, with no specular lobe.
     bool is_lambertian() const {
         return roughness == 1.0f && metallic == 0.0f && !metallic_roughness_texture.present() && clearcoat == 0.0f &&
-               sheen_color == glm::vec3(0.0f) && ior == 1.5f && specular == 1.0f && specular_color == glm::vec3(1.0f) &&
+               !has_sheen() && ior == 1.5f && specular == 1.0f && specular_color == glm::vec3(1.0f) &&
                !specular_texture.present() && !specular_color_texture.present();
     }
 };
