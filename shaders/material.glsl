@@ -116,7 +116,7 @@ Surface surface_at(vec3 p, vec3 n, vec2 uv0, vec2 uv1, vec4 color, vec4 tangent)
     s.sheen_color = material.sheen.rgb * texel_or_white(TEXTURE_SHEEN_COLOR, uv0, uv1).rgb;  // KHR_materials_sheen
     s.sheen_roughness = material.sheen.a * texel_or_white(TEXTURE_SHEEN_ROUGHNESS, uv0, uv1).a;
     s.specular_factor = material.specular.a * texel_or_white(TEXTURE_SPECULAR, uv0, uv1).a;  // KHR_materials_specular
-    // The block's f0 is clamped to 1 already; times the colour, it stays so.
+    // The extension's order: the block's f0 (unclamped) times the texture, then the clamp.
     s.dielectric_f0 = min(material.specular.rgb * texel_or_white(TEXTURE_SPECULAR_COLOR, uv0, uv1).rgb, vec3(1.0));
     s.emission = material.emission.rgb;
     if (has_texture(TEXTURE_EMISSIVE)) {

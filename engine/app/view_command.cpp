@@ -37,6 +37,8 @@ CLI::App* add_view_command(CLI::App& app, ViewOptions& o) {
     cmd->add_option("--shaders", o.shaders,
                     "The shaders/ folder to watch and hot-reload; default: the source tree's, when it exists");
     cmd->add_flag("--no-hot-reload", o.no_hot_reload, "Do not watch any shaders folder");
+    cmd->add_flag("--play", o.play,
+                  "Play the animation (--animation's, else the first) from --time, looping; SPACE plays and pauses");
     cmd->add_option("--frames-in-flight", o.frames_in_flight,
                     "Frames the GPU may work on while the next is recorded, 1-3")
         ->check(whole_number_in(1, 3, "from 1 to 3"))
@@ -98,6 +100,19 @@ int run_view(ViewOptions& o) {
     options.prefer_srgb = o.swapchain == "srgb";
     options.frames_in_flight = o.frames_in_flight;
     options.display = resolve_display(r, scene);
+    if (!scene.contents.animations.empty()) {
+        // Each pose is the file loaded again at that time, seen as render sees it (the chosen camera, the default sun).
+        const std::string animation = std::to_string(scene.pose ? scene.pose->animation : 0);
+        options.pose_at = [file = r.scene, animation, chooser = r](double seconds) {
+            scene::Scene posed = scene::load_gltf(file, {.pose = {.seconds = seconds, .animation = animation}});
+            RenderOptions copy = chooser;
+            choose_camera(copy, posed);
+            return posed;
+        };
+    } else if (o.play) {
+        return fail(exit_usage, r.scene.string() + ": --play: the file has no animations");
+    }
+    options.play = o.play;
 
     std::optional<view::Window> window;
     std::optional<gpu::Context> context;
@@ -112,7 +127,7 @@ int run_view(ViewOptions& o) {
     }
     inform("device: " + context->device_name() + " (" + context->driver_info() + ")");
     try {
-        view::Viewer viewer(*window, *context, scene, std::move(options));
+        view::Viewer viewer(*window, *context, std::move(scene), std::move(options));
         viewer.run();
     } catch (...) {
         return fail_with_current_exception(exit_no_device);  // e.g. view::WindowError: the window is gone

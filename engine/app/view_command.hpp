@@ -19,6 +19,7 @@ struct ViewOptions {
     bool no_hot_reload = false;
     std::string swapchain = "srgb";
     unsigned frames_in_flight = 2;
+    bool play = false;                   // play the animation from the start
 };
 
 CLI::App* add_view_command(CLI::App& app, ViewOptions& options);

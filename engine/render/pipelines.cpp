@@ -194,6 +194,46 @@ VkPipeline make_compute(VkDevice device, VkPipelineLayout layout, const std::vec
 
 }  // namespace
 
+std::string pipeline_key(const graph::Graph& frame, const RenderSettings& settings, const SceneBuffers& buffers,
+                         const ShaderCode& code) {
+    std::string key;
+    auto add = [&key](std::uint64_t value) { key += std::to_string(value) + ","; };
+    std::uint64_t hash = 1469598103934665603ull;  // FNV-1a over every word of SPIR-V
+    auto hash_words = [&hash](const std::vector<std::uint32_t>& words) {
+        for (std::uint32_t w : words) hash = (hash ^ w) * 1099511628211ull;
+        hash = (hash ^ words.size()) * 1099511628211ull;
+    };
+    hash_words(code.forward_vert);
+    for (const auto& variants : code.forward_frag)
+        for (const auto& words : variants) hash_words(words);
+    for (const auto* words : {&code.shadow_vert, &code.shadow_masked_vert, &code.shadow_mask_frag, &code.combine_comp,
+                              &code.gi_relight_comp, &code.gi_extrapolate_comp, &code.gi_surface_frag,
+                              &code.gi_gather_comp, &code.probe_view_vert, &code.probe_view_frag}) {
+        hash_words(*words);
+    }
+    for (const auto& words : code.gi_direct_comp) hash_words(words);
+    for (const auto& words : code.gi_check_comp) hash_words(words);
+    for (const auto& words : code.gi_blend_comp) hash_words(words);
+    add(hash);
+    add(std::uint64_t(settings.technique));
+    add(settings.msaa);
+    for (bool flag : {buffers.has_specular, buffers.has_blend, buffers.has_mask, buffers.has_textures,
+                      buffers.has_vertex_colors}) {
+        add(flag);
+    }
+    for (const graph::PassDecl& pass : frame.passes()) {
+        key += pass.name + ":";
+        for (const VkDescriptorSetLayoutBinding& b : frame.set_layout_bindings(pass.name)) {
+            add(b.binding);
+            add(std::uint64_t(b.descriptorType));
+            add(b.descriptorCount);
+            add(b.stageFlags);
+        }
+        key += ";";
+    }
+    return key;
+}
+
 const ShaderCode& ShaderCode::built_in() {
     // The generated arrays live in the global namespace; the members share their names.
     static const ShaderCode code{words(::forward_vert),
@@ -247,7 +287,7 @@ Samplers::~Samplers() {
 
 Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, const RenderSettings& settings,
                      const SceneBuffers& buffers, VkDescriptorSetLayout material_layout, const ShaderCode& code)
-    : device_(context.device()) {
+    : device_(context.device()), key_(pipeline_key(frame, settings, buffers, code)) {
     // A pass's set layout is the one the graph derives from its declared uses.
     auto layouts = [&](PassPipeline& p, const std::string& pass, VkShaderStageFlags push_stages, std::uint32_t push_bytes) {
         p.set_layout = gpu::create_set_layout(device_, frame.set_layout_bindings(pass), pass.c_str());

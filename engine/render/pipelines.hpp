@@ -12,6 +12,7 @@
 #include <vulkan/vulkan.h>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace xilight::render {
@@ -74,6 +75,12 @@ inline constexpr const char* gi_surface_pass = "gi_surface";
 inline constexpr const char* gi_gather_pass = "gi_gather";
 inline constexpr const char* probe_view_pass = "probe_view";
 
+// What decides a frame's pipelines: the shaders' code, the settings and
+// scene flags they are built for, and every pass's name and set layout. Two
+// frames with the same key can share one Pipelines (a scene in a new pose).
+std::string pipeline_key(const graph::Graph& frame, const RenderSettings& settings, const SceneBuffers& buffers,
+                         const ShaderCode& code);
+
 class Pipelines {
 public:
     // `material_layout`: the forward pass's set 1 (MaterialSet).
@@ -93,10 +100,13 @@ public:
     PassPipeline gi_gather;
     PassPipeline probe_view;  // no vertex buffer; depth tested, not written
 
+    const std::string& key() const { return key_; }  // pipeline_key of what it was made for
+
 private:
     void release(PassPipeline& p);
     void destroy();
     VkDevice device_;
+    std::string key_;
 };
 
 }  // namespace xilight::render

@@ -2,6 +2,8 @@
 
 #include "xilight/graph/executable.hpp"
 
+#include <optional>
+
 namespace xilight::render {
 
 using graph::Usage;
@@ -14,23 +16,32 @@ ProbeState::ProbeState(const gpu::Context& context, VkExtent2D atlas, VkFormat f
               VK_BUFFER_USAGE_STORAGE_BUFFER_BIT | VK_BUFFER_USAGE_INDIRECT_BUFFER_BIT | VK_BUFFER_USAGE_TRANSFER_SRC_BIT |
                   VK_BUFFER_USAGE_TRANSFER_DST_BIT,
               "probe status") {
+    clear(context, true);
+}
+
+void ProbeState::restart(const gpu::Context& context) { clear(context, false); }
+
+void ProbeState::clear(const gpu::Context& context, bool irradiance) {
     graph::Graph g;
-    graph::ImageHandle irradiance = import_irradiance(g);
+    std::optional<graph::ImageHandle> image;
+    if (irradiance) image = import_irradiance(g);
     graph::BufferHandle status = import_status(g);
-    g.add_pass("gi_clear", graph::PassKind::transfer,
+    g.add_pass(irradiance ? "gi_clear" : "gi_restart", graph::PassKind::transfer,
                [&](graph::PassBuilder& b) {
-                   irradiance = b.write(irradiance, Usage::transfer_dst);
+                   if (image) image = b.write(*image, Usage::transfer_dst);
                    status = b.write(status, Usage::transfer_dst);
                },
-               [irradiance, status](const graph::PassContext& pass) {
-                   const VkClearColorValue zero{};
-                   const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
-                   vkCmdClearColorImage(pass.cmd, pass.image(irradiance), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero,
-                                        1, &all);
+               [image, status](const graph::PassContext& pass) {
+                   if (image) {
+                       const VkClearColorValue zero{};
+                       const VkImageSubresourceRange all{VK_IMAGE_ASPECT_COLOR_BIT, 0, 1, 0, 1};
+                       vkCmdClearColorImage(pass.cmd, pass.image(*image), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL, &zero,
+                                            1, &all);
+                   }
                    vkCmdFillBuffer(pass.cmd, pass.buffer(status), 0, VK_WHOLE_SIZE, 0);
                });
-    graph::ExecutableGraph clear(context.graph_device(), std::move(g), {.timestamps = false});
-    context.submit_and_wait([&](VkCommandBuffer cmd) { clear.record(cmd); });
+    graph::ExecutableGraph run(context.graph_device(), std::move(g), {.timestamps = false});
+    context.submit_and_wait([&](VkCommandBuffer cmd) { run.record(cmd); });
 }
 
 graph::ImageHandle ProbeState::import_irradiance(graph::Graph& g) {

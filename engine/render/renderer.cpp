@@ -141,7 +141,7 @@ float default_radius(const scene::Scene& scene) {
 }  // namespace
 
 Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, RenderSettings settings,
-                   FrameOutput output, const ShaderCode& shaders)
+                   FrameOutput output, const ShaderCode& shaders, Renderer* replaced)
     : context_(context),
       settings_(checked(settings, context, notes_)),
       adjusted_scene_(adjusted(scene, settings_)),
@@ -179,13 +179,22 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
                                                 camera_for(scene_, settings_.camera).position);
         if (settings_.probes.progressive) {
             const gi::AtlasLayout& atlas = probes_->irradiance_layout();
-            probe_state_ = std::make_unique<ProbeState>(context, VkExtent2D{atlas.width(), atlas.height()},
-                                                        probe_irradiance_format, sizeof(GiStatus));
+            const bool same_grid = replaced && replaced->probe_state_ &&
+                                   replaced->probes_->grid().counts == probes_->grid().counts &&
+                                   replaced->probe_state_->atlas().width == atlas.width() &&
+                                   replaced->probe_state_->atlas().height == atlas.height();
+            if (same_grid) {
+                probe_state_ = std::move(replaced->probe_state_);
+                probe_state_->restart(context);
+            } else {
+                probe_state_ = std::make_unique<ProbeState>(context, VkExtent2D{atlas.width(), atlas.height()},
+                                                            probe_irradiance_format, sizeof(GiStatus));
+            }
         }
         gi_report_.emplace(context, sizeof(GiStatus), VK_BUFFER_USAGE_TRANSFER_DST_BIT, "probe status report");
         std::memset(gi_report_->mapped(), 0, sizeof(GiStatus));
     }
-    compile_frame(shaders);
+    compile_frame(shaders, replaced ? std::move(replaced->pipelines_) : nullptr);
 }
 
 Renderer::~Renderer() = default;
@@ -195,7 +204,7 @@ void Renderer::write_uniforms() {
     std::memcpy(graph_->host_memory(uniforms_), &uniforms, sizeof uniforms);
 }
 
-void Renderer::compile_frame(const ShaderCode& shaders) {
+void Renderer::compile_frame(const ShaderCode& shaders, std::unique_ptr<Pipelines> reusable) {
     graph_.reset();  // its resources are freed before the new graph allocates its own
     if (!output_.consume) {
         readback_.emplace(context_, VkDeviceSize{settings_.size.x} * settings_.size.y * 4 * sizeof(float),
@@ -203,6 +212,9 @@ void Renderer::compile_frame(const ShaderCode& shaders) {
     }
     graph::Graph g = build_frame_graph();
     // The pipelines' layouts come from the passes' declared uses, which a new size does not change.
+    if (!pipelines_ && reusable && reusable->key() == pipeline_key(g, settings_, buffers_, shaders)) {
+        pipelines_ = std::move(reusable);
+    }
     if (!pipelines_) pipelines_ = std::make_unique<Pipelines>(context_, g, settings_, buffers_, materials_.layout(), shaders);
     graph_ = std::make_unique<graph::ExecutableGraph>(context_.graph_device(), std::move(g),
                                                       graph::ExecutableOptions{.frames_in_flight = output_.frames_in_flight});

@@ -101,7 +101,7 @@ private:
                 context_.warn("animations are not played: the scene is drawn at rest (" +
                               std::to_string(animations.size()) + (animations.size() == 1 ? " animation" : " animations") +
                               "; first: " + scene_.contents.animations.front().name +
-                              "); xilight render --time SECONDS poses it");
+                              "); --time SECONDS poses it, xilight view --play plays it");
             }
             return {};
         }

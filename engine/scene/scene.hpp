@@ -113,11 +113,14 @@ struct Material {
     glm::vec3 specular_color{1.0f};
     // A dielectric's reflectance at normal incidence, min(((ior - 1) /
     // (ior + 1))^2 specular_color, 1): exactly 0.04f for glTF's defaults.
-    glm::vec3 dielectric_f0() const {
+    // The extension clamps after specular_color_texture's multiply, so the
+    // shader is given the product unclamped.
+    glm::vec3 unclamped_dielectric_f0() const {
         if (ior == 1.5f && specular_color == glm::vec3(1.0f)) return glm::vec3(0.04f);
         const float r = (ior - 1.0f) / (ior + 1.0f);
-        return glm::min(r * r * specular_color, glm::vec3(1.0f));
+        return r * r * specular_color;
     }
+    glm::vec3 dielectric_f0() const { return glm::min(unclamped_dielectric_f0(), glm::vec3(1.0f)); }
     TextureRef base_color_texture, metallic_roughness_texture, normal_texture, occlusion_texture, emissive_texture;
     TextureRef clearcoat_texture, clearcoat_roughness_texture;
     TextureRef sheen_color_texture, sheen_roughness_texture;

@@ -64,6 +64,18 @@ void CameraControl::reset() {
     moved_ = false;
 }
 
+void CameraControl::hold(const render::CameraPose& pose) {
+    pose_ = pose;
+    moved_ = true;
+}
+
+void CameraControl::shift(glm::vec3 by) {
+    for (render::CameraPose* p : {&pose_, &start_}) {
+        p->position += by;
+        p->target += by;
+    }
+}
+
 std::optional<render::CameraPose> CameraControl::pose() const {
     if (!moved_) return std::nullopt;
     return pose_;

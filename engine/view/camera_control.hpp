@@ -26,6 +26,10 @@ public:
     // 5% of the scene's size.
     void fly(glm::vec3 steps);
     void reset();  // the scene's camera again
+    // Stays at `pose` (the scene's camera as it is now), as if moved there.
+    void hold(const render::CameraPose& pose);
+    // Render space moved by -`by` (a new pose's origin): the same place in the file's world.
+    void shift(glm::vec3 by);
 
     // nullopt until the camera moves and after reset(): the scene's camera as
     // the file has it, so the image is the one `render` makes without camera options.

@@ -36,6 +36,7 @@ constexpr std::array bindings{
     KeyBinding{"PERIOD", GLFW_KEY_PERIOD, Action::larger_shadow_map, "shadow map * 2"},
     KeyBinding{"9", GLFW_KEY_9, Action::less_ambient, "ambient * 0.8"},
     KeyBinding{"0", GLFW_KEY_0, Action::more_ambient, "ambient * 1.25"},
+    KeyBinding{"SPACE", GLFW_KEY_SPACE, Action::play_animation, "play or pause the animation"},
     KeyBinding{"P", GLFW_KEY_P, Action::screenshot, "screenshot and its render command line"},
     KeyBinding{"H", GLFW_KEY_H, Action::toggle_panel, "show or hide the panel"},
     KeyBinding{"ESCAPE", GLFW_KEY_ESCAPE, Action::quit, "quit"},

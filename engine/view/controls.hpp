@@ -19,7 +19,7 @@ enum class Action {
     next_technique, technique_phong, technique_hard, technique_seed, technique_soft,
     fewer_samples, more_samples, smaller_radius, larger_radius, smaller_shadow_map, larger_shadow_map,
     less_ambient, more_ambient,
-    screenshot, toggle_panel, quit,
+    play_animation, screenshot, toggle_panel, quit,
 };
 
 struct KeyBinding {

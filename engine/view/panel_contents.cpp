@@ -31,6 +31,7 @@ PanelRequest PanelContents::draw(const PanelView& view) {
     if (ImGui::CollapsingHeader("Passes")) {  // the probes' updates make the list long
         for (const auto& t : view.timings) ImGui::Text("  %-24s %7.3f ms", t.pass.c_str(), t.milliseconds);
     }
+    if (!view.animation.empty()) ImGui::TextWrapped("%s", view.animation.c_str());
     ImGui::Separator();
     settings_widgets(view, request);
     if (ImGui::CollapsingHeader("Light, camera, window")) {

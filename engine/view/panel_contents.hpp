@@ -32,6 +32,7 @@ struct PanelView {
     std::string shaders;        // where the running shaders came from
     std::string shader_errors;  // the last failed reload's messages; empty when it succeeded
     std::optional<render::GiReport> gi;  // with probes: what their updates have done
+    std::string animation;      // the animation's name, time and whether it plays; empty: none
 };
 
 // What the user asked for in it this frame.

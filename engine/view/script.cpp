@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <charconv>
+#include <cmath>
 #include <sstream>
 
 namespace xilight::view {
@@ -65,8 +66,18 @@ ScriptEvent parse_line(const std::string& line, const std::string& where) {
         want(1);
         e.kind = kind == "screenshot" ? ScriptEvent::Kind::screenshot : ScriptEvent::Kind::capture;
         e.name = args[0];
+    } else if (kind == "time") {
+        want(1);
+        e.kind = ScriptEvent::Kind::time;
+        std::istringstream word(args[0]);
+        char extra = 0;
+        if (!(word >> e.seconds) || word >> extra || !std::isfinite(e.seconds) || e.seconds < 0.0) {
+            throw ScriptError(where + "'time' takes the seconds to pose the animation at, a number >= 0; got '" +
+                              args[0] + "'");
+        }
     } else {
-        throw ScriptError(where + "unknown event '" + kind + "' (orbit, zoom, key, resize, screenshot, capture, append)");
+        throw ScriptError(where + "unknown event '" + kind +
+                          "' (orbit, zoom, key, resize, screenshot, capture, append, time)");
     }
     return e;
 }

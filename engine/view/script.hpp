@@ -28,12 +28,14 @@ struct ScriptEvent {
         screenshot,  // screenshot FILE: as the screenshot key, into FILE
         capture,     // capture FILE: what the window shows in this frame, into FILE
         append,      // append FILE TEXT...: appends a line to FILE in the --shaders folder
+        time,        // time SECONDS: the animation's pose at that time, paused there
     };
     std::uint64_t frame = 0;
     Kind kind = Kind::key;
     glm::vec2 amount{0.0f};  // orbit: yaw, pitch; zoom: x; resize: width, height
     std::string name;        // key: its name; screenshot, capture, append: the file
     std::string text;        // append: the line
+    double seconds = 0.0;    // time
     int line = 0;            // in the script, for messages
 };
 

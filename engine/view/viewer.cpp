@@ -2,9 +2,12 @@
 
 #include "view/screenshot.hpp"
 
+#include "render/frame_uniforms.hpp"
 #include "text/one_line.hpp"
+#include "view/render_command_line.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 
@@ -44,10 +47,10 @@ Surface::Surface(const Window& window, const gpu::Context& context)
 
 Surface::~Surface() { vkDestroySurfaceKHR(instance_, surface_, nullptr); }
 
-Viewer::Viewer(Window& window, const gpu::Context& context, const scene::Scene& scene, ViewerOptions options)
+Viewer::Viewer(Window& window, const gpu::Context& context, scene::Scene scene, ViewerOptions options)
     : window_(window),
       context_(context),
-      scene_(scene),
+      scene_(std::make_unique<scene::Scene>(std::move(scene))),
       options_(std::move(options)),
       surface_(window, context),
       swapchain_(context, surface_.handle(), window.framebuffer_size(), options_.prefer_srgb),
@@ -55,13 +58,14 @@ Viewer::Viewer(Window& window, const gpu::Context& context, const scene::Scene& 
       panel_(window.handle()),
       panel_renderer_(context, swapchain_.format(), swapchain_.is_srgb()),
       present_(context, swapchain_.format(), !swapchain_.is_srgb(), options_.display),
-      camera_(scene, options_.settings.camera),
+      camera_(*scene_, options_.settings.camera),
       light_(options_.settings.light_position),
       code_(render::ShaderCode::built_in()) {
     if (!options_.shaders.empty()) reloader_.emplace(options_.shaders);
     render::RenderSettings settings = options_.settings;
     settings.size = swapchain_.size();
     rebuild(settings, code_);
+    if (scene_->pose) animation_seconds_ = scene_->pose->seconds;
     log("window " + format_name(swapchain_.format()) +
         (swapchain_.is_srgb() ? " (the swapchain encodes sRGB)" : " (present.frag encodes sRGB)") +
         (reloader_ ? ", watching " + options_.shaders.string() : std::string()));
@@ -86,11 +90,13 @@ void Viewer::run() {
     if (!options_.script.empty() && options_.frames && options_.script.back().frame >= *options_.frames) {
         log("note: the script has events after the last frame (" + std::to_string(*options_.frames - 1) + ")");
     }
+    if (options_.play) toggle_playing();
     while (!window_.should_close() && (!options_.frames || frame_ < *options_.frames)) {
         window_.poll();
         handle_input();
         run_script_events();
         reload_shaders();
+        advance_animation();
         if (draw_frame()) ++frame_;
     }
     sync_.wait_all();
@@ -102,16 +108,22 @@ void Viewer::run() {
     log("done, " + std::to_string(frame_) + " frames" + timing);
 }
 
-void Viewer::rebuild(const render::RenderSettings& settings, const render::ShaderCode& code) {
+void Viewer::rebuild(const render::RenderSettings& settings, const render::ShaderCode& code,
+                     std::unique_ptr<scene::Scene> posed) {
     const render::FrameOutput output{[this](graph::Graph& g, graph::ImageHandle radiance) {
         const glm::uvec2 size = swapchain_.size();
         const graph::ImageHandle shown = panel_renderer_.add(g, present_.add(g, radiance, {size.x, size.y}));
         if (capture_) capture_->add(g, shown);
     }, options_.frames_in_flight};
     sync_.wait_all();  // the frames in flight use the old renderer's resources
-    auto next = std::make_unique<render::Renderer>(context_, scene_, settings, output, code);
-    for (const std::string& note : next->notes()) log("note: " + note);
+    // A new pose takes over the renderer's pipelines and probes (Renderer's `replaced`).
+    auto next = std::make_unique<render::Renderer>(context_, posed ? *posed : *scene_, settings, output, code,
+                                                   posed ? renderer_.get() : nullptr);
+    if (!posed) {  // a pose repeats the notes of the first
+        for (const std::string& note : next->notes()) log("note: " + note);
+    }
     renderer_ = std::move(next);
+    if (posed) scene_ = std::move(posed);  // after the renderer that drew the old one is gone
 }
 
 void Viewer::change_settings(render::RenderSettings settings) {
@@ -136,7 +148,7 @@ void Viewer::change_settings(render::RenderSettings settings) {
 }
 
 void Viewer::apply(Action action) {
-    const float scene_size = glm::length(scene_.bounds.extent());
+    const float scene_size = glm::length(scene_->bounds.extent());
     switch (action) {
     case Action::fly_forward: camera_.fly({0, 0, 1}); break;
     case Action::fly_back: camera_.fly({0, 0, -1}); break;
@@ -147,7 +159,7 @@ void Viewer::apply(Action action) {
     case Action::reset_camera: camera_.reset(); break;
     case Action::light_left: case Action::light_right: case Action::light_away:
     case Action::light_near: case Action::light_up: case Action::light_down:
-        light_ = light_.value_or(scene_.lights.front().position) + light_step(action) * scene_size;
+        light_ = light_.value_or(scene_->lights.front().position) + light_step(action) * scene_size;
         change_settings(renderer_->settings());
         break;
     case Action::reset_light:
@@ -159,6 +171,7 @@ void Viewer::apply(Action action) {
                             ? std::filesystem::path("xilight-view-" + std::to_string(++screenshots_) + ".png")
                             : options_.screenshot);
         break;
+    case Action::play_animation: toggle_playing(); break;
     case Action::toggle_panel: panel_.toggle(); break;
     case Action::quit: window_.close(); break;
     default:
@@ -203,6 +216,15 @@ void Viewer::run_script_events() {
             break;
         }
         case ScriptEvent::Kind::screenshot: take_screenshot(e.name); break;
+        case ScriptEvent::Kind::time:
+            if (!animation()) {
+                log("time " + exact(e.seconds) + ": the scene has no animation");
+                break;
+            }
+            playing_ = false;
+            show_pose(e.seconds);
+            log("paused the animation at " + exact(animation_seconds_) + " s");
+            break;
         case ScriptEvent::Kind::capture: start_capture(e.name); break;
         case ScriptEvent::Kind::append: {
             const std::filesystem::path file = options_.shaders / e.name;
@@ -305,9 +327,65 @@ bool Viewer::draw_frame() {
 void Viewer::take_screenshot(std::filesystem::path file) {
     render::RenderSettings settings = renderer_->settings();
     settings.camera = camera_.pose();
-    const Screenshot shot = save_screenshot(context_, scene_, options_.scene_file, settings, options_.display, code_, file);
+    const Screenshot shot = save_screenshot(context_, *scene_, options_.scene_file, settings, options_.display, code_, file);
     log("wrote " + shot.image.string() + " and " + shot.command_file.string() + " (its xilight render command line" +
         (code_ == render::ShaderCode::built_in() ? ")" : "; it renders with the built-in shaders, not the reloaded ones)"));
+}
+
+const scene::Animation* Viewer::animation() const {
+    if (!options_.pose_at || scene_->contents.animations.empty()) return nullptr;
+    return &scene_->contents.animations[scene_->pose ? std::size_t(scene_->pose->animation) : 0];
+}
+
+void Viewer::toggle_playing() {
+    const scene::Animation* a = animation();
+    if (!a) {
+        log("the scene has no animation to play");
+        return;
+    }
+    playing_ = !playing_;
+    last_advance_ = std::chrono::steady_clock::now();
+    // A default camera frames each pose anew; a played animation is seen from where it started.
+    if (playing_ && !camera_.pose() && scene_->cameras.empty()) camera_.hold(render::pose_of(scene_->camera));
+    log((playing_ ? "playing " : "paused ") + a->name + " at " + exact(animation_seconds_) + " s");
+}
+
+void Viewer::advance_animation() {
+    if (!playing_) return;
+    const auto now = std::chrono::steady_clock::now();
+    const double step = std::chrono::duration<double>(now - last_advance_).count();
+    last_advance_ = now;
+    const double length = animation()->seconds;
+    show_pose(length > 0.0 ? std::fmod(animation_seconds_ + step, length) : 0.0);  // it loops
+}
+
+void Viewer::show_pose(double seconds) {
+    std::unique_ptr<scene::Scene> posed;
+    try {
+        posed = std::make_unique<scene::Scene>(options_.pose_at(seconds));
+    } catch (const std::exception& e) {
+        playing_ = false;
+        log(std::string("cannot pose the animation at ") + exact(seconds) + " s, paused: " + e.what());
+        return;
+    }
+    // Render space is centred on each pose: the camera and the light stay where they were in the file's world.
+    const glm::vec3 shift(scene_->origin - posed->origin);
+    if (shift != glm::vec3(0.0f)) {
+        camera_.shift(shift);
+        if (light_) *light_ += shift;
+    }
+    render::RenderSettings settings = renderer_->settings();
+    settings.camera = camera_.pose();
+    settings.light_position = light_;
+    try {
+        rebuild(settings, code_, std::move(posed));
+        animation_seconds_ = seconds;
+    } catch (const std::exception& e) {
+        // The replaced renderer gave up its pipelines: make the last pose's afresh.
+        playing_ = false;
+        log(std::string("cannot render the pose at ") + exact(seconds) + " s, paused: " + e.what());
+        rebuild(settings, code_);
+    }
 }
 
 PanelView Viewer::panel_view() const {
@@ -319,8 +397,14 @@ PanelView Viewer::panel_view() const {
     v.max_shadow_map = context_.max_image_dimension();
     v.fps = fps_;
     v.timings = timings_;
-    v.light_position = light_.value_or(scene_.lights.front().position);
-    v.origin = scene_.origin;
+    v.light_position = light_.value_or(scene_->lights.front().position);
+    v.origin = scene_->origin;
+    if (const scene::Animation* a = animation()) {
+        char text[160];
+        std::snprintf(text, sizeof text, "%s at %.3f of %.3f s, %s (SPACE)", a->name.c_str(), animation_seconds_,
+                      a->seconds, playing_ ? "playing" : "paused");
+        v.animation = text;
+    }
     v.swapchain = format_name(swapchain_.format()) + (swapchain_.is_srgb() ? ", hardware sRGB" : ", shader sRGB");
     v.shaders = code_ == render::ShaderCode::built_in() ? "built in" : "reloaded from " + reloader_->folder().string();
     v.shader_errors = shader_errors_;

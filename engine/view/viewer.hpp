@@ -20,6 +20,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <string>
@@ -38,6 +39,11 @@ struct ViewerOptions {
     bool prefer_srgb = true;                // an *_SRGB swapchain when the surface has one
     std::uint32_t frames_in_flight = 2;     // frames the GPU may work on while the next is recorded
     image::Display display;                 // exposure and tone curve: the window's and the screenshots' PNG
+    // The file loaded again in the pose of its animation at a time (the
+    // animation the scene was posed by, else its first); empty when the file
+    // has no animations. Throws what the loader throws.
+    std::function<scene::Scene(double seconds)> pose_at;
+    bool play = false;                      // play the animation from the first frame
 };
 
 // The window's Vulkan surface, destroyed after everything drawn on it.
@@ -57,7 +63,7 @@ private:
 class Viewer {
 public:
     // Throws std::runtime_error when the device cannot present to the window.
-    Viewer(Window& window, const gpu::Context& context, const scene::Scene& scene, ViewerOptions options);
+    Viewer(Window& window, const gpu::Context& context, scene::Scene scene, ViewerOptions options);
     ~Viewer();
     Viewer(const Viewer&) = delete;
     Viewer& operator=(const Viewer&) = delete;
@@ -69,19 +75,27 @@ private:
     void run_script_events();
     void apply(Action action);
     void change_settings(render::RenderSettings settings);
-    void rebuild(const render::RenderSettings& settings, const render::ShaderCode& code);
+    // A new renderer for the settings; for `posed` (the scene in a new pose), which it then shows.
+    void rebuild(const render::RenderSettings& settings, const render::ShaderCode& code,
+                 std::unique_ptr<scene::Scene> posed = nullptr);
     void reload_shaders();
     void resize_to(glm::uvec2 size);
     void recompile_frame();
     void start_capture(const std::filesystem::path& file);
     bool draw_frame();
     void take_screenshot(std::filesystem::path file);
+    // The animation: SPACE plays and pauses it, a script's `time` sets it.
+    const scene::Animation* animation() const;
+    void toggle_playing();
+    void advance_animation();  // by the wall-clock time since the last frame, while playing
+    void show_pose(double seconds);
     PanelView panel_view() const;
     void log(const std::string& message) const;
 
     Window& window_;
     const gpu::Context& context_;
-    const scene::Scene& scene_;
+    // Replaced by each new pose; the renderer draws it.
+    std::unique_ptr<scene::Scene> scene_;
     ViewerOptions options_;
     Surface surface_;
     Swapchain swapchain_;
@@ -101,6 +115,9 @@ private:
     std::size_t next_event_ = 0;
     unsigned screenshots_ = 0;
     std::vector<graph::PassTiming> timings_;
+    double animation_seconds_ = 0.0;  // the time shown
+    bool playing_ = false;
+    std::chrono::steady_clock::time_point last_advance_;
     double fps_ = 0.0;
     std::chrono::steady_clock::time_point last_frame_ = std::chrono::steady_clock::now();
 };

@@ -35,7 +35,7 @@ has "$work/out" "animation 0 'Square': 1 channel, 4.2 s" "the animation, its cha
 has "$work/out" "morph targets: on 1 primitives" "the morph targets"
 has "$work/out" "cameras: 0 (a default one frames the scene)" "no camera of its own"
 has "$work/out" "lights: 0 (a default sun and sky light the scene)" "no light of its own"
-has "$work/err" "warning: animations are not played: the scene is drawn at rest (1 animation; first: animation 0 'Square'); xilight render --time SECONDS poses it" \
+has "$work/err" "warning: animations are not played: the scene is drawn at rest (1 animation; first: animation 0 'Square'); --time SECONDS poses it, xilight view --play plays it" \
   "the loader warns that the animation is not played"
 expect 0 "info on Cameras.gltf" -- "$xilight" info "$samples/cameras/Cameras.gltf"
 has "$work/out" "1: at 0.5, 0.5, 3 looking along 0, 0, -1, up 0, 1, 0, orthographic, 2 units tall" \

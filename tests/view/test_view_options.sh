@@ -29,7 +29,7 @@ for option in --camera-position --camera-target --camera-up --fov --light-positi
   has "$work/out" "$option" "render --help explains $option"
 done
 expect 0 "view --help" -- "$xilight" view --help
-for option in --frames --screenshot --script --shaders --no-hot-reload --swapchain --camera-position --technique; do
+for option in --frames --screenshot --script --shaders --no-hot-reload --swapchain --play --camera-position --technique; do
   has "$work/out" "$option" "view --help explains $option"
 done
 
@@ -62,6 +62,12 @@ expect 64 "append events need --shaders" -- "$xilight" view "$box" --script "$wo
 expect 66 "a missing script" -- "$xilight" view "$box" --script "$work/none.txt"
 expect 66 "a missing scene" -- "$xilight" view "$work/none.gltf" --no-hot-reload
 expect 64 "a screenshot needs .png or .exr" -- "$xilight" view "$box" --screenshot "$work/a.bmp"
+expect 64 "--play needs a file with an animation" -- "$xilight" view "$box" --play --no-hot-reload
+has "$work/err" "cornell_box.gltf: --play: the file has no animations" "the --play error names the file"
+printf '1 time -1\n' >"$work/time.txt"
+expect 64 "a script's time is a number >= 0" -- "$xilight" view "$box" --script "$work/time.txt" --frames 1
+has "$work/err" "time.txt:1: 'time' takes the seconds to pose the animation at, a number >= 0; got '-1'" \
+  "the time error names file and line"
 
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

@@ -176,6 +176,45 @@ check "the far screenshot's command line gives the camera in the file's coordina
   grep -q -- "--camera-position=10737[0-9]\{5\}" "$work/far.sh"
 check "the far screenshot's command line makes it again bit for bit" reproduce "$work/far"
 
-if [ "$failures" -ne 0 ]; then sed 's/^/    /' "$work/log" "$work/gi.log" "$work/model.log" | tail -40; fi
+# Animation (issue 27): SPACE plays the morph targets of Debian's
+# AnimatedMorphCube (assimp-testmodels, which scripts/install-deps.sh installs)
+# by the wall clock, each pose the file loaded again and drawn with the
+# pipelines and probes of the pose before; a script's `time` event pauses at
+# a set time. Whatever time playing stopped at, the screenshot's command line
+# names it and renders the same image, and so does `render --time 1`.
+morph=/usr/share/assimp/models/glTF2/glTF-Sample-Models/AnimatedMorphCube-glTF/AnimatedMorphCube.gltf
+{
+  echo "1 key SPACE"
+  echo "12 key SPACE"
+  echo "13 screenshot $work/played.png"
+  echo "14 time 1"
+  echo "15 screenshot $work/posed.png"
+  echo "16 key SPACE"
+  echo "17 capture $work/playing_window.png"
+} >"$work/play.txt"
+xvfb-run -a -s "-screen 0 640x480x24" "$xilight" view "$morph" "${small[@]}" --size 96x96 --validate --no-hot-reload \
+  --script "$work/play.txt" --frames 20 >"$work/out" 2>"$work/play.log"
+code=$?
+check "the animation session exits 0 (got $code)" test "$code" -eq 0
+check "the animation session has no validation messages" test "$(grep -c 'vulkan validation' "$work/play.log")" -eq 0
+check "SPACE started the animation" grep -q "playing animation 0 'Square' at 0 s" "$work/play.log"
+check "SPACE paused it later" grep -q "paused animation 0 'Square' at [0-9.]* s" "$work/play.log"
+check "the time event paused it at 1 s" grep -q "paused the animation at 1 s" "$work/play.log"
+check "the window was copied while it played" test -s "$work/playing_window.png"
+check "the played screenshot's command line names the animation and a time after 0" \
+  grep -q -- "--animation=0 --time=0*[.0-9]*[1-9]" "$work/played.sh"
+check "the played screenshot is reproduced by its command line" reproduce "$work/played"
+"$xilight" render "$morph" -o "$work/morph_1.png" "${small[@]}" --size 96x96 --time 1 \
+  $(grep -o -- "--camera-[a-z]*=[^ ]*\|--fov=[^ ]*" "$work/posed.sh") 2>"$work/render.log"
+check "the screenshot at the time event is render --time 1 bit for bit" cmp -s "$work/posed.png" "$work/morph_1.png"
+"$xilight" render "$morph" -o "$work/morph_0.png" "${small[@]}" --size 96x96 --time 0 \
+  $(grep -o -- "--camera-[a-z]*=[^ ]*\|--fov=[^ ]*" "$work/posed.sh") 2>"$work/render.log"
+check "the pose at 1 s is not the one at 0 s" bash -c "! cmp -s '$work/posed.png' '$work/morph_0.png'"
+printf '1 time 2\n' >"$work/still.txt"
+xvfb-run -a -s "-screen 0 640x480x24" "$xilight" view "$box" "${small[@]}" --size 64x64 --no-hot-reload \
+  --script "$work/still.txt" --frames 3 >"$work/out" 2>"$work/still.log"
+check "a time event on a scene without animations says so" grep -q "time 2: the scene has no animation" "$work/still.log"
+
+if [ "$failures" -ne 0 ]; then sed 's/^/    /' "$work/log" "$work/gi.log" "$work/model.log" "$work/play.log" | tail -40; fi
 echo "$passes passed, $failures failed"
 [ "$failures" -eq 0 ]

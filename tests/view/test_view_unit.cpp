@@ -29,9 +29,10 @@ TEST(Script, ParsesEveryEventAndSortsByFrameKeepingFileOrder) {
                                      "3 zoom -2\n"
                                      "4 screenshot out/a.png\n"
                                      "4 capture out/w.png\n"
-                                     "6 append forward.frag  #error not GLSL # still text\n",
+                                     "6 append forward.frag  #error not GLSL # still text\n"
+                                     "7 time 1.25\n",
                                      "s.txt");
-    ASSERT_EQ(events.size(), 7u);
+    ASSERT_EQ(events.size(), 8u);
     EXPECT_EQ(events[0].kind, Kind::orbit);
     EXPECT_EQ(events[0].amount, glm::vec2(30.0f, -10.5f));
     EXPECT_EQ(events[0].line, 4);
@@ -48,6 +49,8 @@ TEST(Script, ParsesEveryEventAndSortsByFrameKeepingFileOrder) {
     EXPECT_EQ(events[6].kind, Kind::append);
     EXPECT_EQ(events[6].name, "forward.frag");
     EXPECT_EQ(events[6].text, "#error not GLSL # still text");
+    EXPECT_EQ(events[7].kind, Kind::time);
+    EXPECT_EQ(events[7].seconds, 1.25);
 }
 
 TEST(Script, ErrorsNameTheSourceAndLine) {
@@ -65,6 +68,9 @@ TEST(Script, ErrorsNameTheSourceAndLine) {
     EXPECT_EQ(message("1 zoom far\n"), "s.txt:1: expected a number, got 'far'");
     EXPECT_EQ(message("1 resize 0 10\n"), "s.txt:1: resize takes a width and a height in whole pixels, at least 1");
     EXPECT_EQ(message("1 append forward.frag\n"), "s.txt:1: 'append' takes a file and the text of a line");
+    EXPECT_EQ(message("1 time soon\n"), "s.txt:1: 'time' takes the seconds to pose the animation at, a number >= 0; got 'soon'");
+    EXPECT_EQ(message("1 time nan\n"), "s.txt:1: 'time' takes the seconds to pose the animation at, a number >= 0; got 'nan'");
+    EXPECT_EQ(message("1 time 1 2\n"), "s.txt:1: 'time' takes 1 arguments, got 2");
     EXPECT_NE(message("1 fly 1 2\n").find("unknown event 'fly'"), std::string::npos);
 }
 

@@ -68,7 +68,7 @@ TEST(LoaderAnimation, WithoutATimeTheSceneIsAtRestAndSaysSo) {
     EXPECT_FALSE(rest.pose);
     expect_near(world_vertex(rest, 1), {1, 0, 0});
     EXPECT_TRUE(test::has_warning(rest, "animations are not played: the scene is drawn at rest (1 animation; first: "
-                                        "animation 0 'move'); xilight render --time SECONDS poses it"))
+                                        "animation 0 'move'); --time SECONDS poses it, xilight view --play plays it"))
         << test::all_warnings(rest);
     // An animation named without a time is posed at its start.
     const Scene start = load_at(sliding_triangle("LINEAR"), std::nullopt, "0");

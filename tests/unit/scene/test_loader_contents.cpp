@@ -38,7 +38,7 @@ TEST(LoaderContents, ListsAnimationsWithTheirChannelsAndLength) {
     EXPECT_DOUBLE_EQ(scene.contents.animations[1].seconds, 0.5);
     const bool warned = std::any_of(scene.warnings.begin(), scene.warnings.end(), [](const std::string& w) {
         return w == "animations are not played: the scene is drawn at rest (2 animations; first: animation 0 "
-                    "'slide'); xilight render --time SECONDS poses it";
+                    "'slide'); --time SECONDS poses it, xilight view --play plays it";
     });
     EXPECT_TRUE(warned);
 }
