@@ -148,25 +148,33 @@ XILIGHT_BRDF_FUNCTION vec3 gltf_brdf(vec3 base_color, float metallic, float roug
     return gltf_specular_brdf(base_color, metallic, roughness, vec3(0.04), 1.0, n, l, v);
 }
 
-// KHR_materials_clearcoat's dielectric coat (ior 1.5, so f0 = 0.04) over the
-// material's BRDF value f, as the extension writes it, mix(f, coat, clearcoat Fc):
-//   f_coated = f (1 - clearcoat Fc) + clearcoat Fc D_c Vis_c,
-//   Fc       = 0.04 + 0.96 (1 - |v.h|)^5,
-// D_c and Vis_c those of gltf_brdf at the coat's roughness (the coat shares
-// the shading normal here). clearcoat = 0 returns f exactly.
-XILIGHT_BRDF_FUNCTION vec3 gltf_clearcoat_over(vec3 f, float clearcoat, float clearcoat_roughness, vec3 n, vec3 l,
-                                               vec3 v)
+// KHR_materials_clearcoat's dielectric coat (ior 1.5, so f0 = 0.04) about
+// its normal n: its lobe D_c Vis_c (rgb) and its weight clearcoat Fc (a),
+//   Fc = 0.04 + 0.96 (1 - |v.h|)^5,
+// D_c and Vis_c those of gltf_brdf at the coat's roughness. Weight 0 where
+// there is no coat or l or v is below it.
+XILIGHT_BRDF_FUNCTION vec4 gltf_clearcoat_lobe(float clearcoat, float clearcoat_roughness, vec3 n, vec3 l, vec3 v)
 {
-    if (clearcoat <= 0.0) return f;
     vec3 sum = l + v;
     float sum_length_squared = dot(sum, sum);
-    if (dot(n, l) <= 0.0 || dot(n, v) <= 0.0 || sum_length_squared <= 1e-30) return f;
+    if (clearcoat <= 0.0 || dot(n, l) <= 0.0 || dot(n, v) <= 0.0 || sum_length_squared <= 1e-30) return vec4(0.0);
     vec3 h = sum / sqrt(sum_length_squared);
     float coat_fresnel = 0.04 + 0.96 * gltf_schlick_weight(gltf_brdf_saturate(dot(v, h)));
     // A white metal of the coat's roughness is F = 1: its value is D_c Vis_c.
-    vec3 coat = gltf_brdf(vec3(1.0), 1.0, clearcoat_roughness, n, l, v);
-    float weight = clearcoat * coat_fresnel;
-    return f * float(1.0 - weight) + coat * weight;
+    return vec4(gltf_brdf(vec3(1.0), 1.0, clearcoat_roughness, n, l, v), clearcoat * coat_fresnel);
+}
+
+// The coat over the material's BRDF value f, as the extension writes it,
+// mix(f, coat, clearcoat Fc), with one normal for both:
+//   f_coated = f (1 - clearcoat Fc) + clearcoat Fc D_c Vis_c.
+// clearcoat = 0 returns f exactly. (forward.frag mixes the lobes itself,
+// each with its own normal's cosine.)
+XILIGHT_BRDF_FUNCTION vec3 gltf_clearcoat_over(vec3 f, float clearcoat, float clearcoat_roughness, vec3 n, vec3 l,
+                                               vec3 v)
+{
+    vec4 coat = gltf_clearcoat_lobe(clearcoat, clearcoat_roughness, n, l, v);
+    if (coat.w <= 0.0) return f;
+    return f * float(1.0 - coat.w) + vec3(coat) * coat.w;
 }
 
 // The coat in a uniform environment: the base keeps this share of what it

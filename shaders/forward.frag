@@ -108,8 +108,10 @@ void main() {
                       sheen_color * gltf_sheen_albedo(sheen_roughness, n_dot_v) * ambient_irradiance / PI;
         }
         if (clearcoat > 0.0) {
-            ambient = ambient * gltf_clearcoat_ambient_weight(clearcoat, n_dot_v) +
-                      clearcoat * gltf_ambient_specular(vec3(0.04), clearcoat_roughness, n_dot_v) * ambient_irradiance / PI;
+            float coat_n_dot_v = max(dot(surface.clearcoat_normal, v), 0.0);
+            ambient = ambient * gltf_clearcoat_ambient_weight(clearcoat, coat_n_dot_v) +
+                      clearcoat * gltf_ambient_specular(vec3(0.04), clearcoat_roughness, coat_n_dot_v) *
+                          ambient_irradiance / PI;
         }
     }
     ambient *= surface.occlusion;
@@ -128,8 +130,17 @@ void main() {
             vec3 f = gltf_specular_brdf(surface.base_color, surface.metallic, surface.roughness, dielectric_f0,
                                         specular_factor, surface.normal, l, v);
             f = gltf_sheen_over(f, sheen_color, sheen_roughness, surface.normal, l, v);  // the sheen under the coat
-            f = gltf_clearcoat_over(f, clearcoat, clearcoat_roughness, surface.normal, l, v);
-            vec3 reflected = n_dot_l > 0.0 ? f * (e / n_dot_l) * max(dot(surface.normal, l), 0.0) : vec3(0.0);
+            vec3 reflected = vec3(0.0);
+            if (n_dot_l > 0.0) {
+                vec3 per_cosine = e / n_dot_l;
+                reflected = f * per_cosine * max(dot(surface.normal, l), 0.0);
+                // The coat over it, about its own normal, with that normal's cosine.
+                vec4 coat = gltf_clearcoat_lobe(clearcoat, clearcoat_roughness, surface.clearcoat_normal, l, v);
+                if (coat.w > 0.0) {
+                    reflected = reflected * (1.0 - coat.w) +
+                                coat.rgb * coat.w * per_cosine * max(dot(surface.clearcoat_normal, l), 0.0);
+                }
+            }
             specular = reflected - diffuse;
         }
 #if TECHNIQUE == 0

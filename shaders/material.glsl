@@ -12,7 +12,8 @@
 #define TEXTURE_SHEEN_ROUGHNESS 8
 #define TEXTURE_SPECULAR 9
 #define TEXTURE_SPECULAR_COLOR 10
-#define TEXTURE_SLOTS 11  // render::material_texture_slots
+#define TEXTURE_CLEARCOAT_NORMAL 11
+#define TEXTURE_SLOTS 12  // render::material_texture_slots
 #define ALPHA_OPAQUE 0
 #define ALPHA_MASK 1
 #define ALPHA_BLEND 2
@@ -31,7 +32,7 @@ layout(set = 1, binding = 1, std140) uniform MaterialBlock {
     vec4 factors;       // x metallic, y roughness, z normal scale, w occlusion strength
     vec4 alpha;         // x cutoff (MASK); y ALPHA_* mode; z 1 if double-sided
     ivec4 flags;        // x bit t: texture t is present; y bit t: it reads TEXCOORD_1; z 1: Lambertian; w 1: unlit
-    vec4 clearcoat;     // x KHR_materials_clearcoat's factor (0: no coat), y its roughness
+    vec4 clearcoat;     // x KHR_materials_clearcoat's factor (0: no coat), y its roughness, z its normal texture's scale
     vec4 specular;      // rgb a dielectric's f0 (KHR_materials_ior, _specular; 0.04 by default), a specularFactor
     vec4 sheen;         // rgb KHR_materials_sheen's colour (black: none), a its roughness
     vec4 transform[2 * TEXTURE_SLOTS]; // texture t: rows 2t, 2t+1 of its KHR_texture_transform (uv' = M (uv, 1))
@@ -53,6 +54,7 @@ struct Surface {
     float roughness;
     float clearcoat;            // KHR_materials_clearcoat's strength, 0: no coat
     float clearcoat_roughness;
+    vec3 clearcoat_normal;      // unit, towards the viewer's side: the geometry's unless its texture bends it
     vec3 sheen_color;           // KHR_materials_sheen's colour, black: no sheen
     float sheen_roughness;
     vec3 dielectric_f0;         // KHR_materials_ior and _specular: 0.04 by default
@@ -95,6 +97,15 @@ mat3 tangent_space(vec3 n, vec3 p, vec2 uv, vec4 tangent) {
     return mat3(t, dot(b, along_v) < 0.0 ? b : -b, n);
 }
 
+// n bent by normal texture t, its XY times `scale`; n where the texture's normal is zero.
+vec3 bent_normal(int t, float scale, vec3 n, vec3 p, vec2 uv0, vec2 uv1, vec4 tangent) {
+    vec2 uv = texture_uv(t, uv0, uv1);
+    vec3 texel = texture(material_textures[t], uv).xyz * 2.0 - 1.0;
+    mat3 frame = tangent_space(n, p, uv, tangent);
+    vec3 bent = frame * vec3(texel.xy * scale, texel.z);
+    return dot(bent, bent) > 1e-12 ? normalize(bent) : n;
+}
+
 Surface surface_at(vec3 p, vec3 n, vec2 uv0, vec2 uv1, vec4 color, vec4 tangent) {
     Surface s;
     vec4 base = has_vertex_colors ? material.base_color * color : material.base_color;
@@ -127,14 +138,11 @@ Surface surface_at(vec3 p, vec3 n, vec2 uv0, vec2 uv1, vec4 color, vec4 tangent)
         float ao = texture(material_textures[TEXTURE_OCCLUSION], texture_uv(TEXTURE_OCCLUSION, uv0, uv1)).r;
         s.occlusion = 1.0 + material.factors.w * (ao - 1.0);
     }
-    s.normal = n;
-    if (has_texture(TEXTURE_NORMAL)) {
-        vec2 uv = texture_uv(TEXTURE_NORMAL, uv0, uv1);
-        vec3 texel = texture(material_textures[TEXTURE_NORMAL], uv).xyz * 2.0 - 1.0;
-        mat3 frame = tangent_space(n, p, uv, tangent);
-        vec3 bumped = frame * vec3(texel.xy * material.factors.z, texel.z);
-        if (dot(bumped, bumped) > 1e-12) s.normal = normalize(bumped);
-    }
+    s.normal = has_texture(TEXTURE_NORMAL) ? bent_normal(TEXTURE_NORMAL, material.factors.z, n, p, uv0, uv1, tangent) : n;
+    // The extension: without its own texture the coat is not bent by the base's.
+    s.clearcoat_normal = has_texture(TEXTURE_CLEARCOAT_NORMAL)
+                             ? bent_normal(TEXTURE_CLEARCOAT_NORMAL, material.clearcoat.z, n, p, uv0, uv1, tangent)
+                             : n;
     s.lambertian = material.flags.z != 0;
     return s;
 }

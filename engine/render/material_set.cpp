@@ -37,7 +37,7 @@ MaterialBlock material_block(const scene::Material& m) {
     block.factors = glm::vec4(m.metallic, m.roughness, m.normal_scale, m.occlusion_strength);
     block.alpha = glm::vec4(m.alpha_cutoff, float(static_cast<int>(m.alpha_mode)), m.double_sided ? 1.0f : 0.0f, 0.0f);
     block.flags = glm::ivec4(0, 0, m.is_lambertian() ? 1 : 0, m.unlit ? 1 : 0);
-    block.clearcoat = glm::vec4(m.clearcoat, m.clearcoat_roughness, 0.0f, 0.0f);
+    block.clearcoat = glm::vec4(m.clearcoat, m.clearcoat_roughness, m.clearcoat_normal_scale, 0.0f);
     block.specular = glm::vec4(m.unclamped_dielectric_f0(), m.specular);  // material.glsl clamps
     block.sheen = glm::vec4(m.sheen_color, m.sheen_roughness);
     const auto slots = m.texture_slots();

@@ -34,7 +34,7 @@ struct MaterialBlock {
     glm::vec4 factors;  // metallic, roughness, normal scale, occlusion strength
     glm::vec4 alpha;    // cutoff, mode, double-sided
     glm::ivec4 flags;   // textures present, which read TEXCOORD_1, Lambertian, unlit
-    glm::vec4 clearcoat;  // factor, roughness
+    glm::vec4 clearcoat;  // factor, roughness, normal texture's scale
     glm::vec4 specular;   // dielectric f0, specular factor
     glm::vec4 sheen;      // colour, roughness
     glm::vec4 transform[2 * material_texture_slots];

@@ -134,21 +134,37 @@ std::vector<unsigned char> with_json(std::span<const unsigned char> bytes, bool 
     return out;
 }
 
-// What tinygltf would refuse in a file with compressed meshes, changed in a
-// copy of the document: the accessors of Draco primitives given a buffer view
-// (gltf_draco.hpp), meshopt's empty fallback buffers a stand-in
-// (gltf_meshopt.hpp). None when nothing needs it; the copy is made only for a
-// file that names either extension.
+// Skins without inverseBindMatrices, which glTF allows (identity matrices)
+// and Debian's tinygltf refuses ("property is missing"), given -1: no
+// accessor, as gltf_deformation.cpp reads it. Whether any was changed.
+bool mark_identity_inverse_binds(nlohmann::json& document) {
+    if (!document.contains("skins") || !document["skins"].is_array()) return false;
+    bool changed = false;
+    for (nlohmann::json& skin : document["skins"]) {
+        if (skin.is_object() && !skin.contains("inverseBindMatrices")) {
+            skin["inverseBindMatrices"] = -1;
+            changed = true;
+        }
+    }
+    return changed;
+}
+
+// What tinygltf would refuse, changed in a copy of the document: the
+// accessors of Draco primitives given a buffer view (gltf_draco.hpp),
+// meshopt's empty fallback buffers a stand-in (gltf_meshopt.hpp), skins
+// without inverse bind matrices marked. None when nothing needs it; the copy
+// is made only for a file that names either extension or has skins.
 std::optional<nlohmann::json> rewritten_for_tinygltf(std::span<const unsigned char> json, const nlohmann::json& document) {
     const std::string_view text(reinterpret_cast<const char*>(json.data()), json.size());
     if (!document.is_object() || (text.find(draco_extension) == std::string_view::npos &&
-                                  text.find(meshopt_extension) == std::string_view::npos)) {
+                                  text.find(meshopt_extension) == std::string_view::npos && !document.contains("skins"))) {
         return std::nullopt;
     }
     nlohmann::json rewritten = document;
     const bool draco = place_draco_accessors(rewritten);
     const bool meshopt = stand_in_for_meshopt_fallbacks(rewritten);
-    if (!draco && !meshopt) return std::nullopt;
+    const bool skins = mark_identity_inverse_binds(rewritten);
+    if (!draco && !meshopt && !skins) return std::nullopt;
     return rewritten;
 }
 

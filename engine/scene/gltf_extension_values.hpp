@@ -6,7 +6,6 @@
 
 #include "scene/gltf_context.hpp"
 
-#include <initializer_list>
 #include <string>
 
 namespace xilight::scene::gltf {
@@ -38,18 +37,6 @@ inline tinygltf::TextureInfo texture_info(const tinygltf::Value& extension, cons
         for (const std::string& name : extensions.Keys()) info.extensions[name] = extensions.Get(name);
     }
     return info;
-}
-
-// One warning for each of `textures` the extension names: "WHERE:
-// EXTENSION.TEXTURE is not read; CONSEQUENCE".
-inline void warn_of_unread_textures(const LoadContext& context, const tinygltf::Value& extension, const char* extension_name,
-                                    std::initializer_list<const char*> textures, const std::string& where,
-                                    const char* consequence) {
-    for (const char* texture : textures) {
-        if (extension.Has(texture)) {
-            context.warn(where + ": " + extension_name + "." + texture + " is not read; " + consequence);
-        }
-    }
 }
 
 }  // namespace xilight::scene::gltf

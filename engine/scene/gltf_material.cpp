@@ -38,8 +38,8 @@ TextureRef extension_texture(const LoadContext& context, const tinygltf::Value& 
     return texture_ref(context, texture_info(extension, key), name + " " + key);
 }
 
-// KHR_materials_clearcoat's factors and its strength (R) and roughness (G)
-// textures into `material`. Its normal texture is not read: a warning.
+// KHR_materials_clearcoat's factors, its strength (R) and roughness (G)
+// textures and its normal texture with its scale into `material`.
 void read_clearcoat(const LoadContext& context, const tinygltf::Material& source, const std::string& name,
                     Material& material) {
     const auto found = source.extensions.find(clearcoat_extension);
@@ -49,8 +49,14 @@ void read_clearcoat(const LoadContext& context, const tinygltf::Material& source
     material.clearcoat_roughness = unit_factor(context, extension, clearcoat_extension, "clearcoatRoughnessFactor", 0.0f, name);
     material.clearcoat_texture = extension_texture(context, extension, "clearcoatTexture", name);
     material.clearcoat_roughness_texture = extension_texture(context, extension, "clearcoatRoughnessTexture", name);
-    warn_of_unread_textures(context, extension, clearcoat_extension, {"clearcoatNormalTexture"}, name,
-                            "the coat takes the material's shading normal");
+    material.clearcoat_normal_texture = extension_texture(context, extension, "clearcoatNormalTexture", name);
+    if (extension.Has("clearcoatNormalTexture") && extension.Get("clearcoatNormalTexture").Has("scale")) {
+        const double scale = extension.Get("clearcoatNormalTexture").Get("scale").GetNumberAsDouble();
+        if (!(std::abs(scale) <= max_scene_value)) {
+            context.fail(name + ": " + clearcoat_extension + ".clearcoatNormalTexture.scale must be a finite number");
+        }
+        material.clearcoat_normal_scale = float(scale);
+    }
 }
 
 // KHR_materials_sheen's factors and textures (colour in RGB, roughness in A) into `material`.

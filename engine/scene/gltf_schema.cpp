@@ -76,6 +76,7 @@ const std::vector<Field> buffer = {{"uri", Kind::string}, {"byteLength", Kind::s
 const std::vector<Field> image = {{"uri", Kind::string}, {"mimeType", Kind::string}, {"bufferView", Kind::index}};
 // tinygltf reads a texture index of -1 as "no texture": the texture would vanish without a word.
 const std::vector<Field> texture_info = {{"index", Kind::index}, {"texCoord", Kind::index}};
+const std::vector<Field> normal_texture_info = {{"index", Kind::index}, {"texCoord", Kind::index}, {"scale", Kind::number}};
 const std::vector<Field> pbr = {{"baseColorFactor", Kind::numbers, nullptr, 4},
                                 {"metallicFactor", Kind::number},
                                 {"roughnessFactor", Kind::number},
@@ -91,7 +92,7 @@ const std::vector<Field> clearcoat = {{"clearcoatFactor", Kind::number},
                                       {"clearcoatRoughnessFactor", Kind::number},
                                       {"clearcoatTexture", Kind::object, &texture_info},
                                       {"clearcoatRoughnessTexture", Kind::object, &texture_info},
-                                      {"clearcoatNormalTexture", Kind::object, &texture_info}};
+                                      {"clearcoatNormalTexture", Kind::object, &normal_texture_info}};
 const std::vector<Field> ior = {{"ior", Kind::number}};
 const std::vector<Field> specular = {{"specularFactor", Kind::number},
                                      {"specularColorFactor", Kind::numbers, nullptr, 3},

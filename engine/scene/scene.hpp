@@ -97,9 +97,12 @@ struct Material {
     bool unlit = false;
     // KHR_materials_clearcoat: a dielectric coat of this strength (0: none)
     // and roughness over the material (lighting/brdf.hpp's gltf_clearcoat_over),
-    // times clearcoat_texture's R and clearcoat_roughness_texture's G.
+    // times clearcoat_texture's R and clearcoat_roughness_texture's G. The
+    // coat's normal is the geometry's, bent by clearcoat_normal_texture
+    // (tangent space, its XY times clearcoat_normal_scale) when there is one.
     float clearcoat = 0.0f;
     float clearcoat_roughness = 0.0f;
+    float clearcoat_normal_scale = 1.0f;
     // KHR_materials_sheen: a sheen layer of this colour (black: none) and
     // roughness over the material, under the coat (gltf_sheen_over), times
     // sheen_color_texture's RGB and sheen_roughness_texture's A.
@@ -122,14 +125,14 @@ struct Material {
     }
     glm::vec3 dielectric_f0() const { return glm::min(unclamped_dielectric_f0(), glm::vec3(1.0f)); }
     TextureRef base_color_texture, metallic_roughness_texture, normal_texture, occlusion_texture, emissive_texture;
-    TextureRef clearcoat_texture, clearcoat_roughness_texture;
+    TextureRef clearcoat_texture, clearcoat_roughness_texture, clearcoat_normal_texture;
     TextureRef sheen_color_texture, sheen_roughness_texture;
     TextureRef specular_texture, specular_color_texture;
 
     bool is_emissive() const { return emission != glm::vec3(0.0f); }
     bool has_sheen() const { return sheen_color != glm::vec3(0.0f); }
     // The textures, in the order of the shaders' texture slots (render/material_set.hpp).
-    std::array<TextureSlot, 11> texture_slots() const {
+    std::array<TextureSlot, 12> texture_slots() const {
         return {{{"baseColorTexture", &base_color_texture, true},
                  {"metallicRoughnessTexture", &metallic_roughness_texture, false},
                  {"normalTexture", &normal_texture, false},
@@ -140,7 +143,8 @@ struct Material {
                  {"sheenColorTexture", &sheen_color_texture, true},
                  {"sheenRoughnessTexture", &sheen_roughness_texture, false},
                  {"specularTexture", &specular_texture, false},
-                 {"specularColorTexture", &specular_color_texture, true}}};
+                 {"specularColorTexture", &specular_color_texture, true},
+                 {"clearcoatNormalTexture", &clearcoat_normal_texture, false}}};
     }
     bool is_textured() const {
         for (const TextureSlot& slot : texture_slots()) {

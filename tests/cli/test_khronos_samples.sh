@@ -56,7 +56,8 @@ done
 said() {  # said FILE TEXT: FILE's render said TEXT
   has "$work/${1//\//_}.err" "$2" "$1 says what it loses"
 }
-said ClearCoat-glTF/ClearCoatTest.gltf "KHR_materials_clearcoat.clearcoatNormalTexture is not read"
+check "ClearCoatTest's coat normal texture is read, not dropped with a warning" \
+  test "$(grep -c 'clearcoatNormalTexture' "$work/ClearCoat-glTF_ClearCoatTest.gltf.err")" -eq 0
 check "the specular-glossiness BoxTextured is converted, not dropped with a warning" \
   test "$(grep -c 'KHR_materials_pbrSpecularGlossiness' "$work/BoxTextured-glTF-pbrSpecularGlossiness_BoxTextured.gltf.err")" -eq 0
 said issue_3269/texcoord_crash.gltf "reads TEXCOORD_0, which the primitive lacks"

@@ -131,9 +131,9 @@ TEST(LoaderAnimation, MorphWeightsComeFromTheAnimationElseTheNodeElseTheMesh) {
 
 // The triangle skinned by two joints: corner 0 by joint 0, corner 1 by
 // joint 1, corner 2 half by each. Joint 1 stands 2 units up z; the skinned
-// node's own translation must not apply. Its inverse bind matrices are
-// identities, or bind joint 1 where it stands. (Debian's tinygltf refuses a
-// skin without inverseBindMatrices, which glTF allows.)
+// node's own translation must not apply. It has no inverseBindMatrices
+// (identities, as glTF allows; Debian's tinygltf alone would refuse the file),
+// or ones that bind joint 1 where it stands.
 GltfBuilder skinned_triangle(bool bound_where_it_stands) {
     GltfBuilder builder;
     const int mesh = builder.add_triangle_mesh();
@@ -144,12 +144,14 @@ GltfBuilder skinned_triangle(bool bound_where_it_stands) {
     const int joint0 = builder.add_node({{"name", "root"}});
     const int joint1 = builder.add_child_node(joint0, {{"name", "tip"}, {"translation", {0.0, 0.0, 2.0}}});
     nlohmann::json skin = {{"joints", {joint0, joint1}}};
-    std::vector<float> matrices(32, 0.0f);
-    for (int m = 0; m < 2; ++m) {
-        for (int d = 0; d < 4; ++d) matrices[std::size_t(16 * m + 5 * d)] = 1.0f;
+    if (bound_where_it_stands) {
+        std::vector<float> matrices(32, 0.0f);
+        for (int m = 0; m < 2; ++m) {
+            for (int d = 0; d < 4; ++d) matrices[std::size_t(16 * m + 5 * d)] = 1.0f;
+        }
+        matrices[16 + 14] = -2.0f;  // its rest pose then moves nothing
+        skin["inverseBindMatrices"] = builder.add_floats(matrices, "MAT4");
     }
-    if (bound_where_it_stands) matrices[16 + 14] = -2.0f;  // its rest pose then moves nothing
-    skin["inverseBindMatrices"] = builder.add_floats(matrices, "MAT4");
     builder.json["skins"] = {skin};
     builder.add_node({{"mesh", mesh}, {"skin", 0}, {"translation", {10.0, 0.0, 0.0}}});
     return builder;

@@ -56,8 +56,8 @@ TEST(LoaderTextures, ATextureReadingACoordinateSetThePrimitiveLacksIsWarnedAbout
 
 // The material extensions' textures: the clear coat's strength and roughness
 // (with their coordinate set and transform), the sheen's colour and roughness,
-// the specular strength and colour are read; the clear coat's normal texture
-// is a warning; the image is decoded once for every use.
+// the specular strength and colour, the clear coat's normal texture with its
+// scale are read; the image is decoded once for every use.
 TEST(LoaderTextures, MaterialExtensionTexturesAreRead) {
     GltfBuilder builder = textured_triangle({{"uri", data_uri(encode_png(2, 2, pixels))}});
     builder.json["materials"][0]["name"] = "lacquer";
@@ -69,7 +69,7 @@ TEST(LoaderTextures, MaterialExtensionTexturesAreRead) {
           {"clearcoatTexture", texture},
           {"clearcoatRoughnessTexture",
            {{"index", 0}, {"extensions", {{"KHR_texture_transform", {{"scale", {2.0, 2.0}}}}}}}},
-          {"clearcoatNormalTexture", texture}}},
+          {"clearcoatNormalTexture", {{"index", 0}, {"scale", 0.5}}}}},
         {"KHR_materials_sheen",
          {{"sheenColorFactor", {1.0, 1.0, 1.0}}, {"sheenColorTexture", texture}, {"sheenRoughnessTexture", texture}}},
         {"KHR_materials_specular", {{"specularTexture", texture}, {"specularColorTexture", {{"index", 0}, {"texCoord", 1}}}}}};
@@ -81,19 +81,16 @@ TEST(LoaderTextures, MaterialExtensionTexturesAreRead) {
     EXPECT_EQ(lacquer.clearcoat_roughness, 0.25f);
     for (const TextureRef* ref : {&lacquer.clearcoat_texture, &lacquer.clearcoat_roughness_texture,
                                   &lacquer.sheen_color_texture, &lacquer.sheen_roughness_texture,
-                                  &lacquer.specular_texture, &lacquer.specular_color_texture}) {
+                                  &lacquer.specular_texture, &lacquer.specular_color_texture,
+                                  &lacquer.clearcoat_normal_texture}) {
         EXPECT_EQ(ref->texture, 0);
     }
     EXPECT_EQ(lacquer.clearcoat_roughness_texture.transform[0][0], 2.0f);
     EXPECT_EQ(lacquer.clearcoat_texture.transform[0][0], 1.0f);
     EXPECT_EQ(lacquer.specular_color_texture.texcoord, 1u);
     EXPECT_FALSE(lacquer.is_lambertian()) << "a specular texture is a lobe";
-    EXPECT_TRUE(has_warning(scene, "material 0 'lacquer': KHR_materials_clearcoat.clearcoatNormalTexture is not read"))
-        << all_warnings(scene);
-    for (const char* read : {"clearcoatTexture", "clearcoatRoughnessTexture", "sheenColorTexture", "sheenRoughnessTexture",
-                             "specularTexture", "specularColorTexture"}) {
-        EXPECT_FALSE(has_warning(scene, std::string(read) + " is not read")) << all_warnings(scene);
-    }
+    EXPECT_EQ(lacquer.clearcoat_normal_scale, 0.5f);
+    EXPECT_FALSE(has_warning(scene, "is not read")) << all_warnings(scene);
     expect_pixels(scene);
 
     builder.json["materials"][0]["extensions"]["KHR_materials_clearcoat"]["clearcoatTexture"]["index"] = 3;
