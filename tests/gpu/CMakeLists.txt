@@ -30,6 +30,9 @@ xilight_add_unit_test(test_graph_gpu
           ${gpu_test_shader_headers}
   LIBS xilight::gpu)
 target_include_directories(test_graph_gpu PRIVATE ${CMAKE_CURRENT_BINARY_DIR})
+# <vk_mem_alloc.h> for xilight/graph/vma_allocator.hpp: a stand-in of VMA's
+# interface (Debian 12 has no VMA package), ahead of any installed one.
+target_include_directories(test_graph_gpu BEFORE PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/vma_stand_in)
 
 # Every test discovered in this directory also gets the label "gpu"
 # (`ctest -L gpu`, or `-LE gpu` to leave them out).

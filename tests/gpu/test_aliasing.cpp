@@ -1,9 +1,11 @@
 // A chain of transients with disjoint lifetimes, a -> b -> c -> d, each
 // computed from the one before: with aliasing a/c and b/d share memory.
-// The output must not depend on it, and executions must not race.
+// The output must not depend on it, and executions must not race. The VMA
+// recipe allocates for the resource of every block that holds one.
 #include "support.hpp"
 
 #include "xilight/graph/graph.hpp"
+#include "xilight/graph/vma_allocator.hpp"
 
 #include <algorithm>
 #include <array>
@@ -51,7 +53,8 @@ struct Chain {
 
 // The readback buffer is imported in the state the host leaves it in
 // (host_read): true before every execution after the first, harmless before it.
-Chain build_chain(const gpu::Context& context, ChainPipelines& p, const gpu::Buffer& host, bool alias) {
+Chain build_chain(const gpu::Context& context, ChainPipelines& p, const gpu::Buffer& host, bool alias,
+                  MemoryAllocator* allocator = nullptr) {
     Graph g;
     Chain chain;
     const std::array<const char*, 4> image_names = {"a", "b", "c", "d"};
@@ -86,8 +89,9 @@ Chain build_chain(const gpu::Context& context, ChainPipelines& p, const gpu::Buf
         copy_image_to_buffer(pass.cmd, pass.image(d), extent, pass.buffer(readback));
     });
 
-    chain.executable = std::make_unique<ExecutableGraph>(context.graph_device(), std::move(g),
-                                                         ExecutableOptions{.alias_memory = alias});
+    DeviceContext device = context.graph_device();
+    device.allocator = allocator;
+    chain.executable = std::make_unique<ExecutableGraph>(device, std::move(g), ExecutableOptions{.alias_memory = alias});
     const ExecutableGraph& e = *chain.executable;
     p.descriptors.storage_image(p.fill_set, 0, e.view(a));
     for (std::size_t i = 0; i < 3; ++i) {
@@ -154,6 +158,61 @@ TEST_F(GraphGpuTest, AliasedGraphExecutesManyTimesWithoutHazards) {
         commands.submit_and_wait();
         expect_chain_result(host, "submission " + std::to_string(submission));
     }
+}
+
+// xilight/graph/vma_allocator.hpp over a stand-in of VMA (vma_stand_in/),
+// whose AUTO usages need the image or buffer, as VMA's do.
+struct StandInVma {
+    explicit StandInVma(const gpu::Context& context) : state{context.physical_device(), context.device()} {}
+    VmaAllocator_T state;
+    VmaGraphAllocator allocator{&state};
+};
+
+TEST_F(GraphGpuTest, TheVmaRecipeAllocatesForTheResourceOfEveryBlockThatHoldsOne) {
+    gpu::Buffer host = readback_buffer(context(), bytes, "readback");
+    ChainPipelines pipelines(device());
+    {
+        StandInVma vma(context());
+        Chain separate = build_chain(context(), pipelines, host, false, &vma.allocator);
+        EXPECT_EQ(vma.state.for_images, 4) << "each image's memory asked for by the image";
+        EXPECT_EQ(vma.state.by_requirements, 0);
+        context().submit_and_wait([&](VkCommandBuffer cmd) { separate.executable->record(cmd); });
+        expect_chain_result(host, "without aliasing");
+        separate.executable.reset();
+        EXPECT_EQ(vma.state.live, 0) << "every allocation freed";
+    }
+    std::fill_n(static_cast<float*>(host.mapped()), texels, -1.0f);
+    StandInVma shared(context());
+    Chain aliased = build_chain(context(), pipelines, host, true, &shared.allocator);
+    EXPECT_EQ(shared.state.for_images, 0);
+    EXPECT_EQ(shared.state.by_requirements, 2) << "a/c and b/d, by their union's requirements";
+    context().submit_and_wait([&](VkCommandBuffer cmd) { aliased.executable->record(cmd); });
+    expect_chain_result(host, "with aliasing");
+
+    // Buffers: a host-written one (mapped) and a device-local one, copied out.
+    Graph g;
+    BufferHandle uniforms = g.create_buffer({.name = "uniforms", .size = bytes, .host = HostAccess::write});
+    BufferHandle values = g.create_buffer({"values", bytes});
+    BufferHandle readback = import_readback(g, host, "readback", state_after(Usage::host_read));
+    g.add_pass("upload", PassKind::transfer, [&](PassBuilder& b) {
+        b.read(uniforms, Usage::transfer_src);
+        values = b.write(values, Usage::transfer_dst);
+    }, [uniforms, values](const PassContext& pass) {
+        const VkBufferCopy all{0, 0, bytes};
+        vkCmdCopyBuffer(pass.cmd, pass.buffer(uniforms), pass.buffer(values), 1, &all);
+    });
+    add_copy_out(g, values, readback, bytes);
+    StandInVma vma(context());
+    DeviceContext with_vma = graph_device();
+    with_vma.allocator = &vma.allocator;
+    ExecutableGraph buffers(with_vma, std::move(g));
+    EXPECT_EQ(vma.state.for_buffers, 2);
+    EXPECT_EQ(vma.state.for_images + vma.state.by_requirements, 0);
+    auto* written = static_cast<float*>(buffers.host_memory(uniforms));
+    ASSERT_NE(written, nullptr) << "the host-written buffer is mapped";
+    for (std::uint32_t i = 0; i < texels; ++i) written[i] = expected(i);
+    context().submit_and_wait([&](VkCommandBuffer cmd) { buffers.record(cmd); });
+    expect_chain_result(host, "through the buffers");
 }
 
 }  // namespace

@@ -99,33 +99,62 @@ void Physical::create_block(const MemoryBlock& block, std::uint32_t copies) {
     for (std::uint32_t c = 0; c < copies; ++c) {
         const bool per_frame = decls[block.resources.front()].lifetime == Lifetime::transient;
         const std::string suffix = copies == 1 ? "" : (per_frame ? " [frame " : " [copy ") + std::to_string(c) + "]";
-        const AllocationRequest request{
-            .requirements = {block.size, block.alignment, block.memory_type_bits},
-            .host_visible = block.host_visible,
-            .name = "the render graph's " + names + suffix};
+        // The resources first, so that the allocator sees what the memory is for (VMA chooses by it).
+        for (std::uint32_t r : block.resources) {
+            if (copies_[r].size() < copies) copies_[r].resize(copies);
+            if (decls[r].is_image) create_image(r, copies_[r][c], suffix);
+            else create_buffer(r, copies_[r][c], suffix);
+        }
+        AllocationRequest request{.requirements = {block.size, block.alignment, block.memory_type_bits},
+                                  .host_visible = block.host_visible,
+                                  .name = "the render graph's " + names + suffix,
+                                  .aliased = block.resources.size() > 1};
+        for (std::uint32_t r : block.resources) {
+            if (decls[r].is_image) request.image_usage |= plan_.resources[r].image_usage;
+            else request.buffer_usage |= plan_.resources[r].buffer_usage;
+        }
+        if (!request.aliased) {
+            request.image = copies_[block.resources.front()][c].image;
+            request.buffer = copies_[block.resources.front()][c].buffer;
+        }
         allocations_.push_back(allocator_.allocate(request));
         const Allocation& memory = allocations_.back();
         allocated_bytes_ += block.size;
         name(VK_OBJECT_TYPE_DEVICE_MEMORY, reinterpret_cast<std::uint64_t>(memory.memory), "xilight graph: " + names + suffix);
-        for (std::uint32_t r : block.resources) {
-            if (copies_[r].size() < copies) copies_[r].resize(copies);
-            if (decls[r].is_image) create_image(r, copies_[r][c], memory, suffix);
-            else create_buffer(r, copies_[r][c], memory, suffix);
-        }
+        for (std::uint32_t r : block.resources) bind(r, copies_[r][c], memory, suffix);
     }
 }
 
-void Physical::create_image(std::uint32_t r, Copy& copy, const Allocation& memory, const std::string& suffix) {
+void Physical::create_image(std::uint32_t r, Copy& copy, const std::string& suffix) {
     const ResourceDecl& res = graph_.resources()[r];
-    const ResourcePlan& plan = plan_.resources[r];
     const std::string what = "creating image '" + res.name() + "'" + suffix + " of the render graph";
-    const VkImageCreateInfo info = image_create_info(res.image, plan.image_usage);
+    const VkImageCreateInfo info = image_create_info(res.image, plan_.resources[r].image_usage);
     check(vk_.vkCreateImage(device_.device, &info, device_.allocation_callbacks, &copy.image), what);
     owned_images_.push_back(copy.image);
-    check(vk_.vkBindImageMemory(device_.device, copy.image, memory.memory, memory.offset), what);
     name(VK_OBJECT_TYPE_IMAGE, reinterpret_cast<std::uint64_t>(copy.image), res.name() + suffix);
+}
+
+void Physical::create_buffer(std::uint32_t r, Copy& copy, const std::string& suffix) {
+    const ResourceDecl& res = graph_.resources()[r];
+    const std::string what = "creating buffer '" + res.name() + "'" + suffix + " of the render graph";
+    const VkBufferCreateInfo info = buffer_create_info(res.buffer, plan_.resources[r].buffer_usage);
+    check(vk_.vkCreateBuffer(device_.device, &info, device_.allocation_callbacks, &copy.buffer), what);
+    owned_buffers_.push_back(copy.buffer);
+    name(VK_OBJECT_TYPE_BUFFER, reinterpret_cast<std::uint64_t>(copy.buffer), res.name() + suffix);
+}
+
+void Physical::bind(std::uint32_t r, Copy& copy, const Allocation& memory, const std::string& suffix) {
+    const ResourceDecl& res = graph_.resources()[r];
+    if (!res.is_image) {
+        check(vk_.vkBindBufferMemory(device_.device, copy.buffer, memory.memory, memory.offset),
+              "binding buffer '" + res.name() + "'" + suffix + " of the render graph");
+        copy.mapped = memory.mapped;
+        return;
+    }
+    const std::string what = "binding image '" + res.name() + "'" + suffix + " of the render graph";
+    check(vk_.vkBindImageMemory(device_.device, copy.image, memory.memory, memory.offset), what);
     // An image only transfers touch cannot have a view (VUID-VkImageViewCreateInfo-image-04441).
-    if ((plan.image_usage & view_usages) == 0) return;
+    if ((plan_.resources[r].image_usage & view_usages) == 0) return;
     const VkImageSubresourceRange whole = resolve(res.image, Subresources{});
     copy.view = make_view(res, copy.image, whole, what, res.name() + suffix);
 }
@@ -146,17 +175,6 @@ VkImageView Physical::make_view(const ResourceDecl& res, VkImage image, const Vk
     views_[{image, range.baseMipLevel, range.levelCount, range.baseArrayLayer, range.layerCount}] = view;
     name(VK_OBJECT_TYPE_IMAGE_VIEW, reinterpret_cast<std::uint64_t>(view), debug_name);
     return view;
-}
-
-void Physical::create_buffer(std::uint32_t r, Copy& copy, const Allocation& memory, const std::string& suffix) {
-    const ResourceDecl& res = graph_.resources()[r];
-    const std::string what = "creating buffer '" + res.name() + "'" + suffix + " of the render graph";
-    const VkBufferCreateInfo info = buffer_create_info(res.buffer, plan_.resources[r].buffer_usage);
-    check(vk_.vkCreateBuffer(device_.device, &info, device_.allocation_callbacks, &copy.buffer), what);
-    owned_buffers_.push_back(copy.buffer);
-    check(vk_.vkBindBufferMemory(device_.device, copy.buffer, memory.memory, memory.offset), what);
-    copy.mapped = memory.mapped;
-    name(VK_OBJECT_TYPE_BUFFER, reinterpret_cast<std::uint64_t>(copy.buffer), res.name() + suffix);
 }
 
 std::uint32_t Physical::copy_index(std::uint32_t resource, std::uint32_t slot, std::uint64_t frame,

@@ -58,8 +58,10 @@ private:
     std::uint32_t copy_index(std::uint32_t resource, std::uint32_t slot, std::uint64_t frame,
                              std::uint32_t& owner) const;
     void create_block(const MemoryBlock& block, std::uint32_t copies);
-    void create_image(std::uint32_t resource, Copy& copy, const Allocation& memory, const std::string& suffix);
-    void create_buffer(std::uint32_t resource, Copy& copy, const Allocation& memory, const std::string& suffix);
+    // Each copy of a block: its resources created, the memory asked for, then each bound (and an image's view made).
+    void create_image(std::uint32_t resource, Copy& copy, const std::string& suffix);
+    void create_buffer(std::uint32_t resource, Copy& copy, const std::string& suffix);
+    void bind(std::uint32_t resource, Copy& copy, const Allocation& memory, const std::string& suffix);
     // Creates a view of `range` of `image` (which belongs to `res`), caches and names it.
     VkImageView make_view(const ResourceDecl& res, VkImage image, const VkImageSubresourceRange& range,
                           const std::string& what, const std::string& debug_name);
