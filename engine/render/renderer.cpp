@@ -194,7 +194,7 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
         gi_report_.emplace(context, sizeof(GiStatus), VK_BUFFER_USAGE_TRANSFER_DST_BIT, "probe status report");
         std::memset(gi_report_->mapped(), 0, sizeof(GiStatus));
     }
-    compile_frame(shaders, replaced ? std::move(replaced->pipelines_) : nullptr);
+    compile_frame(shaders, replaced);
 }
 
 Renderer::~Renderer() = default;
@@ -204,7 +204,7 @@ void Renderer::write_uniforms() {
     std::memcpy(graph_->host_memory(uniforms_), &uniforms, sizeof uniforms);
 }
 
-void Renderer::compile_frame(const ShaderCode& shaders, std::unique_ptr<Pipelines> reusable) {
+void Renderer::compile_frame(const ShaderCode& shaders, Renderer* replaced) {
     graph_.reset();  // its resources are freed before the new graph allocates its own
     if (!output_.consume) {
         readback_.emplace(context_, VkDeviceSize{settings_.size.x} * settings_.size.y * 4 * sizeof(float),
@@ -212,8 +212,9 @@ void Renderer::compile_frame(const ShaderCode& shaders, std::unique_ptr<Pipeline
     }
     graph::Graph g = build_frame_graph();
     // The pipelines' layouts come from the passes' declared uses, which a new size does not change.
-    if (!pipelines_ && reusable && reusable->key() == pipeline_key(g, settings_, buffers_, shaders)) {
-        pipelines_ = std::move(reusable);
+    if (!pipelines_ && replaced && replaced->pipelines_ &&
+        replaced->pipelines_->key() == pipeline_key(g, settings_, buffers_, shaders)) {
+        pipelines_ = std::move(replaced->pipelines_);
     }
     if (!pipelines_) pipelines_ = std::make_unique<Pipelines>(context_, g, settings_, buffers_, materials_.layout(), shaders);
     graph_ = std::make_unique<graph::ExecutableGraph>(context_.graph_device(), std::move(g),

@@ -62,12 +62,13 @@ class Renderer {
 public:
     // Checks and completes the settings against the scene and the device
     // (defaults resolved, out-of-range values clamped with a note).
-    // `replaced`: the renderer this one takes the place of, when only the
-    // scene's pose has changed (the viewer playing an animation). Its
-    // pipelines are taken over when the new frame's passes are built alike
-    // (pipeline_key), and its probes' irradiance when their grid is the same,
-    // the updates starting again from it; what is not taken is made afresh.
-    // No execution of its frame may be pending, and it must not record again.
+    // `replaced`: the renderer this one takes the place of, of the same scene
+    // in other settings or another pose (the viewer's changes and animation).
+    // Its pipelines are taken over when the new frame's passes are built
+    // alike (pipeline_key), and its probes' irradiance when their grid is the
+    // same, the updates starting again from it; what is not taken is made
+    // afresh. No execution of its frame may be pending, and it must not
+    // record again.
     Renderer(const gpu::Context& context, const scene::Scene& scene, RenderSettings settings, FrameOutput output = {},
              const ShaderCode& shaders = ShaderCode::built_in(), Renderer* replaced = nullptr);
     ~Renderer();
@@ -145,8 +146,8 @@ private:
     // One layer of the shadow maps, `size` texels across.
     void draw_shadow(const graph::PassContext& pass, const FrameResources& f, VkCullModeFlags cull,
                      std::uint32_t layer, std::uint32_t size) const;
-    // `reusable`: pipelines a replaced renderer made, used when they fit this frame.
-    void compile_frame(const ShaderCode& shaders, std::unique_ptr<Pipelines> reusable = nullptr);
+    // `replaced`: its pipelines are taken when they fit this frame, and left to it otherwise.
+    void compile_frame(const ShaderCode& shaders, Renderer* replaced = nullptr);
     // A directional light's cascades follow the camera (render/cascades.hpp).
     void fit_cascades_to_camera();
     void write_uniforms();

@@ -109,16 +109,17 @@ void Viewer::run() {
 }
 
 void Viewer::rebuild(const render::RenderSettings& settings, const render::ShaderCode& code,
-                     std::unique_ptr<scene::Scene> posed) {
+                     std::unique_ptr<scene::Scene> posed, bool take_over) {
     const render::FrameOutput output{[this](graph::Graph& g, graph::ImageHandle radiance) {
         const glm::uvec2 size = swapchain_.size();
         const graph::ImageHandle shown = panel_renderer_.add(g, present_.add(g, radiance, {size.x, size.y}));
         if (capture_) capture_->add(g, shown);
     }, options_.frames_in_flight};
     sync_.wait_all();  // the frames in flight use the old renderer's resources
-    // A new pose takes over the renderer's pipelines and probes (Renderer's `replaced`).
+    // The new renderer takes over the old one's pipelines where they fit, and
+    // its probes' light where the grid is the same (Renderer's `replaced`).
     auto next = std::make_unique<render::Renderer>(context_, posed ? *posed : *scene_, settings, output, code,
-                                                   posed ? renderer_.get() : nullptr);
+                                                   take_over ? renderer_.get() : nullptr);
     if (!posed) {  // a pose repeats the notes of the first
         for (const std::string& note : next->notes()) log("note: " + note);
     }
@@ -246,7 +247,7 @@ void Viewer::reload_shaders() {
         return;
     }
     try {
-        rebuild(renderer_->settings(), *reload->code);
+        rebuild(renderer_->settings(), *reload->code, nullptr, false);
         code_ = std::move(*reload->code);
         shader_errors_.clear();
         log("shaders reloaded from " + reloader_->folder().string());
@@ -356,7 +357,9 @@ void Viewer::advance_animation() {
     const double step = std::chrono::duration<double>(now - last_advance_).count();
     last_advance_ = now;
     const double length = animation()->seconds;
-    show_pose(length > 0.0 ? std::fmod(animation_seconds_ + step, length) : 0.0);  // it loops
+    const double seconds = length > 0.0 ? std::fmod(animation_seconds_ + step, length) : 0.0;  // it loops
+    if (scene_->pose && seconds == animation_seconds_) return;  // one key: nothing moves
+    show_pose(seconds);
 }
 
 void Viewer::show_pose(double seconds) {

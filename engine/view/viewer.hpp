@@ -75,9 +75,12 @@ private:
     void run_script_events();
     void apply(Action action);
     void change_settings(render::RenderSettings settings);
-    // A new renderer for the settings; for `posed` (the scene in a new pose), which it then shows.
+    // A new renderer for the settings; for `posed` (the scene in a new pose),
+    // which it then shows. `take_over`: it takes the old renderer's pipelines
+    // and probes' light where they fit (not for new shaders, which may fail
+    // to build while the old renderer must keep running).
     void rebuild(const render::RenderSettings& settings, const render::ShaderCode& code,
-                 std::unique_ptr<scene::Scene> posed = nullptr);
+                 std::unique_ptr<scene::Scene> posed = nullptr, bool take_over = true);
     void reload_shaders();
     void resize_to(glm::uvec2 size);
     void recompile_frame();
