@@ -22,7 +22,6 @@ public:
     // again, from the irradiance the last pose converged to.
     void restart(const gpu::Context& context);
 
-    VkExtent2D atlas() const { return irradiance_.extent(); }
     graph::ImageHandle import_irradiance(graph::Graph& g);
     graph::BufferHandle import_status(graph::Graph& g);
 

@@ -179,10 +179,9 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
                                                 camera_for(scene_, settings_.camera).position);
         if (settings_.probes.progressive) {
             const gi::AtlasLayout& atlas = probes_->irradiance_layout();
+            // The atlas's layout follows from the probe count alone (gi::AtlasLayout).
             const bool same_grid = replaced && replaced->probe_state_ &&
-                                   replaced->probes_->grid().counts == probes_->grid().counts &&
-                                   replaced->probe_state_->atlas().width == atlas.width() &&
-                                   replaced->probe_state_->atlas().height == atlas.height();
+                                   replaced->probes_->grid().counts == probes_->grid().counts;
             if (same_grid) {
                 probe_state_ = std::move(replaced->probe_state_);
                 probe_state_->restart(context);
