@@ -2,7 +2,7 @@
 # C header (uint32_t array) that the renderer compiles in, so the binary needs
 # no shader files at run time.
 set(XILIGHT_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/include)
-set(_includes brdf.glsl sheen_albedo_table.glsl material.glsl frame.glsl irradiance.glsl shadow_test.glsl octahedral.glsl probe_layout.glsl bvh.glsl probes.glsl gi_status.glsl gi_hits.glsl indirect_upsample.glsl)
+set(_includes bindings.glsl frame_block.glsl material_block.glsl gi_status_block.glsl brdf.glsl sheen_albedo_table.glsl material.glsl frame.glsl irradiance.glsl shadow_test.glsl octahedral.glsl probe_layout.glsl bvh.glsl probes.glsl gi_status.glsl gi_hits.glsl indirect_upsample.glsl)
 list(TRANSFORM _includes PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
 
 # xilight_shader(SOURCE symbol [DEFINES ...]): shaders/SOURCE -> include/spirv/symbol.h
@@ -21,34 +21,34 @@ function(xilight_shader source symbol)
   set_property(GLOBAL APPEND PROPERTY XILIGHT_SPIRV_HEADERS ${header})
 endfunction()
 
-xilight_shader(shadow.vert shadow_vert DEFINES MASKED=0)
-# alphaMode MASK materials' shadows: the same vertices, and a fragment stage that cuts their holes.
-xilight_shader(shadow.vert shadow_masked_vert DEFINES MASKED=1)
-xilight_shader(shadow_mask.frag shadow_mask_frag)
-xilight_shader(combine.comp combine_comp)
-xilight_shader(forward.vert forward_vert)
-# One forward shader per technique (render::Technique order: TECHNIQUE is its
-# index), each with and without the probes' indirect light.
-set(_techniques phong hard seed soft pcf pcss)
-foreach(technique IN LISTS _techniques)
-  list(FIND _techniques ${technique} index)
-  xilight_shader(forward.frag forward_frag_${technique} DEFINES TECHNIQUE=${index} PROBES=0)
-  xilight_shader(forward.frag forward_frag_${technique}_probes DEFINES TECHNIQUE=${index} PROBES=1)
+# The frame's shaders: one module per line of variants.txt, the only list of
+# them. spirv/variants.h gives C++ the enum Variant, spirv/variant_sources.h
+# each line's source and defines, spirv/built_in.h the compiled words.
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/variants.txt)
+file(STRINGS variants.txt _variant_lines REGEX "^[a-z]")
+set(_enum "")
+set(_sources "")
+set(_includes_of_words "")
+set(_words "")
+foreach(line IN LISTS _variant_lines)
+  string(REGEX REPLACE "[ \t]+" ";" fields "${line}")
+  list(POP_FRONT fields symbol source)
+  if(NOT EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${source})
+    message(FATAL_ERROR "shaders/variants.txt: ${symbol}'s source ${source} is not in shaders/")
+  endif()
+  xilight_shader(${source} ${symbol} DEFINES ${fields})
+  list(JOIN fields " " defines)
+  string(APPEND _enum "    ${symbol},\n")
+  string(APPEND _sources "    {\"${symbol}\", \"${source}\", \"${defines}\"},\n")
+  string(APPEND _includes_of_words "#include \"spirv/${symbol}.h\"\n")
+  string(APPEND _words "    {::${symbol}, std::size(::${symbol})},\n")
 endforeach()
-# Indirect light from probes (engine/render/gi_passes.cpp).
-xilight_shader(gi_check.comp gi_check_comp DEFINES EXTRAPOLATE=0)
-xilight_shader(gi_check.comp gi_check_extrapolated_comp DEFINES EXTRAPOLATE=1)
-xilight_shader(gi_direct.comp gi_direct_comp DEFINES SHADOWS=0)
-xilight_shader(gi_direct.comp gi_direct_shadowed_comp DEFINES SHADOWS=1)
-xilight_shader(gi_direct.comp gi_direct_soft_comp DEFINES SHADOWS=2)
-xilight_shader(gi_relight.comp gi_relight_comp)
-xilight_shader(gi_blend.comp gi_blend_comp DEFINES KEEP_CHANGE=0)
-xilight_shader(gi_blend.comp gi_blend_kept_comp DEFINES KEEP_CHANGE=1)
-xilight_shader(gi_extrapolate.comp gi_extrapolate_comp)
-xilight_shader(gi_surface.frag gi_surface_frag)
-xilight_shader(gi_gather.comp gi_gather_comp)
-xilight_shader(probe_view.vert probe_view_vert)
-xilight_shader(probe_view.frag probe_view_frag)
+list(LENGTH _variant_lines _count)
+# Three headers, so that a changed define recompiles only what reads it.
+configure_file(variants.h.in ${XILIGHT_SPIRV_DIR}/spirv/variants.h @ONLY)
+configure_file(variant_sources.h.in ${XILIGHT_SPIRV_DIR}/spirv/variant_sources.h @ONLY)
+configure_file(built_in.h.in ${XILIGHT_SPIRV_DIR}/spirv/built_in.h @ONLY)
+
 # The viewer's own passes (engine/view): present onto the swapchain, the panel.
 xilight_shader(fullscreen.vert fullscreen_vert)
 xilight_shader(present.frag present_frag)

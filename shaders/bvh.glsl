@@ -3,6 +3,7 @@
 // twin of segment_blocked). The traversal follows each node's miss link
 // instead of keeping a stack: a per-invocation array indexed at run time
 // costs lavapipe hundreds of times more.
+#include "bindings.glsl"
 struct BvhNode {
     vec3 lo;
     uint miss;  // the node to go to when this one is missed or done; its tree's end at the end
@@ -10,13 +11,13 @@ struct BvhNode {
     uint first;  // leaf: first triangle
     uint count;  // leaf: triangles; 0 for inner nodes
 };
-layout(set = 0, binding = 5, std430) readonly buffer BvhNodes {
+layout(set = 0, binding = BINDING_BVH_NODES, std430) readonly buffer BvhNodes {
     BvhNode bvh_nodes[];  // depth first: an inner node's left child follows it
 };
-layout(set = 0, binding = 18, std430) readonly buffer BvhTriangles {
+layout(set = 0, binding = BINDING_BVH_TRIANGLES, std430) readonly buffer BvhTriangles {
     vec4 bvh_triangles[];  // per triangle: a, b - a, c - a
 };
-layout(set = 0, binding = 19, std430) readonly buffer BvhTrees {
+layout(set = 0, binding = BINDING_BVH_TREES, std430) readonly buffer BvhTrees {
     uvec2 bvh_trees[];  // per probe cell (x fastest), then the whole scene: first node, one past the last
 };
 

@@ -19,13 +19,14 @@
 //    through them.
 //  - nothing: lit (+infinity).
 #extension GL_GOOGLE_include_directive : require
+#include "bindings.glsl"
 #include "frame.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
 // One layer per map or cube face of each light (render/light_view.hpp); z of the dispatch is the layer.
-layout(set = 0, binding = 1) uniform sampler2DArray front_faces;
-layout(set = 0, binding = 2) uniform sampler2DArray back_faces;
-layout(set = 0, binding = 3, rg32f) uniform writeonly image2DArray combined;
+layout(set = 0, binding = BINDING_COMBINE_FRONT_FACES) uniform sampler2DArray front_faces;
+layout(set = 0, binding = BINDING_COMBINE_BACK_FACES) uniform sampler2DArray back_faces;
+layout(set = 0, binding = BINDING_COMBINE_OUTPUT, rg32f) uniform writeonly image2DArray combined;
 
 // Hardware depth, reversed (1 at near .. 0 at far, light_view.cpp), back to
 // linear depth along the axis of the light `shadow` belongs to.

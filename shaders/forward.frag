@@ -2,20 +2,21 @@
 // The forward lighting pass: linear radiance. Lambertian materials reflect
 // albedo / pi times the irradiance; others the glTF metallic-roughness BRDF
 // (brdf.glsl) towards each light, and their ambient light through its
-// diffuse and split-sum specular parts. TECHNIQUE is set when compiling:
-//   0 phong: constant ambient + unshadowed direct light (thesis Fig. 4.2)
-//   1 hard:  plus the binary shadow-map test (Fig. 4.3)
-//   2 seed:  the thesis's model, eq. 3.15 and 3.16: for a point in shadow,
-//            xi = the fraction of N points on a hemisphere of radius r around
-//            it that the shadow map sees lit; xi scales ambient and diffuse.
-//   3 soft:  the light's visibility from each point, 0 to 1: shadow maps from
-//            points spread over an area light's emitter, each filtered, weighted
-//            by what their part of the emitter brings (shadow_test.glsl,
+// diffuse and split-sum specular parts. TECHNIQUE is set when compiling
+// (shaders/variants.txt), to one of:
+//   TECHNIQUE_PHONG: constant ambient + unshadowed direct light (thesis Fig. 4.2)
+//   TECHNIQUE_HARD:  plus the binary shadow-map test (Fig. 4.3)
+//   TECHNIQUE_SEED:  the thesis's model, eq. 3.15 and 3.16: for a point in
+//            shadow, xi = the fraction of N points on a hemisphere of radius r
+//            around it that the shadow map sees lit; xi scales ambient and diffuse.
+//   TECHNIQUE_SOFT:  the light's visibility from each point, 0 to 1: shadow maps
+//            from points spread over an area light's emitter, each filtered,
+//            weighted by what their part of the emitter brings (shadow_test.glsl,
 //            light_visibility); punctual lights get one filtered map. It scales
 //            the exact unoccluded irradiance.
-//   4 pcf:   hard's test over a k x k block of texels (--pcf-size), averaged
-//   5 pcss:  percentage-closer soft shadows: PCF as wide as the penumbra that
-//            the light's size and the blockers' depth give
+//   TECHNIQUE_PCF:   hard's test over a k x k block of texels (--pcf-size), averaged
+//   TECHNIQUE_PCSS:  percentage-closer soft shadows: PCF as wide as the penumbra
+//            that the light's size and the blockers' depth give
 // Every light of the frame adds its own term, shadowed by its own maps. With
 // seed, each light's xi scales its diffuse term, and the ambient is scaled by
 // the lights' xi averaged with their unshadowed irradiance as weights (with
@@ -24,11 +25,21 @@
 // computed from the scene, gathered at a reduced resolution
 // (shaders/indirect_upsample.glsl); 0: the constant frame.ambient.
 #extension GL_GOOGLE_include_directive : require
+#include "bindings.glsl"
+#define TECHNIQUE_PHONG 0
+#define TECHNIQUE_HARD 1
+#define TECHNIQUE_SEED 2
+#define TECHNIQUE_SOFT 3
+#define TECHNIQUE_PCF 4
+#define TECHNIQUE_PCSS 5
+#ifndef TECHNIQUE
+#error "TECHNIQUE is one of the TECHNIQUE_ names above (shaders/variants.txt sets it)"
+#endif
 #include "frame.glsl"
 #include "irradiance.glsl"
 #include "brdf.glsl"
 #include "material.glsl"
-#if TECHNIQUE != 0
+#if TECHNIQUE != TECHNIQUE_PHONG
 #include "shadow_test.glsl"
 #endif
 #if PROBES
@@ -37,8 +48,8 @@
 
 layout(constant_id = 0) const bool has_specular = false;  // only scenes with glossy materials pay for it
 
-#if TECHNIQUE == 2
-layout(set = 0, binding = 2, std430) readonly buffer Hemisphere { vec4 directions[]; } hemisphere;
+#if TECHNIQUE == TECHNIQUE_SEED
+layout(set = 0, binding = BINDING_HEMISPHERE, std430) readonly buffer Hemisphere { vec4 directions[]; } hemisphere;
 
 // Duff et al. 2017: an orthonormal basis around n without branches on its axis.
 mat3 tangent_frame(vec3 n) {
@@ -116,7 +127,7 @@ void main() {
     }
     ambient *= surface.occlusion;
     vec3 direct = vec3(0.0);
-#if TECHNIQUE == 2
+#if TECHNIQUE == TECHNIQUE_SEED
     float ambient_weight = 0.0, ambient_lit = 0.0;  // the lights' xi, weighted by their irradiance
 #endif
     for (int light = 0; light < frame.counts.x; ++light) {
@@ -143,17 +154,17 @@ void main() {
             }
             specular = reflected - diffuse;
         }
-#if TECHNIQUE == 0
+#if TECHNIQUE == TECHNIQUE_PHONG
         direct += diffuse + specular;
-#elif TECHNIQUE == 3
+#elif TECHNIQUE == TECHNIQUE_SOFT
         direct += light_visibility(light, p, n) * (diffuse + specular);
-#elif TECHNIQUE == 4
+#elif TECHNIQUE == TECHNIQUE_PCF
         direct += pcf_visibility(light, p, n, int(frame.seed.z)) * (diffuse + specular);
-#elif TECHNIQUE == 5
+#elif TECHNIQUE == TECHNIQUE_PCSS
         direct += pcss_visibility(light, p, n) * (diffuse + specular);
 #else
         bool lit = surface_visibility(light, p, n) > 0.5;
-#if TECHNIQUE == 1
+#if TECHNIQUE == TECHNIQUE_HARD
         if (lit) direct += diffuse + specular;
 #else
         // Behind a wall seen from behind, the hemisphere's points beyond the
@@ -166,7 +177,7 @@ void main() {
 #endif
 #endif
     }
-#if TECHNIQUE == 2
+#if TECHNIQUE == TECHNIQUE_SEED
     if (ambient_weight > 0.0) ambient *= ambient_lit / ambient_weight;
 #endif
     vec3 color = ambient + direct;

@@ -1,45 +1,9 @@
-// The per-frame uniforms every pass of the frame reads (std140). The C++
-// twin is engine/render/frame_uniforms.hpp; keep the two in the same order.
-#define MAX_LIGHTS 8              // render/frame_uniforms.hpp: lights beyond are left out with a note
-#define MAX_SHADOW_LAYERS 96      // all lights' shadow-map layers together
-#define MAX_EMITTER_TRIANGLES 64  // all area lights' triangles together
-#define LIGHT_AREA 0
-#define LIGHT_POINT 1
-#define LIGHT_SPOT 2
-#define LIGHT_DIRECTIONAL 3
-
-struct Light {
-    mat4 proj;         // view -> clip (Vulkan, y down, reversed depth 1..0) of each of its shadow-map layers
-    vec4 position;     // xyz; w: LIGHT_* type
-    vec4 direction;    // xyz: where the light travels (area: the emitter's normal)
-    vec4 color;        // area: radiance; point/spot: intensity (W/sr); directional: irradiance
-    vec4 cones;        // spot: x cos(outer), y cos(inner); z: the light's radius (area: of a disc of its area)
-    vec4 shadow;       // x near, y far, z 1 if orthographic, w texel size at unit depth (or absolute), in view units
-    ivec4 layers;      // x: its first shadow-map layer; y: layers per eye (1, 5 or 6 cube faces, or the cascades);
-                       // z: texels per side; w: eyes (1, or points over an area light: soft)
-    ivec4 emitter;     // area: x its first triangle in Frame.emitter, y how many
-};
-
-layout(set = 0, binding = 0, std140) uniform Frame {
-    mat4 camera_view_proj;
-    mat4 light_views[MAX_SHADOW_LAYERS];  // world -> view space (looks down -z) of each shadow-map layer (light_view.hpp; a cascade's is zoomed across)
-    vec4 layer_eye[MAX_SHADOW_LAYERS];     // xyz: where each layer looks from; w: its light
-    vec4 camera_position;  // xyz
-    vec4 camera_forward;   // xyz: the view direction; w: 1 orthographic (every view ray parallel to it), 0 perspective
-    vec4 ambient;          // rgb: constant ambient irradiance
-    vec4 seed;             // x: hemisphere radius, y: sample count; z: pcf's kernel, texels across
-    ivec4 counts;          // x: lights
-    Light lights[MAX_LIGHTS];
-    vec4 emitter[3 * MAX_EMITTER_TRIANGLES];  // area lights' corners, CCW seen from the lit side
-    // Indirect light from probes (shaders/probes.glsl); zero without them.
-    vec4 sky;              // rgb: the radiance rays that leave the scene see
-    vec4 probe_origin;     // xyz: the first probe's grid position; w: 0
-    vec4 probe_spacing;    // xyz: between probes; w: how far shading points are moved off their surface
-    uvec4 probe_counts;    // xyz: probes per axis; w: rays per probe
-    uvec4 probe_atlas;     // x: tile columns; y: interior texels per side of a tile; z: 0; w: probes
-    vec4 probe_atlas_size; // xy: the irradiance atlas in texels; zw: 0
-    vec4 gi;               // x: convergence tolerance; y: most updates a still frame runs; zw: image size
-} frame;
+// The per-frame uniforms every pass of the frame reads: frame_block.glsl's
+// members as the uniform block `frame` (C++: engine/render/frame_uniforms.hpp).
+#include "bindings.glsl"
+#define FRAME_BLOCK_BEGIN layout(set = 0, binding = BINDING_FRAME, std140) uniform Frame {
+#define FRAME_BLOCK_END } frame;
+#include "frame_block.glsl"
 
 // The unit direction from `p` towards the viewer: to the camera, or against
 // an orthographic camera's view direction.

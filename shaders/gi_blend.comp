@@ -9,6 +9,7 @@
 // changed, for gi_check.comp. KEEP_CHANGE: keeps each texel's change for
 // gi_extrapolate.comp (a still frame).
 #extension GL_GOOGLE_include_directive : require
+#include "bindings.glsl"
 #include "frame.glsl"
 #include "octahedral.glsl"
 #include "probe_layout.glsl"
@@ -17,13 +18,13 @@
 const uint N = 6u;  // interior texels per side: engine/render/probe_volume.hpp
 
 layout(local_size_x = 6, local_size_y = 6) in;  // N x N
-layout(set = 0, binding = 7, std430) readonly buffer Radiance { vec4 radiance[]; };
-layout(set = 0, binding = 9, rgba32f) uniform image2D irradiance_out;
+layout(set = 0, binding = BINDING_PROBE_RADIANCE, std430) readonly buffer Radiance { vec4 radiance[]; };
+layout(set = 0, binding = BINDING_PROBE_IRRADIANCE_OUT, rgba32f) uniform image2D irradiance_out;
 // Texel t's rays and weights at [t * rays, (t + 1) * rays), ended by END (engine/gi/probe_blend.hpp).
-layout(set = 0, binding = 10, std430) readonly buffer BlendTerms { uvec2 terms[]; };  // ray, float bits of its weight
+layout(set = 0, binding = BINDING_PROBE_BLEND_TERMS, std430) readonly buffer BlendTerms { uvec2 terms[]; };  // ray, float bits of its weight
 const uint END = 0xffffffffu;
 #if KEEP_CHANGE
-layout(set = 0, binding = 17, rgba32f) uniform writeonly image2D irradiance_change;  // e - before, for gi_extrapolate.comp
+layout(set = 0, binding = BINDING_PROBE_IRRADIANCE_CHANGE, rgba32f) uniform writeonly image2D irradiance_change;  // e - before, for gi_extrapolate.comp
 #endif
 
 // Writes e at interior texel (x, y) of the tile at `corner` (1..N, border

@@ -5,6 +5,7 @@
 // sky for rays that leave the scene. It does not change from one update to
 // the next, so the frame computes it once. One workgroup per probe.
 #extension GL_GOOGLE_include_directive : require
+#include "bindings.glsl"
 #include "frame.glsl"
 #include "irradiance.glsl"
 #if SHADOWS
@@ -15,7 +16,7 @@
 #include "gi_hits.glsl"
 
 layout(local_size_x = 64) in;
-layout(set = 0, binding = 11, std430) writeonly buffer Direct { vec4 direct[]; };
+layout(set = 0, binding = BINDING_PROBE_DIRECT, std430) writeonly buffer Direct { vec4 direct[]; };
 
 void main() {
     uint probe = gl_WorkGroupID.x;

@@ -3,6 +3,7 @@
 // the last change times r / (1 - r) (gi_check.comp), to every texel of every
 // probe's tile. One workgroup per probe, one invocation per tile texel.
 #extension GL_GOOGLE_include_directive : require
+#include "bindings.glsl"
 #include "frame.glsl"
 #include "octahedral.glsl"
 #include "probe_layout.glsl"
@@ -11,8 +12,8 @@
 const uint N = 6u;  // interior texels per side: engine/render/probe_volume.hpp
 
 layout(local_size_x = 8, local_size_y = 8) in;  // the tile, border included
-layout(set = 0, binding = 9, rgba32f) uniform image2D irradiance_out;
-layout(set = 0, binding = 17, rgba32f) uniform readonly image2D irradiance_change;
+layout(set = 0, binding = BINDING_PROBE_IRRADIANCE_OUT, rgba32f) uniform image2D irradiance_out;
+layout(set = 0, binding = BINDING_PROBE_IRRADIANCE_CHANGE, rgba32f) uniform readonly image2D irradiance_change;
 
 void main() {
     uint probe = gl_WorkGroupID.x;

@@ -5,6 +5,7 @@
 // eight probes at every pixel. Each texel also keeps its surface's plane, so
 // that the interpolation takes only samples on the pixel's own surface.
 #extension GL_GOOGLE_include_directive : require
+#include "bindings.glsl"
 #include "frame.glsl"
 #include "octahedral.glsl"
 #include "probe_layout.glsl"
@@ -12,10 +13,10 @@
 #include "probes.glsl"
 
 layout(local_size_x = 8, local_size_y = 8) in;
-layout(set = 0, binding = 13) uniform sampler2D surface_position;
-layout(set = 0, binding = 14) uniform sampler2D surface_normal;
-layout(set = 0, binding = 15, rgba32f) uniform writeonly image2D gathered_irradiance;  // rgb; a: plane offset
-layout(set = 0, binding = 16, rgba32f) uniform writeonly image2D gathered_plane;       // xyz: normal; w: 1 if valid
+layout(set = 0, binding = BINDING_SURFACE_POSITION) uniform sampler2D surface_position;
+layout(set = 0, binding = BINDING_SURFACE_NORMAL) uniform sampler2D surface_normal;
+layout(set = 0, binding = BINDING_GATHERED_IRRADIANCE, rgba32f) uniform writeonly image2D gathered_irradiance;  // rgb; a: plane offset
+layout(set = 0, binding = BINDING_GATHERED_PLANE, rgba32f) uniform writeonly image2D gathered_plane;       // xyz: normal; w: 1 if valid
 
 void main() {
     ivec2 texel = ivec2(gl_GlobalInvocationID.xy);

@@ -5,6 +5,7 @@
 // probes around each hit and their weights are fixed (engine/gi/probe_weights.hpp),
 // so an update only fetches their irradiance. One workgroup per probe.
 #extension GL_GOOGLE_include_directive : require
+#include "bindings.glsl"
 #include "frame.glsl"
 #include "octahedral.glsl"
 #include "probe_layout.glsl"
@@ -13,14 +14,14 @@
 const float PI = 3.14159265358979;
 
 layout(local_size_x = 64) in;
-layout(set = 0, binding = 4) uniform sampler2D probe_irradiance;
-layout(set = 0, binding = 7, std430) writeonly buffer Radiance { vec4 radiance[]; };
-layout(set = 0, binding = 11, std430) readonly buffer Direct { vec4 direct[]; };
+layout(set = 0, binding = BINDING_PROBE_IRRADIANCE) uniform sampler2D probe_irradiance;
+layout(set = 0, binding = BINDING_PROBE_RADIANCE, std430) writeonly buffer Radiance { vec4 radiance[]; };
+layout(set = 0, binding = BINDING_PROBE_DIRECT, std430) readonly buffer Direct { vec4 direct[]; };
 struct Weights {
     uvec4 probes_low, probes_high;
     vec4 weights_low, weights_high;
 };
-layout(set = 0, binding = 12, std430) readonly buffer HitWeights { Weights hit_weights[]; };
+layout(set = 0, binding = BINDING_PROBE_HIT_WEIGHTS, std430) readonly buffer HitWeights { Weights hit_weights[]; };
 
 void main() {
     uint probe = gl_WorkGroupID.x;

@@ -1,15 +1,6 @@
-// How far the probes' updates have come (binding 8). The C++ twin is
-// engine/render/gi_status.hpp; relight_groups and blend_groups are the
-// indirect dispatch arguments of the next update (zero: nothing to do).
-layout(set = 0, binding = 8, std430) buffer Status {
-    uint max_change;     // float bits: the largest relative change of any texel in the last update
-    uint max_value;      // float bits: the brightest texel the last update wrote
-    uint previous_max;   // float bits: the brightest texel of the update before (the floor of relative changes)
-    uint updates;        // updates run so far
-    uint converged;      // 1 once the estimated remaining error is below the tolerance
-    uint last_change;    // float bits: max_change of the last update that ran
-    uint ratio;          // float bits: how much the last update changed relative to the one before
-    uint extrapolation;  // float bits: the factor gi_extrapolate.comp applies to the last change
-    uvec4 relight_groups;
-    uvec4 blend_groups;
-} status;
+// How far the probes' updates have come: gi_status_block.glsl's members as
+// the buffer block `status` (C++: engine/render/gi_status.hpp).
+#include "bindings.glsl"
+#define GI_STATUS_BEGIN layout(set = 0, binding = BINDING_GI_STATUS, std430) buffer Status {
+#define GI_STATUS_END } status;
+#include "gi_status_block.glsl"

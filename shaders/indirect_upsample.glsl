@@ -5,8 +5,9 @@
 // pixels at silhouettes of small or thin objects) the nearest plane's sample
 // stands in: evaluating the probes there instead would cost every pixel, since
 // the code would be there for all of them. Needs frame.glsl.
-layout(set = 0, binding = 15) uniform sampler2D gathered_irradiance;
-layout(set = 0, binding = 16) uniform sampler2D gathered_plane;
+#include "bindings.glsl"
+layout(set = 0, binding = BINDING_GATHERED_IRRADIANCE) uniform sampler2D gathered_irradiance;
+layout(set = 0, binding = BINDING_GATHERED_PLANE) uniform sampler2D gathered_plane;
 
 vec3 indirect_irradiance(vec3 p, vec3 n, vec2 frag_coord) {
     ivec2 low_size = textureSize(gathered_irradiance, 0);

@@ -1,22 +1,10 @@
 // The glTF material of the surface the forward pass shades: its factors and
 // textures, one descriptor set per material (set 1; the C++ twin is
 // engine/render/material_set.hpp), read at a point into a Surface.
-#define TEXTURE_BASE_COLOR 0
-#define TEXTURE_METALLIC_ROUGHNESS 1
-#define TEXTURE_NORMAL 2
-#define TEXTURE_OCCLUSION 3
-#define TEXTURE_EMISSIVE 4
-#define TEXTURE_CLEARCOAT 5
-#define TEXTURE_CLEARCOAT_ROUGHNESS 6
-#define TEXTURE_SHEEN_COLOR 7
-#define TEXTURE_SHEEN_ROUGHNESS 8
-#define TEXTURE_SPECULAR 9
-#define TEXTURE_SPECULAR_COLOR 10
-#define TEXTURE_CLEARCOAT_NORMAL 11
-#define TEXTURE_SLOTS 12  // render::material_texture_slots
-#define ALPHA_OPAQUE 0
-#define ALPHA_MASK 1
-#define ALPHA_BLEND 2
+#include "bindings.glsl"
+#define MATERIAL_BLOCK_BEGIN layout(set = MATERIAL_SET, binding = BINDING_MATERIAL_BLOCK, std140) uniform MaterialBlock {
+#define MATERIAL_BLOCK_END } material;
+#include "material_block.glsl"
 
 // Specialization constants: a scene without textures or vertex colours
 // compiles their reads away, so its surfaces interpolate and sample nothing
@@ -25,23 +13,12 @@ layout(constant_id = 1) const bool has_textures = true;       // some material h
 layout(constant_id = 2) const bool has_vertex_colors = true;  // some vertex has a colour other than white
 
 // Absent textures are bound to a 1x1 texel that the flags keep unread.
-layout(set = 1, binding = 0) uniform sampler2D material_textures[TEXTURE_SLOTS];
-layout(set = 1, binding = 1, std140) uniform MaterialBlock {
-    vec4 base_color;    // rgba factor (linear)
-    vec4 emission;      // rgb radiance factor
-    vec4 factors;       // x metallic, y roughness, z normal scale, w occlusion strength
-    vec4 alpha;         // x cutoff (MASK); y ALPHA_* mode; z 1 if double-sided
-    ivec4 flags;        // x bit t: texture t is present; y bit t: it reads TEXCOORD_1; z 1: Lambertian; w 1: unlit
-    vec4 clearcoat;     // x KHR_materials_clearcoat's factor (0: no coat), y its roughness, z its normal texture's scale
-    vec4 specular;      // rgb a dielectric's f0 (KHR_materials_ior, _specular; 0.04 by default), a specularFactor
-    vec4 sheen;         // rgb KHR_materials_sheen's colour (black: none), a its roughness
-    vec4 transform[2 * TEXTURE_SLOTS]; // texture t: rows 2t, 2t+1 of its KHR_texture_transform (uv' = M (uv, 1))
-} material;
+layout(set = MATERIAL_SET, binding = BINDING_MATERIAL_TEXTURES) uniform sampler2D material_textures[TEXTURE_SLOTS];
 
 // brdf.glsl's gltf_sheen_tables, four to a vec4 (1250 values, 313 vec4s).
 // Bound to every material; filled when the scene has a sheen and read only
 // for a material with one (engine/render/material_set.cpp).
-layout(set = 1, binding = 2, std140) uniform SheenTables {
+layout(set = MATERIAL_SET, binding = BINDING_MATERIAL_SHEEN_TABLES, std140) uniform SheenTables {
     vec4 values[313];
 } sheen_tables;
 

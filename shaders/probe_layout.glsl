@@ -1,7 +1,8 @@
 // The probe grid's data as every GI shader sees it: probe positions and
-// whether each is on (binding 3), and where each probe's tile lies in an atlas
+// whether each is on (BINDING_PROBE_DATA), and where each probe's tile lies in an atlas
 // (the C++ twin is engine/gi/probe_atlas.hpp). Needs frame.glsl and octahedral.glsl.
-layout(set = 0, binding = 3, std430) readonly buffer ProbeData {
+#include "bindings.glsl"
+layout(set = 0, binding = BINDING_PROBE_DATA, std430) readonly buffer ProbeData {
     vec4 probe_data[];  // xyz: position (relocated); w: 1 on, 0 off
 };
 

@@ -3,12 +3,13 @@
 // the irradiance the probe stores for that normal, as a white diffuse surface
 // would reflect it (E / pi). Switched-off probes are dark red.
 #extension GL_GOOGLE_include_directive : require
+#include "bindings.glsl"
 #include "frame.glsl"
 #include "octahedral.glsl"
 #include "probe_layout.glsl"  // the atlas layout; the probes' data come from the vertex stage
 
 const float PI = 3.14159265358979;
-layout(set = 0, binding = 4) uniform sampler2D probe_irradiance;
+layout(set = 0, binding = BINDING_PROBE_IRRADIANCE) uniform sampler2D probe_irradiance;
 layout(location = 0) in vec2 corner;
 layout(location = 1) flat in uint probe;
 layout(location = 2) flat in vec3 right_axis;

@@ -7,7 +7,8 @@
 // it, and only where those fail too into all eight. The C++ twin is
 // engine/gi/probe_weights.cpp. Needs frame.glsl, octahedral.glsl,
 // probe_layout.glsl and bvh.glsl.
-layout(set = 0, binding = 4) uniform sampler2D probe_irradiance;  // rgb irradiance, tiles with borders
+#include "bindings.glsl"
+layout(set = 0, binding = BINDING_PROBE_IRRADIANCE) uniform sampler2D probe_irradiance;  // rgb irradiance, tiles with borders
 
 // How much the visible probes' normalised sum counts, against the fallback's,
 // when they carry `share` of the weight of all active probes (gi/probe_weights.hpp says why).

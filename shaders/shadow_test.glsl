@@ -2,7 +2,8 @@
 // texel .r is the depth (along the light's axis) a point must not exceed to
 // be lit, .g the occluder's thickness there (0 when only one layer was seen,
 // which then needs a depth bias).
-layout(set = 0, binding = 1) uniform sampler2DArray shadow_depth;  // every light's maps or cube faces, one per layer
+#include "bindings.glsl"
+layout(set = 0, binding = BINDING_SHADOW) uniform sampler2DArray shadow_depth;  // every light's maps or cube faces, one per layer
 
 // How much a layer's view is scaled across the light's axis: a cascade's
 // zoom, the length of its first row (render/cascades.hpp); 1 for any other layer.

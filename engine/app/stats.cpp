@@ -89,9 +89,6 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
     j["transient_bytes"] = renderer.frame_graph().device_memory_bytes();
     if (frame.gi) {
         const render::GiReport& gi = *frame.gi;
-        double gi_ms = 0.0;
-        for (const auto& p : frame.pass_ms)
-            if (p.pass.rfind("gi_", 0) == 0) gi_ms += p.milliseconds;
         j["gi"] = {{"probes", gi.probes},
                    {"probe_counts", {gi.counts.x, gi.counts.y, gi.counts.z}},
                    {"probe_spacing", {gi.spacing.x, gi.spacing.y, gi.spacing.z}},
@@ -104,7 +101,7 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
                    {"last_change", gi.last_change},
                    {"tolerance", s.probes.tolerance},
                    {"capture_ms", gi.capture_ms},
-                   {"gpu_ms", gi_ms}};
+                   {"gpu_ms", frame.probe_ms}};
     }
     j["notes"] = renderer.notes();
     return j.dump(2) + "\n";

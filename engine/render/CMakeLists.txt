@@ -20,5 +20,5 @@ add_library(xilight_render STATIC
 add_library(xilight::render ALIAS xilight_render)
 target_include_directories(xilight_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
 target_link_libraries(xilight_render
-  PUBLIC xilight::gpu xilight::scene xilight::lighting xilight::gi glm::glm
-  PRIVATE xilight_shaders)
+  # xilight_shaders: pipelines.hpp's ShaderCode is sized by spirv/variants.h.
+  PUBLIC xilight::gpu xilight::scene xilight::lighting xilight::gi glm::glm xilight_shaders)

@@ -14,23 +14,23 @@ using graph::PassContext;
 using graph::PassKind;
 using graph::Usage;
 
-graph::Graph Renderer::build_frame_graph() {
+graph::Graph Renderer::build_frame_graph(FramePasses& passes) {
     graph::Graph g;
     const FrameResources f = frame_resources(g);
     std::optional<graph::ImageHandle> shadow, probe_irradiance;
     std::optional<IndirectLight> indirect;
     // No light with maps (phong, or nothing to shadow): no shadow passes.
-    if (has_shadow_maps()) shadow = add_shadow_passes(g, f);
+    if (has_shadow_maps()) shadow = add_shadow_passes(g, f, passes);
     if (probes_) {
-        probe_irradiance = add_gi_passes(g, f, shadow);
-        indirect = add_gather_passes(g, f, *probe_irradiance);
+        probe_irradiance = add_gi_passes(g, f, shadow, passes);
+        indirect = add_gather_passes(g, f, *probe_irradiance, passes);
     }
     // With multisampling, the last pass that draws into the multisampled
     // radiance resolves it: the probe view when it draws, else the forward pass.
     const bool probe_view = settings_.show_probes && probe_irradiance;
-    const Shaded shaded = add_forward_pass(g, f, shadow, indirect, !probe_view);
+    const Shaded shaded = add_forward_pass(g, f, shadow, indirect, !probe_view, passes);
     graph::ImageHandle radiance = shaded.radiance;
-    if (probe_view) radiance = add_probe_view_pass(g, f, *probe_irradiance, shaded);
+    if (probe_view) radiance = add_probe_view_pass(g, f, *probe_irradiance, shaded, passes);
     if (output_.consume) {
         output_.consume(g, radiance);
     } else {
@@ -70,7 +70,8 @@ Renderer::FrameResources Renderer::frame_resources(graph::Graph& g) {
 
 Renderer::Shaded Renderer::add_forward_pass(graph::Graph& g, const FrameResources& f,
                                             std::optional<graph::ImageHandle> shadow,
-                                            const std::optional<IndirectLight>& indirect, bool last) {
+                                            const std::optional<IndirectLight>& indirect, bool last,
+                                            FramePasses& passes) {
     const VkExtent2D extent{settings_.size.x, settings_.size.y};
     const auto samples = static_cast<VkSampleCountFlagBits>(settings_.msaa);
     const bool multisampled = samples != VK_SAMPLE_COUNT_1_BIT;
@@ -82,7 +83,7 @@ Renderer::Shaded Renderer::add_forward_pass(graph::Graph& g, const FrameResource
         g.create_image({.name = "camera_depth", .format = depth_format, .extent = extent, .samples = samples});
     std::optional<graph::ImageHandle> resolved;
     if (multisampled && last) resolved = resolve_target(g);
-    g.add_pass("forward", PassKind::graphics,
+    passes.forward = g.add_pass("forward", PassKind::graphics,
                [&](PassBuilder& b) {
                    b.read(f.uniforms, Usage::uniform_read, {.binding = binding::frame});
                    b.read(f.vertices, Usage::vertex_input);
@@ -117,12 +118,13 @@ graph::ImageHandle Renderer::resolve_target(graph::Graph& g) const {
 }
 
 graph::ImageHandle Renderer::add_probe_view_pass(graph::Graph& g, const FrameResources& f,
-                                                 graph::ImageHandle probe_irradiance, const Shaded& shaded) {
+                                                 graph::ImageHandle probe_irradiance, const Shaded& shaded,
+                                                 FramePasses& passes) {
     graph::ImageHandle radiance = shaded.radiance;  // multisampled, when the frame is: this pass resolves it
     std::optional<graph::ImageHandle> resolved;
     if (settings_.msaa > 1) resolved = resolve_target(g);
     const std::uint32_t probes = probes_->grid().probe_count();
-    g.add_pass(probe_view_pass, PassKind::graphics,
+    passes.probe_view = g.add_pass("probe_view", PassKind::graphics,
                [&](PassBuilder& b) {
                    b.read(f.uniforms, Usage::uniform_read, {.binding = binding::frame});
                    b.read(*f.probe_data, Usage::storage_read_vertex, {.binding = binding::probe_data});

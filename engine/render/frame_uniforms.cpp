@@ -11,12 +11,13 @@
 namespace xilight::render {
 namespace {
 
+// frame_block.glsl's LIGHT_* codes, as Light::position.w holds them.
 float light_type_code(scene::LightType type) {
     switch (type) {
-    case scene::LightType::area: return 0.0f;
-    case scene::LightType::point: return 1.0f;
-    case scene::LightType::spot: return 2.0f;
-    case scene::LightType::directional: return 3.0f;
+    case scene::LightType::area: return float(LIGHT_AREA);
+    case scene::LightType::point: return float(LIGHT_POINT);
+    case scene::LightType::spot: return float(LIGHT_SPOT);
+    case scene::LightType::directional: return float(LIGHT_DIRECTIONAL);
     }
     return 0.0f;
 }

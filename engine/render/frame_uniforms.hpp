@@ -1,4 +1,4 @@
-// The C++ twin of shaders/frame.glsl (std140: every member a vec4 or mat4).
+// The frame's uniforms for C++: shaders/frame_block.glsl's struct, and how the renderer fills it.
 #pragma once
 
 #include "render/light_view.hpp"
@@ -12,45 +12,28 @@
 
 namespace xilight::render {
 
-// The frame's capacity for lights (shaders/frame.glsl): a scene's lights
-// beyond max_lights are left out with a note, and its area lights together
-// may have at most max_emitter_triangles triangles.
-inline constexpr int max_lights = 8;
-inline constexpr int max_shadow_layers = 96;
-inline constexpr int max_emitter_triangles = 64;
+// shaders/frame_block.glsl, the frame's uniform block, compiled as C++ with
+// GLM's types (its members are the shaders' own lines).
+namespace shader_blocks {
+using namespace glm;
+#define FRAME_BLOCK_BEGIN struct FrameUniforms {
+#define FRAME_BLOCK_END };
+#include "frame_block.glsl"
+#undef FRAME_BLOCK_BEGIN
+#undef FRAME_BLOCK_END
+}  // namespace shader_blocks
 
-struct LightUniforms {
-    glm::mat4 proj;
-    glm::vec4 position;   // w: light type, see frame.glsl
-    glm::vec4 direction;
-    glm::vec4 color;
-    glm::vec4 cones;      // cos(outer), cos(inner), radius
-    glm::vec4 shadow;     // near, far, orthographic, texel size
-    glm::ivec4 layers;    // first shadow-map layer, layers per eye, texels per side, eyes
-    glm::ivec4 emitter;   // first triangle, triangles
-};
+using FrameUniforms = shader_blocks::FrameUniforms;
+using LightUniforms = shader_blocks::Light;
+
+// The frame's capacity for lights: a scene's lights beyond max_lights are
+// left out with a note, and its area lights together may have at most
+// max_emitter_triangles triangles.
+inline constexpr int max_lights = MAX_LIGHTS;
+inline constexpr int max_shadow_layers = MAX_SHADOW_LAYERS;
+inline constexpr int max_emitter_triangles = MAX_EMITTER_TRIANGLES;
+
 static_assert(sizeof(LightUniforms) == 64 + 7 * 16);
-
-struct FrameUniforms {
-    glm::mat4 camera_view_proj;
-    glm::mat4 light_views[max_shadow_layers];
-    glm::vec4 layer_eye[max_shadow_layers];  // xyz: where each layer looks from, w: its light
-    glm::vec4 camera_position;
-    glm::vec4 camera_forward;   // view direction; w: 1 orthographic
-    glm::vec4 ambient;
-    glm::vec4 seed;             // radius, samples, pcf kernel
-    glm::ivec4 counts;          // lights
-    LightUniforms lights[max_lights];
-    glm::vec4 emitter[3 * max_emitter_triangles];
-    // Indirect light from probes (zero without them; frame.glsl says what each holds).
-    glm::vec4 sky;
-    glm::vec4 probe_origin;
-    glm::vec4 probe_spacing;
-    glm::uvec4 probe_counts;
-    glm::uvec4 probe_atlas;
-    glm::vec4 probe_atlas_size;
-    glm::vec4 gi;
-};
 static_assert(sizeof(FrameUniforms) == 64 + max_shadow_layers * (64 + 16) + 5 * 16 + sizeof(LightUniforms) * max_lights +
                                             3 * max_emitter_triangles * 16 + 7 * 16);
 

@@ -22,12 +22,12 @@ constexpr std::uint32_t reduction = 4;  // pixels per gathered sample, in each d
 }  // namespace
 
 Renderer::IndirectLight Renderer::add_gather_passes(graph::Graph& g, const FrameResources& f,
-                                                    graph::ImageHandle probe_irradiance) {
+                                                    graph::ImageHandle probe_irradiance, FramePasses& passes) {
     const VkExtent2D low{(settings_.size.x + reduction - 1) / reduction, (settings_.size.y + reduction - 1) / reduction};
     graph::ImageHandle position = g.create_image({"gi_surface_position", radiance_format, low});
     graph::ImageHandle normal = g.create_image({"gi_surface_normal", radiance_format, low});
     graph::ImageHandle depth = g.create_image({"gi_surface_depth", depth_format, low});
-    g.add_pass("gi_surface", PassKind::graphics,
+    passes.gi_surface = g.add_pass("gi_surface", PassKind::graphics,
                [&](PassBuilder& b) {
                    b.read(f.uniforms, Usage::uniform_read, {.binding = binding::frame});
                    b.read(f.vertices, Usage::vertex_input);
@@ -39,7 +39,7 @@ Renderer::IndirectLight Renderer::add_gather_passes(graph::Graph& g, const Frame
                [this, f](const PassContext& pass) { draw_geometry(pass, f, pipelines_->gi_surface, false); });
     IndirectLight out{g.create_image({"gi_gathered", radiance_format, low}),
                       g.create_image({"gi_gathered_plane", radiance_format, low})};
-    g.add_pass("gi_gather", PassKind::compute,
+    passes.gi_gather = g.add_pass("gi_gather", PassKind::compute,
                [&](PassBuilder& b) {
                    b.read(f.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
                    b.read(*f.probe_data, Usage::storage_read_compute, {.binding = binding::probe_data});
@@ -60,6 +60,7 @@ Renderer::IndirectLight Renderer::add_gather_passes(graph::Graph& g, const Frame
                    vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 0, nullptr);
                    vkCmdDispatch(pass.cmd, (low.width + 7) / 8, (low.height + 7) / 8, 1);
                });
+    passes.probes.insert(passes.probes.end(), {*passes.gi_surface, *passes.gi_gather});
     return out;
 }
 

@@ -33,7 +33,7 @@ void bind(const PassContext& pass, const PassPipeline& p) {
 }  // namespace
 
 graph::ImageHandle Renderer::add_gi_passes(graph::Graph& g, const FrameResources& f,
-                                           std::optional<graph::ImageHandle> shadow) {
+                                           std::optional<graph::ImageHandle> shadow, FramePasses& passes) {
     const gi::AtlasLayout& atlas = probes_->irradiance_layout();
     const graph::ImageDesc irradiance_desc{"probe_irradiance", probe_irradiance_format, {atlas.width(), atlas.height()}};
     const graph::BufferDesc status_desc{"probe_status", sizeof(GiStatus)};
@@ -48,7 +48,7 @@ graph::ImageHandle Renderer::add_gi_passes(graph::Graph& g, const FrameResources
         irradiance = g.create_image(irradiance_desc);
         change = g.create_image({"probe_irradiance_change", probe_irradiance_format, irradiance_desc.extent});
         status = g.create_buffer(status_desc);
-        g.add_pass("gi_clear", PassKind::transfer,
+        passes.probes.push_back(g.add_pass("gi_clear", PassKind::transfer,
                    [&](PassBuilder& b) {
                        irradiance = b.write(irradiance, Usage::transfer_dst);
                        status = b.write(status, Usage::transfer_dst);
@@ -59,13 +59,13 @@ graph::ImageHandle Renderer::add_gi_passes(graph::Graph& g, const FrameResources
                        vkCmdClearColorImage(pass.cmd, pass.image(irradiance), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                             &zero, 1, &all);
                        vkCmdFillBuffer(pass.cmd, pass.buffer(status), 0, VK_WHOLE_SIZE, 0);
-                   });
+                   }));
     }
     const VkDeviceSize per_ray = VkDeviceSize{probes_->grid().probe_count()} * probes_->rays() * sizeof(glm::vec4);
     graph::BufferHandle radiance = g.create_buffer({"probe_radiance", per_ray});
     graph::BufferHandle direct = g.create_buffer({"probe_direct", per_ray});
     const std::uint32_t probes = probes_->grid().probe_count();
-    g.add_pass("gi_direct", PassKind::compute,
+    passes.gi_direct = g.add_pass("gi_direct", PassKind::compute,
                [&](PassBuilder& b) {
                    b.read(f.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
                    if (shadow) {
@@ -79,10 +79,11 @@ graph::ImageHandle Renderer::add_gi_passes(graph::Graph& g, const FrameResources
                    bind(pass, pipelines_->gi_direct);
                    vkCmdDispatch(pass.cmd, probes, 1, 1);
                });
+    passes.probes.push_back(*passes.gi_direct);
     const std::uint32_t updates = progressive ? 1 : probes_->max_updates();
     for (std::uint32_t k = 1; k <= updates; ++k) {
         const std::string n = std::to_string(k);
-        g.add_pass("gi_check_" + n, PassKind::compute,
+        const graph::PassHandle check = g.add_pass("gi_check_" + n, PassKind::compute,
                    [&](PassBuilder& b) {
                        b.read(f.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
                        status = b.write(status, Usage::storage_read_write_compute, {.binding = binding::gi_status});
@@ -91,7 +92,7 @@ graph::ImageHandle Renderer::add_gi_passes(graph::Graph& g, const FrameResources
                        bind(pass, pipelines_->gi_check);
                        vkCmdDispatch(pass.cmd, 1, 1, 1);
                    });
-        g.add_pass("gi_relight_" + n, PassKind::compute,
+        const graph::PassHandle relight = g.add_pass("gi_relight_" + n, PassKind::compute,
                    [&](PassBuilder& b) {
                        b.read(f.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
                        b.read(irradiance, Usage::sampled_compute,
@@ -106,7 +107,7 @@ graph::ImageHandle Renderer::add_gi_passes(graph::Graph& g, const FrameResources
                        bind(pass, pipelines_->gi_relight);
                        vkCmdDispatchIndirect(pass.cmd, pass.buffer(status), relight_groups_offset);
                    });
-        g.add_pass("gi_blend_" + n, PassKind::compute,
+        const graph::PassHandle blend = g.add_pass("gi_blend_" + n, PassKind::compute,
                    [&](PassBuilder& b) {
                        b.read(f.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
                        b.read(*f.probe_data, Usage::storage_read_compute, {.binding = binding::probe_data});
@@ -125,9 +126,16 @@ graph::ImageHandle Renderer::add_gi_passes(graph::Graph& g, const FrameResources
                        bind(pass, pipelines_->gi_blend);
                        vkCmdDispatchIndirect(pass.cmd, pass.buffer(status), blend_groups_offset);
                    });
+        // Every update's passes share the first one's pipelines.
+        if (k == 1) {
+            passes.gi_check = check;
+            passes.gi_relight = relight;
+            passes.gi_blend = blend;
+        }
+        passes.probes.insert(passes.probes.end(), {check, relight, blend});
     }
     if (!progressive) {
-        g.add_pass("gi_extrapolate", PassKind::compute,
+        passes.gi_extrapolate = g.add_pass("gi_extrapolate", PassKind::compute,
                    [&](PassBuilder& b) {
                        b.read(f.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
                        b.read(*f.probe_data, Usage::storage_read_compute, {.binding = binding::probe_data});
@@ -140,10 +148,11 @@ graph::ImageHandle Renderer::add_gi_passes(graph::Graph& g, const FrameResources
                        bind(pass, pipelines_->gi_extrapolate);
                        vkCmdDispatch(pass.cmd, probes, 1, 1);
                    });
+        passes.probes.push_back(*passes.gi_extrapolate);
     }
     // What the updates did, for --stats and the viewer's panel.
     graph::BufferHandle report = *f.gi_report;
-    g.add_pass("gi_report", PassKind::transfer,
+    passes.probes.push_back(g.add_pass("gi_report", PassKind::transfer,
                [&](PassBuilder& b) {
                    b.read(status, Usage::transfer_src);
                    report = b.write(report, Usage::transfer_dst);
@@ -151,7 +160,7 @@ graph::ImageHandle Renderer::add_gi_passes(graph::Graph& g, const FrameResources
                [status, report](const PassContext& pass) {
                    const VkBufferCopy region{0, 0, sizeof(GiStatus)};
                    vkCmdCopyBuffer(pass.cmd, pass.buffer(status), pass.buffer(report), 1, &region);
-               });
+               }));
     return irradiance;
 }
 

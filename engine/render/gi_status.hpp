@@ -1,5 +1,4 @@
-// The probes' update status as gi_check.comp and gi_blend.comp keep it: the
-// C++ twin of shaders/gi_status.glsl (std430).
+// The probes' update status as gi_check.comp and gi_blend.comp keep it, for C++.
 #pragma once
 
 #include <glm/glm.hpp>
@@ -8,18 +7,17 @@
 
 namespace xilight::render {
 
-struct GiStatus {
-    std::uint32_t max_change;    // float bits
-    std::uint32_t max_value;     // float bits
-    std::uint32_t previous_max;  // float bits
-    std::uint32_t updates;
-    std::uint32_t converged;
-    std::uint32_t last_change;    // float bits
-    std::uint32_t ratio;          // float bits
-    std::uint32_t extrapolation;  // float bits
-    glm::uvec4 relight_groups;   // indirect dispatch arguments of the next update
-    glm::uvec4 blend_groups;
-};
+// shaders/gi_status_block.glsl compiled as C++ with GLM's types.
+namespace shader_blocks {
+using namespace glm;  // uint, uvec4
+#define GI_STATUS_BEGIN struct GiStatus {
+#define GI_STATUS_END };
+#include "gi_status_block.glsl"
+#undef GI_STATUS_BEGIN
+#undef GI_STATUS_END
+}  // namespace shader_blocks
+
+using GiStatus = shader_blocks::GiStatus;
 static_assert(sizeof(GiStatus) == 64);
 inline constexpr std::uint32_t relight_groups_offset = 32;
 inline constexpr std::uint32_t blend_groups_offset = 48;

@@ -2,6 +2,7 @@
 
 #include "gpu/layouts.hpp"
 #include "lighting/brdf.hpp"
+#include "render/bindings.hpp"
 
 #include <algorithm>
 #include <array>
@@ -77,9 +78,10 @@ MaterialSet::MaterialSet(const gpu::Context& context, const scene::Scene& scene)
                                                     : VkDescriptorBufferInfo{blocks_->handle(), 0, sizeof(MaterialBlock)};
 
         const std::array<VkDescriptorSetLayoutBinding, 3> bindings{{
-            {0, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, material_texture_slots, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-            {1, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
-            {2, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}};
+            {binding::material_textures, VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, material_texture_slots,
+             VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+            {binding::material_block, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr},
+            {binding::material_sheen_tables, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, 1, VK_SHADER_STAGE_FRAGMENT_BIT, nullptr}}};
         layout_ = gpu::create_set_layout(device_, {bindings.begin(), bindings.end()}, "materials");
         const std::array<VkDescriptorPoolSize, 2> sizes{{
             {VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER, std::uint32_t(count) * material_texture_slots},
@@ -112,12 +114,12 @@ MaterialSet::MaterialSet(const gpu::Context& context, const scene::Scene& scene)
             }
             const VkDescriptorBufferInfo block{blocks_->handle(), stride * i, sizeof(MaterialBlock)};
             const std::array<VkWriteDescriptorSet, 3> writes{{
-                {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = sets_[i], .dstBinding = 0,
+                {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = sets_[i], .dstBinding = binding::material_textures,
                  .descriptorCount = material_texture_slots, .descriptorType = VK_DESCRIPTOR_TYPE_COMBINED_IMAGE_SAMPLER,
                  .pImageInfo = images.data()},
-                {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = sets_[i], .dstBinding = 1,
+                {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = sets_[i], .dstBinding = binding::material_block,
                  .descriptorCount = 1, .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, .pBufferInfo = &block},
-                {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = sets_[i], .dstBinding = 2,
+                {.sType = VK_STRUCTURE_TYPE_WRITE_DESCRIPTOR_SET, .dstSet = sets_[i], .dstBinding = binding::material_sheen_tables,
                  .descriptorCount = 1, .descriptorType = VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, .pBufferInfo = &tables}}};
             vkUpdateDescriptorSets(device_, std::uint32_t(writes.size()), writes.data(), 0, nullptr);
         }

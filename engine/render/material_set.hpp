@@ -22,23 +22,24 @@
 
 namespace xilight::render {
 
-// The texture slots, scene::Material::texture_slots() in material.glsl's
+// The texture slots, scene::Material::texture_slots() in material_block.glsl's
 // TEXTURE_* order.
 inline constexpr std::uint32_t material_texture_slots =
     std::tuple_size_v<decltype(std::declval<scene::Material>().texture_slots())>;
 
-// std140 twin of material.glsl's MaterialBlock.
-struct MaterialBlock {
-    glm::vec4 base_color;
-    glm::vec4 emission;
-    glm::vec4 factors;  // metallic, roughness, normal scale, occlusion strength
-    glm::vec4 alpha;    // cutoff, mode, double-sided
-    glm::ivec4 flags;   // textures present, which read TEXCOORD_1, Lambertian, unlit
-    glm::vec4 clearcoat;  // factor, roughness, normal texture's scale
-    glm::vec4 specular;   // dielectric f0, specular factor
-    glm::vec4 sheen;      // colour, roughness
-    glm::vec4 transform[2 * material_texture_slots];
-};
+// shaders/material_block.glsl, what the shaders read of a material,
+// compiled as C++ with GLM's types (its members are the shaders' own lines).
+namespace shader_blocks {
+using namespace glm;
+#define MATERIAL_BLOCK_BEGIN struct MaterialBlock {
+#define MATERIAL_BLOCK_END };
+#include "material_block.glsl"
+#undef MATERIAL_BLOCK_BEGIN
+#undef MATERIAL_BLOCK_END
+}  // namespace shader_blocks
+
+using MaterialBlock = shader_blocks::MaterialBlock;
+static_assert(TEXTURE_SLOTS == material_texture_slots, "material_block.glsl's TEXTURE_* are Material::texture_slots()");
 
 // What the shader reads of `material` (pure; the unit tests check it).
 MaterialBlock material_block(const scene::Material& material);

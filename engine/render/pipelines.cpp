@@ -4,39 +4,12 @@
 #include "gpu/shader.hpp"
 #include "render/scene_buffers.hpp"
 #include "scene/scene.hpp"
-#include "spirv/combine_comp.h"
-#include "spirv/forward_frag_hard.h"
-#include "spirv/forward_frag_hard_probes.h"
-#include "spirv/forward_frag_phong.h"
-#include "spirv/forward_frag_phong_probes.h"
-#include "spirv/forward_frag_seed.h"
-#include "spirv/forward_frag_seed_probes.h"
-#include "spirv/forward_frag_soft.h"
-#include "spirv/forward_frag_soft_probes.h"
-#include "spirv/forward_frag_pcf.h"
-#include "spirv/forward_frag_pcf_probes.h"
-#include "spirv/forward_frag_pcss.h"
-#include "spirv/forward_frag_pcss_probes.h"
-#include "spirv/forward_vert.h"
-#include "spirv/gi_blend_comp.h"
-#include "spirv/gi_blend_kept_comp.h"
-#include "spirv/gi_check_comp.h"
-#include "spirv/gi_check_extrapolated_comp.h"
-#include "spirv/gi_direct_comp.h"
-#include "spirv/gi_direct_shadowed_comp.h"
-#include "spirv/gi_direct_soft_comp.h"
-#include "spirv/gi_extrapolate_comp.h"
-#include "spirv/gi_gather_comp.h"
-#include "spirv/gi_relight_comp.h"
-#include "spirv/gi_surface_frag.h"
-#include "spirv/probe_view_frag.h"
-#include "spirv/probe_view_vert.h"
-#include "spirv/shadow_mask_frag.h"
-#include "spirv/shadow_masked_vert.h"
-#include "spirv/shadow_vert.h"
+#include "spirv/built_in.h"
+#include "spirv/variant_sources.h"
 
 #include <array>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -45,10 +18,7 @@ namespace {
 
 using gpu::check;
 
-template <std::size_t N>
-std::vector<std::uint32_t> words(const std::uint32_t (&code)[N]) {
-    return {code, code + N};
-}
+using shaders::Variant;
 
 struct GraphicsDesc {
     VkPipelineLayout layout;
@@ -165,22 +135,14 @@ VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
     return pipeline;
 }
 
-bool has_pass(const graph::Graph& g, const char* name) {
-    for (const graph::PassDecl& p : g.passes())
-        if (p.name == name) return true;
-    return false;
+// A shader module of the variant, named after its line in shaders/variants.txt.
+gpu::ShaderModule module_of(VkDevice device, const ShaderCode& code, Variant v) {
+    return gpu::ShaderModule(device, code[v], shaders::variant_sources[std::size_t(v)].symbol);
 }
 
-// The first pass called `name` or `name`_something (one of several alike, such as cube faces), if any.
-std::optional<std::string> pass_like(const graph::Graph& g, const std::string& name) {
-    for (const graph::PassDecl& p : g.passes())
-        if (p.name == name || p.name.starts_with(name + "_")) return p.name;
-    return std::nullopt;
-}
-
-VkPipeline make_compute(VkDevice device, VkPipelineLayout layout, const std::vector<std::uint32_t>& code,
-                        const char* name) {
-    const gpu::ShaderModule module(device, code, name);
+VkPipeline make_compute(VkDevice device, VkPipelineLayout layout, const ShaderCode& code, Variant v) {
+    const gpu::ShaderModule module = module_of(device, code, v);
+    const char* name = shaders::variant_sources[std::size_t(v)].symbol;
     const VkComputePipelineCreateInfo info{
         .sType = VK_STRUCTURE_TYPE_COMPUTE_PIPELINE_CREATE_INFO,
         .stage = {.sType = VK_STRUCTURE_TYPE_PIPELINE_SHADER_STAGE_CREATE_INFO, .stage = VK_SHADER_STAGE_COMPUTE_BIT,
@@ -190,6 +152,19 @@ VkPipeline make_compute(VkDevice device, VkPipelineLayout layout, const std::vec
     const std::string what = std::string("creating the ") + name + " pipeline";
     check(vkCreateComputePipelines(device, VK_NULL_HANDLE, 1, &info, nullptr, &pipeline), what.c_str());
     return pipeline;
+}
+
+// forward.frag's variant for a technique, with or without the probes' indirect light.
+Variant forward_variant(Technique technique, bool probes) {
+    switch (technique) {
+        case Technique::phong: return probes ? Variant::forward_frag_phong_probes : Variant::forward_frag_phong;
+        case Technique::hard: return probes ? Variant::forward_frag_hard_probes : Variant::forward_frag_hard;
+        case Technique::seed: return probes ? Variant::forward_frag_seed_probes : Variant::forward_frag_seed;
+        case Technique::soft: return probes ? Variant::forward_frag_soft_probes : Variant::forward_frag_soft;
+        case Technique::pcf: return probes ? Variant::forward_frag_pcf_probes : Variant::forward_frag_pcf;
+        case Technique::pcss: return probes ? Variant::forward_frag_pcss_probes : Variant::forward_frag_pcss;
+    }
+    throw std::logic_error("forward_variant: a technique without a forward shader");
 }
 
 }  // namespace
@@ -203,17 +178,7 @@ std::string pipeline_key(const graph::Graph& frame, const RenderSettings& settin
         for (std::uint32_t w : words) hash = (hash ^ w) * 1099511628211ull;
         hash = (hash ^ words.size()) * 1099511628211ull;
     };
-    hash_words(code.forward_vert);
-    for (const auto& variants : code.forward_frag)
-        for (const auto& words : variants) hash_words(words);
-    for (const auto* words : {&code.shadow_vert, &code.shadow_masked_vert, &code.shadow_mask_frag, &code.combine_comp,
-                              &code.gi_relight_comp, &code.gi_extrapolate_comp, &code.gi_surface_frag,
-                              &code.gi_gather_comp, &code.probe_view_vert, &code.probe_view_frag}) {
-        hash_words(*words);
-    }
-    for (const auto& words : code.gi_direct_comp) hash_words(words);
-    for (const auto& words : code.gi_check_comp) hash_words(words);
-    for (const auto& words : code.gi_blend_comp) hash_words(words);
+    for (const std::vector<std::uint32_t>& words : code.modules) hash_words(words);
     add(hash);
     add(std::uint64_t(settings.technique));
     add(settings.msaa);
@@ -235,27 +200,14 @@ std::string pipeline_key(const graph::Graph& frame, const RenderSettings& settin
 }
 
 const ShaderCode& ShaderCode::built_in() {
-    // The generated arrays live in the global namespace; the members share their names.
-    static const ShaderCode code{words(::forward_vert),
-                                 {{words(::forward_frag_phong), words(::forward_frag_phong_probes)},
-                                  {words(::forward_frag_hard), words(::forward_frag_hard_probes)},
-                                  {words(::forward_frag_seed), words(::forward_frag_seed_probes)},
-                                  {words(::forward_frag_soft), words(::forward_frag_soft_probes)},
-                                  {words(::forward_frag_pcf), words(::forward_frag_pcf_probes)},
-                                  {words(::forward_frag_pcss), words(::forward_frag_pcss_probes)}},
-                                 words(::shadow_vert),
-                                 words(::shadow_masked_vert),
-                                 words(::shadow_mask_frag),
-                                 words(::combine_comp),
-                                 {words(::gi_direct_comp), words(::gi_direct_shadowed_comp), words(::gi_direct_soft_comp)},
-                                 {words(::gi_check_comp), words(::gi_check_extrapolated_comp)},
-                                 words(::gi_relight_comp),
-                                 {words(::gi_blend_comp), words(::gi_blend_kept_comp)},
-                                 words(::gi_extrapolate_comp),
-                                 words(::gi_surface_frag),
-                                 words(::gi_gather_comp),
-                                 words(::probe_view_vert),
-                                 words(::probe_view_frag)};
+    static const ShaderCode code = [] {
+        ShaderCode built;
+        for (std::size_t i = 0; i < shaders::variant_count; ++i) {
+            const shaders::BuiltInWords& w = shaders::built_in_words[i];
+            built.modules[i].assign(w.words, w.words + w.count);
+        }
+        return built;
+    }();
     return code;
 }
 
@@ -285,24 +237,27 @@ Samplers::~Samplers() {
     vkDestroySampler(device_, nearest, nullptr);
 }
 
-Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, const RenderSettings& settings,
+Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, const FramePasses& passes,
+                     const RenderSettings& settings,
                      const SceneBuffers& buffers, VkDescriptorSetLayout material_layout, const ShaderCode& code)
     : device_(context.device()), key_(pipeline_key(frame, settings, buffers, code)) {
     // A pass's set layout is the one the graph derives from its declared uses.
-    auto layouts = [&](PassPipeline& p, const std::string& pass, VkShaderStageFlags push_stages, std::uint32_t push_bytes) {
-        p.set_layout = gpu::create_set_layout(device_, frame.set_layout_bindings(pass), pass.c_str());
-        p.layout = gpu::create_pipeline_layout(device_, p.set_layout, push_stages, push_bytes, pass.c_str());
+    auto layouts = [&](PassPipeline& p, graph::PassHandle pass, VkShaderStageFlags push_stages, std::uint32_t push_bytes) {
+        const char* name = frame.passes()[pass.index].name.c_str();
+        p.set_layout = gpu::create_set_layout(device_, frame.set_layout_bindings(pass), name);
+        p.layout = gpu::create_pipeline_layout(device_, p.set_layout, push_stages, push_bytes, name);
     };
-    const bool probes = has_pass(frame, gi_relight_pass);
+    const bool probes = passes.gi_relight.has_value();
     // Without shadow passes (no light with something to shadow) every
     // technique lights every point as phong does: its shader declares no maps.
-    const std::optional<std::string> first_shadow_pass = pass_like(frame, shadow_pass);
-    const int technique = static_cast<int>(first_shadow_pass ? settings.technique : Technique::phong);
+    const bool shadows = passes.shadow.has_value();
+    const Technique technique = shadows ? settings.technique : Technique::phong;
     try {
-        forward.set_layout = gpu::create_set_layout(device_, frame.set_layout_bindings(forward_pass), forward_pass);
-        forward.layout = gpu::create_pipeline_layout(device_, {forward.set_layout, material_layout}, 0, 0, forward_pass);
-        const gpu::ShaderModule vert(device_, code.forward_vert, "forward.vert");
-        const gpu::ShaderModule frag(device_, code.forward_frag[technique][probes ? 1 : 0], "forward.frag");
+        const char* forward_name = frame.passes()[passes.forward.index].name.c_str();
+        forward.set_layout = gpu::create_set_layout(device_, frame.set_layout_bindings(passes.forward), forward_name);
+        forward.layout = gpu::create_pipeline_layout(device_, {forward.set_layout, material_layout}, 0, 0, forward_name);
+        const gpu::ShaderModule vert = module_of(device_, code, Variant::forward_vert);
+        const gpu::ShaderModule frag = module_of(device_, code, forward_variant(technique, probes));
         const auto camera_samples = static_cast<VkSampleCountFlagBits>(settings.msaa);
         const GraphicsDesc forward_desc{.layout = forward.layout, .vertex = vert.handle(), .fragment = frag.handle(),
                                         .colour = true, .specular = buffers.has_specular, .cull = VK_CULL_MODE_NONE,
@@ -316,9 +271,9 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
             blended.blend = true;
             forward_blend = make_graphics(device_, blended);
         }
-        if (first_shadow_pass) {
-            layouts(shadow, *first_shadow_pass, VK_SHADER_STAGE_VERTEX_BIT, sizeof(std::uint32_t));  // the layer
-            const gpu::ShaderModule shadow_vert_module(device_, code.shadow_vert, "shadow.vert");
+        if (shadows) {
+            layouts(shadow, *passes.shadow, VK_SHADER_STAGE_VERTEX_BIT, sizeof(std::uint32_t));  // the layer
+            const gpu::ShaderModule shadow_vert_module = module_of(device_, code, Variant::shadow_vert);
             shadow.pipeline = make_graphics(device_, {shadow.layout, shadow_vert_module.handle(), VK_NULL_HANDLE, false,
                                                       false, VK_CULL_MODE_NONE, true, VK_COMPARE_OP_GREATER});
             if (buffers.has_mask) {
@@ -326,47 +281,46 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
                 shadow_masked.layout = gpu::create_pipeline_layout(device_, {shadow.set_layout, material_layout},
                                                                    VK_SHADER_STAGE_VERTEX_BIT, sizeof(std::uint32_t),
                                                                    "masked shadow");
-                const gpu::ShaderModule masked_vert(device_, code.shadow_masked_vert, "shadow.vert (MASKED)");
-                const gpu::ShaderModule mask_frag(device_, code.shadow_mask_frag, "shadow_mask.frag");
+                const gpu::ShaderModule masked_vert = module_of(device_, code, Variant::shadow_masked_vert);
+                const gpu::ShaderModule mask_frag = module_of(device_, code, Variant::shadow_mask_frag);
                 shadow_masked.pipeline = make_graphics(
                     device_, {.layout = shadow_masked.layout, .vertex = masked_vert.handle(), .fragment = mask_frag.handle(),
                               .colour = false, .specular = false, .cull = VK_CULL_MODE_NONE, .cull_is_dynamic = true,
                               .depth_compare = VK_COMPARE_OP_GREATER, .attributes = 0x1Du,  // position, uv0, uv1, colour
                               .textures = buffers.has_textures, .vertex_colors = buffers.has_vertex_colors});
             }
-            layouts(combine, combine_pass, 0, 0);
-            combine.pipeline = make_compute(device_, combine.layout, code.combine_comp, "combine.comp");
+            layouts(combine, *passes.combine, 0, 0);
+            combine.pipeline = make_compute(device_, combine.layout, code, Variant::combine_comp);
         }
         if (probes) {
-            layouts(gi_direct, gi_direct_pass, 0, 0);
+            layouts(gi_direct, *passes.gi_direct, 0, 0);
             // The probes' direct light is shadowed as the frame's is: not at all, binary, or soft.
-            const int shadows = !first_shadow_pass ? 0 : settings.technique == Technique::soft ? 2 : 1;
-            gi_direct.pipeline = make_compute(device_, gi_direct.layout, code.gi_direct_comp[shadows], "gi_direct.comp");
-            layouts(gi_check, gi_check_pass, 0, 0);
+            const Variant direct = !shadows                             ? Variant::gi_direct_comp
+                                   : settings.technique == Technique::soft ? Variant::gi_direct_soft_comp
+                                                                           : Variant::gi_direct_shadowed_comp;
+            gi_direct.pipeline = make_compute(device_, gi_direct.layout, code, direct);
+            layouts(gi_check, *passes.gi_check, 0, 0);
             // A still frame extrapolates the tail of its updates; the viewer converges over frames.
-            const bool extrapolate = has_pass(frame, gi_extrapolate_pass);
-            gi_check.pipeline = make_compute(device_, gi_check.layout, code.gi_check_comp[extrapolate ? 1 : 0],
-                                             "gi_check.comp");
-            layouts(gi_relight, gi_relight_pass, 0, 0);
-            gi_relight.pipeline = make_compute(device_, gi_relight.layout, code.gi_relight_comp, "gi_relight.comp");
-            layouts(gi_blend, gi_blend_pass, 0, 0);
-            gi_blend.pipeline = make_compute(device_, gi_blend.layout, code.gi_blend_comp[extrapolate ? 1 : 0],
-                                             "gi_blend.comp");
+            const bool extrapolate = passes.gi_extrapolate.has_value();
+            gi_check.pipeline = make_compute(device_, gi_check.layout, code, extrapolate ? Variant::gi_check_extrapolated_comp : Variant::gi_check_comp);
+            layouts(gi_relight, *passes.gi_relight, 0, 0);
+            gi_relight.pipeline = make_compute(device_, gi_relight.layout, code, Variant::gi_relight_comp);
+            layouts(gi_blend, *passes.gi_blend, 0, 0);
+            gi_blend.pipeline = make_compute(device_, gi_blend.layout, code, extrapolate ? Variant::gi_blend_kept_comp : Variant::gi_blend_comp);
             if (extrapolate) {
-                layouts(gi_extrapolate, gi_extrapolate_pass, 0, 0);
-                gi_extrapolate.pipeline = make_compute(device_, gi_extrapolate.layout, code.gi_extrapolate_comp,
-                                                       "gi_extrapolate.comp");
+                layouts(gi_extrapolate, *passes.gi_extrapolate, 0, 0);
+                gi_extrapolate.pipeline = make_compute(device_, gi_extrapolate.layout, code, Variant::gi_extrapolate_comp);
             }
-            layouts(gi_surface, gi_surface_pass, 0, 0);
-            const gpu::ShaderModule surface(device_, code.gi_surface_frag, "gi_surface.frag");
+            layouts(gi_surface, *passes.gi_surface, 0, 0);
+            const gpu::ShaderModule surface = module_of(device_, code, Variant::gi_surface_frag);
             gi_surface.pipeline = make_graphics(device_, {gi_surface.layout, vert.handle(), surface.handle(), true, false,
                                                           VK_CULL_MODE_NONE, true, VK_COMPARE_OP_LESS, 2});
-            layouts(gi_gather, gi_gather_pass, 0, 0);
-            gi_gather.pipeline = make_compute(device_, gi_gather.layout, code.gi_gather_comp, "gi_gather.comp");
-            if (has_pass(frame, probe_view_pass)) {
-                layouts(probe_view, probe_view_pass, 0, 0);
-                const gpu::ShaderModule view_vert(device_, code.probe_view_vert, "probe_view.vert");
-                const gpu::ShaderModule view_frag(device_, code.probe_view_frag, "probe_view.frag");
+            layouts(gi_gather, *passes.gi_gather, 0, 0);
+            gi_gather.pipeline = make_compute(device_, gi_gather.layout, code, Variant::gi_gather_comp);
+            if (passes.probe_view) {
+                layouts(probe_view, *passes.probe_view, 0, 0);
+                const gpu::ShaderModule view_vert = module_of(device_, code, Variant::probe_view_vert);
+                const gpu::ShaderModule view_frag = module_of(device_, code, Variant::probe_view_frag);
                 probe_view.pipeline = make_graphics(device_, {probe_view.layout, view_vert.handle(), view_frag.handle(), true,
                                                               false, VK_CULL_MODE_NONE, false, VK_COMPARE_OP_LESS, 1,
                                                               false, false, camera_samples});

@@ -7,11 +7,14 @@
 #include "gpu/context.hpp"
 #include "render/scene_buffers.hpp"
 #include "render/settings.hpp"
+#include "spirv/variants.h"
 #include "xilight/graph/graph.hpp"
 
 #include <vulkan/vulkan.h>
 
+#include <array>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -27,23 +30,14 @@ struct PassPipeline {
     VkPipeline pipeline = VK_NULL_HANDLE;
 };
 
-// SPIR-V of the frame's shaders. built_in() is what shaders/ compiled to at
-// build time; the viewer swaps in code it recompiled from edited sources.
+// SPIR-V of the frame's shaders, one module per line of shaders/variants.txt.
+// built_in() is what shaders/ compiled to at build time; the viewer swaps in
+// code it recompiled from edited sources.
 struct ShaderCode {
-    std::vector<std::uint32_t> forward_vert;
-    std::vector<std::uint32_t> forward_frag[6][2];  // [Technique: TECHNIQUE=0 to 5][PROBES=0, 1]
-    std::vector<std::uint32_t> shadow_vert;
-    std::vector<std::uint32_t> shadow_masked_vert, shadow_mask_frag;  // alphaMode MASK's shadows
-    std::vector<std::uint32_t> combine_comp;
-    std::vector<std::uint32_t> gi_direct_comp[3];  // [SHADOWS=0 none, 1 binary, 2 soft]
-    std::vector<std::uint32_t> gi_check_comp[2];  // [EXTRAPOLATE=0, 1]
-    std::vector<std::uint32_t> gi_relight_comp;
-    std::vector<std::uint32_t> gi_blend_comp[2];  // [KEEP_CHANGE=0, 1]
-    std::vector<std::uint32_t> gi_extrapolate_comp;
-    std::vector<std::uint32_t> gi_surface_frag;
-    std::vector<std::uint32_t> gi_gather_comp;
-    std::vector<std::uint32_t> probe_view_vert, probe_view_frag;
+    std::array<std::vector<std::uint32_t>, shaders::variant_count> modules;
 
+    const std::vector<std::uint32_t>& operator[](shaders::Variant v) const { return modules[std::size_t(v)]; }
+    std::vector<std::uint32_t>& operator[](shaders::Variant v) { return modules[std::size_t(v)]; }
     static const ShaderCode& built_in();
     bool operator==(const ShaderCode&) const = default;
 };
@@ -62,18 +56,17 @@ private:
     VkDevice device_;
 };
 
-// The names of the passes whose declared uses give each pipeline its layout.
-inline constexpr const char* forward_pass = "forward";
-inline constexpr const char* shadow_pass = "shadow_back_faces_culled";  // a cube face's: with its name after "_"
-inline constexpr const char* combine_pass = "combine";
-inline constexpr const char* gi_direct_pass = "gi_direct";
-inline constexpr const char* gi_check_pass = "gi_check_1";      // and every later update's
-inline constexpr const char* gi_relight_pass = "gi_relight_1";
-inline constexpr const char* gi_blend_pass = "gi_blend_1";
-inline constexpr const char* gi_extrapolate_pass = "gi_extrapolate";
-inline constexpr const char* gi_surface_pass = "gi_surface";
-inline constexpr const char* gi_gather_pass = "gi_gather";
-inline constexpr const char* probe_view_pass = "probe_view";
+// The frame's passes that pipelines are made for, as the pass builders added
+// them; absent where the frame has no such pass. A pass's declared uses give
+// its pipeline's set layout; passes alike (every shadow map, every update)
+// share the first one's.
+struct FramePasses {
+    graph::PassHandle forward;
+    std::optional<graph::PassHandle> shadow, combine;
+    std::optional<graph::PassHandle> gi_direct, gi_check, gi_relight, gi_blend, gi_extrapolate;
+    std::optional<graph::PassHandle> gi_surface, gi_gather, probe_view;
+    std::vector<graph::PassHandle> probes;  // every pass of the probes' indirect light (their share of the time)
+};
 
 // What decides a frame's pipelines: the shaders' code, the settings and
 // scene flags they are built for, and every pass's name and set layout. Two
@@ -84,7 +77,8 @@ std::string pipeline_key(const graph::Graph& frame, const RenderSettings& settin
 class Pipelines {
 public:
     // `material_layout`: the forward pass's set 1 (MaterialSet).
-    Pipelines(const gpu::Context& context, const graph::Graph& frame, const RenderSettings& settings,
+    Pipelines(const gpu::Context& context, const graph::Graph& frame, const FramePasses& passes,
+              const RenderSettings& settings,
               const SceneBuffers& buffers, VkDescriptorSetLayout material_layout, const ShaderCode& code);
     ~Pipelines();
     Pipelines(const Pipelines&) = delete;

@@ -209,13 +209,14 @@ void Renderer::compile_frame(const ShaderCode& shaders, Renderer* replaced) {
         readback_.emplace(context_, VkDeviceSize{settings_.size.x} * settings_.size.y * 4 * sizeof(float),
                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, "readback");
     }
-    graph::Graph g = build_frame_graph();
+    passes_ = {};
+    graph::Graph g = build_frame_graph(passes_);
     // The pipelines' layouts come from the passes' declared uses, which a new size does not change.
     if (!pipelines_ && replaced && replaced->pipelines_ &&
         replaced->pipelines_->key() == pipeline_key(g, settings_, buffers_, shaders)) {
         pipelines_ = std::move(replaced->pipelines_);
     }
-    if (!pipelines_) pipelines_ = std::make_unique<Pipelines>(context_, g, settings_, buffers_, materials_.layout(), shaders);
+    if (!pipelines_) pipelines_ = std::make_unique<Pipelines>(context_, g, passes_, settings_, buffers_, materials_.layout(), shaders);
     graph_ = std::make_unique<graph::ExecutableGraph>(context_.graph_device(), std::move(g),
                                                       graph::ExecutableOptions{.frames_in_flight = output_.frames_in_flight});
     write_uniforms();  // for a frame recorded once and submitted as often as wanted
@@ -279,26 +280,29 @@ std::optional<GiReport> Renderer::gi_report() const {
 
 FrameResult Renderer::render(std::uint32_t executions) {
     if (!readback_) throw std::logic_error("Renderer::render() needs the readback output");
+    std::vector<graph::PassTiming> passes;  // the names and handles; the times are per_pass's medians
     std::vector<std::vector<double>> per_pass;
-    std::vector<std::string> names;
     FrameResult result;
     context_.submit_and_wait([&](VkCommandBuffer cmd) { record(cmd); }, std::max(executions, std::uint32_t{1}), [&] {
-        const auto timings = graph_->timings();
-        per_pass.resize(timings.size());
-        names.resize(timings.size());
+        passes = graph_->timings();
+        per_pass.resize(passes.size());
         double total = 0.0;
-        for (std::size_t i = 0; i < timings.size(); ++i) {
-            per_pass[i].push_back(timings[i].milliseconds);
-            names[i] = timings[i].pass;
-            total += timings[i].milliseconds;
+        for (std::size_t i = 0; i < passes.size(); ++i) {
+            per_pass[i].push_back(passes[i].milliseconds);
+            total += passes[i].milliseconds;
         }
-        if (!timings.empty()) result.frame_ms.push_back(total);
+        if (!passes.empty()) result.frame_ms.push_back(total);
     });
-    for (std::size_t i = 0; i < per_pass.size(); ++i) {
+    for (std::size_t i = 0; i < passes.size(); ++i) {
         std::vector<double>& ms = per_pass[i];
         std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-        result.pass_ms.push_back({names[i], ms[ms.size() / 2]});
+        passes[i].milliseconds = ms[ms.size() / 2];
+        const auto& probes = passes_.probes;
+        if (std::find(probes.begin(), probes.end(), passes[i].handle) != probes.end()) {
+            result.probe_ms += passes[i].milliseconds;
+        }
     }
+    result.pass_ms = std::move(passes);
     result.size = settings_.size;
     result.rgba.resize(std::size_t{settings_.size.x} * settings_.size.y * 4);
     std::memcpy(result.rgba.data(), readback_->mapped(), result.rgba.size() * sizeof(float));

@@ -43,6 +43,7 @@ struct FrameResult {
     glm::uvec2 size{0, 0};
     std::vector<float> rgba;                  // linear radiance, rows top to bottom
     std::vector<graph::PassTiming> pass_ms;   // median GPU time of each pass over the executions
+    double probe_ms = 0.0;                    // the probes' passes' medians summed (with probes)
     std::vector<double> frame_ms;             // GPU time of each execution, all passes
     std::optional<GiReport> gi;               // with probes
 };
@@ -121,11 +122,14 @@ private:
     struct IndirectLight {
         graph::ImageHandle gathered, plane;
     };
-    graph::Graph build_frame_graph();
+    // Each pass builder adds to `passes` the passes that pipelines are made for.
+    graph::Graph build_frame_graph(FramePasses& passes);
     FrameResources frame_resources(graph::Graph& g);
-    graph::ImageHandle add_shadow_passes(graph::Graph& g, const FrameResources& f);
-    graph::ImageHandle add_gi_passes(graph::Graph& g, const FrameResources& f, std::optional<graph::ImageHandle> shadow);
-    IndirectLight add_gather_passes(graph::Graph& g, const FrameResources& f, graph::ImageHandle probe_irradiance);
+    graph::ImageHandle add_shadow_passes(graph::Graph& g, const FrameResources& f, FramePasses& passes);
+    graph::ImageHandle add_gi_passes(graph::Graph& g, const FrameResources& f, std::optional<graph::ImageHandle> shadow,
+                                     FramePasses& passes);
+    IndirectLight add_gather_passes(graph::Graph& g, const FrameResources& f, graph::ImageHandle probe_irradiance,
+                                    FramePasses& passes);
     // The forward pass's results: the radiance and the camera's depth. The
     // depth has settings_.msaa samples; so has the radiance, for a later pass
     // to draw over and resolve, unless this pass is the last to draw (`last`):
@@ -134,11 +138,11 @@ private:
         graph::ImageHandle radiance, depth;
     };
     Shaded add_forward_pass(graph::Graph& g, const FrameResources& f, std::optional<graph::ImageHandle> shadow,
-                            const std::optional<IndirectLight>& indirect, bool last);
+                            const std::optional<IndirectLight>& indirect, bool last, FramePasses& passes);
     // The single-sampled "radiance" a multisample resolve writes.
     graph::ImageHandle resolve_target(graph::Graph& g) const;
     graph::ImageHandle add_probe_view_pass(graph::Graph& g, const FrameResources& f, graph::ImageHandle probe_irradiance,
-                                           const Shaded& shaded);
+                                           const Shaded& shaded, FramePasses& passes);
     // `materials`: bind each draw's material as set 1 and blend BLEND ones last (the forward pass).
     void draw_geometry(const graph::PassContext& pass, const FrameResources& f, const PassPipeline& pipeline,
                        bool materials) const;
@@ -171,6 +175,7 @@ private:
     std::optional<gpu::Buffer> readback_;  // readback output only
     std::optional<gpu::Buffer> gi_report_;  // with probes: the status the last frame left
     std::unique_ptr<Pipelines> pipelines_;
+    FramePasses passes_;  // of the compiled frame
     graph::BufferHandle uniforms_;
     std::unique_ptr<graph::ExecutableGraph> graph_;
 };

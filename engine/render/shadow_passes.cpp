@@ -30,7 +30,7 @@ std::string layer_pass(const char* pass, std::size_t light, std::size_t lights, 
 
 }  // namespace
 
-graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResources& f) {
+graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResources& f, FramePasses& passes) {
     // One array holds every light's layers (its map or cube faces, light_view.hpp),
     // an array even with one: one shader for all. A light's layers use the first
     // map_size texels of the array's side, the largest light's.
@@ -51,7 +51,7 @@ graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResou
     // One depth-only pass into one layer of `maps`, culling `cull`.
     auto add_depth_pass = [&](const std::string& name, graph::ImageHandle& maps, VkCullModeFlags cull,
                               std::uint32_t layer, std::uint32_t size) {
-        g.add_pass(name, PassKind::graphics,
+        const graph::PassHandle pass = g.add_pass(name, PassKind::graphics,
                    [&](PassBuilder& b) {
                        b.read(f.uniforms, Usage::uniform_read, {.binding = binding::frame});
                        b.read(f.vertices, Usage::vertex_input);
@@ -59,6 +59,7 @@ graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResou
                        maps = b.depth_attachment(maps, clear_far, graph::Subresources::layer(layer));
                    },
                    [this, f, cull, layer, size](const PassContext& pass) { draw_shadow(pass, f, cull, layer, size); });
+        if (!passes.shadow) passes.shadow = pass;
     };
     std::uint32_t layer = 0;
     for (std::size_t light = 0; light < light_views_.size(); ++light) {
@@ -70,7 +71,7 @@ graph::ImageHandle Renderer::add_shadow_passes(graph::Graph& g, const FrameResou
                            VK_CULL_MODE_FRONT_BIT, layer, view.map_size);
         }
     }
-    g.add_pass("combine", PassKind::compute,
+    passes.combine = g.add_pass("combine", PassKind::compute,
                [&](PassBuilder& b) {
                    b.read(f.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
                    b.read(front_faces, Usage::sampled_compute,

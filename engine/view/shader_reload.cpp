@@ -1,5 +1,8 @@
 #include "view/shader_reload.hpp"
 
+#include "spirv/variant_sources.h"
+
+#include <sstream>
 #include <system_error>
 
 namespace xilight::view {
@@ -27,42 +30,22 @@ std::optional<ShaderReload> ShaderReloader::poll() {
 ShaderReload ShaderReloader::compile_all() const {
     render::ShaderCode code;
     std::string errors;
-    auto build = [&](const char* file, std::vector<std::string> defines, std::vector<std::uint32_t>& into) {
-        CompiledShader shader = compiler_.compile(folder_ / file, defines);
+    // The variants shaders/CMakeLists.txt compiles at build time, with the same defines.
+    for (std::size_t i = 0; i < shaders::variant_count; ++i) {
+        const shaders::VariantSource& variant = shaders::variant_sources[i];
+        std::vector<std::string> defines;
+        std::istringstream words(variant.defines);
+        for (std::string define; words >> define;) defines.push_back(define);
+        CompiledShader shader = compiler_.compile(folder_ / variant.source, defines);
         if (shader.ok()) {
-            into = std::move(shader.spirv);
-            return;
+            code.modules[i] = std::move(shader.spirv);
+            continue;
         }
-        errors += std::string(file);
+        errors += variant.source;
         for (const std::string& d : defines) errors += " (" + d + ")";
         errors += ":\n" + shader.log;
-        if (!errors.empty() && errors.back() != '\n') errors += '\n';
-    };
-    build("forward.vert", {}, code.forward_vert);
-    // The variants shaders/CMakeLists.txt compiles at build time.
-    for (int technique = 0; technique < 6; ++technique) {
-        for (int probes = 0; probes < 2; ++probes) {
-            build("forward.frag", {"TECHNIQUE=" + std::to_string(technique), "PROBES=" + std::to_string(probes)},
-                  code.forward_frag[technique][probes]);
-        }
+        if (errors.back() != '\n') errors += '\n';
     }
-    build("shadow.vert", {"MASKED=0"}, code.shadow_vert);
-    build("shadow.vert", {"MASKED=1"}, code.shadow_masked_vert);
-    build("shadow_mask.frag", {}, code.shadow_mask_frag);
-    build("combine.comp", {}, code.combine_comp);
-    for (int shadows = 0; shadows < 3; ++shadows) {
-        build("gi_direct.comp", {"SHADOWS=" + std::to_string(shadows)}, code.gi_direct_comp[shadows]);
-    }
-    for (int still = 0; still < 2; ++still) {
-        build("gi_check.comp", {"EXTRAPOLATE=" + std::to_string(still)}, code.gi_check_comp[still]);
-        build("gi_blend.comp", {"KEEP_CHANGE=" + std::to_string(still)}, code.gi_blend_comp[still]);
-    }
-    build("gi_relight.comp", {}, code.gi_relight_comp);
-    build("gi_extrapolate.comp", {}, code.gi_extrapolate_comp);
-    build("gi_surface.frag", {}, code.gi_surface_frag);
-    build("gi_gather.comp", {}, code.gi_gather_comp);
-    build("probe_view.vert", {}, code.probe_view_vert);
-    build("probe_view.frag", {}, code.probe_view_frag);
     if (!errors.empty()) return {std::nullopt, errors};
     return {std::move(code), {}};
 }

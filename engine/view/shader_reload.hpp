@@ -28,10 +28,12 @@ public:
 
     const std::filesystem::path& folder() const { return folder_; }
 
+    // Every line of shaders/variants.txt compiled from the folder's sources.
+    ShaderReload compile_all() const;
+
 private:
     using Stamps = std::map<std::string, std::pair<std::filesystem::file_time_type, std::uintmax_t>>;
     Stamps stamps() const;
-    ShaderReload compile_all() const;
 
     std::filesystem::path folder_;
     GlslCompiler compiler_;

@@ -52,6 +52,9 @@ eyes = {f'shadow_{faces}_faces_culled_eye{e}' for faces in ('back', 'front') for
 assert eyes | {'combine', 'gi_direct', 'gi_relight_1', 'gi_gather', 'forward', 'readback'} <= passes, s['pass_ms']
 assert s['settings']['technique'] == 'soft' and s['settings']['indirect'] == 'probes' and s['device']['name']
 assert s['gi']['updates'] >= 1 and s['gi']['probes'] >= 8 and s['gi']['active_probes'] <= s['gi']['probes'], s['gi']
+# The probes' GPU time is the time of their passes, every one named gi_ (and none else).
+probe_ms = sum(ms for name, ms in s['pass_ms'].items() if name.startswith('gi_'))
+assert abs(s['gi']['gpu_ms'] - probe_ms) <= 1e-6 * max(1.0, probe_ms) and probe_ms > 0, (s['gi']['gpu_ms'], probe_ms)
 " "$work/stats.json"
 expect 0 "render EXR" -- "$xilight" render "$box" -o "$work/box.exr" --technique phong "${small[@]}"
 check "the EXR exists" test -s "$work/box.exr"

@@ -1,7 +1,7 @@
 # The viewer: its GPU-free pieces (unit), and a scripted session in a real
 # window under Xvfb on the Vulkan device (lavapipe without a GPU).
-xilight_add_unit_test(test_view SOURCES test_view_unit.cpp LIBS xilight::view)
-target_compile_definitions(test_view PRIVATE XILIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # reads docs/viewer.md
+xilight_add_unit_test(test_view SOURCES test_view_unit.cpp test_shader_variants.cpp LIBS xilight::view)
+target_compile_definitions(test_view PRIVATE XILIGHT_SOURCE_DIR="${PROJECT_SOURCE_DIR}")  # docs/viewer.md, shaders/
 
 add_test(NAME view_session
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/test_view_session.sh $<TARGET_FILE:xilight> ${PROJECT_SOURCE_DIR})

@@ -88,6 +88,10 @@ const ResourceState cleared_image{VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCES
 const ResourceState cleared_buffer{VK_PIPELINE_STAGE_2_ALL_TRANSFER_BIT, VK_ACCESS_2_TRANSFER_WRITE_BIT,
                                    VK_IMAGE_LAYOUT_UNDEFINED};
 
+PassTiming timing_of(const Graph& graph, std::uint32_t pass, double milliseconds) {
+    return {graph.passes()[pass].name, milliseconds, {pass, graph.id()}};
+}
+
 }  // namespace
 
 std::string result_name(VkResult result) {
@@ -267,7 +271,7 @@ void ExecutableGraph::record(VkCommandBuffer cmd) {
             if (auto ms = timestamps_->read(slot, false)) {
                 FrameTimings t{frames_ - options_.frames_in_flight, {}};
                 for (std::size_t i = 0; i < plan_.passes.size(); ++i) {
-                    t.passes.push_back({graph_.passes()[plan_.passes[i].pass].name, (*ms)[i]});
+                    t.passes.push_back(timing_of(graph_, plan_.passes[i].pass, (*ms)[i]));
                 }
                 latest_timings_ = std::move(t);
             }
@@ -354,7 +358,7 @@ std::vector<PassTiming> ExecutableGraph::timings() const {
     const auto slot = static_cast<std::uint32_t>((frames_ - 1) % options_.frames_in_flight);
     const auto ms = timestamps_->read(slot, true);
     for (std::size_t i = 0; i < plan_.passes.size(); ++i) {
-        result.push_back({graph_.passes()[plan_.passes[i].pass].name, (*ms)[i]});
+        result.push_back(timing_of(graph_, plan_.passes[i].pass, (*ms)[i]));
     }
     return result;
 }
@@ -378,6 +382,13 @@ VkBuffer ExecutableGraph::buffer(BufferHandle handle, std::uint32_t slot) const 
         throw GraphError({"buffer: not a buffer of this graph"});
     }
     return physical_->copy(handle.index, slot % options_.frames_in_flight, frames_).buffer;
+}
+
+VkDescriptorSetLayout ExecutableGraph::set_layout(PassHandle pass) const {
+    if (pass.graph != graph_.id() || pass.index >= graph_.passes().size()) {
+        throw GraphError({"set_layout: not a pass of this graph"});
+    }
+    return descriptors_->layout(pass.index);
 }
 
 VkDescriptorSetLayout ExecutableGraph::set_layout(const std::string& pass) const {

@@ -260,11 +260,12 @@ void Graph::export_buffer(BufferHandle buffer, Usage usage) {
     resources_[buffer.index].final = state_after(usage);
 }
 
-void Graph::add_pass(std::string name, PassKind kind, const std::function<void(PassBuilder&)>& setup,
-                     RecordFn record) {
+PassHandle Graph::add_pass(std::string name, PassKind kind, const std::function<void(PassBuilder&)>& setup,
+                           RecordFn record) {
     passes_.push_back({.name = std::move(name), .kind = kind, .record = std::move(record)});
     PassBuilder builder(*this, passes_.back());
     setup(builder);
+    return {static_cast<std::uint32_t>(passes_.size() - 1), id_};
 }
 
 namespace detail {
@@ -283,6 +284,13 @@ std::vector<VkDescriptorSetLayoutBinding> layout_bindings(const PassDecl& pass) 
 }
 
 }  // namespace detail
+
+std::vector<VkDescriptorSetLayoutBinding> Graph::set_layout_bindings(PassHandle pass) const {
+    if (pass.graph != id_ || pass.index >= passes_.size()) {
+        throw GraphError({"set_layout_bindings: not a pass of this graph"});
+    }
+    return detail::layout_bindings(passes_[pass.index]);
+}
 
 std::vector<VkDescriptorSetLayoutBinding> Graph::set_layout_bindings(const std::string& pass) const {
     for (const PassDecl& p : passes_)

@@ -93,6 +93,37 @@ TEST(Descriptors, ComputePassesAndCustomUsages) {
     }
 }
 
+// Passes of the same name (an engine's own repeats) are told apart by the
+// handle add_pass returns; a handle of another graph is refused.
+TEST(Descriptors, AddPassReturnsTheHandleThatFindsThePassItAdded) {
+    Graph g;
+    BufferHandle params = g.import_buffer({.desc = {"params", 64}});
+    BufferHandle data = g.import_buffer({.desc = {"data", 64}});
+    const PassHandle first = g.add_pass("step", PassKind::compute, [&](PassBuilder& b) {
+        data = b.write(data, Usage::storage_read_write_compute, {.binding = 0});
+    }, nothing);
+    const PassHandle second = g.add_pass("step", PassKind::compute, [&](PassBuilder& b) {
+        b.read(params, Usage::uniform_read_compute, {.binding = 3});
+        data = b.write(data, Usage::storage_read_write_compute, {.binding = 1});
+    }, nothing);
+    EXPECT_EQ(first.index, 0u);
+    EXPECT_EQ(second.index, 1u);
+    EXPECT_EQ(simplified(g.set_layout_bindings(first)),
+              (std::vector<Binding>{{0, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}}));
+    EXPECT_EQ(simplified(g.set_layout_bindings(second)),
+              (std::vector<Binding>{{3, VK_DESCRIPTOR_TYPE_UNIFORM_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT},
+                                    {1, VK_DESCRIPTOR_TYPE_STORAGE_BUFFER, VK_SHADER_STAGE_COMPUTE_BIT}}));
+    Graph other;
+    for (const PassHandle foreign : {PassHandle{0, other.id()}, PassHandle{7, g.id()}, PassHandle{}}) {
+        try {
+            g.set_layout_bindings(foreign);
+            FAIL() << "pass " << foreign.index << " of graph " << foreign.graph << " is not one of g's";
+        } catch (const GraphError& e) {
+            EXPECT_STREQ(e.what(), "set_layout_bindings: not a pass of this graph");
+        }
+    }
+}
+
 TEST(Descriptors, ABindingNumberNamesOneUseOfThePass) {
     Graph g;
     ImageHandle a = g.import_image({.desc = {"a", VK_FORMAT_R32_SFLOAT, {8, 8}}});

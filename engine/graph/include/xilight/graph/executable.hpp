@@ -50,6 +50,7 @@ struct ExecutableOptions {
 struct PassTiming {
     std::string pass;
     double milliseconds = 0.0;
+    PassHandle handle;  // the pass as add_pass returned it
 };
 
 struct FrameTimings {
@@ -127,6 +128,7 @@ public:
     VkImageView view(ImageHandle handle, const Subresources& range = {}, std::uint32_t slot = 0) const;
     VkBuffer buffer(BufferHandle handle, std::uint32_t slot = 0) const;
     // The layout the graph made for a pass's bindings (null without bindings).
+    VkDescriptorSetLayout set_layout(PassHandle pass) const;
     VkDescriptorSetLayout set_layout(const std::string& pass) const;
 
     const Graph& graph() const { return graph_; }

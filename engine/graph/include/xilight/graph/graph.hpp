@@ -184,9 +184,10 @@ public:
     void export_buffer(BufferHandle buffer, Usage usage);
 
     // setup declares the pass's uses; record is called when the compiled
-    // graph is recorded into a command buffer.
-    void add_pass(std::string name, PassKind kind, const std::function<void(PassBuilder&)>& setup,
-                  RecordFn record);
+    // graph is recorded into a command buffer. The name is for people (debug
+    // labels, timings, errors); the handle is how code finds the pass again.
+    PassHandle add_pass(std::string name, PassKind kind, const std::function<void(PassBuilder&)>& setup,
+                        RecordFn record);
 
     const std::vector<ResourceDecl>& resources() const { return resources_; }
     const std::vector<PassDecl>& passes() const { return passes_; }
@@ -194,7 +195,8 @@ public:
 
     // The descriptor-set layout of a pass: one binding per use declared with
     // a binding number, its descriptor type and shader stages from the usage.
-    // Throws GraphError for an unknown pass.
+    // Throws GraphError for a pass of another graph, or an unknown name.
+    std::vector<VkDescriptorSetLayoutBinding> set_layout_bindings(PassHandle pass) const;
     std::vector<VkDescriptorSetLayoutBinding> set_layout_bindings(const std::string& pass) const;
 
     // Everything that decides the compiled plan (descriptions, passes, uses),

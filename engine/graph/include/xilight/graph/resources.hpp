@@ -34,6 +34,15 @@ struct BufferHandle {
     friend bool operator==(const BufferHandle&, const BufferHandle&) = default;
 };
 
+// A pass of a graph, as add_pass returns it: what the pass's user keeps to
+// find it again (its set layout, its timing) without its name.
+struct PassHandle {
+    std::uint32_t index = invalid_index;
+    std::uint32_t graph = 0;
+    bool valid() const { return index != invalid_index; }
+    friend bool operator==(const PassHandle&, const PassHandle&) = default;
+};
+
 enum class ImageType {
     image_2d,        // one layer, or a 2D array when array_layers > 1
     image_2d_array,  // a 2D array even with one layer (shaders that take a count of layers)
