@@ -26,8 +26,14 @@ std::vector<gi::Triangle> triangles_of(const scene::Scene& scene) {
 
 }  // namespace
 
-bool shadows_outside_frustum(const scene::Scene& scene, const scene::Light& light, const glm::mat4& view,
+const gi::Bvh& SceneOccluders::bvh() {
+    if (!bvh_) bvh_.emplace(triangles_of(scene_));
+    return *bvh_;
+}
+
+bool shadows_outside_frustum(SceneOccluders& occluders, const scene::Light& light, const glm::mat4& view,
                              float tan_half, float coplanar) {
+    const scene::Scene& scene = occluders.scene();
     const glm::vec3 axis = -glm::vec3(view[0][2], view[1][2], view[2][2]);  // the view looks down -z
     const float cos_cone = light.type == scene::LightType::spot ? std::cos(light.outer_cone) : -1.0f;
     const float scene_size = glm::length(scene.bounds.extent());
@@ -41,8 +47,7 @@ bool shadows_outside_frustum(const scene::Scene& scene, const scene::Light& ligh
         });
     });
     if (all_inside) return false;
-    const std::vector<gi::Triangle> triangles = triangles_of(scene);
-    const gi::Bvh bvh(triangles);
+    const gi::Bvh& bvh = occluders.bvh();
     auto depth = [&](glm::vec3 p) { return glm::dot(p - light.position, axis); };
     for (const glm::vec3& d : gi::sphere_directions(direction_count)) {
         const glm::vec3 v = glm::mat3(view) * d;

@@ -1,9 +1,12 @@
 // Whether one shadow map can hold every shadow a light casts.
 #pragma once
 
+#include "gi/bvh.hpp"
 #include "scene/scene.hpp"
 
 #include <glm/glm.hpp>
+
+#include <optional>
 
 namespace xilight::render {
 
@@ -19,7 +22,21 @@ namespace xilight::render {
 // any meets a second surface beyond its first. The directions are fixed, so
 // the answer is deterministic; their spacing, about 0.8 degrees, is the
 // thinnest wall, as seen from the light, that they are sure to find.
-bool shadows_outside_frustum(const scene::Scene& scene, const scene::Light& light, const glm::mat4& view,
+// The scene's triangles in one BVH for those rays, built on first use and
+// kept for every light of the scene: a scene of millions of triangles builds
+// it once, and only when some light needs it.
+class SceneOccluders {
+public:
+    explicit SceneOccluders(const scene::Scene& scene) : scene_(scene) {}
+    const scene::Scene& scene() const { return scene_; }
+    const gi::Bvh& bvh();
+
+private:
+    const scene::Scene& scene_;
+    std::optional<gi::Bvh> bvh_;
+};
+
+bool shadows_outside_frustum(SceneOccluders& occluders, const scene::Light& light, const glm::mat4& view,
                              float tan_half, float coplanar);
 
 }  // namespace xilight::render

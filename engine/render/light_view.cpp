@@ -127,6 +127,13 @@ LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, s
 
 LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, std::uint32_t map_size,
                          std::span<const glm::vec3> eyes) {
+    SceneOccluders occluders(scene);
+    return fit_light_view(occluders, light, map_size, eyes);
+}
+
+LightView fit_light_view(SceneOccluders& occluders, const scene::Light& light, std::uint32_t map_size,
+                         std::span<const glm::vec3> eyes) {
+    const scene::Scene& scene = occluders.scene();
     if (eyes.empty()) throw std::invalid_argument("fit_light_view: no eye to look from");
     const glm::vec3 axis = light_axis(scene, light);
     const float scene_size = std::max(glm::length(scene.bounds.extent()), 1e-30f);
@@ -169,7 +176,7 @@ LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, s
     const glm::mat4 light_view = glm::lookAtRH(light.position, light.position + axis, up_for(axis));
     LightView lv;
     lv.eyes.assign(eyes.begin(), eyes.end());
-    if (!shadows_outside_frustum(scene, light, light_view, tan_half, coplanar)) {
+    if (!shadows_outside_frustum(occluders, light, light_view, tan_half, coplanar)) {
         float nearest = z_max;
         for (const glm::mat4& view : views) nearest = std::min(nearest, nearest_surface_depth(scene, view, tan_half, coplanar, {}, z_max));
         lv.views = views;

@@ -1,6 +1,7 @@
 // The shadow-casting light's views and projection, fitted to the scene.
 #pragma once
 
+#include "render/light_coverage.hpp"
 #include "scene/scene.hpp"
 
 #include <glm/glm.hpp>
@@ -76,6 +77,9 @@ LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, s
 // looking along the light's axis: one layout and one projection that hold
 // what each eye needs, decided for the light's own position.
 LightView fit_light_view(const scene::Scene& scene, const scene::Light& light, std::uint32_t map_size,
+                         std::span<const glm::vec3> eyes);
+// The same, with `occluders` (of `scene`) kept from one light to the next.
+LightView fit_light_view(SceneOccluders& occluders, const scene::Light& light, std::uint32_t map_size,
                          std::span<const glm::vec3> eyes);
 
 // The layer of the first eye's shadow maps whose frustum holds p (the cube

@@ -45,6 +45,7 @@ std::vector<glm::vec3> sampled_emitter(const scene::Scene& scene, const scene::L
 std::vector<LightView> fit_light_views(const scene::Scene& scene, const RenderSettings& settings,
                                        std::vector<std::string>& notes) {
     std::vector<LightView> views;
+    SceneOccluders occluders(scene);  // one BVH for every light's coverage test
     const std::size_t count = std::min(scene.lights.size(), static_cast<std::size_t>(max_lights));
     std::uint32_t layers = 0;
     for (std::size_t l = 0; l < count; ++l) {
@@ -56,7 +57,8 @@ std::vector<LightView> fit_light_views(const scene::Scene& scene, const RenderSe
             views.emplace_back();
             continue;
         }
-        LightView view = fit_light_view(scene, light, settings.shadow_map);
+        const glm::vec3 own_eye = light.position;
+        LightView view = fit_light_view(occluders, light, settings.shadow_map, std::span(&own_eye, 1));
         if (light.type == scene::LightType::directional) {
             view = cascaded(std::move(view), scene, camera_for(scene, settings.camera), settings.aspect());
         }
@@ -74,7 +76,7 @@ std::vector<LightView> fit_light_views(const scene::Scene& scene, const RenderSe
             if (samples > 1) {
                 const auto side = static_cast<std::uint32_t>(std::ceil(std::sqrt(static_cast<double>(samples))));
                 const std::vector<glm::vec3> eyes = outermost_first(lighting::area_light_samples(emitter, samples));
-                view = fit_light_view(scene, light, std::max(settings.shadow_map / side, 16u), eyes);
+                view = fit_light_view(occluders, light, std::max(settings.shadow_map / side, 16u), eyes);
             }
         }
         view.shadowing_unchecked = casting == lighting::ShadowCasting::unchecked;

@@ -77,16 +77,6 @@ RenderSettings checked(RenderSettings s, const gpu::Context& context, std::vecto
     return s;
 }
 
-// make_area_light copies its primitive's triangles in index order.
-bool is_emitter_of(const scene::Primitive& primitive, const scene::Light& light, const scene::Scene& scene) {
-    if (!scene.materials.at(primitive.material).is_emissive() || primitive.indices.size() != light.triangles.size()) {
-        return false;
-    }
-    for (std::size_t i = 0; i < primitive.indices.size(); ++i)
-        if (primitive.vertices[primitive.indices[i]].position != light.triangles[i]) return false;
-    return true;
-}
-
 // The scene with lights[0] moved to `position`. An area light's emitter
 // primitive moves with it; a directional light keeps shining from there
 // towards the scene's centre. The bounds stay the file's, so the defaults that
@@ -100,10 +90,8 @@ scene::Scene with_light_at(const scene::Scene& scene, glm::vec3 position) {
     if (light.type == scene::LightType::directional && position != scene.bounds.center()) {
         light.direction = glm::normalize(scene.bounds.center() - position);
     }
-    for (scene::Primitive& primitive : moved.primitives) {
-        if (light.type != scene::LightType::area || !is_emitter_of(primitive, scene.lights.front(), scene)) continue;
-        for (scene::Vertex& v : primitive.vertices) v.position += shift;
-        break;
+    if (light.type == scene::LightType::area && light.emitter) {
+        for (scene::Vertex& v : moved.primitives.at(*light.emitter).vertices) v.position += shift;
     }
     return moved;
 }
@@ -126,9 +114,7 @@ std::vector<bool> direct_light_primitives(const scene::Scene& scene, std::size_t
     std::vector<bool> result(scene.primitives.size(), false);
     for (std::size_t l = 0; l < lights; ++l) {
         const scene::Light& light = scene.lights[l];
-        if (light.type != scene::LightType::area) continue;
-        for (std::size_t p = 0; p < scene.primitives.size(); ++p)
-            if (is_emitter_of(scene.primitives[p], light, scene)) result[p] = true;
+        if (light.type == scene::LightType::area && light.emitter) result.at(*light.emitter) = true;
     }
     return result;
 }

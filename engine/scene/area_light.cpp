@@ -2,10 +2,11 @@
 
 namespace xilight::scene {
 
-Light make_area_light(const Primitive& primitive, const Material& material, std::string name) {
+Light make_area_light(const Primitive& primitive, std::size_t index, const Material& material, std::string name) {
     Light light;
     light.name = std::move(name);
     light.type = LightType::area;
+    light.emitter = index;
     light.color = material.emission;
     light.triangles.reserve(primitive.indices.size());
 

@@ -11,7 +11,8 @@ namespace xilight::scene {
 // seen from the side their normals face, which is the emitting side); position
 // is the area-weighted centroid, direction the area-weighted unit normal (the
 // largest triangle's normal when they cancel out, as on a closed emitter),
-// color the material's radiance. `primitive` must have at least one triangle.
-Light make_area_light(const Primitive& primitive, const Material& material, std::string name);
+// color the material's radiance, emitter `index`, the primitive's in
+// Scene::primitives. `primitive` must have at least one triangle.
+Light make_area_light(const Primitive& primitive, std::size_t index, const Material& material, std::string name);
 
 }  // namespace xilight::scene

@@ -295,7 +295,7 @@ private:
             // An emissive texture's surface glows but lights nothing: its pattern
             // is not one emitter's radiance (glTF viewers light nothing by emission).
             if (surface.is_emissive() && !surface.emissive_texture.present()) {
-                area_lights_.push_back(make_area_light(primitive, surface, placements_[p].where));
+                area_lights_.push_back(make_area_light(primitive, p, surface, placements_[p].where));
             }
         }
         warn_of_lost_precision(glm::length(max - min));

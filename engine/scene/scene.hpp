@@ -204,6 +204,9 @@ struct Light {
     // area only: render-space triangles of the emitter, three corners each,
     // wound counter-clockwise seen from the emitting side.
     std::vector<glm::vec3> triangles;
+    // area only: the primitive whose surface emits it (Scene::primitives);
+    // none for an emitter that is not drawn.
+    std::optional<std::size_t> emitter;
     bool is_default = false;  // true when the file has no light and one was made
 };
 

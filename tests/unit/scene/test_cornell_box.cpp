@@ -100,6 +100,13 @@ TEST_F(CornellBox, HasOneAreaLightEmittingDown) {
         const std::array<glm::vec3, 3> c = {area.triangles[3 * t], area.triangles[3 * t + 1], area.triangles[3 * t + 2]};
         expect_near(winding_normal(c), {0.0f, -1.0f, 0.0f}, 1e-6f);
     }
+    // The light knows the primitive that emits it: its triangles, in index order.
+    ASSERT_TRUE(area.emitter);
+    const Primitive& emitter = scene().primitives.at(*area.emitter);
+    EXPECT_TRUE(scene().materials.at(emitter.material).is_emissive());
+    ASSERT_EQ(emitter.indices.size(), area.triangles.size());
+    for (std::size_t i = 0; i < emitter.indices.size(); ++i)
+        EXPECT_EQ(emitter.vertices[emitter.indices[i]].position, area.triangles[i]) << "corner " << i;
 }
 
 TEST_F(CornellBox, RoomSurfacesFaceIntoTheRoom) {
