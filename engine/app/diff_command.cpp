@@ -6,7 +6,7 @@
 #include "app/failure.hpp"
 #include "app/option_checks.hpp"
 #include "app/path_checks.hpp"
-#include "image/diff_report.hpp"
+#include "diff/diff_report.hpp"
 #include "image/image_io.hpp"
 #include "image/output_target.hpp"
 
@@ -18,8 +18,8 @@
 namespace xilight::app {
 namespace {
 
-using image::DiffResult;
-using image::DiffVerdict;
+using diff::DiffResult;
+using diff::DiffVerdict;
 
 int exit_code(DiffVerdict verdict) {
     switch (verdict) {
@@ -50,10 +50,10 @@ std::string values(const std::vector<float>& v) {
 
 // The one-line verdict; `part` names the subimage when -a compares several.
 void print_summary(std::FILE* out, const DiffResult& r, const std::string& part) {
-    const image::DiffMetrics& m = r.metrics;
+    const diff::DiffMetrics& m = r.metrics;
     std::fprintf(out, "%s%s: mean %.6g, RMS %.6g, PSNR %.2f dB, max %.6g at (%d, %d) %s, %llu of %llu pixels (%.4g%%) "
                       "over --fail %g",
-                 part.c_str(), upper(image::verdict_name(r.verdict)).c_str(), m.mean_error, m.rms_error, m.psnr,
+                 part.c_str(), upper(diff::verdict_name(r.verdict)).c_str(), m.mean_error, m.rms_error, m.psnr,
                  m.max_error, m.max_x, m.max_y, one_line(m.max_channel).c_str(),
                  static_cast<unsigned long long>(m.failing_pixels), static_cast<unsigned long long>(m.pixels), percent_of(m.failing_pixels, m.pixels), r.tolerances.fail);
     if (m.nonfinite_pixels > 0) {
@@ -64,8 +64,8 @@ void print_summary(std::FILE* out, const DiffResult& r, const std::string& part)
 
 // -v: what idiff -v prints, one fact a line.
 void print_details(std::FILE* out, const DiffResult& r) {
-    const image::DiffMetrics& m = r.metrics;
-    const image::DiffTolerances& t = r.tolerances;
+    const diff::DiffMetrics& m = r.metrics;
+    const diff::DiffTolerances& t = r.tolerances;
     std::fprintf(out, "  %d x %d, compared channels:", r.golden.width, r.golden.height);
     for (const std::string& c : r.compared_channels) std::fprintf(out, " %s", one_line(c).c_str());  // names from the files
     std::fprintf(out, "\n  mean error = %.6g\n  RMS error = %.6g\n  peak SNR = %.6g dB\n", m.mean_error, m.rms_error,
@@ -82,10 +82,10 @@ void print_details(std::FILE* out, const DiffResult& r) {
 }
 
 // What -a compares: every part of both files, or the first.
-std::vector<image::ImagePart> parts_to_compare(const DiffOptions& o, std::string& mismatch) {
+std::vector<diff::ImagePart> parts_to_compare(const DiffOptions& o, std::string& mismatch) {
     if (!o.all_parts) {
-        const auto golden = image::parts_of(o.golden), actual = image::parts_of(o.actual);
-        const auto subimages = [](const std::vector<image::ImagePart>& parts) {
+        const auto golden = diff::parts_of(o.golden), actual = diff::parts_of(o.actual);
+        const auto subimages = [](const std::vector<diff::ImagePart>& parts) {
             return parts.empty() ? 0 : parts.back().subimage + 1;
         };
         if (subimages(golden) > 1 || subimages(actual) > 1) {
@@ -94,13 +94,13 @@ std::vector<image::ImagePart> parts_to_compare(const DiffOptions& o, std::string
         }
         return {{}};
     }
-    const auto golden = image::parts_of(o.golden), actual = image::parts_of(o.actual);
+    const auto golden = diff::parts_of(o.golden), actual = diff::parts_of(o.actual);
     if (!golden.empty() && !actual.empty() && golden != actual) {
         mismatch = "the images have different subimages or MIP levels: golden " + o.golden.string() + " has " +
                    std::to_string(golden.size()) + ", actual " + o.actual.string() + " has " +
                    std::to_string(actual.size());
     }
-    return golden.empty() || actual.empty() ? std::vector<image::ImagePart>{{}} : golden;
+    return golden.empty() || actual.empty() ? std::vector<diff::ImagePart>{{}} : golden;
 }
 
 bool to_standard_output(const std::filesystem::path& path) {
@@ -214,7 +214,7 @@ int run_diff(const DiffOptions& o) {
     if (!o.html.empty() && std::filesystem::exists(o.html, ec) && !std::filesystem::is_directory(o.html, ec)) {
         return fail(diff_file_error, o.html.string() + ": --html names a folder, and this is not one");
     }
-    image::DiffTolerances tolerances = o.tolerances;
+    diff::DiffTolerances tolerances = o.tolerances;
     tolerances.warn = o.warn.value_or(tolerances.fail);
 
     // With any output on standard output, the verdict goes to stderr, so
@@ -223,10 +223,10 @@ int run_diff(const DiffOptions& o) {
         to_standard_output(o.difference) || to_standard_output(o.heatmap) || to_standard_output(o.json);
     std::FILE* verdicts = data_on_stdout ? stderr : stdout;
     std::string mismatch;
-    const std::vector<image::ImagePart> parts = parts_to_compare(o, mismatch);
+    const std::vector<diff::ImagePart> parts = parts_to_compare(o, mismatch);
     DiffResult shown;  // the worst comparison: the one the files show
     for (std::size_t i = 0; i < parts.size(); ++i) {
-        const DiffResult result = image::compare_images(o.golden, o.actual, tolerances, parts[i]);
+        const DiffResult result = diff::compare_images(o.golden, o.actual, tolerances, parts[i]);
         const std::string part = parts.size() > 1 ? "subimage " + std::to_string(parts[i].subimage) + ", MIP level " +
                                                         std::to_string(parts[i].miplevel) + ": "
                                                   : "";
@@ -251,11 +251,11 @@ int run_diff(const DiffOptions& o) {
     try {
         const bool differs = shown.compared() && shown.metrics.max_error > 0.0;
         if (shown.compared() && !o.difference.empty() && (differs || !o.only_if_different)) {
-            image::write_difference_image(o.difference, shown, o.absolute, o.scale, format);
+            diff::write_difference_image(o.difference, shown, o.absolute, o.scale, format);
         }
-        if (shown.compared() && !o.heatmap.empty()) image::write_heatmap(o.heatmap, shown);
+        if (shown.compared() && !o.heatmap.empty()) diff::write_heatmap(o.heatmap, shown);
         if (!o.json.empty()) image::write_text_file(o.json, result_json(shown));
-        if (!o.html.empty()) image::write_diff_report(o.html, shown);
+        if (!o.html.empty()) diff::write_diff_report(o.html, shown);
     } catch (const image::ImageError& e) {
         return fail(diff_file_error, e.what());
     }

@@ -3,7 +3,7 @@
 // codes of OpenImageIO's idiff.
 #pragma once
 
-#include "image/diff.hpp"
+#include "diff/diff.hpp"
 
 #include <CLI/CLI.hpp>
 
@@ -30,7 +30,7 @@ struct DiffOptions {
     std::filesystem::path json;        // empty: none
     std::filesystem::path html;        // --html DIR; empty: none
     std::string format;                // of -o; empty: its extension
-    image::DiffTolerances tolerances;
+    diff::DiffTolerances tolerances;
     std::optional<double> warn;  // unset: the --fail value
     bool absolute = false;
     float scale = 1.0f;

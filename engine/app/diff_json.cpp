@@ -9,7 +9,7 @@ double percent_of(std::uint64_t count, std::uint64_t total) {
     return total == 0 ? 0.0 : 100.0 * static_cast<double>(count) / static_cast<double>(total);
 }
 
-nlohmann::ordered_json image_json(const image::DiffImageInfo& info) {
+nlohmann::ordered_json image_json(const diff::DiffImageInfo& info) {
     nlohmann::ordered_json j = {{"file", info.file.string()}};
     const bool read = !info.channels.empty();
     j["width"] = read ? nlohmann::ordered_json(info.width) : nullptr;
@@ -20,11 +20,11 @@ nlohmann::ordered_json image_json(const image::DiffImageInfo& info) {
 
 }  // namespace
 
-std::string result_json(const image::DiffResult& r) {
-    const image::DiffTolerances& t = r.tolerances;
-    const image::DiffMetrics& m = r.metrics;
+std::string result_json(const diff::DiffResult& r) {
+    const diff::DiffTolerances& t = r.tolerances;
+    const diff::DiffMetrics& m = r.metrics;
     nlohmann::ordered_json j;
-    j["verdict"] = image::verdict_name(r.verdict);
+    j["verdict"] = diff::verdict_name(r.verdict);
     j["message"] = r.message;
     j["golden"] = image_json(r.golden);
     j["actual"] = image_json(r.actual);

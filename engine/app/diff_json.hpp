@@ -2,13 +2,13 @@
 // tolerances as applied, metrics and the worst pixel.
 #pragma once
 
-#include "image/diff.hpp"
+#include "diff/diff.hpp"
 
 #include <string>
 
 namespace xilight::app {
 
 // Infinite values (PSNR of identical images, unset limits) are written as null.
-std::string result_json(const image::DiffResult& result);
+std::string result_json(const diff::DiffResult& result);
 
 }  // namespace xilight::app

@@ -16,7 +16,7 @@
 #include <string_view>
 #include <vector>
 
-namespace xilight::image {
+namespace xilight::diff {
 
 // A value is "over" a threshold when |golden - actual| > threshold (strictly),
 // and a pixel is over it when any compared channel is. The defaults are
@@ -105,7 +105,7 @@ DiffVerdict judge(const DiffMetrics& metrics, const DiffTolerances& tolerances);
 // `format` or the file's; written atomically. Throws ImageError. `result`
 // must be compared().
 void write_difference_image(const std::filesystem::path& file, const DiffResult& result, bool absolute, float scale,
-                            std::optional<Format> format = std::nullopt);
+                            std::optional<image::Format> format = std::nullopt);
 
 // Each pixel's largest absolute channel difference, from 0 up to
 // heatmap_range(), through the "inferno" colour map (black: no difference)
@@ -117,4 +117,4 @@ void write_heatmap(const std::filesystem::path& file, const DiffResult& result);
 // the failure threshold and the largest finite difference.
 double heatmap_range(const DiffResult& result);
 
-}  // namespace xilight::image
+}  // namespace xilight::diff

@@ -1,6 +1,6 @@
-// xilight::image::compare_images and its outputs on small PNG and EXR files
+// xilight::diff::compare_images and its outputs on small PNG and EXR files
 // written here, whose differences, metrics and verdicts are known by hand.
-#include "image/diff.hpp"
+#include "diff/diff.hpp"
 
 #include "image/image_io.hpp"
 
@@ -13,8 +13,10 @@
 #include <limits>
 #include <unistd.h>
 
-namespace xilight::image {
+namespace xilight::diff {
 namespace {
+
+using image::ImageError;
 
 namespace fs = std::filesystem;
 
@@ -317,4 +319,4 @@ TEST_F(OnePixelOff, HeatmapIsAnRgbPngBrightestAtTheWorstPixel) {
 }
 
 }  // namespace
-}  // namespace xilight::image
+}  // namespace xilight::diff

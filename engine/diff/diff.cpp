@@ -1,8 +1,8 @@
-#include "image/diff.hpp"
+#include "diff/diff.hpp"
 
 #include "image/atomic_file.hpp"
 #include "image/captured_stderr.hpp"
-#include "image/diff_images.hpp"
+#include "diff/diff_images.hpp"
 #include "image/image_io.hpp"
 
 #include <OpenImageIO/imagebuf.h>
@@ -13,8 +13,17 @@
 #include <cmath>
 #include <limits>
 
-namespace xilight::image {
+namespace xilight::diff {
+
 namespace {
+using image::AtomicFile;
+using image::CapturedStderr;
+using image::Format;
+using image::ImageError;
+using image::describe;
+using image::format_for;
+using image::is_float;
+using image::oiio_name;
 
 std::string size_text(const DiffImageInfo& info) {
     return std::to_string(info.width) + "x" + std::to_string(info.height);
@@ -331,4 +340,4 @@ void write_heatmap(const std::filesystem::path& file, const DiffResult& result) 
     write_buffer(file, heatmap, Format::png);
 }
 
-}  // namespace xilight::image
+}  // namespace xilight::diff

@@ -3,11 +3,11 @@
 // actual and heat-map images inlined, the heat map with its colour scale.
 #pragma once
 
-#include "image/diff.hpp"
+#include "diff/diff.hpp"
 
 #include <filesystem>
 
-namespace xilight::image {
+namespace xilight::diff {
 
 // The page's comparison lies between these two lines, each on a line of its
 // own, so that a page of many comparisons (the golden-test wrapper's
@@ -19,4 +19,4 @@ inline constexpr const char* report_section_end = "<!-- /xilight diff section --
 // Throws ImageError.
 void write_diff_report(const std::filesystem::path& folder, const DiffResult& result);
 
-}  // namespace xilight::image
+}  // namespace xilight::diff

@@ -3,15 +3,15 @@
 // keeps private.
 #pragma once
 
-#include "image/diff.hpp"
+#include "diff/diff.hpp"
 
 #include <OpenImageIO/imagebuf.h>
 
 #include <string>
 
-namespace xilight::image {
+namespace xilight::diff {
 
 // The heat map of write_heatmap(), as 8-bit-ready RGB floats. Throws ImageError.
 OIIO::ImageBuf heatmap_image(const DiffResult& result);
 
-}  // namespace xilight::image
+}  // namespace xilight::diff

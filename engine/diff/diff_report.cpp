@@ -1,6 +1,6 @@
-#include "image/diff_report.hpp"
+#include "diff/diff_report.hpp"
 
-#include "image/diff_images.hpp"
+#include "diff/diff_images.hpp"
 #include "image/image_io.hpp"
 
 #include <OpenImageIO/imagebufalgo.h>
@@ -13,7 +13,11 @@
 #include <fstream>
 #include <iterator>
 
-namespace xilight::image {
+namespace xilight::diff {
+
+using image::ImageError;
+using image::srgb_encode;
+using image::write_text_file;
 namespace {
 
 std::string escape(std::string_view text) {
@@ -182,4 +186,4 @@ void write_diff_report(const std::filesystem::path& folder, const DiffResult& re
     write_text_file(folder / "report.html", page);
 }
 
-}  // namespace xilight::image
+}  // namespace xilight::diff
