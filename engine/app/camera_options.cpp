@@ -1,6 +1,6 @@
 #include "app/camera_options.hpp"
 
-#include "render/frame_uniforms.hpp"
+#include "render/camera_pose.hpp"
 #include "scene/scene_defaults.hpp"
 
 #include <algorithm>

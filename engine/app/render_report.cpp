@@ -2,7 +2,7 @@
 
 #include "app/console.hpp"
 #include "app/report_text.hpp"
-#include "render/frame_uniforms.hpp"
+#include "render/camera_pose.hpp"
 #include "view/render_command_line.hpp"
 
 #include <cstdio>

@@ -2,7 +2,7 @@
 
 #include "app/report_text.hpp"
 
-#include "render/frame_uniforms.hpp"
+#include "render/camera_pose.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,5 +1,6 @@
 # The renderer: the thesis's techniques as a render graph on xilight::graph.
 add_library(xilight_render STATIC
+  camera_pose.cpp
   cascades.cpp
   frame_graph.cpp
   frame_uniforms.cpp

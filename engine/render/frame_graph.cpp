@@ -1,6 +1,7 @@
 // The frame as a render graph: what each pass reads and writes, and what it
 // records. The graph decides order, memory, barriers and descriptor sets.
 #include "render/bindings.hpp"
+#include "render/camera_pose.hpp"
 #include "render/frame_uniforms.hpp"
 #include "render/renderer.hpp"
 

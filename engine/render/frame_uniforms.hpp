@@ -39,13 +39,6 @@ static_assert(sizeof(FrameUniforms) == 64 + max_shadow_layers * (64 + 16) + 5 * 
 
 class ProbeVolume;
 
-// The camera the frame is seen through: the scene's, or one at `pose`. A
-// pose keeps the scene camera's near plane and moves the far plane out as far
-// as the whole scene is from it, so that no zoom or flight clips the scene.
-scene::Camera camera_for(const scene::Scene& scene, const std::optional<CameraPose>& pose);
-// A pose that sees what `camera` sees (target one unit ahead).
-CameraPose pose_of(const scene::Camera& camera);
-
 // Everything a frame needs to know, in shader units. `ambient` and `radius`
 // are the resolved values (defaults already applied).
 // `probes` is null without probe-computed indirect light.

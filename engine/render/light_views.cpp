@@ -3,6 +3,7 @@
 #include "lighting/light_samples.hpp"
 #include "lighting/shadow_casting.hpp"
 #include "render/cascades.hpp"
+#include "render/camera_pose.hpp"
 #include "render/frame_uniforms.hpp"
 
 #include <algorithm>

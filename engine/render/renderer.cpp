@@ -4,6 +4,7 @@
 #include "lighting/hemisphere.hpp"
 #include "lighting/light_samples.hpp"
 #include "render/cascades.hpp"
+#include "render/camera_pose.hpp"
 #include "render/frame_uniforms.hpp"
 #include "render/gi_status.hpp"
 #include "render/light_views.hpp"

@@ -1,6 +1,8 @@
 // What to render and how: the technique and its parameters.
 #pragma once
 
+#include "render/camera_pose.hpp"
+
 #include <glm/glm.hpp>
 
 #include <cstdint>
@@ -45,16 +47,6 @@ struct ProbeSettings {
     // frame, so that the light converges over frames.
     bool progressive = false;
     friend bool operator==(const ProbeSettings&, const ProbeSettings&) = default;
-};
-
-// Where the camera is and what it looks at, instead of the scene's camera.
-struct CameraPose {
-    glm::vec3 position{0.0f};
-    glm::vec3 target{0.0f, 0.0f, -1.0f};
-    glm::vec3 up{0.0f, 1.0f, 0.0f};  // need not be orthogonal to the view direction
-    float yfov_degrees = 45.0f;      // vertical field of view
-    float ymag = 0.0f;               // > 0: orthographic, half the view's height (scene::Camera::ymag)
-    friend bool operator==(const CameraPose&, const CameraPose&) = default;
 };
 
 struct RenderSettings {

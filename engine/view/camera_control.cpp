@@ -1,6 +1,6 @@
 #include "view/camera_control.hpp"
 
-#include "render/frame_uniforms.hpp"
+#include "render/camera_pose.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,7 @@
 
 #include "view/screenshot.hpp"
 
-#include "render/frame_uniforms.hpp"
+#include "render/camera_pose.hpp"
 #include "text/one_line.hpp"
 #include "view/render_command_line.hpp"
 

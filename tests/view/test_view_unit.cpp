@@ -1,6 +1,6 @@
 // The viewer's pieces that need no window or GPU: the script format, the
 // settings keys, the camera control and the `render` command line.
-#include "render/frame_uniforms.hpp"
+#include "render/camera_pose.hpp"
 #include "view/camera_control.hpp"
 #include "view/controls.hpp"
 #include "view/render_command_line.hpp"
