@@ -15,10 +15,10 @@ SceneBvh build_scene_bvh(const scene::Scene& scene, const std::vector<bool>& dir
         // The probes' rays see a surface's colours averaged over its textures.
         const glm::vec3 albedo = scene::mean_base_color(scene, m) * (1.0f - m.metallic);
         const glm::vec3 emission = scene::mean_emission(scene, m);
-        for (std::size_t i = 0; i + 2 < prim.indices.size(); i += 3) {
-            const scene::Vertex& a = prim.vertices[prim.indices[i]];
-            const scene::Vertex& b = prim.vertices[prim.indices[i + 1]];
-            const scene::Vertex& c = prim.vertices[prim.indices[i + 2]];
+        for (std::size_t t = 0; t < prim.triangle_count(); ++t) {
+            const scene::Vertex& a = prim.corner(t, 0);
+            const scene::Vertex& b = prim.corner(t, 1);
+            const scene::Vertex& c = prim.corner(t, 2);
             glm::vec3 offset(0.0f);
             const glm::vec3 face = glm::cross(b.position - a.position, c.position - a.position);
             if (m.is_emissive() && glm::length(face) > 0.0f) offset = lift * glm::normalize(face);

@@ -20,10 +20,10 @@ void for_each_triangle(const scene::Scene& scene, const Visit& visit)
 {
     for (const scene::Primitive& primitive : scene.primitives) {
         const scene::Material& material = scene.materials.at(primitive.material);
-        for (std::size_t i = 0; i + 2 < primitive.indices.size(); i += 3) {
-            const glm::dvec3 a = primitive.vertices.at(primitive.indices[i]).position;
-            const glm::dvec3 b = primitive.vertices.at(primitive.indices[i + 1]).position;
-            const glm::dvec3 c = primitive.vertices.at(primitive.indices[i + 2]).position;
+        for (std::size_t t = 0; t < primitive.triangle_count(); ++t) {
+            const glm::dvec3 a = primitive.corner(t, 0).position;
+            const glm::dvec3 b = primitive.corner(t, 1).position;
+            const glm::dvec3 c = primitive.corner(t, 2).position;
             visit(material, 0.5 * glm::length(glm::cross(b - a, c - a)));
         }
     }

@@ -80,10 +80,10 @@ ShadowCasting shadow_casting(const scene::Scene& scene, const scene::Light& ligh
     std::vector<Triangle> triangles;
     for (const scene::Primitive& prim : scene.primitives) {
         const bool double_sided = scene.materials.at(prim.material).double_sided;
-        for (std::size_t i = 0; i + 2 < prim.indices.size(); i += 3) {
+        for (std::size_t i = 0; i < prim.triangle_count(); ++i) {
             Triangle t;
             for (std::size_t c = 0; c < 3; ++c) {
-                const scene::Vertex& v = prim.vertices[prim.indices[i + c]];
+                const scene::Vertex& v = prim.corner(i, c);
                 t.corners[c] = v.position;
                 t.normals[c] = v.normal;
             }

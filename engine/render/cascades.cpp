@@ -55,11 +55,10 @@ void visible_polygons(const scene::Scene& scene, const CameraFrame& camera, floa
                                 camera.sides[2],         camera.sides[3]};
     const glm::mat4& camera_view = camera.view;
     for (const auto& prim : scene.primitives) {
-        for (std::size_t i = 0; i + 2 < prim.indices.size(); i += 3) {
+        for (std::size_t t = 0; t < prim.triangle_count(); ++t) {
             ConvexPolygon polygon;
             for (std::size_t c = 0; c < 3; ++c) {
-                polygon.corners[polygon.count++] =
-                    glm::vec3(camera_view * glm::vec4(prim.vertices[prim.indices[i + c]].position, 1.0f));
+                polygon.corners[polygon.count++] = glm::vec3(camera_view * glm::vec4(prim.corner(t, c).position, 1.0f));
             }
             for (const glm::vec4& plane : planes) polygon = clipped(polygon, plane);
             if (polygon.count > 0) visit(polygon);

@@ -15,9 +15,8 @@ constexpr std::uint32_t direction_count = 1u << 16;
 std::vector<gi::Triangle> triangles_of(const scene::Scene& scene) {
     std::vector<gi::Triangle> triangles;
     for (const auto& prim : scene.primitives) {
-        for (std::size_t i = 0; i + 2 < prim.indices.size(); i += 3) {
-            triangles.push_back({prim.vertices[prim.indices[i]].position, prim.vertices[prim.indices[i + 1]].position,
-                                 prim.vertices[prim.indices[i + 2]].position,
+        for (std::size_t t = 0; t < prim.triangle_count(); ++t) {
+            triangles.push_back({prim.corner(t, 0).position, prim.corner(t, 1).position, prim.corner(t, 2).position,
                                  static_cast<std::uint32_t>(triangles.size())});
         }
     }

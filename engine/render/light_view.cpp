@@ -55,10 +55,10 @@ float nearest_surface_depth(const scene::Scene& scene, const glm::mat4& view, fl
     planes.insert(planes.end(), also.begin(), also.end());
     float nearest = none;
     for (const auto& prim : scene.primitives) {
-        for (std::size_t i = 0; i + 2 < prim.indices.size(); i += 3) {
+        for (std::size_t t = 0; t < prim.triangle_count(); ++t) {
             ConvexPolygon polygon;  // in light view space: x and y across the axis, z the depth along it
             for (std::size_t c = 0; c < 3; ++c) {
-                const glm::vec3 p = glm::vec3(view * glm::vec4(prim.vertices[prim.indices[i + c]].position, 1.0f));
+                const glm::vec3 p = glm::vec3(view * glm::vec4(prim.corner(t, c).position, 1.0f));
                 polygon.corners[polygon.count++] = glm::vec3(p.x, p.y, -p.z);
             }
             for (const glm::vec4& plane : planes) polygon = clipped(polygon, plane);

@@ -14,10 +14,10 @@ Light make_area_light(const Primitive& primitive, std::size_t index, const Mater
     glm::vec3 largest_normal(0.0f);
     glm::vec3 weighted_centroids(0.0f);
     float total_area = 0.0f;
-    for (std::size_t i = 0; i + 2 < primitive.indices.size(); i += 3) {
-        const glm::vec3 a = primitive.vertices[primitive.indices[i]].position;
-        const glm::vec3 b = primitive.vertices[primitive.indices[i + 1]].position;
-        const glm::vec3 c = primitive.vertices[primitive.indices[i + 2]].position;
+    for (std::size_t t = 0; t < primitive.triangle_count(); ++t) {
+        const glm::vec3 a = primitive.corner(t, 0).position;
+        const glm::vec3 b = primitive.corner(t, 1).position;
+        const glm::vec3 c = primitive.corner(t, 2).position;
         light.triangles.insert(light.triangles.end(), {a, b, c});
 
         const glm::vec3 doubled_area_normal = glm::cross(b - a, c - a);

@@ -166,6 +166,10 @@ struct Primitive {
     std::vector<Vertex> vertices;
     std::vector<std::uint32_t> indices;  // three per triangle, all < vertices.size()
     std::uint32_t material = 0;          // index into Scene::materials
+
+    std::size_t triangle_count() const { return indices.size() / 3; }
+    // Corner c (0 to 2) of triangle t, in index order.
+    const Vertex& corner(std::size_t t, std::size_t c) const { return vertices[indices[3 * t + c]]; }
 };
 
 struct Camera {

@@ -25,9 +25,8 @@ ViewSide default_view_side(const Bounds& bounds, const std::vector<Primitive>& p
     if (flat_axes == 1) {
         double facing = 0.0;  // twice the area-weighted normal's component along the flat axis
         for (const Primitive& p : primitives) {
-            for (std::size_t i = 0; i + 2 < p.indices.size(); i += 3) {
-                const glm::vec3 a = p.vertices[p.indices[i]].position, b = p.vertices[p.indices[i + 1]].position,
-                                c = p.vertices[p.indices[i + 2]].position;
+            for (std::size_t t = 0; t < p.triangle_count(); ++t) {
+                const glm::vec3 a = p.corner(t, 0).position, b = p.corner(t, 1).position, c = p.corner(t, 2).position;
                 facing += double(glm::cross(b - a, c - a)[flat]);
             }
         }
