@@ -22,12 +22,19 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU" AND CMAKE_CXX_COMPILER_VERSION VERSION_L
 endif()
 
 include(GNUInstallDirs)
-find_package(Vulkan 1.3 REQUIRED)
+# The render-graph library needs the Vulkan headers only: their own CMake
+# package where it is installed (Vulkan-Headers; Debian's libvulkan-dev has
+# it), else CMake's FindVulkan, which wants the loader as well.
+find_package(VulkanHeaders 1.3 CONFIG QUIET)
+if(NOT VulkanHeaders_FOUND)
+  find_package(Vulkan 1.3 REQUIRED)
+endif()
 
-# The render-graph library: Vulkan and the standard library only.
+# The render-graph library: the Vulkan headers and the standard library only.
 add_subdirectory(engine/graph)
 
 if(XILIGHT_BUILD_RENDERER)
+  find_package(Vulkan 1.3 REQUIRED)  # the loader, for the renderer's own Vulkan calls
   find_package(glm CONFIG REQUIRED)
   find_package(TinyGLTF CONFIG REQUIRED)
   # Debian 12's OpenImageIO CMake package points at OpenCV headers and the

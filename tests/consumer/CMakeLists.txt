@@ -57,3 +57,15 @@ if(TARGET xilight)
             -P ${CMAKE_CURRENT_SOURCE_DIR}/run_consumer.cmake)
   set_tests_properties(package_golden_consumer PROPERTIES LABELS package TIMEOUT 600)
 endif()
+
+# The render-graph library builds on its own, from the Vulkan headers alone,
+# with the two commands docs/rendergraph.md gives.
+add_test(NAME graph_alone
+  COMMAND ${CMAKE_COMMAND}
+          -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/graph_alone
+          "-DGENERATOR=${CMAKE_GENERATOR}"
+          -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+          -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/build_graph_alone.cmake)
+set_tests_properties(graph_alone PROPERTIES LABELS package TIMEOUT 600)

@@ -4,7 +4,8 @@ cmake_minimum_required(VERSION 3.25)
 project(xilight_consumer LANGUAGES CXX)
 
 find_package(xilight CONFIG REQUIRED COMPONENTS graph)
+# The example calls vkCmdDraw itself, so it finds and links the loader; the graph does not need it.
+find_package(Vulkan 1.3 REQUIRED)
 
 add_executable(consumer main.cpp)
-# The example calls vkCmdDraw itself, so it links the loader; the graph does not need it.
 target_link_libraries(consumer PRIVATE xilight::graph Vulkan::Vulkan)
