@@ -295,21 +295,24 @@ Pipelines::Pipelines(const gpu::Context& context, const graph::Graph& frame, con
         if (probes) {
             layouts(gi_direct, *passes.gi_direct, 0, 0);
             // The probes' direct light is shadowed as the frame's is: not at all, binary, or soft.
-            const Variant direct = !shadows                             ? Variant::gi_direct_comp
+            const Variant direct = !shadows ? Variant::gi_direct_comp
                                    : settings.technique == Technique::soft ? Variant::gi_direct_soft_comp
                                                                            : Variant::gi_direct_shadowed_comp;
             gi_direct.pipeline = make_compute(device_, gi_direct.layout, code, direct);
             layouts(gi_check, *passes.gi_check, 0, 0);
             // A still frame extrapolates the tail of its updates; the viewer converges over frames.
             const bool extrapolate = passes.gi_extrapolate.has_value();
-            gi_check.pipeline = make_compute(device_, gi_check.layout, code, extrapolate ? Variant::gi_check_extrapolated_comp : Variant::gi_check_comp);
+            gi_check.pipeline = make_compute(device_, gi_check.layout, code,
+                                             extrapolate ? Variant::gi_check_extrapolated_comp : Variant::gi_check_comp);
             layouts(gi_relight, *passes.gi_relight, 0, 0);
             gi_relight.pipeline = make_compute(device_, gi_relight.layout, code, Variant::gi_relight_comp);
             layouts(gi_blend, *passes.gi_blend, 0, 0);
-            gi_blend.pipeline = make_compute(device_, gi_blend.layout, code, extrapolate ? Variant::gi_blend_kept_comp : Variant::gi_blend_comp);
+            gi_blend.pipeline = make_compute(device_, gi_blend.layout, code,
+                                             extrapolate ? Variant::gi_blend_kept_comp : Variant::gi_blend_comp);
             if (extrapolate) {
                 layouts(gi_extrapolate, *passes.gi_extrapolate, 0, 0);
-                gi_extrapolate.pipeline = make_compute(device_, gi_extrapolate.layout, code, Variant::gi_extrapolate_comp);
+                gi_extrapolate.pipeline =
+                    make_compute(device_, gi_extrapolate.layout, code, Variant::gi_extrapolate_comp);
             }
             layouts(gi_surface, *passes.gi_surface, 0, 0);
             const gpu::ShaderModule surface = module_of(device_, code, Variant::gi_surface_frag);

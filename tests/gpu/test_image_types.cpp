@@ -111,6 +111,11 @@ TEST_F(GraphGpuTest, AnArrayImageIsWrittenLayerByLayerAndCopiedOutWhole) {
     EXPECT_EQ(executable.image(unused), VK_NULL_HANDLE);
     EXPECT_EQ(executable.view(unused), VK_NULL_HANDLE);
 
+    // The layers' passes declare the same bindings, so they share one layout and one pipeline.
+    for (std::uint32_t layer = 1; layer < layers; ++layer) {
+        EXPECT_EQ(executable.set_layout("layer_" + std::to_string(layer)), executable.set_layout("layer_0"));
+    }
+    EXPECT_NE(executable.set_layout("layer_0"), VK_NULL_HANDLE);
     const Pipeline pipeline = compute_pipeline(device(), fill_layer_comp, executable.set_layout("layer_0"));
     fill = &pipeline;
     context().submit_and_wait([&](VkCommandBuffer cmd) { executable.record(cmd); });

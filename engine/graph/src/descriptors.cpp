@@ -28,6 +28,9 @@ Descriptors::Descriptors(const VulkanFunctions& vk, const DeviceContext& device,
     : vk_(vk), device_(device), graph_(graph), passes_(graph.passes().size()) {
     std::map<VkDescriptorType, std::uint32_t> counts;
     std::uint32_t sets = 0;
+    // Passes that declare the same bindings share one layout (a pass repeated
+    // per layer or per iteration), so one pipeline layout serves them all.
+    std::map<std::vector<std::uint32_t>, VkDescriptorSetLayout> by_bindings;
     try {
         for (const ScheduledPass& scheduled : plan.passes) {
             const PassDecl& pass = graph.passes()[scheduled.pass];
@@ -35,14 +38,23 @@ Descriptors::Descriptors(const VulkanFunctions& vk, const DeviceContext& device,
             if (bindings.empty()) continue;
             for (const auto& b : bindings) counts[b.descriptorType] += slots;
             sets += slots;
-            const VkDescriptorSetLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
-                                                       .bindingCount = static_cast<std::uint32_t>(bindings.size()),
-                                                       .pBindings = bindings.data()};
-            check(vk_.vkCreateDescriptorSetLayout(device.device, &info, device.allocation_callbacks,
-                                                  &passes_[scheduled.pass].layout),
-                  "creating the descriptor set layout of pass '" + pass.name + "'");
-            name(vk_, device.device, VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT,
-                 reinterpret_cast<std::uint64_t>(passes_[scheduled.pass].layout), "pass '" + pass.name + "' set layout");
+            std::vector<std::uint32_t> key;
+            for (const auto& b : bindings) {
+                key.insert(key.end(), {b.binding, static_cast<std::uint32_t>(b.descriptorType), b.descriptorCount,
+                                       b.stageFlags});
+            }
+            VkDescriptorSetLayout& shared = by_bindings[key];
+            if (!shared) {
+                const VkDescriptorSetLayoutCreateInfo info{.sType = VK_STRUCTURE_TYPE_DESCRIPTOR_SET_LAYOUT_CREATE_INFO,
+                                                           .bindingCount = static_cast<std::uint32_t>(bindings.size()),
+                                                           .pBindings = bindings.data()};
+                check(vk_.vkCreateDescriptorSetLayout(device.device, &info, device.allocation_callbacks, &shared),
+                      "creating the descriptor set layout of pass '" + pass.name + "'");
+                layouts_.push_back(shared);
+                name(vk_, device.device, VK_OBJECT_TYPE_DESCRIPTOR_SET_LAYOUT, reinterpret_cast<std::uint64_t>(shared),
+                     "pass '" + pass.name + "' set layout");
+            }
+            passes_[scheduled.pass].layout = shared;
         }
         if (sets == 0) return;
         std::vector<VkDescriptorPoolSize> sizes;
@@ -83,10 +95,11 @@ Descriptors::~Descriptors() { destroy(); }
 void Descriptors::destroy() {
     if (pool_) vk_.vkDestroyDescriptorPool(device_.device, pool_, device_.allocation_callbacks);  // frees the sets
     pool_ = VK_NULL_HANDLE;
-    for (PassSets& ps : passes_) {
-        if (ps.layout) vk_.vkDestroyDescriptorSetLayout(device_.device, ps.layout, device_.allocation_callbacks);
-        ps = {};
+    for (VkDescriptorSetLayout layout : layouts_) {
+        vk_.vkDestroyDescriptorSetLayout(device_.device, layout, device_.allocation_callbacks);
     }
+    layouts_.clear();
+    for (PassSets& ps : passes_) ps = {};
 }
 
 void Descriptors::forget(std::uint32_t resource) {

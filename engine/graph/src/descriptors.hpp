@@ -17,6 +17,7 @@ public:
     Descriptors(const Descriptors&) = delete;
     Descriptors& operator=(const Descriptors&) = delete;
 
+    // Passes with the same bindings have the same layout.
     VkDescriptorSetLayout layout(std::uint32_t pass) const { return passes_[pass].layout; }
     // The set of `pass` for frame `frame` in `slot`, its bindings brought up to date.
     VkDescriptorSet prepare(std::uint32_t pass, std::uint32_t slot, std::uint64_t frame, Physical& physical);
@@ -26,7 +27,7 @@ public:
 
 private:
     struct PassSets {
-        VkDescriptorSetLayout layout = VK_NULL_HANDLE;
+        VkDescriptorSetLayout layout = VK_NULL_HANDLE;  // one of layouts_
         std::vector<VkDescriptorSet> sets;               // per slot
         std::vector<std::vector<std::uint64_t>> written;  // per slot, per use: the handle last written
     };
@@ -36,6 +37,7 @@ private:
     DeviceContext device_;
     const Graph& graph_;
     std::vector<PassSets> passes_;  // indexed like Graph::passes()
+    std::vector<VkDescriptorSetLayout> layouts_;  // owned, each distinct set of bindings once
     VkDescriptorPool pool_ = VK_NULL_HANDLE;
 };
 

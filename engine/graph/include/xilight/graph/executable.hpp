@@ -127,7 +127,8 @@ public:
     VkImage image(ImageHandle handle, std::uint32_t slot = 0) const;
     VkImageView view(ImageHandle handle, const Subresources& range = {}, std::uint32_t slot = 0) const;
     VkBuffer buffer(BufferHandle handle, std::uint32_t slot = 0) const;
-    // The layout the graph made for a pass's bindings (null without bindings).
+    // The layout the graph made for a pass's bindings (null without bindings);
+    // passes that declare the same bindings share one.
     VkDescriptorSetLayout set_layout(PassHandle pass) const;
     VkDescriptorSetLayout set_layout(const std::string& pass) const;
 
