@@ -14,13 +14,7 @@ if(NOT "${MAKE_PROGRAM}" STREQUAL "")
   set(make_program -DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM})
 endif()
 
-function(step description)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
-  if(NOT result EQUAL 0)
-    message(FATAL_ERROR "${description} failed (${result}):\n${output}")
-  endif()
-  message(STATUS "${description}: ok")
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/step.cmake)
 
 step("configuring the graph alone"
      ${CMAKE_COMMAND} -S ${SOURCE_DIR} -B ${WORK_DIR} -G ${GENERATOR} ${make_program}

@@ -20,14 +20,7 @@ set(prefix ${WORK_DIR}/prefix)
 set(build ${WORK_DIR}/build)
 file(REMOVE_RECURSE ${WORK_DIR})  # a stale prefix or cache must not hide a broken package
 
-function(step description)
-  execute_process(COMMAND ${ARGN} RESULT_VARIABLE result OUTPUT_VARIABLE output ERROR_VARIABLE output)
-  if(NOT result EQUAL 0)
-    message(FATAL_ERROR "${description} failed (${result}):\n${output}")
-  endif()
-  message(STATUS "${description}: ok")
-  set(step_output "${output}" PARENT_SCOPE)
-endfunction()
+include(${CMAKE_CURRENT_LIST_DIR}/step.cmake)
 
 # Only the component: the package must not need anything else installed.
 step("installing component '${COMPONENT}' of ${BUILD_DIR} into ${prefix}"
