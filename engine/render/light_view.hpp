@@ -1,7 +1,6 @@
 // The shadow-casting light's views and projection, fitted to the scene.
 #pragma once
 
-#include "render/light_coverage.hpp"
 #include "scene/scene.hpp"
 
 #include <glm/glm.hpp>
@@ -12,6 +11,8 @@
 #include <vector>
 
 namespace xilight::render {
+
+class SceneOccluders;  // render/light_coverage.hpp
 
 // The faces of a cube around the light, in the order of the shadow maps'
 // layers; front looks along the light's axis. An area or spot light lights

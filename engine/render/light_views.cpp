@@ -2,8 +2,9 @@
 
 #include "lighting/light_samples.hpp"
 #include "lighting/shadow_casting.hpp"
-#include "render/cascades.hpp"
 #include "render/camera_pose.hpp"
+#include "render/cascades.hpp"
+#include "render/light_coverage.hpp"
 #include "render/frame_uniforms.hpp"
 
 #include <algorithm>
