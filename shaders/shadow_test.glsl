@@ -58,7 +58,7 @@ vec4 shadow_coordinates(Light l, int e, vec3 x) {
     vec2 uv = clip.xy / clip.w * 0.5 + 0.5;
     bool cube = l.layers.y > 1 && l.shadow.z < 0.5;  // a cube's faces hold every direction
     if (!cube && (any(lessThan(uv, vec2(0.0))) || any(greaterThanEqual(uv, vec2(1.0))))) return vec4(-1.0);
-    // The light's layers use the first texels of the array's (render/shadow_passes.cpp).
+    // The light's layers use the first texels of the array's (render/frame/shadow_maps.cpp).
     return vec4(uv * float(l.layers.z), z, float(layer));
 }
 

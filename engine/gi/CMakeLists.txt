@@ -4,7 +4,7 @@
 # classification included), the probes around each hit that see it, the
 # triangles of each probe cell for the frame's visibility tests, and the fixed
 # weights that blend the rays into irradiance. The passes that relight
-# and blend the probes every update are in engine/render (gi_passes.cpp).
+# and blend the probes every update are in engine/render (frame/probe_updates.cpp).
 add_library(xilight_gi STATIC
   bvh.cpp
   cell_bvhs.cpp

@@ -2,10 +2,16 @@
 add_library(xilight_render STATIC
   camera_pose.cpp
   cascades.cpp
-  frame_graph.cpp
+  frame/forward_shading.cpp
+  frame/frame.cpp
+  frame/probe_gather.cpp
+  frame/probe_gi.cpp
+  frame/probe_updates.cpp
+  frame/probe_view.cpp
+  frame/readback.cpp
+  frame/scene_drawing.cpp
+  frame/shadow_maps.cpp
   frame_uniforms.cpp
-  gi_gather.cpp
-  gi_passes.cpp
   light_coverage.cpp
   light_view.cpp
   light_views.cpp
@@ -14,9 +20,9 @@ add_library(xilight_render STATIC
   probe_state.cpp
   probe_volume.cpp
   renderer.cpp
+  samplers.cpp
   scene_buffers.cpp
   settings.cpp
-  shadow_passes.cpp
 )
 add_library(xilight::render ALIAS xilight_render)
 target_include_directories(xilight_render PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)

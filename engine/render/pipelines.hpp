@@ -1,10 +1,10 @@
-// Pipelines of the frame's passes, their descriptor-set layouts derived from
-// the uses each pass declares in the frame graph. Only the passes the frame
-// has get a pipeline: phong has no shadow pipelines, a frame without probes
-// no GI pipelines.
+// What the frame's features make their pipelines with: the shaders' code,
+// a set that owns what it creates, and the builders of graphics and compute
+// pipelines. A pass's set 0 layout is the one the graph derives from the uses
+// the pass declared, so a pipeline always matches its pass's descriptor set.
 #pragma once
 
-#include "gpu/context.hpp"
+#include "gpu/shader.hpp"
 #include "render/scene_buffers.hpp"
 #include "render/settings.hpp"
 #include "spirv/variants.h"
@@ -14,7 +14,6 @@
 
 #include <array>
 #include <cstdint>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -42,65 +41,59 @@ struct ShaderCode {
     bool operator==(const ShaderCode&) const = default;
 };
 
-// The samplers the passes declare with their uses (so they exist before the graph).
-class Samplers {
+struct GraphicsDesc {
+    VkPipelineLayout layout;
+    VkShaderModule vertex;
+    VkShaderModule fragment;  // null: depth only
+    bool colour;              // colour attachments (radiance_format), as many as `colours`
+    bool specular;
+    VkCullModeFlags cull;  // ignored when cull_is_dynamic
+    bool cull_is_dynamic;
+    VkCompareOp depth_compare;  // GREATER for the shadow maps: the light's depth is reversed
+    std::uint32_t colours = 1;
+    bool scene_vertices = true;  // the scene's vertex buffer; else the shader makes its vertices
+    bool depth_write = true;
+    VkSampleCountFlagBits samples = VK_SAMPLE_COUNT_1_BIT;  // the attachments' (the camera's passes: RenderSettings::msaa)
+    bool blend = false;  // alpha blending over what is drawn (glTF BLEND)
+    // Bit k: the vertex shader reads attribute location k (0: forward.vert's
+    // six with a fragment stage, else the position only).
+    std::uint32_t attributes = 0;
+    bool textures = false;       // some material has a texture
+    bool vertex_colors = false;  // some vertex is not white
+};
+
+// The pipelines and layouts a feature made, destroyed together with it.
+class PipelineSet {
 public:
-    explicit Samplers(const gpu::Context& context);
-    ~Samplers();
-    Samplers(const Samplers&) = delete;
-    Samplers& operator=(const Samplers&) = delete;
-    VkSampler nearest = VK_NULL_HANDLE;  // texelFetch of the shadow textures
-    VkSampler linear = VK_NULL_HANDLE;   // the probes' atlases, clamped (their tiles have borders)
+    explicit PipelineSet(VkDevice device) : device_(device) {}
+    ~PipelineSet();
+    PipelineSet(const PipelineSet&) = delete;
+    PipelineSet& operator=(const PipelineSet&) = delete;
+
+    // `pass`'s set 0 layout from its declared uses, and a pipeline layout of
+    // it followed by `more_sets`; no pipeline yet.
+    PassPipeline layouts(const graph::Graph& frame, graph::PassHandle pass,
+                         const std::vector<VkDescriptorSetLayout>& more_sets = {}, VkShaderStageFlags push_stages = 0,
+                         std::uint32_t push_bytes = 0);
+    VkPipelineLayout layout(const std::vector<VkDescriptorSetLayout>& sets, VkShaderStageFlags push_stages,
+                            std::uint32_t push_bytes, const char* name);
+    VkPipeline graphics(const GraphicsDesc& desc);
+    VkPipeline compute(VkPipelineLayout layout, const ShaderCode& code, shaders::Variant variant);
+    // A shader module of the variant, named after its line in shaders/variants.txt.
+    gpu::ShaderModule module(const ShaderCode& code, shaders::Variant variant) const;
 
 private:
     VkDevice device_;
-};
-
-// The frame's passes that pipelines are made for, as the pass builders added
-// them; absent where the frame has no such pass. A pass's declared uses give
-// its pipeline's set layout; passes alike (every shadow map, every update)
-// share the first one's.
-struct FramePasses {
-    graph::PassHandle forward;
-    std::optional<graph::PassHandle> shadow, combine;
-    std::optional<graph::PassHandle> gi_direct, gi_check, gi_relight, gi_blend, gi_extrapolate;
-    std::optional<graph::PassHandle> gi_surface, gi_gather, probe_view;
-    std::vector<graph::PassHandle> probes;  // every pass of the probes' indirect light (their share of the time)
+    std::vector<VkPipeline> pipelines_;
+    std::vector<VkPipelineLayout> layouts_;
+    std::vector<VkDescriptorSetLayout> set_layouts_;
 };
 
 // What decides a frame's pipelines: the shaders' code, the settings and
 // scene flags they are built for, and every pass's name and set layout. Two
-// frames with the same key can share one Pipelines (a scene in a new pose).
+// frames with the same key can share their features' pipelines (a scene in a
+// new pose).
 std::string pipeline_key(const graph::Graph& frame, const RenderSettings& settings, const SceneBuffers& buffers,
                          const ShaderCode& code);
-
-class Pipelines {
-public:
-    // `material_layout`: the forward pass's set 1 (MaterialSet).
-    Pipelines(const gpu::Context& context, const graph::Graph& frame, const FramePasses& passes,
-              const RenderSettings& settings,
-              const SceneBuffers& buffers, VkDescriptorSetLayout material_layout, const ShaderCode& code);
-    ~Pipelines();
-    Pipelines(const Pipelines&) = delete;
-    Pipelines& operator=(const Pipelines&) = delete;
-
-    PassPipeline forward;  // set 0 the graph's, set 1 the draw's material
-    VkPipeline forward_blend = VK_NULL_HANDLE;  // forward's layout, alpha-blended, no depth writes; scenes with BLEND only
-    PassPipeline shadow;   // cull mode is dynamic
-    PassPipeline shadow_masked;  // MASK materials: set 1 their material; no set layout of its own
-    PassPipeline combine;
-    PassPipeline gi_direct, gi_check, gi_relight, gi_blend, gi_extrapolate;
-    PassPipeline gi_surface;
-    PassPipeline gi_gather;
-    PassPipeline probe_view;  // no vertex buffer; depth tested, not written
-
-    const std::string& key() const { return key_; }  // pipeline_key of what it was made for
-
-private:
-    void release(PassPipeline& p);
-    void destroy();
-    VkDevice device_;
-    std::string key_;
-};
 
 }  // namespace xilight::render

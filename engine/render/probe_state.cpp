@@ -24,8 +24,8 @@ void ProbeState::restart(const gpu::Context& context) { clear(context, false); }
 void ProbeState::clear(const gpu::Context& context, bool irradiance) {
     graph::Graph g;
     std::optional<graph::ImageHandle> image;
-    if (irradiance) image = import_irradiance(g);
-    graph::BufferHandle status = import_status(g);
+    if (irradiance) image = g.import_image(this->irradiance());
+    graph::BufferHandle status = g.import_buffer(this->status());
     g.add_pass(irradiance ? "gi_clear" : "gi_restart", graph::PassKind::transfer,
                [&](graph::PassBuilder& b) {
                    if (image) image = b.write(*image, Usage::transfer_dst);
@@ -44,15 +44,15 @@ void ProbeState::clear(const gpu::Context& context, bool irradiance) {
     context.submit_and_wait([&](VkCommandBuffer cmd) { run.record(cmd); });
 }
 
-graph::ImageHandle ProbeState::import_irradiance(graph::Graph& g) {
-    return g.import_image({.desc = {"probe_irradiance", irradiance_.format(), irradiance_.extent()},
-                           .image = irradiance_.handle(),
-                           .view = irradiance_.view(),
-                           .tracked = &irradiance_state_});
+graph::ImportedImage ProbeState::irradiance() {
+    return {.desc = {"probe_irradiance", irradiance_.format(), irradiance_.extent()},
+            .image = irradiance_.handle(),
+            .view = irradiance_.view(),
+            .tracked = &irradiance_state_};
 }
 
-graph::BufferHandle ProbeState::import_status(graph::Graph& g) {
-    return g.import_buffer({.desc = {"probe_status", status_.size()}, .buffer = status_.handle(), .tracked = &status_state_});
+graph::ImportedBuffer ProbeState::status() {
+    return {.desc = {"probe_status", status_.size()}, .buffer = status_.handle(), .tracked = &status_state_};
 }
 
 }  // namespace xilight::render

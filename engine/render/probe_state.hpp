@@ -22,8 +22,9 @@ public:
     // again, from the irradiance the last pose converged to.
     void restart(const gpu::Context& context);
 
-    graph::ImageHandle import_irradiance(graph::Graph& g);
-    graph::BufferHandle import_status(graph::Graph& g);
+    // As a graph imports them, their state tracked from graph to graph.
+    graph::ImportedImage irradiance();
+    graph::ImportedBuffer status();
 
 private:
     // Records a one-pass graph that clears the status, and the irradiance too when `irradiance`.

@@ -96,32 +96,16 @@ ProbeVolume::ProbeVolume(const gpu::Context& context, const scene::Scene& scene,
     bvh_trees_.upload(std::span<const glm::uvec2>(c.bvh.trees));
 }
 
-graph::BufferHandle ProbeVolume::import_probes(graph::Graph& g) const {
-    return g.import_buffer({.desc = {"probe_positions", probes_.size()}, .buffer = probes_.handle()});
+ProbeBuffers ProbeVolume::imports() const {
+    auto import = [](const char* name, const gpu::Buffer& buffer) {
+        return graph::ImportedBuffer{.desc = {name, buffer.size()}, .buffer = buffer.handle()};
+    };
+    return {.probes = import("probe_positions", probes_),
+            .hits = import("probe_ray_hits", hits_),
+            .blend_terms = import("probe_blend_terms", blend_terms_),
+            .hit_weights = import("probe_hit_weights", weights_),
+            .bvh_nodes = import("probe_cell_bvh_nodes", bvh_nodes_),
+            .bvh_triangles = import("probe_cell_bvh_triangles", bvh_triangles_),
+            .bvh_trees = import("probe_cell_bvh_trees", bvh_trees_)};
 }
-
-graph::BufferHandle ProbeVolume::import_hits(graph::Graph& g) const {
-    return g.import_buffer({.desc = {"probe_ray_hits", hits_.size()}, .buffer = hits_.handle()});
-}
-
-graph::BufferHandle ProbeVolume::import_blend_terms(graph::Graph& g) const {
-    return g.import_buffer({.desc = {"probe_blend_terms", blend_terms_.size()}, .buffer = blend_terms_.handle()});
-}
-
-graph::BufferHandle ProbeVolume::import_hit_weights(graph::Graph& g) const {
-    return g.import_buffer({.desc = {"probe_hit_weights", weights_.size()}, .buffer = weights_.handle()});
-}
-
-graph::BufferHandle ProbeVolume::import_bvh_nodes(graph::Graph& g) const {
-    return g.import_buffer({.desc = {"probe_cell_bvh_nodes", bvh_nodes_.size()}, .buffer = bvh_nodes_.handle()});
-}
-
-graph::BufferHandle ProbeVolume::import_bvh_triangles(graph::Graph& g) const {
-    return g.import_buffer({.desc = {"probe_cell_bvh_triangles", bvh_triangles_.size()}, .buffer = bvh_triangles_.handle()});
-}
-
-graph::BufferHandle ProbeVolume::import_bvh_trees(graph::Graph& g) const {
-    return g.import_buffer({.desc = {"probe_cell_bvh_trees", bvh_trees_.size()}, .buffer = bvh_trees_.handle()});
-}
-
 }  // namespace xilight::render

@@ -3,7 +3,7 @@
 // light each hit, captured once on the CPU (engine/gi), and the triangles of
 // each probe cell against which the gather tests which probes each pixel
 // sees (gi/cell_bvhs.hpp), all put on the
-// GPU for the passes of gi_passes.cpp and gi_gather.cpp to import.
+// GPU for the probes' passes (frame/probe_gi.hpp) to import.
 #pragma once
 
 #include "gi/probe_atlas.hpp"
@@ -23,6 +23,12 @@ inline constexpr float probe_bias = 0.2f;  // how far shading points move off a 
 inline constexpr std::uint32_t default_probe_budget = 512;
 inline constexpr VkFormat probe_irradiance_format = VK_FORMAT_R32G32B32A32_SFLOAT;
 
+// The probes' read-only buffers as a frame graph imports them.
+struct ProbeBuffers {
+    graph::ImportedBuffer probes, hits, blend_terms, hit_weights;  // gi_capture's results (shaders/gi_*.comp)
+    graph::ImportedBuffer bvh_nodes, bvh_triangles, bvh_trees;     // the cells' BVHs, for the gather
+};
+
 class ProbeVolume {
 public:
     // `direct_lights[i]`: primitive i's emission is a direct light of the frame.
@@ -40,14 +46,8 @@ public:
     std::uint32_t max_updates() const { return max_updates_; }
     double capture_ms() const { return capture_ms_; }  // CPU: the BVH, tracing, relocation and the hits' probes
 
-    // Imports into a frame graph: read-only data, in the state the set-up left it.
-    graph::BufferHandle import_probes(graph::Graph& g) const;
-    graph::BufferHandle import_hits(graph::Graph& g) const;
-    graph::BufferHandle import_blend_terms(graph::Graph& g) const;
-    graph::BufferHandle import_hit_weights(graph::Graph& g) const;
-    graph::BufferHandle import_bvh_nodes(graph::Graph& g) const;
-    graph::BufferHandle import_bvh_triangles(graph::Graph& g) const;
-    graph::BufferHandle import_bvh_trees(graph::Graph& g) const;
+    // What a frame graph imports of them: read-only data, in the state the set-up left it.
+    ProbeBuffers imports() const;
 
 private:
     struct Captured;

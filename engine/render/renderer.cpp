@@ -141,7 +141,9 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
       light_views_(fit_light_views(scene_, settings_, notes_)),
       buffers_(context, scene_),
       materials_(context, scene_),
-      samplers_(context) {
+      samplers_(context),
+      drawing_(buffers_.draws, &materials_) {
+    drawing_.set_eye(camera_for(scene_, settings_.camera).position);
     if (scene_.lights.size() > light_views_.size()) {
         std::string left_out;
         for (std::size_t l = light_views_.size(); l < scene_.lights.size(); ++l)
@@ -190,21 +192,70 @@ void Renderer::write_uniforms() {
     std::memcpy(graph_->host_memory(uniforms_), &uniforms, sizeof uniforms);
 }
 
-void Renderer::compile_frame(const ShaderCode& shaders, Renderer* replaced) {
+FrameInputs Renderer::frame_inputs() const {
+    FrameInputs in{.settings = settings_,
+                   .lights = light_views_,
+                   .vertices = {.desc = {"vertices", buffers_.vertices.size()}, .buffer = buffers_.vertices.handle()},
+                   .indices = {.desc = {"indices", buffers_.indices.size()}, .buffer = buffers_.indices.handle()},
+                   .samplers = samplers_.handles(),
+                   .drawing = drawing_,
+                   .consume = output_.consume};
+    if (hemisphere_) in.hemisphere = graph::ImportedBuffer{.desc = {"hemisphere", hemisphere_->size()}, .buffer = hemisphere_->handle()};
+    if (readback_) {
+        in.readback = graph::ImportedBuffer{.desc = {"readback", readback_->size()},
+                                            .buffer = readback_->handle(),
+                                            .final = graph::state_after(graph::Usage::host_read)};
+    }
+    if (probes_) {
+        const gi::AtlasLayout& atlas = probes_->irradiance_layout();
+        ProbeGiInputs& p = in.probes.emplace(ProbeGiInputs{
+            .probes = probes_->grid().probe_count(),
+            .rays = probes_->rays(),
+            .max_updates = probes_->max_updates(),
+            .atlas = {atlas.width(), atlas.height()},
+            .buffers = probes_->imports(),
+            .report = {.desc = {"gi_report", gi_report_->size()},
+                       .buffer = gi_report_->handle(),
+                       .final = graph::state_after(graph::Usage::host_read)}});
+        if (probe_state_) {
+            p.irradiance = probe_state_->irradiance();
+            p.status = probe_state_->status();
+        }
+    }
+    return in;
+}
+
+void Renderer::compile_frame(const ShaderCode& shaders, Renderer* replaced, bool keep_pipelines) {
     graph_.reset();  // its resources are freed before the new graph allocates its own
     if (!output_.consume) {
         readback_.emplace(context_, VkDeviceSize{settings_.size.x} * settings_.size.y * 4 * sizeof(float),
                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, "readback");
     }
-    passes_ = {};
-    graph::Graph g = build_frame_graph(passes_);
+    std::vector<std::unique_ptr<FrameFeature>> previous = std::move(features_);
+    DeclaredFrame frame = declare_frame(frame_inputs());
     // The pipelines' layouts come from the passes' declared uses, which a new size does not change.
-    if (!pipelines_ && replaced && replaced->pipelines_ &&
-        replaced->pipelines_->key() == pipeline_key(g, settings_, buffers_, shaders)) {
-        pipelines_ = std::move(replaced->pipelines_);
+    const std::string key = pipeline_key(frame.graph, settings_, buffers_, shaders);
+    std::vector<std::unique_ptr<FrameFeature>>* source = nullptr;
+    if (keep_pipelines && !previous.empty()) {
+        source = &previous;
+    } else if (replaced && !replaced->features_.empty() && replaced->pipeline_key_ == key) {
+        source = &replaced->features_;
+        pipeline_key_ = key;
     }
-    if (!pipelines_) pipelines_ = std::make_unique<Pipelines>(context_, g, passes_, settings_, buffers_, materials_.layout(), shaders);
-    graph_ = std::make_unique<graph::ExecutableGraph>(context_.graph_device(), std::move(g),
+    if (source && source->size() != frame.features.size()) {
+        throw std::logic_error("compile_frame: the frame whose pipelines are taken has other features");
+    }
+    if (source) {
+        for (std::size_t i = 0; i < frame.features.size(); ++i) frame.features[i]->take_pipelines(*(*source)[i]);
+    } else {
+        const PipelineInputs in{context_, frame.graph, settings_, buffers_, materials_.layout(), shaders};
+        for (const std::unique_ptr<FrameFeature>& feature : frame.features) feature->create_pipelines(in);
+        pipeline_key_ = key;
+    }
+    features_ = std::move(frame.features);
+    probe_gi_ = frame.probes;
+    uniforms_ = frame.uniforms;
+    graph_ = std::make_unique<graph::ExecutableGraph>(context_.graph_device(), std::move(frame.graph),
                                                       graph::ExecutableOptions{.frames_in_flight = output_.frames_in_flight});
     write_uniforms();  // for a frame recorded once and submitted as often as wanted
 }
@@ -214,13 +265,12 @@ void Renderer::record(VkCommandBuffer cmd) {
     write_uniforms();  // into the copy the frame just recorded reads
 }
 
-bool Renderer::has_shadow_maps() const {
-    return std::any_of(light_views_.begin(), light_views_.end(), [](const LightView& v) { return v.has_maps(); });
-}
+bool Renderer::has_shadow_maps() const { return render::has_shadow_maps(light_views_); }
 
 void Renderer::set_camera(const std::optional<CameraPose>& camera) {
     if (settings_.camera == camera) return;  // the viewer sets it every frame; the cascades fit a new one only
     settings_.camera = camera;
+    drawing_.set_eye(camera_for(scene_, settings_.camera).position);
     fit_cascades_to_camera();
 }
 
@@ -235,14 +285,13 @@ void Renderer::resize(glm::uvec2 size) {
     std::vector<std::string> ignored;
     settings_ = checked(resized, context_, ignored);
     fit_cascades_to_camera();
-    compile_frame(ShaderCode::built_in());  // the pipelines are kept: only their shaders' code was needed
+    compile_frame(ShaderCode::built_in(), nullptr, true);  // the pipelines are kept: a size does not change them
 }
 
 void Renderer::set_show_probes(bool show) {
     if (settings_.show_probes == show) return;
     settings_.show_probes = show;
-    pipelines_.reset();  // the probe view's pipeline comes and goes with its pass
-    compile_frame(ShaderCode::built_in());
+    compile_frame(ShaderCode::built_in());  // the probe view's pipeline comes and goes with its pass
 }
 
 std::optional<GiReport> Renderer::gi_report() const {
@@ -284,7 +333,8 @@ FrameResult Renderer::render(std::uint32_t executions) {
         std::vector<double>& ms = per_pass[i];
         std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
         passes[i].milliseconds = ms[ms.size() / 2];
-        const auto& probes = passes_.probes;
+        static const std::vector<graph::PassHandle> none;
+        const std::vector<graph::PassHandle>& probes = probe_gi_ ? probe_gi_->passes() : none;
         if (std::find(probes.begin(), probes.end(), passes[i].handle) != probes.end()) {
             result.probe_ms += passes[i].milliseconds;
         }

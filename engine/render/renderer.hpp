@@ -1,16 +1,19 @@
-// Renders a scene with one technique through the render graph: shadow
-// passes, combine, the probes' updates, forward lighting, then a readback or
-// the caller's passes. Every buffer and image the frame touches is a resource
-// of the graph (imports for what lives longer than a frame).
+// Renders a scene with one technique through the render graph. The renderer
+// checks the settings, holds what lives longer than a frame (the scene's
+// buffers, materials, probes) and compiles the frame its features declare
+// (frame/frame.hpp): shadow maps, the probes' indirect light, forward
+// shading, the probe view, then a readback or the caller's passes.
 #pragma once
 
 #include "gpu/buffer.hpp"
 #include "gpu/context.hpp"
+#include "render/frame/frame.hpp"
 #include "render/light_view.hpp"
 #include "render/material_set.hpp"
 #include "render/pipelines.hpp"
 #include "render/probe_state.hpp"
 #include "render/probe_volume.hpp"
+#include "render/samplers.hpp"
 #include "render/scene_buffers.hpp"
 #include "render/settings.hpp"
 #include "scene/scene.hpp"
@@ -109,49 +112,12 @@ public:
     const std::vector<std::string>& notes() const { return notes_; }  // what was adjusted, one line each
 
 private:
-    // The resources every pass may use, imported or made once per graph.
-    struct FrameResources {
-        graph::BufferHandle uniforms, vertices, indices;
-        std::optional<graph::BufferHandle> hemisphere, readback, gi_report;
-        // With probes: what the capture found, and the cells' BVHs, read-only.
-        std::optional<graph::BufferHandle> probe_data, probe_hits, probe_blend_terms, probe_hit_weights;
-        std::optional<graph::BufferHandle> bvh_nodes, bvh_triangles, bvh_trees;
-    };
-    // What the forward pass reads of the indirect light: the probes'
-    // irradiance gathered at reduced resolution, with each sample's plane.
-    struct IndirectLight {
-        graph::ImageHandle gathered, plane;
-    };
-    // Each pass builder adds to `passes` the passes that pipelines are made for.
-    graph::Graph build_frame_graph(FramePasses& passes);
-    FrameResources frame_resources(graph::Graph& g);
-    graph::ImageHandle add_shadow_passes(graph::Graph& g, const FrameResources& f, FramePasses& passes);
-    graph::ImageHandle add_gi_passes(graph::Graph& g, const FrameResources& f, std::optional<graph::ImageHandle> shadow,
-                                     FramePasses& passes);
-    IndirectLight add_gather_passes(graph::Graph& g, const FrameResources& f, graph::ImageHandle probe_irradiance,
-                                    FramePasses& passes);
-    // The forward pass's results: the radiance and the camera's depth. The
-    // depth has settings_.msaa samples; so has the radiance, for a later pass
-    // to draw over and resolve, unless this pass is the last to draw (`last`):
-    // then it is the single-sampled resolve.
-    struct Shaded {
-        graph::ImageHandle radiance, depth;
-    };
-    Shaded add_forward_pass(graph::Graph& g, const FrameResources& f, std::optional<graph::ImageHandle> shadow,
-                            const std::optional<IndirectLight>& indirect, bool last, FramePasses& passes);
-    // The single-sampled "radiance" a multisample resolve writes.
-    graph::ImageHandle resolve_target(graph::Graph& g) const;
-    graph::ImageHandle add_probe_view_pass(graph::Graph& g, const FrameResources& f, graph::ImageHandle probe_irradiance,
-                                           const Shaded& shaded, FramePasses& passes);
-    // `materials`: bind each draw's material as set 1 and blend BLEND ones last (the forward pass).
-    void draw_geometry(const graph::PassContext& pass, const FrameResources& f, const PassPipeline& pipeline,
-                       bool materials) const;
-    void add_readback_pass(graph::Graph& g, const FrameResources& f, graph::ImageHandle radiance);
-    // One layer of the shadow maps, `size` texels across.
-    void draw_shadow(const graph::PassContext& pass, const FrameResources& f, VkCullModeFlags cull,
-                     std::uint32_t layer, std::uint32_t size) const;
-    // `replaced`: its pipelines are taken when they fit this frame, and left to it otherwise.
-    void compile_frame(const ShaderCode& shaders, Renderer* replaced = nullptr);
+    // The frame's inputs as the renderer holds them (frame/frame.hpp).
+    FrameInputs frame_inputs() const;
+    // Declares the frame and makes its features' pipelines, or takes them:
+    // from this renderer's last frame (`keep_pipelines`: a new size), or
+    // from `replaced`'s where they fit (pipeline_key); the rest is made afresh.
+    void compile_frame(const ShaderCode& shaders, Renderer* replaced = nullptr, bool keep_pipelines = false);
     // A directional light's cascades follow the camera (render/cascades.hpp).
     void fit_cascades_to_camera();
     void write_uniforms();
@@ -169,13 +135,17 @@ private:
     SceneBuffers buffers_;
     MaterialSet materials_;
     Samplers samplers_;
+    SceneDrawing drawing_;
     std::optional<gpu::Buffer> hemisphere_;
     std::unique_ptr<ProbeVolume> probes_;  // Indirect::probes only
     std::unique_ptr<ProbeState> probe_state_;  // progressive probes: kept across graph rebuilds
     std::optional<gpu::Buffer> readback_;  // readback output only
     std::optional<gpu::Buffer> gi_report_;  // with probes: the status the last frame left
-    std::unique_ptr<Pipelines> pipelines_;
-    FramePasses passes_;  // of the compiled frame
+    // Of the compiled frame: its features (with their pipelines), what decided
+    // their pipelines, and its uniforms.
+    std::vector<std::unique_ptr<FrameFeature>> features_;
+    const ProbeGi* probe_gi_ = nullptr;
+    std::string pipeline_key_;
     graph::BufferHandle uniforms_;
     std::unique_ptr<graph::ExecutableGraph> graph_;
 };

@@ -1,4 +1,4 @@
-// The renderer's frame shape (tests/unit/graph/frame.hpp) with real work:
+// The thesis's frame shape (as tests/unit/graph/frame.hpp's shadow_shaped_graph) with real work:
 // two depth-only shadow passes, the combine compute pass, the forward pass
 // sampling its result, and a copy into an imported host buffer.
 #include "support.hpp"

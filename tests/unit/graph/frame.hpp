@@ -1,4 +1,5 @@
-// Graphs the GPU-free tests share: the renderer's frame and small helpers.
+// Graphs the GPU-free tests of the graph library share, and small helpers.
+// The renderer's real frame is tested in tests/unit/render/test_frame_plan.cpp.
 #pragma once
 
 #include "xilight/graph/graph.hpp"
@@ -22,9 +23,10 @@ struct Frame {
     ImageHandle back_faces, front_faces, shadow, radiance, depth, target;
 };
 
-// The renderer's frame: two depth-only shadow passes, the combine compute
-// pass, the forward pass, and a copy into an imported image.
-inline Frame shadow_frame() {
+// A small graph shaped like the thesis's frame (not the renderer's, which has
+// more uses per pass): two depth-only passes, a compute pass combining them,
+// a graphics pass sampling the result, and a copy into an imported image.
+inline Frame shadow_shaped_graph() {
     Frame f;
     Graph& g = f.graph;
     f.back_faces = g.create_image({"shadow_back_faces", VK_FORMAT_D32_SFLOAT, {1024, 1024}});

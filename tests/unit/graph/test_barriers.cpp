@@ -10,7 +10,7 @@ namespace {
 using testing::nothing;
 
 TEST(Barriers, ShadowCombineForwardIntoAnImportedImage) {
-    auto f = testing::shadow_frame();
+    auto f = testing::shadow_shaped_graph();
     const CompiledPlan plan = compile(f.graph, testing::fake_device(true));
     // First uses discard (UNDEFINED) but wait for the memory's previous user:
     // an aliased block's previous occupant, or the previous execution.

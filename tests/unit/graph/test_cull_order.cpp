@@ -10,7 +10,7 @@ using testing::nothing;
 using testing::pass_names;
 
 TEST(Cull, TheFrameKeepsEveryPassInDeclarationOrder) {
-    auto f = testing::shadow_frame();
+    auto f = testing::shadow_shaped_graph();
     const CompiledPlan plan = compile(f.graph, testing::fake_device());
     EXPECT_TRUE(plan.culled.empty());
     EXPECT_EQ(pass_names(f.graph, plan),
@@ -18,7 +18,7 @@ TEST(Cull, TheFrameKeepsEveryPassInDeclarationOrder) {
 }
 
 TEST(Cull, APassWhoseResultsNobodyReadsIsCulledWithItsReason) {
-    auto f = testing::shadow_frame();
+    auto f = testing::shadow_shaped_graph();
     ImageHandle debug = f.graph.create_image({"debug_view", VK_FORMAT_R8G8B8A8_UNORM, {800, 800}});
     f.graph.add_pass("debug_overlay", PassKind::graphics, [&](PassBuilder& b) {
         b.read(f.shadow, Usage::sampled_fragment);

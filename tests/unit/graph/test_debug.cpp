@@ -8,7 +8,7 @@ namespace xilight::graph {
 namespace {
 
 TEST(Debug, DotShowsPassesVersionsAndTransitions) {
-    auto f = testing::shadow_frame();
+    auto f = testing::shadow_shaped_graph();
     const CompiledPlan plan = compile(f.graph, testing::fake_device());
     const std::string dot = to_dot(f.graph, plan);
     EXPECT_EQ(dot.rfind("digraph xilight {", 0), 0u);
@@ -19,8 +19,8 @@ TEST(Debug, DotShowsPassesVersionsAndTransitions) {
 }
 
 TEST(Debug, SignatureChangesWithExtentAndPassesButNotWithCallbacks) {
-    const std::string base = testing::shadow_frame().graph.signature();
-    EXPECT_EQ(testing::shadow_frame().graph.signature(), base);
+    const std::string base = testing::shadow_shaped_graph().graph.signature();
+    EXPECT_EQ(testing::shadow_shaped_graph().graph.signature(), base);
     Graph g;
     ImageHandle img = g.create_image({"img", VK_FORMAT_R32_SFLOAT, {8, 8}});
     g.add_pass("p", PassKind::transfer, [&](PassBuilder& b) { img = b.write(img, Usage::transfer_dst); }, testing::nothing);

@@ -9,7 +9,7 @@ namespace {
 using testing::nothing;
 
 TEST(Lifetimes, FirstAndLastUseAndUsageFlags) {
-    auto f = testing::shadow_frame();
+    auto f = testing::shadow_shaped_graph();
     const CompiledPlan plan = compile(f.graph, testing::fake_device());
     const ResourcePlan& shadow = plan.resources[f.shadow.index];
     EXPECT_EQ(shadow.first_use, 2u);
@@ -21,7 +21,7 @@ TEST(Lifetimes, FirstAndLastUseAndUsageFlags) {
 }
 
 TEST(Aliasing, DisjointLifetimesShareBlocks) {
-    auto f = testing::shadow_frame();
+    auto f = testing::shadow_shaped_graph();
     const CompiledPlan plan = compile(f.graph, testing::fake_device(true));
     // radiance (passes 3-4) reuses the front-culled map's memory (0-2), the
     // camera depth (3) the back-culled map's (1-2); the combined map (2-3)
@@ -34,8 +34,8 @@ TEST(Aliasing, DisjointLifetimesShareBlocks) {
 }
 
 TEST(Aliasing, OffGivesEveryTransientItsOwnBlockAndMoreMemory) {
-    auto aliased = testing::shadow_frame();
-    auto separate = testing::shadow_frame();
+    auto aliased = testing::shadow_shaped_graph();
+    auto separate = testing::shadow_shaped_graph();
     const CompiledPlan with = compile(aliased.graph, testing::fake_device(true));
     const CompiledPlan without = compile(separate.graph, testing::fake_device(false));
     EXPECT_EQ(without.blocks.size(), 5u);

@@ -16,7 +16,7 @@ bool mentions(const std::vector<std::string>& problems, const std::string& a, co
     });
 }
 
-TEST(Validate, TheRenderersFrameIsValid) { EXPECT_TRUE(validate(testing::shadow_frame().graph).empty()); }
+TEST(Validate, AShadowShapedGraphIsValid) { EXPECT_TRUE(validate(testing::shadow_shaped_graph().graph).empty()); }
 
 TEST(Validate, ReadOfAResourceNeverWrittenNorImported) {
     Graph g;

@@ -1,0 +1,65 @@
+#include "render/frame/frame.hpp"
+
+#include "render/frame/forward_shading.hpp"
+#include "render/frame/probe_view.hpp"
+#include "render/frame/readback.hpp"
+#include "render/frame/shadow_maps.hpp"
+#include "render/frame_uniforms.hpp"
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace xilight::render {
+
+bool has_shadow_maps(const std::vector<LightView>& lights) {
+    return std::any_of(lights.begin(), lights.end(), [](const LightView& v) { return v.has_maps(); });
+}
+
+namespace {
+
+// The caller's passes, which read the radiance (FrameOutput::consume).
+class CallerPasses final : public FrameFeature {
+public:
+    explicit CallerPasses(std::function<void(graph::Graph&, graph::ImageHandle)> consume) : consume_(std::move(consume)) {}
+    void add_passes(graph::Graph& g, FrameBlackboard& board) override { consume_(g, frame_radiance(board, "the output")); }
+
+private:
+    std::function<void(graph::Graph&, graph::ImageHandle)> consume_;
+};
+
+}  // namespace
+
+DeclaredFrame declare_frame(const FrameInputs& in) {
+    DeclaredFrame frame;
+    const RenderSettings& s = in.settings;
+    auto add = [&](std::unique_ptr<FrameFeature> feature) { frame.features.push_back(std::move(feature)); };
+    // No light with maps (phong, or nothing to shadow): no shadow passes.
+    if (has_shadow_maps(in.lights)) add(std::make_unique<ShadowMaps>(in.lights, in.samplers, in.drawing));
+    if (in.probes) {
+        auto probes = std::make_unique<ProbeGi>(*in.probes, s.size, in.samplers, in.drawing);
+        frame.probes = probes.get();
+        add(std::move(probes));
+    }
+    // With multisampling, the last pass that draws into the multisampled
+    // radiance resolves it: the probe view when it draws, else the forward pass.
+    const bool probe_view = s.show_probes && in.probes;
+    add(std::make_unique<ForwardShading>(s, in.hemisphere, in.samplers, in.drawing, !probe_view));
+    if (probe_view) add(std::make_unique<ProbeView>(s.size, in.samplers));
+    if (in.consume) {
+        add(std::make_unique<CallerPasses>(in.consume));
+    } else if (in.readback) {
+        add(std::make_unique<Readback>(*in.readback, s.size));
+    } else {
+        throw std::logic_error("declare_frame: the frame has no output (neither consume nor readback)");
+    }
+
+    graph::Graph& g = frame.graph;
+    FrameBlackboard board;
+    // Written by the host for each frame (frames in flight have a copy each).
+    frame.uniforms = g.create_buffer({"frame_uniforms", sizeof(FrameUniforms), graph::HostAccess::write});
+    board.put(SceneGeometry{frame.uniforms, g.import_buffer(in.vertices), g.import_buffer(in.indices)});
+    for (const std::unique_ptr<FrameFeature>& feature : frame.features) feature->add_passes(g, board);
+    return frame;
+}
+
+}  // namespace xilight::render

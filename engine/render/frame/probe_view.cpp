@@ -1,0 +1,58 @@
+#include "render/frame/probe_view.hpp"
+
+#include "render/bindings.hpp"
+#include "render/frame/forward_shading.hpp"
+#include "render/frame/probe_gi.hpp"
+
+namespace xilight::render {
+
+void ProbeView::add_passes(graph::Graph& g, FrameBlackboard& board) {
+    const char* self = "the probe view";
+    const SceneGeometry& geometry = board.get<SceneGeometry>(self);
+    const ProbeIrradiance& probes = board.get<ProbeIrradiance>(self);
+    const ShadedImage& shaded = board.get<ShadedImage>(self);
+    graph::ImageHandle radiance = shaded.radiance;  // multisampled, when the frame is: this pass resolves it
+    std::optional<graph::ImageHandle> resolved;
+    if (shaded.multisampled) resolved = create_resolved_radiance(g, size_);
+    const std::uint32_t count = probes.count;
+    pass_ = g.add_pass("probe_view", graph::PassKind::graphics,
+               [&](PassBuilder& b) {
+                   b.read(geometry.uniforms, Usage::uniform_read, {.binding = binding::frame});
+                   b.read(probes.probes, Usage::storage_read_vertex, {.binding = binding::probe_data});
+                   b.read(probes.irradiance, Usage::sampled_fragment,
+                          {.binding = binding::probe_irradiance, .sampler = samplers_.linear});
+                   AttachmentOps colour = AttachmentOps::keep();
+                   if (resolved) colour.store = VK_ATTACHMENT_STORE_OP_DONT_CARE;
+                   radiance = b.color_attachment(radiance, colour);
+                   b.depth_read(shaded.depth);
+                   if (resolved) resolved = b.resolve_attachment(*resolved, radiance);
+               },
+               [this, count](const PassContext& pass) {
+                   const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
+                   const VkRect2D scissor{{0, 0}, pass.render_extent};
+                   vkCmdSetViewport(pass.cmd, 0, 1, &viewport);
+                   vkCmdSetScissor(pass.cmd, 0, 1, &scissor);
+                   vkCmdSetDepthBias(pass.cmd, 0.0f, 0.0f, 0.0f);
+                   const PassPipeline& p = pipelines().view;
+                   vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
+                   const VkDescriptorSet set = pass.descriptor_set();
+                   vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 1, &set, 0, nullptr);
+                   vkCmdDraw(pass.cmd, 6, count, 0, 0);
+               });
+    board.put(ShadedImage{resolved.value_or(radiance), shaded.depth, false});
+}
+
+void ProbeView::create_pipelines(const PipelineInputs& in) {
+    using shaders::Variant;
+    auto made = std::make_unique<ProbeViewPipelines>(in.context.device());
+    PipelineSet& set = made->owned;
+    made->view = set.layouts(in.frame, pass_);
+    const gpu::ShaderModule vertex = set.module(in.code, Variant::probe_view_vert);
+    const gpu::ShaderModule fragment = set.module(in.code, Variant::probe_view_frag);
+    made->view.pipeline = set.graphics({made->view.layout, vertex.handle(), fragment.handle(), true, false,
+                                        VK_CULL_MODE_NONE, false, VK_COMPARE_OP_LESS, 1, false, false,
+                                        static_cast<VkSampleCountFlagBits>(in.settings.msaa)});
+    pipelines_ = std::move(made);
+}
+
+}  // namespace xilight::render
