@@ -3,6 +3,7 @@
 #include "app/console.hpp"
 #include "app/exit_codes.hpp"
 #include "image/image_io.hpp"
+#include "render/options.hpp"
 #include "xilight/graph/executable.hpp"
 
 #include <cstdio>
@@ -33,6 +34,8 @@ int fail(int code, const std::string& message) {
 int fail_with_current_exception(int other_code) {
     try {
         throw;
+    } catch (const render::SettingError& e) {
+        return fail(exit_usage, std::string("--") + e.what());  // the renderer's setting is this option
     } catch (const std::invalid_argument& e) {
         return fail(exit_usage, e.what());
     } catch (const image::ImageError& e) {

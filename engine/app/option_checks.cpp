@@ -32,18 +32,16 @@ CLI::Validator whole_number_in(double low, double high, const std::string& descr
     return checked_number(low, high, description, true);
 }
 
-CLI::Validator whole_number_of(std::vector<double> values, const std::string& description) {
+CLI::Validator option_check(const render::RenderOption& option) {
     return CLI::Validator(
-        [values, description](std::string& text) -> std::string {
+        [&option](std::string& text) -> std::string {
             char* end = nullptr;
             const double value = std::strtod(text.c_str(), &end);
             const bool parsed = end != text.c_str() && *end == '\0';
-            if (!parsed || std::find(values.begin(), values.end(), value) == values.end()) {
-                return "expected " + description + ", got '" + text + "'";
-            }
-            return {};
+            const auto problem = option.problem(parsed ? value : std::nan(""));
+            return problem ? *problem + ", got '" + text + "'" : std::string();
         },
-        description);
+        option.described());
 }
 
 }  // namespace xilight::app

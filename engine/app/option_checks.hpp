@@ -3,6 +3,8 @@
 // six decimals, and its range checks let NaN through.
 #pragma once
 
+#include "render/options.hpp"
+
 #include <CLI/CLI.hpp>
 
 #include <string>
@@ -16,7 +18,7 @@ CLI::Validator number_in(double low, double high, const std::string& description
 // A whole number in [low, high], e.g. a count or a size in texels.
 CLI::Validator whole_number_in(double low, double high, const std::string& description);
 
-// One of `values`; `description` lists them, e.g. "1, 2, 4 or 8".
-CLI::Validator whole_number_of(std::vector<double> values, const std::string& description);
+// A value that `option`'s row accepts (render/options.hpp), with its row's words.
+CLI::Validator option_check(const render::RenderOption& option);
 
 }  // namespace xilight::app

@@ -15,6 +15,7 @@
 #include "image/atomic_file.hpp"
 #include "image/image_io.hpp"
 #include "render/frame_uniforms.hpp"
+#include "render/options.hpp"
 #include "render/renderer.hpp"
 #include "scene/scene.hpp"
 #include "view/render_command_line.hpp"
@@ -86,48 +87,18 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
                    "Radiance, one value or R,G,B, of the sky that rays leaving the scene see: the background, and "
                    "with --indirect probes light from every direction the scene leaves open; default 0, or 0.25 for "
                    "a scene without lights of its own (lit by the default sun and sky)");
-    cmd.add_option("--probes", o.probes, "Probes in the grid, about (default 512), 8-32768")
-        ->check(whole_number_in(8, 32768, "from 8 to 32768"));
-    cmd.add_option("--probe-spacing", o.probe_spacing, "Distance between probes in scene units, instead of --probes")
-        ->check(number_in(1e-30, HUGE_VAL, "> 0"));
-    cmd.add_option("--probe-rays", o.settings.probes.rays, "Fixed ray directions per probe, 16-1024")
-        ->check(whole_number_in(16, 1024, "from 16 to 1024"))
-        ->capture_default_str();
-    cmd.add_option("--gi-tolerance", o.settings.probes.tolerance,
-                   "Converged when the error the updates leave (estimated from how their changes shrink) is at most this "
-                   "fraction of every probe texel (docs/method.md)")
-        ->check(number_in(1e-6, 0.5, "from 1e-6 to 0.5"))
-        ->capture_default_str();
     cmd.add_flag("--show-probes", o.settings.show_probes,
                  "Draw the probes over the image, each a small sphere lit by its own irradiance (dark red: off)");
-    cmd.add_option("--gi-updates", o.gi_updates,
-                   "Most probe updates (bounces) a still frame runs; default: from the scene's reflectances")
-        ->check(whole_number_in(1, 256, "from 1 to 256"));
-    cmd.add_option("--samples", o.settings.samples, "N, points on the hemisphere per shadowed pixel (seed), 1-4096")
-        ->check(whole_number_in(1, 4096, "from 1 to 4096"))
-        ->capture_default_str();
-    cmd.add_option("--radius", o.radius,
-                   "r, radius of the hemisphere in scene units (seed); default: 5% of the scene's largest extent")
-        ->check(number_in(0.0, HUGE_VAL, ">= 0"));
-    cmd.add_option("--shadow-map", o.settings.shadow_map,
-                   "Texels per side of each shadow map (512, 1024, 2048, ...); clamped to the device limit. A light that "
-                   "casts shadows beyond one map's 80 degrees gets a cube of maps, each face half this size")
-        ->check(whole_number_in(1, 4294967295.0, "from 1 to 4294967295"))
-        ->capture_default_str();
-    cmd.add_option("--light-samples", o.settings.light_samples,
-                   "Points over each area light that shadow maps look from (soft), 1-64; each map is --shadow-map "
-                   "divided by ceil(sqrt of this) across")
-        ->check(whole_number_in(1, 64, "from 1 to 64"))
-        ->capture_default_str();
-    cmd.add_option("--pcf-size", o.settings.pcf_size, "Texels across pcf's block, odd, 1-15")
-        ->check(whole_number_in(1, 15, "odd, from 1 to 15"))
-        ->capture_default_str();
+    // The numeric settings, each as its row of the option table says.
+    for (const render::RenderOption& option : render::render_options()) {
+        CLI::Option* added = cmd.add_option_function<double>(
+            "--" + std::string(option.name), [&o, &option](double value) { option.set(o.settings, value); },
+            std::string(option.help));
+        added->type_name(option.values == render::OptionValues::number ? "FLOAT" : "UINT");
+        added->check(option_check(option));
+        if (const auto value = option.get(render::RenderSettings{})) added->default_str(option.spelled(*value));
+    }
     cmd.add_option("--size", o.size, "Image size WIDTHxHEIGHT")->capture_default_str();
-    cmd.add_option("--msaa", o.settings.msaa,
-                   "Samples per pixel (multisample anti-aliasing): 1, 2, 4 or 8, as the device supports; the "
-                   "resolve averages linear radiance. 1: none")
-        ->check(whole_number_of({1, 2, 4, 8}, "1, 2, 4 or 8"))
-        ->capture_default_str();
     cmd.add_option("--ambient", o.ambient,
                    "Constant ambient irradiance, one value or R,G,B; default: derived from the scene's emitted "
                    "power, areas and reflectances");
@@ -160,10 +131,6 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--light-position", o.light_position,
                    "Move the scene's first light to X,Y,Z (an area light's emitter with it; a directional light "
                    "then shines from there towards the scene's centre)");
-    cmd.add_option("--light-radius", o.light_radius,
-                   "Radius of every point and spot light, in scene units: soft casts the penumbrae of a ball this "
-                   "large (default: the file's KHR_lights_punctual extras.radius, else 0)")
-        ->check(number_in(0.0, 1e18, "from 0 to 1e18"));
     cmd.add_option("--exposure", o.exposure,
                     "Exposure in EV for PNG and JPEG: radiance times 2^EV before the tone curve; EXR, TIFF and HDR "
                     "stay linear radiance")
@@ -203,8 +170,6 @@ std::optional<std::string> parse_scene_options(RenderOptions& o) {
     if (!size) return "--size: expected WIDTHxHEIGHT, got '" + o.size + "'";
     o.settings.size = *size;
     o.settings.technique = *render::parse_technique(o.technique);
-    if (!(o.radius < 0.0f)) o.settings.radius = o.radius;  // NaN too: the renderer rejects it
-    if (!(o.light_radius < 0.0f)) o.settings.light_radius = o.light_radius;
     if (!o.ambient.empty()) {
         o.settings.ambient = parse_ambient(o.ambient);
         if (!o.settings.ambient) return "--ambient: expected a number or R,G,B, got '" + o.ambient + "'";
@@ -215,9 +180,6 @@ std::optional<std::string> parse_scene_options(RenderOptions& o) {
         if (!sky) return "--sky: expected a number or R,G,B, got '" + o.sky + "'";
         o.settings.sky = *sky;
     }
-    if (o.probes > 0) o.settings.probes.budget = o.probes;
-    if (o.probe_spacing > 0.0f) o.settings.probes.spacing = o.probe_spacing;
-    if (o.gi_updates > 0) o.settings.probes.max_updates = o.gi_updates;
     if (const auto error = camera_option_error(o)) return error;
     if (!o.light_position.empty() && !parse_point(o.light_position)) {
         return "--light-position: expected X,Y,Z, got '" + o.light_position + "'";

@@ -22,9 +22,6 @@ struct RenderOptions {
     std::string technique = "soft";
     std::string indirect = "probes";
     std::string sky;        // "R,G,B" or one value; empty: black
-    unsigned probes = 0;    // budget; 0: default
-    float probe_spacing = -1.0f;  // < 0: from the budget
-    unsigned gi_updates = 0;      // 0: from the scene
     std::string size = "800x800";
     std::string ambient;  // empty: derived from the scene
     std::string camera;                                     // --camera: an index or a name; empty: the first
@@ -34,9 +31,7 @@ struct RenderOptions {
     float fov = -1.0f;                                      // degrees; < 0: the scene camera's
     float orthographic = -1.0f;                             // half height in scene units; < 0: the scene camera's lens
     std::string light_position;                             // "x,y,z"; empty: the scene's
-    render::RenderSettings settings;
-    float radius = -1.0f;  // < 0: default
-    float light_radius = -1.0f;  // < 0: the scene's
+    render::RenderSettings settings;  // the option table's settings are set as they are parsed
     std::string device;
     bool validate = false;
     unsigned repeat = 1;

@@ -80,6 +80,9 @@ void report_render(const render::Renderer& renderer, const render::FrameResult& 
         detail(format("GPU %-26s %9.3f ms", p.pass.c_str(), p.milliseconds));
         total += p.milliseconds;
     }
+    for (const render::FeatureTiming& f : frame.feature_ms) {
+        detail(format("GPU feature %-18s %9.3f ms", f.feature.c_str(), f.milliseconds));
+    }
     detail(format("GPU %-26s %9.3f ms", "total", total));
 }
 

@@ -1,12 +1,14 @@
 #include "app/stats.hpp"
 
 #include "app/report_text.hpp"
-
 #include "render/camera_pose.hpp"
+#include "render/options.hpp"
 
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <optional>
+#include <string>
 
 namespace xilight::app {
 
@@ -23,22 +25,31 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
     nlohmann::ordered_json j;
     j["scene"] = o.scene.string();
     j["output"] = o.output.string();
-    j["settings"] = {{"technique", render::technique_name(s.technique)},
-                     {"samples", s.samples},
-                     {"radius", renderer.radius()},
-                     {"shadow_map", s.shadow_map},
-                     {"light_samples", s.light_samples},
-                     {"pcf_size", s.pcf_size},
-                     // The first light's: one map, or a cube of 5 or 6 faces (docs/method.md),
-                     // each this many texels across ("lights" has every light's).
-                     {"shadow_layers", renderer.light_views().front().layers()},
-                     {"shadow_layer_size", renderer.light_views().front().map_size},
-                     {"width", s.size.x},
-                     {"height", s.size.y},
-                     {"msaa", s.msaa},
-                     {"indirect", render::indirect_name(s.indirect)},
-                     {"ambient", {renderer.ambient().x, renderer.ambient().y, renderer.ambient().z}},
-                     {"sky", {s.sky.x, s.sky.y, s.sky.z}}};
+    nlohmann::ordered_json settings = {{"technique", render::technique_name(s.technique)},
+                                       {"indirect", render::indirect_name(s.indirect)},
+                                       {"width", s.size.x},
+                                       {"height", s.size.y}};
+    // Every numeric setting, by its option's name; null where the renderer derived it.
+    for (const render::RenderOption& option : render::render_options()) {
+        std::string key(option.name);
+        std::replace(key.begin(), key.end(), '-', '_');
+        const std::optional<double> value = option.get(s);
+        if (!value) {
+            settings[key] = nullptr;
+        } else if (option.values == render::OptionValues::number) {
+            settings[key] = *value;
+        } else {
+            settings[key] = std::uint64_t(*value);
+        }
+    }
+    settings["radius"] = renderer.radius();  // as derived from the scene when unset
+    // The first light's: one map, or a cube of 5 or 6 faces (docs/method.md),
+    // each this many texels across ("lights" has every light's).
+    settings["shadow_layers"] = renderer.light_views().front().layers();
+    settings["shadow_layer_size"] = renderer.light_views().front().map_size;
+    settings["ambient"] = {renderer.ambient().x, renderer.ambient().y, renderer.ambient().z};
+    settings["sky"] = {s.sky.x, s.sky.y, s.sky.z};
+    j["settings"] = settings;
     // The camera and lights as rendered, defaults included, so that another
     // renderer can be given the same view (scripts/model_flip.py); points in
     // the file's world space.
@@ -84,6 +95,9 @@ std::string stats_json(const RenderOptions& o, const gpu::Context& context, cons
     j["pass_ms"] = passes;
     std::vector<double> frames = frame.frame_ms;
     std::sort(frames.begin(), frames.end());
+    nlohmann::ordered_json features = nlohmann::ordered_json::object();  // each feature's share, in the frame's order
+    for (const render::FeatureTiming& f : frame.feature_ms) features[f.feature] = f.milliseconds;
+    j["feature_ms"] = features;
     j["frame_ms_median"] = frames.empty() ? 0.0 : frames[frames.size() / 2];
     j["frame_ms"] = frame.frame_ms;
     j["transient_bytes"] = renderer.frame_graph().device_memory_bytes();

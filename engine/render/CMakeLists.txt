@@ -16,6 +16,7 @@ add_library(xilight_render STATIC
   light_view.cpp
   light_views.cpp
   material_set.cpp
+  options.cpp
   pipelines.cpp
   probe_state.cpp
   probe_volume.cpp

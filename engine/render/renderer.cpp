@@ -8,6 +8,7 @@
 #include "render/frame_uniforms.hpp"
 #include "render/gi_status.hpp"
 #include "render/light_views.hpp"
+#include "render/options.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -21,44 +22,27 @@ namespace {
 using gpu::check;
 
 RenderSettings checked(RenderSettings s, const gpu::Context& context, std::vector<std::string>& notes) {
-    if (s.samples < 1 || s.samples > lighting::max_hemisphere_samples) {
-        throw std::invalid_argument("--samples must be between 1 and " +
-                                    std::to_string(lighting::max_hemisphere_samples));
-    }
-    if (s.radius && !(std::isfinite(*s.radius) && *s.radius >= 0.0f)) {
-        throw std::invalid_argument("--radius must be a finite number >= 0");
+    // Every numeric setting against its row of the option table.
+    for (const RenderOption& option : render_options()) {
+        const std::optional<double> value = option.get(s);
+        if (!value) continue;
+        if (const auto problem = option.problem(*value)) {
+            throw SettingError(option.name, *problem + ", got " + option.spelled(*value));
+        }
     }
     // NaN fails both comparisons.
     if (s.ambient && !(glm::all(glm::greaterThanEqual(*s.ambient, glm::vec3(0.0f))) &&
                        glm::all(glm::lessThan(*s.ambient, glm::vec3(std::numeric_limits<float>::infinity()))))) {
-        throw std::invalid_argument("--ambient must be finite and >= 0");
+        throw SettingError("ambient", "expected finite values >= 0");
     }
     const std::uint32_t max_dim = context.max_image_dimension();
     if (s.size.x < 1 || s.size.y < 1 || s.size.x > max_dim || s.size.y > max_dim) {
-        throw std::invalid_argument("--size must be between 1x1 and " + std::to_string(max_dim) + "x" +
-                                    std::to_string(max_dim) + " on " + context.device_name());
-    }
-    if (s.shadow_map < 1) throw std::invalid_argument("--shadow-map must be at least 1");
-    if (s.light_radius && !(std::isfinite(*s.light_radius) && *s.light_radius >= 0.0f)) {
-        throw std::invalid_argument("--light-radius must be a finite number >= 0");
+        throw SettingError("size", "expected from 1x1 to " + std::to_string(max_dim) + "x" + std::to_string(max_dim) +
+                                       " on " + context.device_name());
     }
     if (!(glm::all(glm::greaterThanEqual(s.sky, glm::vec3(0.0f))) &&
           glm::all(glm::lessThan(s.sky, glm::vec3(std::numeric_limits<float>::infinity()))))) {
-        throw std::invalid_argument("--sky must be finite and >= 0");
-    }
-    if (s.pcf_size < 1 || s.pcf_size > 15 || s.pcf_size % 2 == 0) {
-        throw std::invalid_argument("--pcf-size must be odd, from 1 to 15");
-    }
-    if (s.light_samples < 1 || s.light_samples > lighting::max_light_samples) {
-        throw std::invalid_argument("--light-samples must be between 1 and " +
-                                    std::to_string(lighting::max_light_samples));
-    }
-    if (s.probes.rays < 16 || s.probes.rays > 1024) throw std::invalid_argument("--probe-rays must be between 16 and 1024");
-    if (!(s.probes.tolerance > 0.0f && s.probes.tolerance < 1.0f)) {
-        throw std::invalid_argument("--gi-tolerance must be between 0 and 1");
-    }
-    if (s.msaa != 1 && s.msaa != 2 && s.msaa != 4 && s.msaa != 8) {
-        throw std::invalid_argument("--msaa must be 1, 2, 4 or 8");
+        throw SettingError("sky", "expected finite values >= 0");
     }
     // A count the device lacks is an error, not a fallback: the same command
     // line renders the same image, or none.
@@ -66,9 +50,8 @@ RenderSettings checked(RenderSettings s, const gpu::Context& context, std::vecto
         std::string counts;
         for (std::uint32_t n : {1u, 2u, 4u, 8u})
             if (context.framebuffer_sample_counts() & n) counts += (counts.empty() ? "" : ", ") + std::to_string(n);
-        throw std::invalid_argument("--msaa " + std::to_string(s.msaa) + ": " + context.device_name() +
-                                    " cannot render " + std::to_string(s.msaa) +
-                                    " samples per pixel to colour and depth; it can render " + counts);
+        throw SettingError("msaa", context.device_name() + " cannot render " + std::to_string(s.msaa) +
+                                       " samples per pixel to colour and depth; it can render " + counts);
     }
     if (s.shadow_map > max_dim) {
         notes.push_back("shadow map " + std::to_string(s.shadow_map) + " exceeds the device limit; using " +
@@ -231,29 +214,29 @@ void Renderer::compile_frame(const ShaderCode& shaders, Renderer* replaced, bool
         readback_.emplace(context_, VkDeviceSize{settings_.size.x} * settings_.size.y * 4 * sizeof(float),
                           VK_BUFFER_USAGE_TRANSFER_DST_BIT, "readback");
     }
-    std::vector<std::unique_ptr<FrameFeature>> previous = std::move(features_);
+    FrameFeatures previous = std::move(features_);
     DeclaredFrame frame = declare_frame(frame_inputs());
+    std::vector<std::unique_ptr<FrameFeature>>& features = frame.features.list;
     // The pipelines' layouts come from the passes' declared uses, which a new size does not change.
     const std::string key = pipeline_key(frame.graph, settings_, buffers_, shaders);
     std::vector<std::unique_ptr<FrameFeature>>* source = nullptr;
-    if (keep_pipelines && !previous.empty()) {
-        source = &previous;
-    } else if (replaced && !replaced->features_.empty() && replaced->pipeline_key_ == key) {
-        source = &replaced->features_;
+    if (keep_pipelines && !previous.list.empty()) {
+        source = &previous.list;
+    } else if (replaced && !replaced->features_.list.empty() && replaced->pipeline_key_ == key) {
+        source = &replaced->features_.list;
         pipeline_key_ = key;
     }
-    if (source && source->size() != frame.features.size()) {
+    if (source && source->size() != features.size()) {
         throw std::logic_error("compile_frame: the frame whose pipelines are taken has other features");
     }
     if (source) {
-        for (std::size_t i = 0; i < frame.features.size(); ++i) frame.features[i]->take_pipelines(*(*source)[i]);
+        for (std::size_t i = 0; i < features.size(); ++i) features[i]->take_pipelines(*(*source)[i]);
     } else {
         const PipelineInputs in{context_, frame.graph, settings_, buffers_, materials_.layout(), shaders};
-        for (const std::unique_ptr<FrameFeature>& feature : frame.features) feature->create_pipelines(in);
+        for (const std::unique_ptr<FrameFeature>& feature : features) feature->create_pipelines(in);
         pipeline_key_ = key;
     }
     features_ = std::move(frame.features);
-    probe_gi_ = frame.probes;
     uniforms_ = frame.uniforms;
     graph_ = std::make_unique<graph::ExecutableGraph>(context_.graph_device(), std::move(frame.graph),
                                                       graph::ExecutableOptions{.frames_in_flight = output_.frames_in_flight});
@@ -329,15 +312,14 @@ FrameResult Renderer::render(std::uint32_t executions) {
         }
         if (!passes.empty()) result.frame_ms.push_back(total);
     });
+    for (const std::unique_ptr<FrameFeature>& feature : features_.list) result.feature_ms.push_back({feature->name()});
     for (std::size_t i = 0; i < passes.size(); ++i) {
         std::vector<double>& ms = per_pass[i];
         std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
         passes[i].milliseconds = ms[ms.size() / 2];
-        static const std::vector<graph::PassHandle> none;
-        const std::vector<graph::PassHandle>& probes = probe_gi_ ? probe_gi_->passes() : none;
-        if (std::find(probes.begin(), probes.end(), passes[i].handle) != probes.end()) {
-            result.probe_ms += passes[i].milliseconds;
-        }
+        const std::size_t feature = features_.feature_of(passes[i].handle.index);
+        result.feature_ms[feature].milliseconds += passes[i].milliseconds;
+        if (features_.list[feature].get() == features_.probes) result.probe_ms += passes[i].milliseconds;
     }
     result.pass_ms = std::move(passes);
     result.size = settings_.size;

@@ -10,6 +10,7 @@
 #include "render/frame/frame.hpp"
 #include "render/light_view.hpp"
 #include "render/material_set.hpp"
+#include "render/options.hpp"
 #include "render/pipelines.hpp"
 #include "render/probe_state.hpp"
 #include "render/probe_volume.hpp"
@@ -42,11 +43,18 @@ struct GiReport {
     double capture_ms = 0.0;   // CPU, once
 };
 
+// A frame feature's share of the frame's GPU time: its passes' medians summed.
+struct FeatureTiming {
+    std::string feature;  // FrameFeature::name()
+    double milliseconds = 0.0;
+};
+
 struct FrameResult {
     glm::uvec2 size{0, 0};
     std::vector<float> rgba;                  // linear radiance, rows top to bottom
     std::vector<graph::PassTiming> pass_ms;   // median GPU time of each pass over the executions
-    double probe_ms = 0.0;                    // the probes' passes' medians summed (with probes)
+    std::vector<FeatureTiming> feature_ms;    // each feature's, in the frame's order
+    double probe_ms = 0.0;                    // the probes' feature's (with probes)
     std::vector<double> frame_ms;             // GPU time of each execution, all passes
     std::optional<GiReport> gi;               // with probes
 };
@@ -65,7 +73,8 @@ struct FrameOutput {
 class Renderer {
 public:
     // Checks and completes the settings against the scene and the device
-    // (defaults resolved, out-of-range values clamped with a note).
+    // (defaults resolved, out-of-range values clamped with a note); a setting
+    // it cannot render with throws SettingError (render/options.hpp).
     // `replaced`: the renderer this one takes the place of, of the same scene
     // in other settings or another pose (the viewer's changes and animation).
     // Its pipelines are taken over when the new frame's passes are built
@@ -143,8 +152,7 @@ private:
     std::optional<gpu::Buffer> gi_report_;  // with probes: the status the last frame left
     // Of the compiled frame: its features (with their pipelines), what decided
     // their pipelines, and its uniforms.
-    std::vector<std::unique_ptr<FrameFeature>> features_;
-    const ProbeGi* probe_gi_ = nullptr;
+    FrameFeatures features_;
     std::string pipeline_key_;
     graph::BufferHandle uniforms_;
     std::unique_ptr<graph::ExecutableGraph> graph_;

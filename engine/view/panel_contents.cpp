@@ -1,5 +1,7 @@
 #include "view/panel_contents.hpp"
 
+#include "render/options.hpp"
+
 #include "view/controls.hpp"
 #include "view/technique_knobs.hpp"
 
@@ -99,6 +101,21 @@ void PanelContents::settings_widgets(const PanelView& view, PanelRequest& reques
     if (changed) request.settings = s;
 }
 
+namespace {
+
+// A logarithmic slider over a whole-number setting's range (its option row);
+// true when an edit ended, `value` then within the range.
+bool whole_slider(const char* label, int& value, render::Setting setting, bool& editing) {
+    const render::RenderOption& row = render::render_option(setting);
+    ImGui::SliderInt(label, &value, int(row.min), int(row.max), "%d", ImGuiSliderFlags_Logarithmic);
+    editing = ImGui::IsItemActive();
+    if (!ImGui::IsItemDeactivatedAfterEdit()) return false;
+    value = std::clamp(value, int(row.min), int(row.max));
+    return true;
+}
+
+}  // namespace
+
 // One knob's widget; true when its edit is to be applied.
 bool PanelContents::knob_widget(Knob knob, const PanelView& view, render::RenderSettings& s) {
     ImGui::PushItemWidth(ImGui::GetFontSize() * 12.0f);  // sliders as wide as the text around them, not the window
@@ -106,9 +123,8 @@ bool PanelContents::knob_widget(Knob knob, const PanelView& view, render::Render
     switch (knob) {
     case Knob::samples:
         if (!editing_samples_) samples_ = int(s.samples);
-        ImGui::SliderInt("N", &samples_, 1, 4096, "%d", ImGuiSliderFlags_Logarithmic);
-        editing_samples_ = ImGui::IsItemActive();
-        if ((changed = ImGui::IsItemDeactivatedAfterEdit())) s.samples = std::uint32_t(std::clamp(samples_, 1, 4096));
+        changed = whole_slider("N", samples_, render::Setting::samples, editing_samples_);
+        if (changed) render::render_option(render::Setting::samples).set(s, samples_);
         break;
     case Knob::radius:
         if (!editing_radius_) radius_ = view.radius;
@@ -135,10 +151,9 @@ bool PanelContents::knob_widget(Knob knob, const PanelView& view, render::Render
         break;
     case Knob::probes:
         if (!editing_probes_) probes_ = int(view.gi ? view.gi->probes : s.probes.budget.value_or(512));
-        ImGui::SliderInt("probes", &probes_, 8, 32768, "%d", ImGuiSliderFlags_Logarithmic);
-        editing_probes_ = ImGui::IsItemActive();
-        if ((changed = ImGui::IsItemDeactivatedAfterEdit())) {
-            s.probes.budget = std::uint32_t(std::clamp(probes_, 8, 32768));
+        changed = whole_slider("probes", probes_, render::Setting::probes, editing_probes_);
+        if (changed) {
+            render::render_option(render::Setting::probes).set(s, probes_);
             s.probes.spacing.reset();
         }
         break;
@@ -155,9 +170,14 @@ bool PanelContents::knob_widget(Knob knob, const PanelView& view, render::Render
         break;
     case Knob::tolerance:
         if (!editing_tolerance_) tolerance_ = s.probes.tolerance;
-        ImGui::DragFloat("tolerance", &tolerance_, 0.001f, 1e-6f, 0.5f, "%.3g", ImGuiSliderFlags_Logarithmic);
-        editing_tolerance_ = ImGui::IsItemActive();
-        if ((changed = ImGui::IsItemDeactivatedAfterEdit())) s.probes.tolerance = std::clamp(tolerance_, 1e-6f, 0.5f);
+        {
+            const render::RenderOption& row = render::render_option(render::Setting::gi_tolerance);
+            ImGui::DragFloat("tolerance", &tolerance_, 0.001f, float(row.min), float(row.max), "%.3g",
+                             ImGuiSliderFlags_Logarithmic);
+            editing_tolerance_ = ImGui::IsItemActive();
+            changed = ImGui::IsItemDeactivatedAfterEdit();
+            if (changed) row.set(s, std::clamp(double(tolerance_), row.min, row.max));
+        }
         break;
     case Knob::sky:
         if (!editing_sky_) sky_ = s.sky;

@@ -1,5 +1,7 @@
 #include "view/render_command_line.hpp"
 
+#include "render/options.hpp"
+
 #include <cstdio>
 #include <cstdlib>
 
@@ -67,25 +69,16 @@ std::string render_command_line(const std::filesystem::path& binary, const std::
                        shell_quote(std::filesystem::absolute(scene).string()) + " -o " +
                        shell_quote(std::filesystem::absolute(output).string());
     line += " --technique=" + std::string(render::technique_name(s.technique));
-    line += " --samples=" + std::to_string(s.samples);
-    if (s.radius) line += " --radius=" + exact(*s.radius);
-    line += " --shadow-map=" + std::to_string(s.shadow_map);
-    const render::RenderSettings defaults;
-    if (s.light_samples != defaults.light_samples) line += " --light-samples=" + std::to_string(s.light_samples);
-    if (s.pcf_size != defaults.pcf_size) line += " --pcf-size=" + std::to_string(s.pcf_size);
-    line += " --size=" + std::to_string(s.size.x) + "x" + std::to_string(s.size.y);
-    line += " --msaa=" + std::to_string(s.msaa);
-    if (s.ambient) line += " --ambient=" + triple(*s.ambient);
     line += " --indirect=" + std::string(render::indirect_name(s.indirect));
-    if (s.indirect == render::Indirect::probes) {
-        const render::ProbeSettings& probe_defaults = defaults.probes;
-        if (s.sky != glm::vec3(0.0f)) line += " --sky=" + triple(s.sky);
-        if (s.probes.budget) line += " --probes=" + std::to_string(*s.probes.budget);
-        if (s.probes.spacing) line += " --probe-spacing=" + exact(*s.probes.spacing);
-        if (s.probes.rays != probe_defaults.rays) line += " --probe-rays=" + std::to_string(s.probes.rays);
-        if (s.probes.tolerance != probe_defaults.tolerance) line += " --gi-tolerance=" + exact(s.probes.tolerance);
-        if (s.probes.max_updates) line += " --gi-updates=" + std::to_string(*s.probes.max_updates);
+    line += " --size=" + std::to_string(s.size.x) + "x" + std::to_string(s.size.y);
+    // Every number the frame reads that has a value (unset ones the renderer derives from the scene).
+    for (const render::RenderOption& option : render::render_options()) {
+        const std::optional<double> value = option.get(s);
+        if (value && option.used(s)) line += " --" + std::string(option.name) + "=" + option.spelled(*value);
     }
+    if (s.ambient) line += " --ambient=" + triple(*s.ambient);
+    // Always: the scene's default sky need not be this one.
+    line += " --sky=" + triple(s.sky);
     if (pose) line += " --animation=" + std::to_string(pose->animation) + " --time=" + exact(pose->seconds);
     if (s.camera) {
         line += " --camera-position=" + world_triple(s.camera->position, origin) +
@@ -94,7 +87,6 @@ std::string render_command_line(const std::filesystem::path& binary, const std::
                 (s.camera->ymag > 0.0f ? " --orthographic=" + exact(s.camera->ymag) : " --fov=" + exact(s.camera->yfov_degrees));
     }
     if (s.light_position) line += " --light-position=" + world_triple(*s.light_position, origin);
-    if (s.light_radius) line += " --light-radius=" + exact(*s.light_radius);
     if (display.exposure != 0.0f) line += " --exposure=" + exact(display.exposure);
     line += " --tonemap=" + std::string(image::tone_curve_name(display.curve));
     return line;

@@ -55,6 +55,13 @@ assert s['gi']['updates'] >= 1 and s['gi']['probes'] >= 8 and s['gi']['active_pr
 # The probes' GPU time is the time of their passes, every one named gi_ (and none else).
 probe_ms = sum(ms for name, ms in s['pass_ms'].items() if name.startswith('gi_'))
 assert abs(s['gi']['gpu_ms'] - probe_ms) <= 1e-6 * max(1.0, probe_ms) and probe_ms > 0, (s['gi']['gpu_ms'], probe_ms)
+# Each feature's share is its passes' times, and the shares add up to the frame's passes.
+f = s['feature_ms']
+assert list(f) == ['shadow_maps', 'probe_gi', 'forward_shading', 'readback'], f
+assert abs(f['probe_gi'] - s['gi']['gpu_ms']) <= 1e-6 * max(1.0, probe_ms), (f, s['gi'])
+assert abs(f['forward_shading'] - s['pass_ms']['forward']) <= 1e-9, (f, s['pass_ms'])
+total = sum(s['pass_ms'].values())
+assert abs(sum(f.values()) - total) <= 1e-6 * max(1.0, total), (f, total)
 " "$work/stats.json"
 expect 0 "render EXR" -- "$xilight" render "$box" -o "$work/box.exr" --technique phong "${small[@]}"
 check "the EXR exists" test -s "$work/box.exr"

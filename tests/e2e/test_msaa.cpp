@@ -4,6 +4,7 @@
 // where the 1x frame has one surface or the other; the probe view draws into
 // the multisampled images and resolves them; counts the device lacks fail.
 #include "cornell_box_device.hpp"
+#include "render/options.hpp"
 #include "render/renderer.hpp"
 #include "scene/camera.hpp"
 
@@ -140,13 +141,14 @@ TEST_F(Msaa, ACountTheDeviceLacksIsAnErrorThatSaysWhatItCan) {
     try {
         Renderer renderer(*context_, *scene_, s);
         ADD_FAILURE() << "--msaa " << *lacked << " was accepted";
-    } catch (const std::invalid_argument& e) {
+    } catch (const SettingError& e) {
         const std::string message = e.what();
-        EXPECT_NE(message.find("--msaa " + std::to_string(*lacked)), std::string::npos) << message;
+        EXPECT_EQ(e.setting(), "msaa");
+        EXPECT_NE(message.find("cannot render " + std::to_string(*lacked) + " samples"), std::string::npos) << message;
         EXPECT_NE(message.find("it can render 1, "), std::string::npos) << message;
     }
     s.msaa = 3;
-    EXPECT_THROW(Renderer(*context_, *scene_, s), std::invalid_argument);
+    EXPECT_THROW(Renderer(*context_, *scene_, s), SettingError);
 }
 
 }  // namespace

@@ -166,14 +166,21 @@ TEST(RenderCommandLine, FloatsReadBackExactly) {
     EXPECT_EQ(exact(0.5f), "0.5");
 }
 
-TEST(RenderCommandLine, QuotesForTheShellAndNamesEveryChangedSetting) {
+TEST(RenderCommandLine, QuotesForTheShellAndNamesEverySettingTheFrameReads) {
     EXPECT_EQ(shell_quote("/a/b.gltf"), "/a/b.gltf");
     EXPECT_EQ(shell_quote("my box's.gltf"), "'my box'\\''s.gltf'");
     render::RenderSettings s;
     s.size = {320, 200};
     const std::string plain = render_command_line("/opt/x light/bin/xilight", "/s.gltf", "/o.png", s);
-    EXPECT_EQ(plain, "'/opt/x light/bin/xilight' render /s.gltf -o /o.png --technique=soft --samples=36 "
-                     "--shadow-map=2048 --size=320x200 --msaa=4 --indirect=probes --tonemap=none");
+    EXPECT_EQ(plain, "'/opt/x light/bin/xilight' render /s.gltf -o /o.png --technique=soft --indirect=probes "
+                     "--size=320x200 --samples=36 --shadow-map=2048 --light-samples=16 --pcf-size=3 --msaa=4 "
+                     "--probe-rays=128 --gi-tolerance=0.02 --sky=0,0,0 --tonemap=none");
+    // Without probes, none of their settings.
+    render::RenderSettings constant = s;
+    constant.indirect = render::Indirect::constant;
+    const std::string constant_line = render_command_line("/x", "/s.gltf", "/o.png", constant);
+    EXPECT_EQ(constant_line.find("--probe"), std::string::npos) << constant_line;
+    EXPECT_EQ(constant_line.find("--gi-"), std::string::npos) << constant_line;
     // The display is spelled out: its default depends on the scene.
     const image::Display bright{.exposure = 1.5f, .curve = image::ToneCurve::khr_neutral};
     EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", s, bright).find(" --exposure=1.5 --tonemap=khr-neutral"),
@@ -185,13 +192,14 @@ TEST(RenderCommandLine, QuotesForTheShellAndNamesEveryChangedSetting) {
     EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", tuned).find(" --light-samples=36 "), std::string::npos);
     render::RenderSettings aliased = s;
     aliased.msaa = 1;
-    EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", aliased).find(" --size=320x200 --msaa=1 "), std::string::npos);
+    EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", aliased).find(" --msaa=1 "), std::string::npos);
     render::RenderSettings gi = s;
     gi.sky = glm::vec3(0.5f, 0.75f, 1.0f);
     gi.probes.budget = 64;
     gi.probes.rays = 256;
-    EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", gi).find(" --indirect=probes --sky=0.5,0.75,1 --probes=64 --probe-rays=256"),
-              std::string::npos);
+    const std::string gi_line = render_command_line("/x", "/s.gltf", "/o.png", gi);
+    EXPECT_NE(gi_line.find(" --probes=64 --probe-rays=256 "), std::string::npos) << gi_line;
+    EXPECT_NE(gi_line.find(" --sky=0.5,0.75,1 "), std::string::npos) << gi_line;
     s.camera = render::CameraPose{{1.0f, -2.0f, 3.0f}, {0.0f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}, 40.0f};
     s.light_position = glm::vec3(-1.5f, 2.0f, 0.25f);
     s.radius = 28.5f;

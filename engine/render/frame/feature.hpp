@@ -40,6 +40,9 @@ struct PipelineInputs {
 class FrameFeature {
 public:
     virtual ~FrameFeature() = default;
+    // What --stats and -v call its share of the frame's time.
+    virtual const char* name() const = 0;
+    // Every pass it adds belongs to it (DeclaredFrame::passes_of).
     virtual void add_passes(graph::Graph& g, FrameBlackboard& board) = 0;
     // After add_passes: the pipelines its passes record with (none by default).
     virtual void create_pipelines(const PipelineInputs&) {}

@@ -47,6 +47,7 @@ public:
           samplers_(samplers), drawing_(drawing), resolves_(resolves) {}
     void add_passes(graph::Graph& g, FrameBlackboard& board) override;
     void create_pipelines(const PipelineInputs& in) override;
+    const char* name() const override { return "forward_shading"; }
 
 private:
     glm::uvec2 size_;

@@ -22,6 +22,7 @@ class CallerPasses final : public FrameFeature {
 public:
     explicit CallerPasses(std::function<void(graph::Graph&, graph::ImageHandle)> consume) : consume_(std::move(consume)) {}
     void add_passes(graph::Graph& g, FrameBlackboard& board) override { consume_(g, frame_radiance(board, "the output")); }
+    const char* name() const override { return "output"; }
 
 private:
     std::function<void(graph::Graph&, graph::ImageHandle)> consume_;
@@ -29,15 +30,21 @@ private:
 
 }  // namespace
 
+std::size_t FrameFeatures::feature_of(std::uint32_t pass) const {
+    const auto after = std::upper_bound(first_pass.begin(), first_pass.end(), pass);
+    if (after == first_pass.begin()) throw std::logic_error("feature_of: a pass before the first feature's");
+    return std::size_t(after - first_pass.begin()) - 1;
+}
+
 DeclaredFrame declare_frame(const FrameInputs& in) {
     DeclaredFrame frame;
     const RenderSettings& s = in.settings;
-    auto add = [&](std::unique_ptr<FrameFeature> feature) { frame.features.push_back(std::move(feature)); };
+    auto add = [&](std::unique_ptr<FrameFeature> feature) { frame.features.list.push_back(std::move(feature)); };
     // No light with maps (phong, or nothing to shadow): no shadow passes.
     if (has_shadow_maps(in.lights)) add(std::make_unique<ShadowMaps>(in.lights, in.samplers, in.drawing));
     if (in.probes) {
         auto probes = std::make_unique<ProbeGi>(*in.probes, s.size, in.samplers, in.drawing);
-        frame.probes = probes.get();
+        frame.features.probes = probes.get();
         add(std::move(probes));
     }
     // With multisampling, the last pass that draws into the multisampled
@@ -58,7 +65,10 @@ DeclaredFrame declare_frame(const FrameInputs& in) {
     // Written by the host for each frame (frames in flight have a copy each).
     frame.uniforms = g.create_buffer({"frame_uniforms", sizeof(FrameUniforms), graph::HostAccess::write});
     board.put(SceneGeometry{frame.uniforms, g.import_buffer(in.vertices), g.import_buffer(in.indices)});
-    for (const std::unique_ptr<FrameFeature>& feature : frame.features) feature->add_passes(g, board);
+    for (const std::unique_ptr<FrameFeature>& feature : frame.features.list) {
+        frame.features.first_pass.push_back(std::uint32_t(g.passes().size()));
+        feature->add_passes(g, board);
+    }
     return frame;
 }
 

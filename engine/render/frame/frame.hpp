@@ -32,11 +32,21 @@ struct FrameInputs {
     std::optional<graph::ImportedBuffer> readback;
 };
 
+// The frame's features in its order, and which passes each added.
+struct FrameFeatures {
+    std::vector<std::unique_ptr<FrameFeature>> list;  // their passes' callbacks point into them
+    // list[i]'s passes are the graph's passes from first_pass[i] to the next feature's first.
+    std::vector<std::uint32_t> first_pass;
+    const ProbeGi* probes = nullptr;  // among them, with probes
+
+    // The index in `list` of the feature that added the graph's pass `pass`.
+    std::size_t feature_of(std::uint32_t pass) const;
+};
+
 struct DeclaredFrame {
     graph::Graph graph;
-    std::vector<std::unique_ptr<FrameFeature>> features;  // in the frame's order; their passes' callbacks point into them
-    graph::BufferHandle uniforms;                         // FrameUniforms, written by the host for each frame
-    const ProbeGi* probes = nullptr;                      // among the features, with probes
+    FrameFeatures features;
+    graph::BufferHandle uniforms;  // FrameUniforms, written by the host for each frame
 };
 
 // Whether any light has shadow maps: without, the frame has no shadow passes.

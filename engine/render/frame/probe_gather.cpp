@@ -59,7 +59,6 @@ GatheredIndirect ProbeGi::add_gather(graph::Graph& g, const SceneGeometry& geome
                    vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_COMPUTE, p.layout, 0, 1, &set, 0, nullptr);
                    vkCmdDispatch(pass.cmd, (low.width + 7) / 8, (low.height + 7) / 8, 1);
                });
-    passes_.insert(passes_.end(), {surface_, gather_});
     return out;
 }
 

@@ -58,8 +58,7 @@ public:
         : in_(std::move(inputs)), size_(size), samplers_(samplers), drawing_(drawing) {}
     void add_passes(graph::Graph& g, FrameBlackboard& board) override;
     void create_pipelines(const PipelineInputs& in) override;
-    // Every pass it declared: its share of the frame's time.
-    const std::vector<graph::PassHandle>& passes() const { return passes_; }
+    const char* name() const override { return "probe_gi"; }
 
 private:
     graph::ImageHandle add_updates(graph::Graph& g, const SceneGeometry& geometry, std::optional<graph::ImageHandle> shadow,
@@ -76,7 +75,6 @@ private:
     // The passes pipelines are made for; every update shares the first one's.
     graph::PassHandle direct_, check_, relight_, blend_, surface_, gather_;
     std::optional<graph::PassHandle> extrapolate_;  // a still frame
-    std::vector<graph::PassHandle> passes_;
 };
 
 }  // namespace xilight::render

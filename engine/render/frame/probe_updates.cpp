@@ -44,7 +44,7 @@ graph::ImageHandle ProbeGi::add_updates(graph::Graph& g, const SceneGeometry& ge
         irradiance = g.create_image(irradiance_desc);
         change = g.create_image({"probe_irradiance_change", probe_irradiance_format, irradiance_desc.extent});
         status = g.create_buffer(status_desc);
-        passes_.push_back(g.add_pass("gi_clear", PassKind::transfer,
+        g.add_pass("gi_clear", PassKind::transfer,
                    [&](PassBuilder& b) {
                        irradiance = b.write(irradiance, Usage::transfer_dst);
                        status = b.write(status, Usage::transfer_dst);
@@ -55,7 +55,7 @@ graph::ImageHandle ProbeGi::add_updates(graph::Graph& g, const SceneGeometry& ge
                        vkCmdClearColorImage(pass.cmd, pass.image(irradiance), VK_IMAGE_LAYOUT_TRANSFER_DST_OPTIMAL,
                                             &zero, 1, &all);
                        vkCmdFillBuffer(pass.cmd, pass.buffer(status), 0, VK_WHOLE_SIZE, 0);
-                   }));
+                   });
     }
     const VkDeviceSize per_ray = VkDeviceSize{in_.probes} * in_.rays * sizeof(glm::vec4);
     graph::BufferHandle radiance = g.create_buffer({"probe_radiance", per_ray});
@@ -75,7 +75,6 @@ graph::ImageHandle ProbeGi::add_updates(graph::Graph& g, const SceneGeometry& ge
                    bind(pass, pipelines().direct);
                    vkCmdDispatch(pass.cmd, probes, 1, 1);
                });
-    passes_.push_back(direct_);
     const std::uint32_t updates = progressive ? 1 : in_.max_updates;
     for (std::uint32_t k = 1; k <= updates; ++k) {
         const std::string n = std::to_string(k);
@@ -128,7 +127,6 @@ graph::ImageHandle ProbeGi::add_updates(graph::Graph& g, const SceneGeometry& ge
             relight_ = relight;
             blend_ = blend;
         }
-        passes_.insert(passes_.end(), {check, relight, blend});
     }
     if (!progressive) {
         extrapolate_ = g.add_pass("gi_extrapolate", PassKind::compute,
@@ -144,11 +142,10 @@ graph::ImageHandle ProbeGi::add_updates(graph::Graph& g, const SceneGeometry& ge
                        bind(pass, pipelines().extrapolate);
                        vkCmdDispatch(pass.cmd, probes, 1, 1);
                    });
-        passes_.push_back(*extrapolate_);
     }
     // What the updates did, for --stats and the viewer's panel.
     graph::BufferHandle report = g.import_buffer(in_.report);
-    passes_.push_back(g.add_pass("gi_report", PassKind::transfer,
+    g.add_pass("gi_report", PassKind::transfer,
                [&](PassBuilder& b) {
                    b.read(status, Usage::transfer_src);
                    report = b.write(report, Usage::transfer_dst);
@@ -156,7 +153,7 @@ graph::ImageHandle ProbeGi::add_updates(graph::Graph& g, const SceneGeometry& ge
                [status, report](const PassContext& pass) {
                    const VkBufferCopy region{0, 0, sizeof(GiStatus)};
                    vkCmdCopyBuffer(pass.cmd, pass.buffer(status), pass.buffer(report), 1, &region);
-               }));
+               });
     return irradiance;
 }
 

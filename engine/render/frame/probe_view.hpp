@@ -20,6 +20,7 @@ public:
     ProbeView(glm::uvec2 size, const FrameSamplers& samplers) : size_(size), samplers_(samplers) {}
     void add_passes(graph::Graph& g, FrameBlackboard& board) override;
     void create_pipelines(const PipelineInputs& in) override;
+    const char* name() const override { return "probe_view"; }
 
 private:
     glm::uvec2 size_;

@@ -12,6 +12,7 @@ public:
     // `target`: rgba32f rows of `size`, top to bottom.
     Readback(graph::ImportedBuffer target, glm::uvec2 size) : target_(std::move(target)), size_(size) {}
     void add_passes(graph::Graph& g, FrameBlackboard& board) override;
+    const char* name() const override { return "readback"; }
 
 private:
     graph::ImportedBuffer target_;

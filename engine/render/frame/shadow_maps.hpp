@@ -35,6 +35,7 @@ public:
         : views_(views), samplers_(samplers), drawing_(drawing) {}
     void add_passes(graph::Graph& g, FrameBlackboard& board) override;
     void create_pipelines(const PipelineInputs& in) override;
+    const char* name() const override { return "shadow_maps"; }
 
 private:
     const std::vector<LightView>& views_;

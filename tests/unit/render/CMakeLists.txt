@@ -6,6 +6,7 @@ xilight_add_unit_test(test_render_unit
     test_frame_plan.cpp
     test_light_views.cpp
     test_material_block.cpp
+    test_options.cpp
     test_uniform_layout.cpp
   LIBS xilight::render
 )

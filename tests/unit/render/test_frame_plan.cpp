@@ -159,7 +159,7 @@ TEST(FrameDeclaration, EveryFrameIsValidAndEndsInItsOutput) {
             const Declared d(with(t, i));
             EXPECT_EQ(graph::validate(d.frame.graph), std::vector<std::string>{});
             EXPECT_EQ(d.pass_names().back(), "readback");
-            EXPECT_EQ(d.frame.probes != nullptr, i == Indirect::probes);
+            EXPECT_EQ(d.frame.features.probes != nullptr, i == Indirect::probes);
         }
     }
 }
@@ -182,15 +182,23 @@ TEST(FrameDeclaration, PhongDeclaresNoShadowPassesAndTheThesisTechniquesTwoPerLa
     EXPECT_EQ(count(hard, "combine"), 1u);
 }
 
-TEST(FrameDeclaration, TheProbesPassesAreTheirShareOfTheFrame) {
+TEST(FrameDeclaration, EveryPassBelongsToTheFeatureThatAddedIt) {
     const Declared d(with(Technique::hard));
-    ASSERT_NE(d.frame.probes, nullptr);
-    std::vector<std::string> names;
-    for (graph::PassHandle p : d.frame.probes->passes()) names.push_back(d.frame.graph.passes()[p.index].name);
+    const FrameFeatures& f = d.frame.features;
+    ASSERT_NE(f.probes, nullptr);
+    std::vector<std::string> features;
+    for (const auto& feature : f.list) features.push_back(feature->name());
+    EXPECT_EQ(features, (std::vector<std::string>{"shadow_maps", "probe_gi", "forward_shading", "readback"}));
+    std::vector<std::string> probe_passes;
+    for (std::uint32_t p = 0; p < d.frame.graph.passes().size(); ++p) {
+        if (f.list[f.feature_of(p)].get() == f.probes) probe_passes.push_back(d.frame.graph.passes()[p].name);
+    }
     // A still frame: clear, direct light, two updates of three passes, extrapolation, report, then the gather.
-    EXPECT_EQ(names, (std::vector<std::string>{"gi_clear", "gi_direct", "gi_check_1", "gi_relight_1", "gi_blend_1",
-                                                "gi_check_2", "gi_relight_2", "gi_blend_2", "gi_extrapolate",
-                                                "gi_report", "gi_surface", "gi_gather"}));
+    EXPECT_EQ(probe_passes, (std::vector<std::string>{"gi_clear", "gi_direct", "gi_check_1", "gi_relight_1", "gi_blend_1",
+                                                       "gi_check_2", "gi_relight_2", "gi_blend_2", "gi_extrapolate",
+                                                       "gi_report", "gi_surface", "gi_gather"}));
+    EXPECT_EQ(d.frame.graph.passes()[f.first_pass[2]].name, "forward");
+    EXPECT_EQ(f.feature_of(std::uint32_t(d.frame.graph.passes().size() - 1)), 3u);
 }
 
 TEST(FrameDeclaration, AFrameWithoutAnOutputIsRefused) {
