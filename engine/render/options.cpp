@@ -110,10 +110,14 @@ std::string RenderOption::spelled(double value) const {
         std::snprintf(text, sizeof text, "%.0f", value);
         return text;
     }
-    // As few digits as give the same float back (the settings hold floats).
+    return exact_text(float(value));  // the settings hold floats
+}
+
+std::string exact_text(float value) {
+    char text[32];
     for (int digits = 6; digits <= 9; ++digits) {
-        std::snprintf(text, sizeof text, "%.*g", digits, value);
-        if (std::strtof(text, nullptr) == float(value)) break;
+        std::snprintf(text, sizeof text, "%.*g", digits, double(value));
+        if (std::strtof(text, nullptr) == value) break;
     }
     return text;
 }

@@ -63,6 +63,9 @@ private:
     std::string setting_;
 };
 
+// `value` with as few digits as read back as the same float (at most 9).
+std::string exact_text(float value);
+
 // Every row, in the order the command line's help lists them.
 std::span<const RenderOption> render_options();
 const RenderOption& render_option(Setting setting);

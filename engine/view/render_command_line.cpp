@@ -15,14 +15,7 @@ std::string world_triple(glm::vec3 v, glm::dvec3 origin) {
 
 }  // namespace
 
-std::string exact(float value) {
-    char text[32];
-    for (int digits = 6; digits <= 9; ++digits) {
-        std::snprintf(text, sizeof text, "%.*g", digits, double(value));
-        if (std::strtof(text, nullptr) == value) break;
-    }
-    return text;
-}
+std::string exact(float value) { return render::exact_text(value); }
 
 std::string exact(double value) {
     char text[32];

@@ -20,6 +20,10 @@ void bind_pass_set(const graph::PassContext& pass, const PassPipeline& p) {
 
 }  // namespace
 
+SceneDrawing::SceneDrawing(const std::vector<Draw>& draws, const MaterialSet* materials)
+    : draws_(draws), materials_(materials),
+      has_mask_(std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.mask; })) {}
+
 void SceneDrawing::draw_camera(const graph::PassContext& pass, const SceneGeometry& geometry, const PassPipeline& p,
                                bool materials, VkPipeline blend) const {
     const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
@@ -71,7 +75,7 @@ void SceneDrawing::draw_shadow(const graph::PassContext& pass, const SceneGeomet
         vkCmdSetCullMode(pass.cmd, draw.double_sided ? VkCullModeFlags{VK_CULL_MODE_NONE} : cull);
         vkCmdDrawIndexed(pass.cmd, draw.index_count, 1, draw.first_index, 0, 0);
     }
-    if (std::none_of(draws_.begin(), draws_.end(), [](const Draw& d) { return d.mask; })) return;
+    if (!has_mask_) return;
     // MASK materials last, each with its material's texture to cut holes by.
     const VkDescriptorSet set = pass.descriptor_set();
     vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, masked.pipeline);

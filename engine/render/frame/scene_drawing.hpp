@@ -24,7 +24,7 @@ struct SceneGeometry {
 class SceneDrawing {
 public:
     // `materials`: each draw's set 1 (null in the GPU-free tests, which record nothing).
-    SceneDrawing(const std::vector<Draw>& draws, const MaterialSet* materials) : draws_(draws), materials_(materials) {}
+    SceneDrawing(const std::vector<Draw>& draws, const MaterialSet* materials);
     // Where the camera is: blended draws are drawn farthest first.
     void set_eye(glm::vec3 eye) { eye_ = eye; }
 
@@ -41,6 +41,7 @@ public:
 private:
     const std::vector<Draw>& draws_;
     const MaterialSet* materials_;
+    bool has_mask_;  // some draw is alphaMode MASK: the shadow passes draw it with the masked pipeline
     glm::vec3 eye_{0.0f};
 };
 
