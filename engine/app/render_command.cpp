@@ -14,6 +14,7 @@
 #include "gpu/context.hpp"
 #include "image/atomic_file.hpp"
 #include "image/image_io.hpp"
+#include "render/frame/debug_views.hpp"
 #include "render/frame_uniforms.hpp"
 #include "render/options.hpp"
 #include "render/renderer.hpp"
@@ -87,8 +88,16 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
                    "Radiance, one value or R,G,B, of the sky that rays leaving the scene see: the background, and "
                    "with --indirect probes light from every direction the scene leaves open; default 0, or 0.25 for "
                    "a scene without lights of its own (lit by the default sun and sky)");
-    cmd.add_flag("--show-probes", o.settings.show_probes,
-                 "Draw the probes over the image, each a small sphere lit by its own irradiance (dark red: off)");
+    std::string views = "Debug views to draw into the image, comma-separated.";
+    for (const render::DebugView& view : render::debug_views()) {
+        views += std::string(" ") + view.name + ": " + view.help + (view.needs_probes ? " (with --indirect probes)." : ".");
+    }
+    cmd.add_option("--show", o.settings.show, views)
+        ->delimiter(',')
+        ->type_name("VIEW,...")
+        ->check(CLI::Validator(
+            [](std::string& name) { return render::find_debug_view(name) ? std::string() : *render::show_problem({name}); },
+            "VIEW", "a debug view"));
     // The numeric settings, each as its row of the option table says.
     for (const render::RenderOption& option : render::render_options()) {
         CLI::Option* added = cmd.add_option_function<double>(

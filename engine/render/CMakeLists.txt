@@ -1,16 +1,11 @@
 # The renderer: the thesis's techniques as a render graph on xilight::graph.
+# The frame's features are every source in frame/: a new feature is new
+# files there, registered in frame.cpp or, a debug view, in debug_views.cpp.
+file(GLOB frame_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/frame/*.cpp)
 add_library(xilight_render STATIC
+  ${frame_sources}
   camera_pose.cpp
   cascades.cpp
-  frame/forward_shading.cpp
-  frame/frame.cpp
-  frame/probe_gather.cpp
-  frame/probe_gi.cpp
-  frame/probe_updates.cpp
-  frame/probe_view.cpp
-  frame/readback.cpp
-  frame/scene_drawing.cpp
-  frame/shadow_maps.cpp
   frame_uniforms.cpp
   light_coverage.cpp
   light_view.cpp

@@ -8,6 +8,7 @@
 #include "render/frame_uniforms.hpp"
 #include "render/gi_status.hpp"
 #include "render/light_views.hpp"
+#include "render/frame/debug_views.hpp"
 #include "render/options.hpp"
 
 #include <algorithm>
@@ -30,6 +31,7 @@ RenderSettings checked(RenderSettings s, const gpu::Context& context, std::vecto
             throw SettingError(option.name, *problem + ", got " + option.spelled(*value));
         }
     }
+    if (const auto problem = show_problem(s.show)) throw SettingError("show", *problem);
     // NaN fails both comparisons.
     if (s.ambient && !(glm::all(glm::greaterThanEqual(*s.ambient, glm::vec3(0.0f))) &&
                        glm::all(glm::lessThan(*s.ambient, glm::vec3(std::numeric_limits<float>::infinity()))))) {
@@ -271,10 +273,11 @@ void Renderer::resize(glm::uvec2 size) {
     compile_frame(ShaderCode::built_in(), nullptr, true);  // the pipelines are kept: a size does not change them
 }
 
-void Renderer::set_show_probes(bool show) {
-    if (settings_.show_probes == show) return;
-    settings_.show_probes = show;
-    compile_frame(ShaderCode::built_in());  // the probe view's pipeline comes and goes with its pass
+void Renderer::set_show(const std::vector<std::string>& show) {
+    if (const auto problem = show_problem(show)) throw SettingError("show", *problem);
+    if (show_text(settings_.show) == show_text(show)) return;
+    settings_.show = show;
+    compile_frame(ShaderCode::built_in());  // a view's pipelines come and go with its passes
 }
 
 std::optional<GiReport> Renderer::gi_report() const {

@@ -100,9 +100,10 @@ public:
     // A new image size: rebuilds and recompiles the graph (new transients).
     // No execution of the frame may be pending on the GPU.
     void resize(glm::uvec2 size);
-    // Draw the probes or not: recompiles the graph (and its pipelines), keeping
-    // what the probes have converged to. No execution may be pending.
-    void set_show_probes(bool show);
+    // The debug views to draw (RenderSettings::show): recompiles the graph (and
+    // its pipelines), keeping what the probes have converged to. No execution
+    // may be pending.
+    void set_show(const std::vector<std::string>& show);
     graph::ExecutableGraph& frame_graph() { return *graph_; }
     const graph::ExecutableGraph& frame_graph() const { return *graph_; }
     // The probes' progress as the last finished frame reported it (with probes).

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace xilight::render {
 
@@ -64,7 +65,9 @@ struct RenderSettings {
     Indirect indirect = Indirect::probes;
     glm::vec3 sky{0.0f};                 // radiance rays that leave the scene see (the indirect light's sky)
     ProbeSettings probes;
-    bool show_probes = false;            // draw the probes over the image, as spheres they light
+    // The debug views drawn into the image, by name (frame/debug_views.hpp:
+    // "probes"); a view that needs probes is left out of frames without them.
+    std::vector<std::string> show;
     // Samples per pixel of the camera's passes (1, 2, 4 or 8; the device must
     // support it for colour and depth). The resolve averages the linear
     // radiance (rgba32f) before any encoding; 1: no multisampling, no resolve.

@@ -1,5 +1,7 @@
 #include "view/panel_contents.hpp"
 
+#include "render/frame/debug_views.hpp"
+
 #include "render/options.hpp"
 
 #include "view/controls.hpp"
@@ -92,6 +94,7 @@ void PanelContents::settings_widgets(const PanelView& view, PanelRequest& reques
         }
     }
     for (const Knob knob : knobs_of(view.settings.indirect)) changed = knob_widget(knob, view, s) || changed;
+    changed = debug_view_boxes(s) || changed;
     if (view.gi) {
         const render::GiReport& gi = *view.gi;
         ImGui::Text("probes %ux%ux%u, %u on, %u rays", gi.counts.x, gi.counts.y, gi.counts.z, gi.active, gi.rays);
@@ -99,6 +102,24 @@ void PanelContents::settings_widgets(const PanelView& view, PanelRequest& reques
                     100.0 * double(gi.last_change));
     }
     if (changed) request.settings = s;
+}
+
+// A checkbox for each debug view this frame can draw (those that need probes
+// only with probes); true when one was switched.
+bool PanelContents::debug_view_boxes(render::RenderSettings& s) {
+    bool changed = false;
+    for (const render::DebugView& view : render::debug_views()) {
+        if (view.needs_probes && s.indirect != render::Indirect::probes) continue;
+        const auto chosen = std::find(s.show.begin(), s.show.end(), view.name);
+        bool shown = chosen != s.show.end();
+        const bool clicked = ImGui::Checkbox((std::string("show ") + view.name).c_str(), &shown);
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", view.help);
+        if (!clicked) continue;
+        if (shown) s.show.push_back(view.name);
+        else s.show.erase(chosen);
+        changed = true;
+    }
+    return changed;
 }
 
 namespace {
@@ -184,9 +205,6 @@ bool PanelContents::knob_widget(Knob knob, const PanelView& view, render::Render
         ImGui::DragFloat3("sky", &sky_.x, 0.01f, 0.0f, FLT_MAX, "%.3g");
         editing_sky_ = ImGui::IsItemActive();
         if ((changed = ImGui::IsItemDeactivatedAfterEdit())) s.sky = glm::max(sky_, glm::vec3(0.0f));
-        break;
-    case Knob::show_probes:
-        changed = ImGui::Checkbox("show probes", &s.show_probes);
         break;
     }
     ImGui::PopItemWidth();

@@ -57,6 +57,7 @@ public:
 private:
     void settings_widgets(const PanelView& view, PanelRequest& request);
     bool knob_widget(Knob knob, const PanelView& view, render::RenderSettings& settings);
+    bool debug_view_boxes(render::RenderSettings& settings);
 
     glm::vec4 bounds_{0.0f};
     // Values being dragged: applied when the widget is let go, since every

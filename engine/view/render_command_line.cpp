@@ -1,5 +1,6 @@
 #include "view/render_command_line.hpp"
 
+#include "render/frame/debug_views.hpp"
 #include "render/options.hpp"
 
 #include <cstdio>
@@ -72,6 +73,7 @@ std::string render_command_line(const std::filesystem::path& binary, const std::
     if (s.ambient) line += " --ambient=" + triple(*s.ambient);
     // Always: the scene's default sky need not be this one.
     line += " --sky=" + triple(s.sky);
+    if (const std::string views = render::show_text(s.show); !views.empty()) line += " --show=" + views;
     if (pose) line += " --animation=" + std::to_string(pose->animation) + " --time=" + exact(pose->seconds);
     if (s.camera) {
         line += " --camera-position=" + world_triple(s.camera->position, origin) +

@@ -25,7 +25,7 @@ const std::vector<Knob>& knobs_of(render::Technique technique) {
 
 const std::vector<IndirectKnobs>& indirect_knobs() {
     static const std::vector<IndirectKnobs> table{
-        {render::Indirect::probes, {Knob::probes, Knob::probe_rays, Knob::tolerance, Knob::sky, Knob::show_probes}},
+        {render::Indirect::probes, {Knob::probes, Knob::probe_rays, Knob::tolerance, Knob::sky}},
         {render::Indirect::constant, {Knob::ambient}},
         {render::Indirect::none, {}},
     };

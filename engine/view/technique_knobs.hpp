@@ -20,7 +20,6 @@ enum class Knob {
     probe_rays,  // rays per probe
     tolerance,   // when the probes' updates stop
     sky,         // the sky's radiance
-    show_probes, // draw the probes
 };
 
 struct TechniqueKnobs {

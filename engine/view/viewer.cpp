@@ -3,6 +3,7 @@
 #include "view/screenshot.hpp"
 
 #include "render/camera_pose.hpp"
+#include "render/frame/debug_views.hpp"
 #include "text/one_line.hpp"
 #include "view/render_command_line.hpp"
 
@@ -132,12 +133,13 @@ void Viewer::change_settings(render::RenderSettings settings) {
     settings.camera = camera_.pose();
     settings.light_position = light_;
     render::RenderSettings shown = renderer_->settings();
-    shown.show_probes = settings.show_probes;
+    shown.show = settings.show;
     shown.camera = settings.camera;
-    if (shown == settings) {  // only the probes' view: the probes keep what they converged to
+    if (shown == settings) {  // only the debug views: the probes keep what they converged to
         sync_.wait_all();
-        renderer_->set_show_probes(settings.show_probes);
-        log(std::string(settings.show_probes ? "showing" : "hiding") + " the probes");
+        renderer_->set_show(settings.show);
+        const std::string views = render::show_text(settings.show);
+        log(views.empty() ? std::string("showing no debug view") : "showing " + views);
         return;
     }
     try {

@@ -1,9 +1,10 @@
 // Multisample anti-aliasing (RenderSettings::msaa) on the device, with the
 // validation layers and synchronization validation: an edge pixel of a 4x
 // frame is a blend of the surfaces either side, averaged in linear radiance,
-// where the 1x frame has one surface or the other; the probe view draws into
-// the multisampled images and resolves them; counts the device lacks fail.
+// where the 1x frame has one surface or the other; each debug view draws into
+// the multisampled images and the last resolves them; counts the device lacks fail.
 #include "cornell_box_device.hpp"
+#include "render/frame/debug_views.hpp"
 #include "render/options.hpp"
 #include "render/renderer.hpp"
 #include "scene/camera.hpp"
@@ -14,6 +15,8 @@
 #include <cmath>
 #include <memory>
 #include <optional>
+#include <string>
+#include <vector>
 
 namespace xilight::render {
 namespace {
@@ -108,27 +111,44 @@ TEST_F(Msaa, InsideASurfaceTheFramesAgree) {
     for (int ch = 0; ch < 3; ++ch) EXPECT_NEAR(a[ch], b[ch], 1e-4f * std::max(a[ch], 1e-3f)) << ch;
 }
 
-// The probe view draws over the multisampled radiance and depth and resolves
-// them; every count the device supports renders under validation.
-TEST_F(Msaa, EverySupportedCountRendersTheProbeViewUnderValidation) {
+// Every debug view (frame/debug_views.hpp), alone and all together, draws
+// into the multisampled radiance and depth, and the last resolves them: every
+// count the device supports renders under validation, and each view changes
+// the image it draws into.
+TEST_F(Msaa, EveryDebugViewRendersAtEverySupportedCountUnderValidation) {
+    std::vector<std::vector<std::string>> choices;
+    std::vector<std::string> all;
+    for (const DebugView& view : debug_views()) {
+        choices.push_back({view.name});
+        all.push_back(view.name);
+    }
+    if (all.size() > 1) choices.push_back(all);
     for (std::uint32_t n : {1u, 2u, 4u, 8u}) {
         if (!(context_->framebuffer_sample_counts() & n)) continue;
         RenderSettings s;
         s.size = {64, 64};
         s.shadow_map = 256;
         s.probes.max_updates = 2;
-        s.show_probes = true;
         s.msaa = n;
-        Renderer renderer(*context_, *scene_, s);
-        const FrameResult f = renderer.render();
-        std::size_t bad = 0;
-        for (float v : f.rgba) bad += !std::isfinite(v) || v < 0.0f;
-        EXPECT_EQ(bad, 0u) << n << "x";
-        const auto& resources = renderer.frame_graph().graph().resources();
-        const bool multisampled = std::any_of(resources.begin(), resources.end(),
-                                              [](const auto& r) { return r.name() == "radiance_msaa"; });
-        EXPECT_EQ(multisampled, n > 1) << n << "x: a multisampled radiance only when multisampling";
-        EXPECT_EQ(context_->validation_messages(), 0u) << n << "x";
+        const FrameResult plain = render(s);
+        for (const std::vector<std::string>& show : choices) {
+            SCOPED_TRACE(show_text(show) + " at " + std::to_string(n) + "x");
+            s.show = show;
+            Renderer renderer(*context_, *scene_, s);
+            const FrameResult f = renderer.render();
+            std::size_t bad = 0, changed = 0;
+            for (std::size_t i = 0; i < f.rgba.size(); ++i) {
+                bad += !std::isfinite(f.rgba[i]) || f.rgba[i] < 0.0f;
+                changed += f.rgba[i] != plain.rgba[i];
+            }
+            EXPECT_EQ(bad, 0u);
+            EXPECT_GT(changed, f.rgba.size() / 100) << "the view draws nothing into the image";
+            const auto& resources = renderer.frame_graph().graph().resources();
+            const bool multisampled = std::any_of(resources.begin(), resources.end(),
+                                                  [](const auto& r) { return r.name() == "radiance_msaa"; });
+            EXPECT_EQ(multisampled, n > 1) << "a multisampled radiance only when multisampling";
+            EXPECT_EQ(context_->validation_messages(), 0u);
+        }
     }
 }
 

@@ -107,7 +107,7 @@ TEST(Panel, EachTechniqueListsOnlyTheKnobsItReads) {
     // The ambient term is the constant indirect light's knob; the probes have their own.
     EXPECT_TRUE(has(render::Indirect::constant, Knob::ambient));
     EXPECT_FALSE(has(render::Indirect::probes, Knob::ambient));
-    for (const Knob k : {Knob::probes, Knob::probe_rays, Knob::tolerance, Knob::sky, Knob::show_probes}) {
+    for (const Knob k : {Knob::probes, Knob::probe_rays, Knob::tolerance, Knob::sky}) {
         EXPECT_TRUE(has(render::Indirect::probes, k));
         EXPECT_FALSE(has(render::Indirect::none, k));
     }

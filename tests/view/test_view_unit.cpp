@@ -200,6 +200,9 @@ TEST(RenderCommandLine, QuotesForTheShellAndNamesEverySettingTheFrameReads) {
     const std::string gi_line = render_command_line("/x", "/s.gltf", "/o.png", gi);
     EXPECT_NE(gi_line.find(" --probes=64 --probe-rays=256 "), std::string::npos) << gi_line;
     EXPECT_NE(gi_line.find(" --sky=0.5,0.75,1 "), std::string::npos) << gi_line;
+    EXPECT_EQ(gi_line.find(" --show"), std::string::npos) << "no debug view: no --show";
+    gi.show = {"probes", "probes"};
+    EXPECT_NE(render_command_line("/x", "/s.gltf", "/o.png", gi).find(" --show=probes "), std::string::npos);
     s.camera = render::CameraPose{{1.0f, -2.0f, 3.0f}, {0.0f, 0.5f, 0.0f}, {0.0f, 1.0f, 0.0f}, 40.0f};
     s.light_position = glm::vec3(-1.5f, 2.0f, 0.25f);
     s.radius = 28.5f;

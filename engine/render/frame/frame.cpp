@@ -1,7 +1,7 @@
 #include "render/frame/frame.hpp"
 
 #include "render/frame/forward_shading.hpp"
-#include "render/frame/probe_view.hpp"
+#include "render/frame/debug_views.hpp"
 #include "render/frame/readback.hpp"
 #include "render/frame/shadow_maps.hpp"
 #include "render/frame_uniforms.hpp"
@@ -48,10 +48,10 @@ DeclaredFrame declare_frame(const FrameInputs& in) {
         add(std::move(probes));
     }
     // With multisampling, the last pass that draws into the multisampled
-    // radiance resolves it: the probe view when it draws, else the forward pass.
-    const bool probe_view = s.show_probes && in.probes;
-    add(std::make_unique<ForwardShading>(s, in.hemisphere, in.samplers, in.drawing, !probe_view));
-    if (probe_view) add(std::make_unique<ProbeView>(s.size, in.samplers));
+    // radiance resolves it: the last debug view when one draws, else the forward pass.
+    const std::vector<const DebugView*> views = views_drawn(s.show, in.probes.has_value());
+    add(std::make_unique<ForwardShading>(s, in.hemisphere, in.samplers, in.drawing, views.empty()));
+    for (std::size_t i = 0; i < views.size(); ++i) add(views[i]->make({s, in.samplers, i + 1 == views.size()}));
     if (in.consume) {
         add(std::make_unique<CallerPasses>(in.consume));
     } else if (in.readback) {

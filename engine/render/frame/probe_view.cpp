@@ -11,9 +11,9 @@ void ProbeView::add_passes(graph::Graph& g, FrameBlackboard& board) {
     const SceneGeometry& geometry = board.get<SceneGeometry>(self);
     const ProbeIrradiance& probes = board.get<ProbeIrradiance>(self);
     const ShadedImage& shaded = board.get<ShadedImage>(self);
-    graph::ImageHandle radiance = shaded.radiance;  // multisampled, when the frame is: this pass resolves it
+    graph::ImageHandle radiance = shaded.radiance;  // multisampled, when the frame is and no pass resolved it
     std::optional<graph::ImageHandle> resolved;
-    if (shaded.multisampled) resolved = create_resolved_radiance(g, size_);
+    if (shaded.multisampled && resolves_) resolved = create_resolved_radiance(g, size_);
     const std::uint32_t count = probes.count;
     pass_ = g.add_pass("probe_view", graph::PassKind::graphics,
                [&](PassBuilder& b) {
@@ -39,7 +39,7 @@ void ProbeView::add_passes(graph::Graph& g, FrameBlackboard& board) {
                    vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 1, &set, 0, nullptr);
                    vkCmdDraw(pass.cmd, 6, count, 0, 0);
                });
-    board.put(ShadedImage{resolved.value_or(radiance), shaded.depth, false});
+    board.put(ShadedImage{resolved.value_or(radiance), shaded.depth, shaded.multisampled && !resolved});
 }
 
 void ProbeView::create_pipelines(const PipelineInputs& in) {

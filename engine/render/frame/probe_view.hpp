@@ -1,5 +1,5 @@
 // The probes drawn over the shaded image as small spheres that their
-// irradiance lights (--show-probes), depth-tested against the scene.
+// irradiance lights (--show probes), depth-tested against the scene.
 #pragma once
 
 #include "render/frame/feature.hpp"
@@ -17,7 +17,9 @@ struct ProbeViewPipelines {
 
 class ProbeView final : public FeatureWithPipelines<ProbeViewPipelines> {
 public:
-    ProbeView(glm::uvec2 size, const FrameSamplers& samplers) : size_(size), samplers_(samplers) {}
+    // `resolves`: the last pass that draws into the radiance (DebugViewInputs).
+    ProbeView(glm::uvec2 size, const FrameSamplers& samplers, bool resolves)
+        : size_(size), samplers_(samplers), resolves_(resolves) {}
     void add_passes(graph::Graph& g, FrameBlackboard& board) override;
     void create_pipelines(const PipelineInputs& in) override;
     const char* name() const override { return "probe_view"; }
@@ -25,6 +27,7 @@ public:
 private:
     glm::uvec2 size_;
     FrameSamplers samplers_;
+    bool resolves_;
     graph::PassHandle pass_;
 };
 

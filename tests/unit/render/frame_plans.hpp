@@ -18,7 +18,7 @@ struct Case {
     render::Technique technique;
     render::Indirect indirect;
     std::uint32_t msaa = render::RenderSettings{}.msaa;
-    bool show_probes = false;
+    const char* show = nullptr;  // a debug view (RenderSettings::show)
 };
 
 using render::Indirect;
@@ -38,7 +38,7 @@ inline constexpr std::array cases{
     // Without multisampling: no resolve, no multisampled image.
     Case{"hard_constant_msaa1", Technique::hard, Indirect::constant, 1},
     // The probe view draws into the multisampled images and resolves them.
-    Case{"hard_probes_shown", Technique::hard, Indirect::probes, render::RenderSettings{}.msaa, true},
+    Case{"hard_probes_shown", Technique::hard, Indirect::probes, render::RenderSettings{}.msaa, "probes"},
 };
 
 // The Cornell box's frame for a case, small so that the text stays short.
@@ -51,7 +51,7 @@ inline render::RenderSettings settings(const Case& c) {
     s.light_samples = 4;       // soft: four eyes
     s.probes.max_updates = 2;  // the loop's shape, twice
     s.msaa = c.msaa;
-    s.show_probes = c.show_probes;
+    if (c.show) s.show = {c.show};
     return s;
 }
 

@@ -6,6 +6,7 @@
 // that the renderer on a device plans the same text, and docs/rendergraph.md
 // shows the thesis's frame from here.
 #include "render/frame/frame.hpp"
+#include "render/frame/debug_views.hpp"
 #include "unit/render/frame_plans.hpp"
 #include "render/gi_status.hpp"
 #include "render/light_views.hpp"
@@ -16,7 +17,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdlib>
+#include <optional>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -138,7 +141,7 @@ INSTANTIATE_TEST_SUITE_P(Techniques, FramePlan, ::testing::ValuesIn(frame_plans:
 TEST(FramePlanViewer, TheViewersFrameMatchesItsPlanText) {
     RenderSettings s = with(Technique::soft);
     s.probes.progressive = true;
-    s.show_probes = true;
+    s.show = {"probes"};
     expect_plan(Declared(s, true), "soft_viewer_probe_view");
 }
 
@@ -210,6 +213,49 @@ TEST(FrameDeclaration, AFrameWithoutAnOutputIsRefused) {
     const FrameInputs in{.settings = s, .lights = lights, .samplers = {fake_sampler(1), fake_sampler(2)},
                          .drawing = drawing};
     EXPECT_THROW(declare_frame(in), std::logic_error);
+}
+
+// The debug views' table (frame/debug_views.hpp): each view alone and all of
+// them, with and without multisampling, make valid frames whose last view
+// leaves a resolved image; a view that needs probes is left out without them.
+TEST(DebugViews, EachViewAndAllTogetherMakeValidFramesThatEndResolved) {
+    std::vector<std::string> all;
+    for (const DebugView& view : debug_views()) {
+        EXPECT_NE(std::string(view.name), "");
+        EXPECT_NE(std::string(view.help), "");
+        EXPECT_EQ(find_debug_view(view.name), &view);
+        all.push_back(view.name);
+    }
+    std::vector<std::vector<std::string>> choices{all};
+    for (const std::string& name : all) choices.push_back({name});
+    for (const std::vector<std::string>& show : choices) {
+        for (const std::uint32_t msaa : {1u, 4u}) {
+            for (const Indirect indirect : {Indirect::probes, Indirect::constant}) {
+                SCOPED_TRACE(show_text(show) + " " + std::to_string(msaa) + "x " + std::string(indirect_name(indirect)));
+                RenderSettings s = with(Technique::hard, indirect);
+                s.msaa = msaa;
+                s.show = show;
+                const Declared d(s);
+                EXPECT_EQ(graph::validate(d.frame.graph), std::vector<std::string>{});
+                EXPECT_NO_THROW(graph::compile(d.frame.graph, frame_plans::fake_device()));
+                // shadow_maps, probe_gi with probes, forward_shading, the views drawn, readback.
+                const std::size_t views = views_drawn(show, indirect == Indirect::probes).size();
+                EXPECT_EQ(d.frame.features.list.size(), 3 + views + (indirect == Indirect::probes));
+                if (indirect == Indirect::constant) {
+                    for (const DebugView* view : views_drawn(show, false)) EXPECT_FALSE(view->needs_probes);
+                }
+            }
+        }
+    }
+}
+
+TEST(DebugViews, AnUnknownNameIsRefusedWithTheNamesThereAre) {
+    EXPECT_EQ(show_problem({}), std::nullopt);
+    const std::optional<std::string> problem = show_problem({"probes", "normals"});
+    ASSERT_TRUE(problem);
+    EXPECT_NE(problem->find("'normals'"), std::string::npos) << *problem;
+    EXPECT_NE(problem->find("probes"), std::string::npos) << *problem;
+    EXPECT_EQ(show_text({"probes", "probes"}), "probes");
 }
 
 struct Marker {
