@@ -2,8 +2,8 @@
 # C header (uint32_t array) that the renderer compiles in, so the binary needs
 # no shader files at run time.
 set(XILIGHT_SPIRV_DIR ${CMAKE_CURRENT_BINARY_DIR}/include)
-set(_includes bindings.glsl frame_block.glsl material_block.glsl gi_status_block.glsl brdf.glsl sheen_albedo_table.glsl material.glsl frame.glsl irradiance.glsl shadow_test.glsl octahedral.glsl probe_layout.glsl bvh.glsl probes.glsl gi_status.glsl gi_hits.glsl indirect_upsample.glsl)
-list(TRANSFORM _includes PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/)
+# Every module depends on every include (*.glsl), so a new include needs no list.
+file(GLOB _includes CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.glsl)
 
 # xilight_shader(SOURCE symbol [DEFINES ...]): shaders/SOURCE -> include/spirv/symbol.h
 function(xilight_shader source symbol)

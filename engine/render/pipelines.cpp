@@ -66,7 +66,8 @@ VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
         .rasterizationSamples = d.samples};
     const VkPipelineDepthStencilStateCreateInfo depth{
         .sType = VK_STRUCTURE_TYPE_PIPELINE_DEPTH_STENCIL_STATE_CREATE_INFO,
-        .depthTestEnable = VK_TRUE, .depthWriteEnable = d.depth_write ? VK_TRUE : VK_FALSE,
+        .depthTestEnable = d.depth_attachment ? VK_TRUE : VK_FALSE,
+        .depthWriteEnable = d.depth_attachment && d.depth_write ? VK_TRUE : VK_FALSE,
         .depthCompareOp = d.depth_compare};
     const std::uint32_t colours = d.colour ? d.colours : 0u;
     // Blending keeps the radiance's alpha (1) and mixes colour by the fragment's alpha.
@@ -90,7 +91,7 @@ VkPipeline make_graphics(VkDevice device, const GraphicsDesc& d) {
     const VkPipelineRenderingCreateInfo rendering{.sType = VK_STRUCTURE_TYPE_PIPELINE_RENDERING_CREATE_INFO,
                                                   .colorAttachmentCount = colours,
                                                   .pColorAttachmentFormats = colour_formats.data(),
-                                                  .depthAttachmentFormat = depth_format};
+                                                  .depthAttachmentFormat = d.depth_attachment ? depth_format : VK_FORMAT_UNDEFINED};
     const VkGraphicsPipelineCreateInfo info{.sType = VK_STRUCTURE_TYPE_GRAPHICS_PIPELINE_CREATE_INFO,
                                             .pNext = &rendering,
                                             .stageCount = static_cast<std::uint32_t>(stages.size()),

@@ -60,6 +60,7 @@ struct GraphicsDesc {
     std::uint32_t attributes = 0;
     bool textures = false;       // some material has a texture
     bool vertex_colors = false;  // some vertex is not white
+    bool depth_attachment = true;  // false: colour only, no depth test (a full-screen pass)
 };
 
 // The pipelines and layouts a feature made, destroyed together with it.

@@ -49,9 +49,12 @@ void ProbeView::create_pipelines(const PipelineInputs& in) {
     made->view = set.layouts(in.frame, pass_);
     const gpu::ShaderModule vertex = set.module(in.code, Variant::probe_view_vert);
     const gpu::ShaderModule fragment = set.module(in.code, Variant::probe_view_frag);
-    made->view.pipeline = set.graphics({made->view.layout, vertex.handle(), fragment.handle(), true, false,
-                                        VK_CULL_MODE_NONE, false, VK_COMPARE_OP_LESS, 1, false, false,
-                                        static_cast<VkSampleCountFlagBits>(in.settings.msaa)});
+    made->view.pipeline = set.graphics({.layout = made->view.layout, .vertex = vertex.handle(),
+                                        .fragment = fragment.handle(), .colour = true, .specular = false,
+                                        .cull = VK_CULL_MODE_NONE, .cull_is_dynamic = false,
+                                        .depth_compare = VK_COMPARE_OP_LESS, .scene_vertices = false,
+                                        .depth_write = false,
+                                        .samples = static_cast<VkSampleCountFlagBits>(in.settings.msaa)});
     pipelines_ = std::move(made);
 }
 
