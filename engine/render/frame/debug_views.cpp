@@ -1,5 +1,6 @@
 #include "render/frame/debug_views.hpp"
 
+#include "render/frame/ao_view.hpp"
 #include "render/frame/probe_view.hpp"
 
 #include <algorithm>
@@ -8,6 +9,11 @@ namespace xilight::render {
 
 std::span<const DebugView> debug_views() {
     static const DebugView table[] = {
+        {"ao", "in place of the lit image, how open each visible surface is (grey, 1 open), from the camera's depth "
+               "over a hemisphere of --radius",
+         false, [](const DebugViewInputs& in) -> std::unique_ptr<FrameFeature> {
+             return std::make_unique<AoView>(in.settings, in.samplers, in.resolves);
+         }},
         {"probes", "the probes over the image, each a small sphere lit by its own irradiance (dark red: off)", true,
          [](const DebugViewInputs& in) -> std::unique_ptr<FrameFeature> {
              return std::make_unique<ProbeView>(in.settings.size, in.samplers, in.resolves);
