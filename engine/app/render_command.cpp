@@ -72,18 +72,19 @@ std::optional<glm::vec3> parse_ambient(const std::string& text) {
 
 void add_scene_options(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("scene", o.scene, "glTF 2.0 scene (.gltf or .glb)")->required();
-    cmd.add_option("--technique", o.technique,
-                   "How the direct light is shadowed. phong: not at all; hard: a binary shadow-map test; "
-                   "seed: the thesis's hemisphere-sampled shadow factor scaling ambient and diffuse; soft: the "
-                   "light's visibility, by filtered maps from points spread over each area light (--light-samples); pcf: "
-                   "hard's test averaged over a block of texels (--pcf-size); pcss: percentage-closer soft shadows")
-        ->check(CLI::IsMember({"phong", "hard", "seed", "soft", "pcf", "pcss"}))
-        ->capture_default_str();
-    cmd.add_option("--indirect", o.indirect,
-                   "The light after the first bounce. probes: computed from the scene by a grid of irradiance "
-                   "probes, multi-bounce; constant: the thesis's constant ambient (--ambient); none: direct light only")
-        ->check(CLI::IsMember({"probes", "constant", "none"}))
-        ->capture_default_str();
+    // The names and their help from render's tables (settings.hpp), as "NAME: HELP; NAME: HELP".
+    auto choices = [](const auto& table, std::string help, std::vector<std::string>& names) {
+        for (const auto& row : table) {
+            help += std::string(names.empty() ? " " : "; ") + row.name + ": " + row.help;
+            names.push_back(row.name);
+        }
+        return help;
+    };
+    std::vector<std::string> techniques, indirect;
+    const std::string technique_help = choices(render::technique_names(), "How the direct light is shadowed.", techniques);
+    cmd.add_option("--technique", o.technique, technique_help)->check(CLI::IsMember(techniques))->capture_default_str();
+    const std::string indirect_help = choices(render::indirect_names(), "The light after the first bounce.", indirect);
+    cmd.add_option("--indirect", o.indirect, indirect_help)->check(CLI::IsMember(indirect))->capture_default_str();
     cmd.add_option("--sky", o.sky,
                    "Radiance, one value or R,G,B, of the sky that rays leaving the scene see: the background, and "
                    "with --indirect probes light from every direction the scene leaves open; default 0, or 0.25 for "

@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -22,6 +23,14 @@ enum class Technique {
     pcss,   // baseline: percentage-closer soft shadows (Fernando 2005)
 };
 
+// A technique's name, as --technique spells it, and what it does, for --help.
+struct TechniqueName {
+    Technique technique;
+    const char* name;
+    const char* help;
+};
+// Every technique, in the enum's order: the one list of their names.
+std::span<const TechniqueName> technique_names();
 std::string_view technique_name(Technique technique);
 std::optional<Technique> parse_technique(std::string_view name);
 
@@ -32,6 +41,13 @@ enum class Indirect {
     none,      // direct light only
 };
 
+struct IndirectName {
+    Indirect indirect;
+    const char* name;
+    const char* help;
+};
+// Every kind of indirect light, in the enum's order: the one list of their names.
+std::span<const IndirectName> indirect_names();
 std::string_view indirect_name(Indirect indirect);
 std::optional<Indirect> parse_indirect(std::string_view name);
 

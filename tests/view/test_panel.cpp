@@ -112,9 +112,15 @@ TEST(Panel, EachTechniqueListsOnlyTheKnobsItReads) {
         EXPECT_FALSE(has(render::Indirect::none, k));
     }
     // Every technique has its row, so the panel offers each one.
-    for (const render::Technique t : {render::Technique::phong, render::Technique::hard, render::Technique::seed}) {
+    for (const render::TechniqueName& t : render::technique_names()) {
         EXPECT_TRUE(std::any_of(technique_knobs().begin(), technique_knobs().end(),
-                                [&](const TechniqueKnobs& row) { return row.technique == t; }));
+                                [&](const TechniqueKnobs& row) { return row.technique == t.technique; }))
+            << t.name;
+    }
+    for (const render::IndirectName& i : render::indirect_names()) {
+        EXPECT_TRUE(std::any_of(indirect_knobs().begin(), indirect_knobs().end(),
+                                [&](const IndirectKnobs& row) { return row.indirect == i.indirect; }))
+            << i.name;
     }
 }
 

@@ -155,9 +155,10 @@ TEST(FramePlanDocs, TheDocsShowTheRealFrame) {
 }
 
 TEST(FrameDeclaration, EveryFrameIsValidAndEndsInItsOutput) {
-    for (Technique t : {Technique::phong, Technique::hard, Technique::seed, Technique::soft, Technique::pcf,
-                        Technique::pcss}) {
-        for (Indirect i : {Indirect::probes, Indirect::constant, Indirect::none}) {
+    for (const TechniqueName& technique : technique_names()) {
+        for (const IndirectName& indirect : indirect_names()) {
+            const Technique t = technique.technique;
+            const Indirect i = indirect.indirect;
             SCOPED_TRACE(std::string(technique_name(t)) + " " + std::string(indirect_name(i)));
             const Declared d(with(t, i));
             EXPECT_EQ(graph::validate(d.frame.graph), std::vector<std::string>{});

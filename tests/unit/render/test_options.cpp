@@ -79,3 +79,29 @@ TEST(RenderOptions, ProbeSettingsAreReadOnlyWithProbes) {
 
 }  // namespace
 }  // namespace xilight::render
+
+namespace xilight::render {
+namespace {
+
+// The technique and indirect-light tables (settings.hpp): each name parses
+// back to its value, none twice, and a name outside them parses to nothing.
+TEST(SettingNames, EachTechniqueAndIndirectNameParsesBackAndNoneRepeats) {
+    std::set<std::string> names;
+    for (const TechniqueName& t : technique_names()) {
+        EXPECT_EQ(parse_technique(t.name), t.technique) << t.name;
+        EXPECT_EQ(technique_name(t.technique), t.name);
+        EXPECT_NE(std::string(t.help), "") << t.name;
+        EXPECT_TRUE(names.insert(t.name).second) << t.name;
+    }
+    names.clear();
+    for (const IndirectName& i : indirect_names()) {
+        EXPECT_EQ(parse_indirect(i.name), i.indirect) << i.name;
+        EXPECT_EQ(indirect_name(i.indirect), i.name);
+        EXPECT_TRUE(names.insert(i.name).second) << i.name;
+    }
+    EXPECT_EQ(parse_technique("Hard"), std::nullopt);
+    EXPECT_EQ(parse_indirect(""), std::nullopt);
+}
+
+}  // namespace
+}  // namespace xilight::render
