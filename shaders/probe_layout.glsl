@@ -1,15 +1,16 @@
 // The probe grid's data as every GI shader sees it: probe positions and
-// whether each is on (BINDING_PROBE_DATA), and where each probe's tile lies in an atlas
-// (the C++ twin is engine/gi/probe_atlas.hpp). Needs frame.glsl and octahedral.glsl.
+// whether each is on (BINDING_PROBE_DATA), and where each probe's tile lies in
+// the irradiance atlas (probe_atlas.glsl, which C++ shares). Needs frame.glsl
+// and octahedral.glsl.
 #include "bindings.glsl"
+#include "probe_atlas.glsl"
 layout(set = 0, binding = BINDING_PROBE_DATA, std430) readonly buffer ProbeData {
     vec4 probe_data[];  // xyz: position (relocated); w: 1 on, 0 off
 };
 
 // The atlas texel (top left of the tile is 0, 0 with its border) where probe `probe`'s tile starts.
 ivec2 probe_tile_corner(uint probe, uint interior) {
-    uint columns = frame.probe_atlas.x;
-    return ivec2(probe % columns, probe / columns) * int(interior + 2u);
+    return ivec2(probe_tile_origin(probe, frame.probe_atlas.x, interior));
 }
 
 // Atlas coordinates (normalised) of direction d in probe `probe`'s tile.

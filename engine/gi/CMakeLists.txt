@@ -16,7 +16,9 @@ add_library(xilight_gi STATIC
   scene_bvh.cpp
 )
 add_library(xilight::gi ALIAS xilight_gi)
-target_include_directories(xilight_gi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/..)
+# octahedral.cpp and probe_atlas.hpp compile shaders/octahedral.glsl and
+# probe_atlas.glsl as C++, so users of the header need the shaders folder too.
+target_include_directories(xilight_gi PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/.. ${PROJECT_SOURCE_DIR}/shaders)
 target_compile_features(xilight_gi PUBLIC cxx_std_20)
 find_package(Threads REQUIRED)
 target_link_libraries(xilight_gi PUBLIC glm::glm PRIVATE Threads::Threads)

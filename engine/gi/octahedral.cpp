@@ -5,29 +5,10 @@
 #include <stdexcept>
 
 namespace xilight::gi {
-namespace {
 
-// ±1, never 0: a sign of 0 on an axis would fold axis-aligned directions onto
-// the square's centre instead of its corners.
-glm::vec2 sign_not_zero(glm::vec2 v) { return {v.x >= 0.0f ? 1.0f : -1.0f, v.y >= 0.0f ? 1.0f : -1.0f}; }
-
-}  // namespace
-
-glm::vec2 octahedral_encode(glm::vec3 d) {
-    const glm::vec2 p = glm::vec2(d.x, d.y) / (std::abs(d.x) + std::abs(d.y) + std::abs(d.z));
-    if (d.z >= 0.0f) return p;
-    return (1.0f - glm::abs(glm::vec2(p.y, p.x))) * sign_not_zero(p);
-}
-
-glm::vec3 octahedral_decode(glm::vec2 s) {
-    glm::vec3 v(s.x, s.y, 1.0f - std::abs(s.x) - std::abs(s.y));
-    if (v.z < 0.0f) {
-        const glm::vec2 folded = (1.0f - glm::abs(glm::vec2(v.y, v.x))) * sign_not_zero(glm::vec2(v.x, v.y));
-        v.x = folded.x;
-        v.y = folded.y;
-    }
-    return glm::normalize(v);
-}
+// octahedral_encode, octahedral_decode and their sign_not_zero: the shaders' own lines.
+using namespace glm;
+#include "octahedral.glsl"
 
 glm::vec3 texel_direction(std::uint32_t x, std::uint32_t y, std::uint32_t n) {
     const glm::vec2 uv((static_cast<float>(x) + 0.5f) / static_cast<float>(n),

@@ -1,6 +1,6 @@
 // The octahedral map (Cigolle et al. 2014): a unit sphere folded onto the
-// square [-1, 1]^2, as the probes' irradiance and depth tiles store it. The
-// GLSL twin is shaders/octahedral.glsl; the two must stay the same.
+// square [-1, 1]^2, as the probes' irradiance tiles store it. The fold itself
+// is shaders/octahedral.glsl, which octahedral.cpp compiles as C++.
 #pragma once
 
 #include <glm/glm.hpp>

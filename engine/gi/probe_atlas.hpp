@@ -1,12 +1,20 @@
 // Where each probe's octahedral tile lies in an atlas image: tiles of n x n
 // interior texels plus a one-texel border, probe i at column i % columns and
-// row i / columns. The GLSL twin is in shaders/probes.glsl.
+// row i / columns. The tile's place is shaders/probe_atlas.glsl's, included
+// here as C++, so the shaders and the CPU place tiles alike.
 #pragma once
 
 #include <glm/glm.hpp>
 
 #include <cmath>
 #include <cstdint>
+
+#define XILIGHT_PROBE_ATLAS_FUNCTION inline
+namespace xilight::gi::shared {
+using namespace glm;
+#include "probe_atlas.glsl"
+}  // namespace xilight::gi::shared
+#undef XILIGHT_PROBE_ATLAS_FUNCTION
 
 namespace xilight::gi {
 
@@ -24,7 +32,7 @@ struct AtlasLayout {
     std::uint32_t height() const { return rows * tile(); }
     // The atlas texel of tile texel (x, y) of probe `probe` (0..tile()-1, border included).
     glm::uvec2 texel(std::uint32_t probe, std::uint32_t x, std::uint32_t y) const {
-        return {(probe % columns) * tile() + x, (probe / columns) * tile() + y};
+        return shared::probe_tile_origin(probe, columns, interior) + glm::uvec2(x, y);
     }
 };
 

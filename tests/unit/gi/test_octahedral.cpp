@@ -1,9 +1,13 @@
-// The octahedral map, its tile borders and the probes' ray directions.
+// The octahedral map, its tile borders, the probes' ray directions and the
+// atlas their tiles lie in (shaders/octahedral.glsl and probe_atlas.glsl as C++).
 #include "gi/octahedral.hpp"
+#include "gi/probe_atlas.hpp"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <set>
+#include <utility>
 
 namespace xilight::gi {
 namespace {
@@ -71,6 +75,25 @@ TEST(SphereDirections, UnitLengthAndEvenlySpread) {
         EXPECT_GT(best, std::cos(0.2f));
     }
     EXPECT_THROW(sphere_directions(0), std::invalid_argument);
+}
+
+// Every probe's tile, border included, lies inside the atlas, and no two
+// tiles share a texel: the origins are distinct multiples of the tile size.
+TEST(ProbeAtlas, EveryTileLiesInsideTheAtlasAndNoTwoOverlap) {
+    for (const std::uint32_t probes : {1u, 2u, 7u, 512u, 1000u}) {
+        const AtlasLayout atlas = AtlasLayout::for_probes(probes, 6);
+        EXPECT_GE(atlas.columns * atlas.rows, probes);
+        std::set<std::pair<std::uint32_t, std::uint32_t>> origins;
+        for (std::uint32_t p = 0; p < probes; ++p) {
+            const glm::uvec2 first = atlas.texel(p, 0, 0), last = atlas.texel(p, atlas.tile() - 1, atlas.tile() - 1);
+            EXPECT_EQ(first.x % atlas.tile(), 0u);
+            EXPECT_EQ(first.y % atlas.tile(), 0u);
+            EXPECT_LT(last.x, atlas.width()) << probes << " probes, probe " << p;
+            EXPECT_LT(last.y, atlas.height()) << probes << " probes, probe " << p;
+            EXPECT_TRUE(origins.insert({first.x, first.y}).second) << probes << " probes, probe " << p;
+        }
+    }
+    EXPECT_EQ(AtlasLayout::for_probes(7, 6).texel(4, 1, 2), glm::uvec2(1 * 8 + 1, 1 * 8 + 2));  // column 1, row 1 of 3
 }
 
 }  // namespace
