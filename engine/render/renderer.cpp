@@ -137,8 +137,9 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
                          std::to_string(max_lights) + " are rendered, not " + left_out);
     }
     if (settings_.ambient && settings_.indirect != Indirect::constant) {
-        notes_.push_back("--ambient is the constant indirect light; with --indirect " +
-                         std::string(indirect_name(settings_.indirect)) + " it is not used");
+        // In the settings' own names (the option table's), as SettingError's are.
+        notes_.push_back("ambient is the constant indirect light's irradiance; with indirect light '" +
+                         std::string(indirect_name(settings_.indirect)) + "' it is not used");
     }
     if (settings_.technique == Technique::seed && has_shadow_maps()) {
         std::vector<glm::vec4> directions;
