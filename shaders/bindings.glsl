@@ -25,6 +25,7 @@
 #define BINDING_PROBE_IRRADIANCE_CHANGE 17  // gi_blend.comp writes, gi_extrapolate.comp reads
 #define BINDING_BVH_TRIANGLES 18            // bvh.glsl: their triangles
 #define BINDING_BVH_TREES 19                // bvh.glsl: where each cell's tree starts and ends
+#define BINDING_PROBE_UNIFORMS 20           // probe_grid.glsl: the probes' uniform block
 
 // combine.comp numbers its own after the frame's uniforms.
 #define BINDING_COMBINE_FRONT_FACES 1

@@ -1,4 +1,5 @@
-// The per-frame uniforms every pass of the frame reads (std140), written once
+// The per-frame uniforms every pass of the frame reads (std140; the probes'
+// have their own block, probe_block.glsl), written once
 // for GLSL and C++: shaders/frame.glsl wraps the members in the uniform block
 // `frame`, engine/render/frame_uniforms.hpp in the struct FrameUniforms (with
 // GLM's types), each defining FRAME_BLOCK_BEGIN and FRAME_BLOCK_END first.
@@ -39,14 +40,6 @@ FRAME_BLOCK_BEGIN
     ivec4 counts;          // x: lights
     Light lights[MAX_LIGHTS];
     vec4 emitter[3 * MAX_EMITTER_TRIANGLES];  // area lights' corners, CCW seen from the lit side
-    // Indirect light from probes (shaders/probes.glsl); zero without them.
-    vec4 sky;              // rgb: the radiance rays that leave the scene see
-    vec4 probe_origin;     // xyz: the first probe's grid position; w: 0
-    vec4 probe_spacing;    // xyz: between probes; w: how far shading points are moved off their surface
-    uvec4 probe_counts;    // xyz: probes per axis; w: rays per probe
-    uvec4 probe_atlas;     // x: tile columns; y: interior texels per side of a tile; z: 0; w: probes
-    vec4 probe_atlas_size; // xy: the irradiance atlas in texels; zw: 0
-    vec4 gi;               // x: convergence tolerance; y: most updates a still frame runs; zw: image size
 FRAME_BLOCK_END
 
 #endif

@@ -54,7 +54,7 @@ void main() {
     uint probe = gl_WorkGroupID.x;
     if (probe_data[probe].w == 0.0) return;
     uvec2 t = gl_LocalInvocationID.xy;
-    uint rays = frame.probe_counts.w;
+    uint rays = probe_grid.counts.w;
     uint first = probe * rays;
     uint list = (t.y * N + t.x) * rays;
     vec3 e = vec3(0.0);

@@ -10,6 +10,7 @@
 // that a converged grid costs nothing. EXTRAPOLATE: a still frame's rule.
 #extension GL_GOOGLE_include_directive : require
 #include "frame.glsl"
+#include "probe_grid.glsl"
 #include "gi_status.glsl"
 
 layout(local_size_x = 1) in;
@@ -32,7 +33,7 @@ void main() {
         float remaining = change * r / (1.0 - r);
         bool trusted = status.updates >= 2u;
 #endif
-        if (trusted && remaining <= frame.gi.x) status.converged = 1u;
+        if (trusted && remaining <= probe_grid.convergence.x) status.converged = 1u;
         status.extrapolation = floatBitsToUint(trusted ? r / (1.0 - r) : 0.0);
         status.ratio = floatBitsToUint(ratio);
         status.last_change = status.max_change;
@@ -40,8 +41,8 @@ void main() {
     }
     status.max_change = 0u;
     status.max_value = 0u;
-    bool run = status.converged == 0u && float(status.updates) < frame.gi.y;
-    status.relight_groups = uvec4(run ? frame.probe_atlas.w : 0u, 1u, 1u, 0u);
-    status.blend_groups = uvec4(run ? frame.probe_atlas.w : 0u, 1u, 1u, 0u);
+    bool run = status.converged == 0u && float(status.updates) < probe_grid.convergence.y;
+    status.relight_groups = uvec4(run ? probe_grid.atlas.w : 0u, 1u, 1u, 0u);
+    status.blend_groups = uvec4(run ? probe_grid.atlas.w : 0u, 1u, 1u, 0u);
     if (run) status.updates += 1u;
 }

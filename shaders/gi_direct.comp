@@ -20,7 +20,7 @@ layout(set = 0, binding = BINDING_PROBE_DIRECT, std430) writeonly buffer Direct 
 
 void main() {
     uint probe = gl_WorkGroupID.x;
-    uint rays = frame.probe_counts.w;
+    uint rays = probe_grid.counts.w;
     bool on = probe_data[probe].w != 0.0;
     for (uint ray = gl_LocalInvocationID.x; ray < rays; ray += gl_WorkGroupSize.x) {
         uint id = probe * rays + ray;
@@ -29,7 +29,7 @@ void main() {
         if (!on) {
             l = vec3(0.0);  // switched off: never read
         } else if (hit.position.w < 0.0) {
-            l = frame.sky.rgb;
+            l = probe_grid.sky.rgb;
         } else if (hit.normal.w != 0.0) {  // the back of a single-sided surface is black
             vec3 x = hit.position.xyz;
             vec3 n = hit.normal.xyz;

@@ -25,9 +25,9 @@ layout(set = 0, binding = BINDING_PROBE_HIT_WEIGHTS, std430) readonly buffer Hit
 
 void main() {
     uint probe = gl_WorkGroupID.x;
-    uint rays = frame.probe_counts.w;
-    uint interior = frame.probe_atlas.y;
-    vec2 atlas_size = frame.probe_atlas_size.xy;
+    uint rays = probe_grid.counts.w;
+    uint interior = probe_grid.atlas.y;
+    vec2 atlas_size = probe_grid.atlas_size.xy;
     for (uint ray = gl_LocalInvocationID.x; ray < rays; ray += gl_WorkGroupSize.x) {
         uint id = probe * rays + ray;
         Weights w = hit_weights[id];

@@ -6,17 +6,18 @@
 // stands in: evaluating the probes there instead would cost every pixel, since
 // the code would be there for all of them. Needs frame.glsl.
 #include "bindings.glsl"
+#include "probe_grid.glsl"
 layout(set = 0, binding = BINDING_GATHERED_IRRADIANCE) uniform sampler2D gathered_irradiance;
 layout(set = 0, binding = BINDING_GATHERED_PLANE) uniform sampler2D gathered_plane;
 
 vec3 indirect_irradiance(vec3 p, vec3 n, vec2 frag_coord) {
     ivec2 low_size = textureSize(gathered_irradiance, 0);
-    vec2 scale = vec2(low_size) / frame.gi.zw;  // reduced over full resolution
+    vec2 scale = vec2(low_size) / probe_grid.image_size.xy;  // reduced over full resolution
     vec2 at = frag_coord * scale - 0.5;
     ivec2 base = ivec2(floor(at));
     vec2 f = at - vec2(base);
     // Off the plane by more than this is another surface.
-    float tolerance = 0.02 * min(frame.probe_spacing.x, min(frame.probe_spacing.y, frame.probe_spacing.z));
+    float tolerance = 0.02 * min(probe_grid.spacing.x, min(probe_grid.spacing.y, probe_grid.spacing.z));
     vec3 sum = vec3(0.0);
     float total = 0.0;
     vec3 nearest = vec3(0.0);

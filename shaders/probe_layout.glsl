@@ -4,13 +4,14 @@
 // and octahedral.glsl.
 #include "bindings.glsl"
 #include "probe_atlas.glsl"
+#include "probe_grid.glsl"
 layout(set = 0, binding = BINDING_PROBE_DATA, std430) readonly buffer ProbeData {
     vec4 probe_data[];  // xyz: position (relocated); w: 1 on, 0 off
 };
 
 // The atlas texel (top left of the tile is 0, 0 with its border) where probe `probe`'s tile starts.
 ivec2 probe_tile_corner(uint probe, uint interior) {
-    return ivec2(probe_tile_origin(probe, frame.probe_atlas.x, interior));
+    return ivec2(probe_tile_origin(probe, probe_grid.atlas.x, interior));
 }
 
 // Atlas coordinates (normalised) of direction d in probe `probe`'s tile.
@@ -20,6 +21,6 @@ vec2 probe_tile_uv(uint probe, vec3 d, uint interior, vec2 atlas_size) {
 }
 
 uint probe_index(ivec3 cell) {
-    uvec3 n = frame.probe_counts.xyz;
+    uvec3 n = probe_grid.counts.xyz;
     return uint(cell.x) + n.x * (uint(cell.y) + n.y * uint(cell.z));
 }

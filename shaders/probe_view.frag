@@ -26,6 +26,6 @@ void main() {
         return;
     }
     vec3 n = normalize(corner.x * right_axis + corner.y * up_axis + sqrt(1.0 - r2) * towards_camera);
-    vec2 uv = probe_tile_uv(probe, n, frame.probe_atlas.y, frame.probe_atlas_size.xy);
+    vec2 uv = probe_tile_uv(probe, n, probe_grid.atlas.y, probe_grid.atlas_size.xy);
     radiance = vec4(textureLod(probe_irradiance, uv, 0.0).rgb / PI, 1.0);
 }

@@ -19,7 +19,7 @@ void main() {
     probe = gl_InstanceIndex;
     vec4 data = probe_data[probe];
     probe_on = data.w;
-    vec3 spacing = frame.probe_spacing.xyz;
+    vec3 spacing = probe_grid.spacing.xyz;
     float radius = (data.w != 0.0 ? 0.12 : 0.05) * min(spacing.x, min(spacing.y, spacing.z));
     towards_camera = towards_viewer(data.xyz);
     vec3 side = abs(towards_camera.y) < 0.99 ? vec3(0, 1, 0) : vec3(1, 0, 0);

@@ -8,6 +8,7 @@
 // engine/gi/probe_weights.cpp. Needs frame.glsl, octahedral.glsl,
 // probe_layout.glsl and bvh.glsl.
 #include "bindings.glsl"
+#include "probe_grid.glsl"
 layout(set = 0, binding = BINDING_PROBE_IRRADIANCE) uniform sampler2D probe_irradiance;  // rgb irradiance, tiles with borders
 
 // How much the visible probes' normalised sum counts, against the fallback's,
@@ -23,7 +24,7 @@ struct ProbeSums {
 // around it) around grid coordinates `grid`, weighted by a tent `width / 2`
 // cells wide on each axis, seen from `from` (in the cell `base`).
 ProbeSums probe_sums(vec3 from, vec3 grid, ivec3 base, int width, vec3 p, vec3 n) {
-    ivec3 last = ivec3(frame.probe_counts.xyz) - 1;
+    ivec3 last = ivec3(probe_grid.counts.xyz) - 1;
     // A segment in the cell stays in it: its own triangles decide (gi/cell_bvhs.hpp); others cross cells.
     uvec3 cells = uvec3(max(last, ivec3(1)));
     uint tree = width == 2 ? uint(base.x) + cells.x * (uint(base.y) + cells.y * uint(base.z)) : bvh_scene_tree();
@@ -41,8 +42,8 @@ ProbeSums probe_sums(vec3 from, vec3 grid, ivec3 base, int width, vec3 p, vec3 n
         // A probe behind the surface sees its other side: weigh it down, never to zero.
         float wrap = (dot(normalize(probe.xyz - p), n) + 1.0) * 0.5;
         weight *= wrap * wrap + 0.2;
-        vec3 irradiance = textureLod(probe_irradiance, probe_tile_uv(index, n, frame.probe_atlas.y,
-                                                                     frame.probe_atlas_size.xy), 0.0).rgb;
+        vec3 irradiance = textureLod(probe_irradiance, probe_tile_uv(index, n, probe_grid.atlas.y,
+                                                                     probe_grid.atlas_size.xy), 0.0).rgb;
         s.all += weight * irradiance;
         s.all_weight += weight;
         if (!segment_blocked(tree, from, probe.xyz)) {
@@ -58,9 +59,9 @@ ProbeSums probe_sums(vec3 from, vec3 grid, ivec3 base, int width, vec3 p, vec3 n
 vec3 probe_irradiance_at(vec3 p, vec3 n, vec3 v, float reach) {
     // Off the surface, mostly towards the viewer, along a path the viewer sees
     // (so never through a wall), so that the point does not hide itself.
-    vec3 from = p + (0.2 * n + 0.8 * v) * min(frame.probe_spacing.w, 0.5 * reach);
-    vec3 grid = (from - frame.probe_origin.xyz) / frame.probe_spacing.xyz;
-    ivec3 last = ivec3(frame.probe_counts.xyz) - 1;
+    vec3 from = p + (0.2 * n + 0.8 * v) * min(probe_grid.spacing.w, 0.5 * reach);
+    vec3 grid = (from - probe_grid.origin.xyz) / probe_grid.spacing.xyz;
+    ivec3 last = ivec3(probe_grid.counts.xyz) - 1;
     ivec3 base = clamp(ivec3(floor(grid)), ivec3(0), max(last - 1, ivec3(0)));
     grid = clamp(grid, vec3(0.0), vec3(last));
     ProbeSums cell = probe_sums(from, grid, base, 2, p, n);

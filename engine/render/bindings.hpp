@@ -30,6 +30,7 @@ inline constexpr std::uint32_t gathered_plane = BINDING_GATHERED_PLANE;
 inline constexpr std::uint32_t probe_irradiance_change = BINDING_PROBE_IRRADIANCE_CHANGE;
 inline constexpr std::uint32_t bvh_triangles = BINDING_BVH_TRIANGLES;
 inline constexpr std::uint32_t bvh_trees = BINDING_BVH_TREES;
+inline constexpr std::uint32_t probe_uniforms = BINDING_PROBE_UNIFORMS;
 
 inline constexpr std::uint32_t combine_front_faces = BINDING_COMBINE_FRONT_FACES;
 inline constexpr std::uint32_t combine_back_faces = BINDING_COMBINE_BACK_FACES;

@@ -1,7 +1,6 @@
 #include "render/frame_uniforms.hpp"
 
 #include "lighting/area_light.hpp"
-#include "render/probe_volume.hpp"
 #include "scene/camera.hpp"
 
 #include <algorithm>
@@ -32,8 +31,7 @@ float light_radius(const scene::Light& light) {
 }  // namespace
 
 FrameUniforms make_frame_uniforms(const scene::Scene& scene, std::span<const LightView> light_views,
-                                  const RenderSettings& settings, glm::vec3 ambient, float radius,
-                                  const ProbeVolume* probes) {
+                                  const RenderSettings& settings, glm::vec3 ambient, float radius) {
     if (light_views.size() > static_cast<std::size_t>(max_lights) || light_views.size() > scene.lights.size()) {
         throw std::logic_error("make_frame_uniforms: more light views than the frame or the scene has lights");
     }
@@ -79,17 +77,6 @@ FrameUniforms make_frame_uniforms(const scene::Scene& scene, std::span<const Lig
         l.emitter = glm::ivec4(triangle, static_cast<int>(triangles), 0, 0);
         for (std::size_t c = 0; c < light.triangles.size(); ++c) u.emitter[3 * triangle + c] = glm::vec4(light.triangles[c], 1.0f);
         triangle += static_cast<int>(triangles);
-    }
-    u.sky = glm::vec4(settings.sky, 0.0f);
-    if (probes) {
-        const gi::ProbeGrid& grid = probes->grid();
-        u.probe_origin = glm::vec4(grid.origin, 0.0f);
-        u.probe_spacing = glm::vec4(grid.spacing, probe_bias * grid.min_spacing());
-        u.probe_counts = glm::uvec4(grid.counts, probes->rays());
-        u.probe_atlas = glm::uvec4(probes->irradiance_layout().columns, probes->irradiance_layout().interior, 0u,
-                                   grid.probe_count());
-        u.probe_atlas_size = glm::vec4(probes->irradiance_layout().width(), probes->irradiance_layout().height(), 0.0f, 0.0f);
-        u.gi = glm::vec4(settings.probes.tolerance, static_cast<float>(probes->max_updates()), settings.size.x, settings.size.y);
     }
     return u;
 }

@@ -35,17 +35,13 @@ inline constexpr int max_emitter_triangles = MAX_EMITTER_TRIANGLES;
 
 static_assert(sizeof(LightUniforms) == 64 + 7 * 16);
 static_assert(sizeof(FrameUniforms) == 64 + max_shadow_layers * (64 + 16) + 5 * 16 + sizeof(LightUniforms) * max_lights +
-                                            3 * max_emitter_triangles * 16 + 7 * 16);
+                                            3 * max_emitter_triangles * 16);
 
-class ProbeVolume;
-
-// Everything a frame needs to know, in shader units. `ambient` and `radius`
-// are the resolved values (defaults already applied).
-// `probes` is null without probe-computed indirect light.
-// The frame renders the scene's first light_views.size() lights (at most
-// max_lights), each with its shadow maps' views.
+// Everything a frame needs to know, in shader units, but the probes' own
+// block (frame/probe_uniforms.hpp). `ambient` and `radius` are the resolved
+// values (defaults already applied). The frame renders the scene's first
+// light_views.size() lights (at most max_lights), each with its shadow maps' views.
 FrameUniforms make_frame_uniforms(const scene::Scene& scene, std::span<const LightView> light_views,
-                                  const RenderSettings& settings,
-                                  glm::vec3 ambient, float radius, const ProbeVolume* probes);
+                                  const RenderSettings& settings, glm::vec3 ambient, float radius);
 
 }  // namespace xilight::render

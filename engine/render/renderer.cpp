@@ -174,8 +174,9 @@ Renderer::Renderer(const gpu::Context& context, const scene::Scene& scene, Rende
 Renderer::~Renderer() = default;
 
 void Renderer::write_uniforms() {
-    const FrameUniforms uniforms = make_frame_uniforms(scene_, light_views_, settings_, ambient_, radius_, probes_.get());
+    const FrameUniforms uniforms = make_frame_uniforms(scene_, light_views_, settings_, ambient_, radius_);
     std::memcpy(graph_->host_memory(uniforms_), &uniforms, sizeof uniforms);
+    for (const std::unique_ptr<FrameFeature>& feature : features_.list) feature->write_host(*graph_);
 }
 
 FrameInputs Renderer::frame_inputs() const {
@@ -200,6 +201,7 @@ FrameInputs Renderer::frame_inputs() const {
             .max_updates = probes_->max_updates(),
             .atlas = {atlas.width(), atlas.height()},
             .buffers = probes_->imports(),
+            .uniforms = make_probe_uniforms(*probes_, settings_),
             .report = {.desc = {"gi_report", gi_report_->size()},
                        .buffer = gi_report_->handle(),
                        .final = graph::state_after(graph::Usage::host_read)}});

@@ -12,6 +12,7 @@
 #include "render/pipelines.hpp"
 #include "render/scene_buffers.hpp"
 #include "render/settings.hpp"
+#include "xilight/graph/executable.hpp"
 #include "xilight/graph/graph.hpp"
 
 #include <memory>
@@ -48,6 +49,9 @@ public:
     virtual void create_pipelines(const PipelineInputs&) {}
     // Instead of create_pipelines: `same`'s, the same feature of a frame with this frame's pipeline_key.
     virtual void take_pipelines(FrameFeature&) {}
+    // After each recording: its host-written buffers (graph::HostAccess::write)
+    // in the copy that the frame just recorded reads (none by default).
+    virtual void write_host(graph::ExecutableGraph&) const {}
 };
 
 // A feature whose passes record with `Pipelines`: a struct of its

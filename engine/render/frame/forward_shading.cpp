@@ -68,6 +68,7 @@ void ForwardShading::add_passes(graph::Graph& g, FrameBlackboard& board) {
                    }
                    if (hemisphere) b.read(*hemisphere, Usage::storage_read_fragment, {.binding = binding::hemisphere});
                    if (indirect) {
+                       b.read(indirect->uniforms, Usage::uniform_read, {.binding = binding::probe_uniforms});
                        b.read(indirect->gathered, Usage::sampled_fragment,
                               {.binding = binding::gathered_irradiance, .sampler = samplers_.nearest});
                        b.read(indirect->plane, Usage::sampled_fragment,

@@ -41,6 +41,7 @@ GatheredIndirect ProbeGi::add_gather(graph::Graph& g, const SceneGeometry& geome
     gather_ = g.add_pass("gi_gather", PassKind::compute,
                [&](PassBuilder& b) {
                    b.read(geometry.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
+                   b.read(uniforms_, Usage::uniform_read_compute, {.binding = binding::probe_uniforms});
                    b.read(probe_data, Usage::storage_read_compute, {.binding = binding::probe_data});
                    b.read(probe_irradiance, Usage::sampled_compute,
                           {.binding = binding::probe_irradiance, .sampler = samplers_.linear});

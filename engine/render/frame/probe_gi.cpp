@@ -2,17 +2,27 @@
 
 #include "render/frame/shadow_maps.hpp"
 
+#include <cstring>
+
 namespace xilight::render {
 
 void ProbeGi::add_passes(graph::Graph& g, FrameBlackboard& board) {
     const SceneGeometry& geometry = board.get<SceneGeometry>("the probes");
     const ShadowTexture* shadow = board.find<ShadowTexture>();
     shadowed_ = shadow != nullptr;
+    // The probes' own uniform block, written by the host for each frame (write_host).
+    uniforms_ = g.create_buffer({"probe_uniforms", sizeof(ProbeUniforms), graph::HostAccess::write});
     const graph::BufferHandle probes = g.import_buffer(in_.buffers.probes);
     const graph::ImageHandle irradiance =
         add_updates(g, geometry, shadow ? std::optional(shadow->combined) : std::nullopt, probes);
-    board.put(ProbeIrradiance{irradiance, probes, in_.probes});
-    board.put(add_gather(g, geometry, irradiance, probes));
+    board.put(ProbeIrradiance{irradiance, probes, uniforms_, in_.probes});
+    GatheredIndirect gathered = add_gather(g, geometry, irradiance, probes);
+    gathered.uniforms = uniforms_;
+    board.put(gathered);
+}
+
+void ProbeGi::write_host(graph::ExecutableGraph& frame) const {
+    std::memcpy(frame.host_memory(uniforms_), &in_.uniforms, sizeof in_.uniforms);
 }
 
 void ProbeGi::create_pipelines(const PipelineInputs& in) {

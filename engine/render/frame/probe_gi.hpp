@@ -6,6 +6,7 @@
 #pragma once
 
 #include "render/frame/feature.hpp"
+#include "render/frame/probe_uniforms.hpp"
 #include "render/frame/scene_drawing.hpp"
 #include "render/probe_volume.hpp"
 #include "render/samplers.hpp"
@@ -26,6 +27,7 @@ struct ProbeGiInputs {
     std::uint32_t max_updates = 0;  // a still frame's updates
     VkExtent2D atlas{};             // the irradiance atlas (gi::AtlasLayout)
     ProbeBuffers buffers;
+    ProbeUniforms uniforms{};       // the probes' uniform block, as the host writes it each frame
     graph::ImportedBuffer report;   // host-visible: the status the last frame left (GiStatus)
     // Progressive (the viewer): the irradiance and update status kept from
     // frame to frame; a still frame makes its own and clears them.
@@ -38,11 +40,13 @@ struct ProbeIrradiance {
     static constexpr const char* blackboard_name = "probes' irradiance";
     graph::ImageHandle irradiance;  // the atlas, converged (a still frame) or one update further (progressive)
     graph::BufferHandle probes;     // their positions and states
+    graph::BufferHandle uniforms;   // ProbeUniforms, for every pass that reads the probes
     std::uint32_t count = 0;
 };
 struct GatheredIndirect {
     static constexpr const char* blackboard_name = "gathered indirect light";
     graph::ImageHandle gathered, plane;  // the irradiance and each sample's plane, at reduced resolution
+    graph::BufferHandle uniforms;        // ProbeUniforms, which the upsampling reads
 };
 
 struct ProbeGiPipelines {
@@ -58,6 +62,7 @@ public:
         : in_(std::move(inputs)), size_(size), samplers_(samplers), drawing_(drawing) {}
     void add_passes(graph::Graph& g, FrameBlackboard& board) override;
     void create_pipelines(const PipelineInputs& in) override;
+    void write_host(graph::ExecutableGraph& frame) const override;
     const char* name() const override { return "probe_gi"; }
 
 private:
@@ -71,6 +76,7 @@ private:
     glm::uvec2 size_;
     FrameSamplers samplers_;
     const SceneDrawing& drawing_;
+    graph::BufferHandle uniforms_;  // ProbeUniforms
     bool shadowed_ = false;  // the probes' direct light reads the shadow maps
     // The passes pipelines are made for; every update shares the first one's.
     graph::PassHandle direct_, check_, relight_, blend_, surface_, gather_;

@@ -64,6 +64,7 @@ graph::ImageHandle ProbeGi::add_updates(graph::Graph& g, const SceneGeometry& ge
     direct_ = g.add_pass("gi_direct", PassKind::compute,
                [&](PassBuilder& b) {
                    b.read(geometry.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
+                   b.read(uniforms_, Usage::uniform_read_compute, {.binding = binding::probe_uniforms});
                    if (shadow) {
                        b.read(*shadow, Usage::sampled_compute, {.binding = binding::shadow, .sampler = samplers_.nearest});
                    }
@@ -81,6 +82,7 @@ graph::ImageHandle ProbeGi::add_updates(graph::Graph& g, const SceneGeometry& ge
         const graph::PassHandle check = g.add_pass("gi_check_" + n, PassKind::compute,
                    [&](PassBuilder& b) {
                        b.read(geometry.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
+                       b.read(uniforms_, Usage::uniform_read_compute, {.binding = binding::probe_uniforms});
                        status = b.write(status, Usage::storage_read_write_compute, {.binding = binding::gi_status});
                    },
                    [this](const PassContext& pass) {
@@ -90,6 +92,7 @@ graph::ImageHandle ProbeGi::add_updates(graph::Graph& g, const SceneGeometry& ge
         const graph::PassHandle relight = g.add_pass("gi_relight_" + n, PassKind::compute,
                    [&](PassBuilder& b) {
                        b.read(geometry.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
+                       b.read(uniforms_, Usage::uniform_read_compute, {.binding = binding::probe_uniforms});
                        b.read(irradiance, Usage::sampled_compute,
                               {.binding = binding::probe_irradiance, .sampler = samplers_.linear});
                        b.read(hits, Usage::storage_read_compute, {.binding = binding::probe_hits});
@@ -105,6 +108,7 @@ graph::ImageHandle ProbeGi::add_updates(graph::Graph& g, const SceneGeometry& ge
         const graph::PassHandle blend = g.add_pass("gi_blend_" + n, PassKind::compute,
                    [&](PassBuilder& b) {
                        b.read(geometry.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
+                       b.read(uniforms_, Usage::uniform_read_compute, {.binding = binding::probe_uniforms});
                        b.read(probe_data, Usage::storage_read_compute, {.binding = binding::probe_data});
                        b.read(blend_terms, Usage::storage_read_compute, {.binding = binding::probe_blend_terms});
                        b.read(radiance, Usage::storage_read_compute, {.binding = binding::probe_radiance});
@@ -132,6 +136,7 @@ graph::ImageHandle ProbeGi::add_updates(graph::Graph& g, const SceneGeometry& ge
         extrapolate_ = g.add_pass("gi_extrapolate", PassKind::compute,
                    [&](PassBuilder& b) {
                        b.read(geometry.uniforms, Usage::uniform_read_compute, {.binding = binding::frame});
+                       b.read(uniforms_, Usage::uniform_read_compute, {.binding = binding::probe_uniforms});
                        b.read(probe_data, Usage::storage_read_compute, {.binding = binding::probe_data});
                        b.read(status, Usage::storage_read_compute, {.binding = binding::gi_status});
                        b.read(change, Usage::storage_read_compute, {.binding = binding::probe_irradiance_change});

@@ -18,6 +18,7 @@ void ProbeView::add_passes(graph::Graph& g, FrameBlackboard& board) {
     pass_ = g.add_pass("probe_view", graph::PassKind::graphics,
                [&](PassBuilder& b) {
                    b.read(geometry.uniforms, Usage::uniform_read, {.binding = binding::frame});
+                   b.read(probes.uniforms, Usage::uniform_read, {.binding = binding::probe_uniforms});
                    b.read(probes.probes, Usage::storage_read_vertex, {.binding = binding::probe_data});
                    b.read(probes.irradiance, Usage::sampled_fragment,
                           {.binding = binding::probe_irradiance, .sampler = samplers_.linear});

@@ -2,6 +2,7 @@
 // must lay out alike. The shaders' offsets are read from the built-in SPIR-V
 // itself (OpMemberDecorate Offset), the code the device runs, and compared
 // member by member with the C++ struct's offsetof, GPU-free.
+#include "render/frame/probe_uniforms.hpp"
 #include "render/frame_uniforms.hpp"
 #include "render/gi_status.hpp"
 #include "render/material_set.hpp"
@@ -74,16 +75,22 @@ TEST(UniformLayout, TheFrameBlockAndItsLightsLayOutInCppAsTheShadersDeclareThem)
                                    MEMBER(FrameUniforms, layer_eye), MEMBER(FrameUniforms, camera_position),
                                    MEMBER(FrameUniforms, camera_forward), MEMBER(FrameUniforms, ambient),
                                    MEMBER(FrameUniforms, seed), MEMBER(FrameUniforms, counts),
-                                   MEMBER(FrameUniforms, lights), MEMBER(FrameUniforms, emitter),
-                                   MEMBER(FrameUniforms, sky), MEMBER(FrameUniforms, probe_origin),
-                                   MEMBER(FrameUniforms, probe_spacing), MEMBER(FrameUniforms, probe_counts),
-                                   MEMBER(FrameUniforms, probe_atlas), MEMBER(FrameUniforms, probe_atlas_size),
-                                   MEMBER(FrameUniforms, gi)}));
+                                   MEMBER(FrameUniforms, lights), MEMBER(FrameUniforms, emitter)}));
     EXPECT_EQ(members_of(forward, "Light"),
               (std::vector<Member>{MEMBER(LightUniforms, proj), MEMBER(LightUniforms, position),
                                    MEMBER(LightUniforms, direction), MEMBER(LightUniforms, color),
                                    MEMBER(LightUniforms, cones), MEMBER(LightUniforms, shadow),
                                    MEMBER(LightUniforms, layers), MEMBER(LightUniforms, emitter)}));
+}
+
+TEST(UniformLayout, TheProbesBlockLaysOutInCppAsTheShadersDeclareIt) {
+    const std::vector<Member> expected{MEMBER(ProbeUniforms, sky), MEMBER(ProbeUniforms, origin),
+                                       MEMBER(ProbeUniforms, spacing), MEMBER(ProbeUniforms, counts),
+                                       MEMBER(ProbeUniforms, atlas), MEMBER(ProbeUniforms, atlas_size),
+                                       MEMBER(ProbeUniforms, convergence), MEMBER(ProbeUniforms, image_size)};
+    // The forward pass's upsampling and the probes' own passes read the same block.
+    EXPECT_EQ(members_of(ShaderCode::built_in()[Variant::forward_frag_soft_probes], "ProbeGrid"), expected);
+    EXPECT_EQ(members_of(ShaderCode::built_in()[Variant::gi_check_comp], "ProbeGrid"), expected);
 }
 
 TEST(UniformLayout, TheMaterialBlockLaysOutInCppAsTheShadersDeclareIt) {
