@@ -26,7 +26,7 @@ xilight_add_unit_test(test_graph_gpu
   SOURCES support.cpp test_clear_compute.cpp test_imported_image.cpp test_aliasing.cpp test_shadow_frame.cpp
           test_persistent.cpp test_image_types.cpp test_frames_in_flight.cpp
           test_tracked_import.cpp test_refusals.cpp test_rebind_reuse.cpp
-          test_hooks.cpp test_texture.cpp test_failed_record.cpp
+          test_hooks.cpp test_texture.cpp test_failed_record.cpp test_conditional.cpp
           ${gpu_test_shader_headers}
   LIBS xilight::gpu)
 target_include_directories(test_graph_gpu PRIVATE ${CMAKE_CURRENT_BINARY_DIR})

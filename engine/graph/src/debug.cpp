@@ -179,7 +179,7 @@ std::string barrier_plan_text(const Graph& graph, const CompiledPlan& plan) {
     std::ostringstream out;
     for (const ScheduledPass& scheduled : plan.passes) {
         const PassDecl& pass = graph.passes()[scheduled.pass];
-        out << "pass '" << pass.name << "' (" << kind_name(pass.kind) << ")\n";
+        out << "pass '" << pass.name << "' (" << kind_name(pass.kind) << (pass.conditional ? ", conditional" : "") << ")\n";
         write_batch(out, graph, scheduled.before);
     }
     if (!plan.final_barriers.empty()) {

@@ -121,6 +121,7 @@ ExecutableGraph::ExecutableGraph(const DeviceContext& device, Graph graph, Execu
                              .memory = device_oracle(vk_, device_.device),
                              .formats = device_formats(vk_, device_.physical_device)});
     signature_ = graph_.signature();
+    disabled_.assign(graph_.passes().size(), false);
     if (!device_.allocator) {
         own_allocator_ = make_device_allocator(vk_, device_.physical_device, device_.device, device_.allocation_callbacks);
     }
@@ -302,9 +303,11 @@ void ExecutableGraph::record(VkCommandBuffer cmd) {
             context.pass_ = &pass;
             context.set_ = descriptors_->prepare(scheduled.pass, slot, frames_, *physical_);
             context.checked_ = options_.checked_access;
-            if (pass.kind == PassKind::graphics) begin_rendering(cmd, pass, slot, context.render_extent);
-            if (pass.record) pass.record(context);
-            if (pass.kind == PassKind::graphics) vk_.vkCmdEndRendering(cmd);
+            if (!disabled_[scheduled.pass]) {
+                if (pass.kind == PassKind::graphics) begin_rendering(cmd, pass, slot, context.render_extent);
+                if (pass.record) pass.record(context);
+                if (pass.kind == PassKind::graphics) vk_.vkCmdEndRendering(cmd);
+            }
             if (timed) timestamps_->write(cmd, slot, 2 * i + 1, VK_PIPELINE_STAGE_2_BOTTOM_OF_PIPE_BIT);
             if (vk_.vkCmdEndDebugUtilsLabelEXT) vk_.vkCmdEndDebugUtilsLabelEXT(cmd);
         }
@@ -382,6 +385,24 @@ VkBuffer ExecutableGraph::buffer(BufferHandle handle, std::uint32_t slot) const 
         throw GraphError({"buffer: not a buffer of this graph"});
     }
     return physical_->copy(handle.index, slot % options_.frames_in_flight, frames_).buffer;
+}
+
+void ExecutableGraph::set_enabled(PassHandle pass, bool enabled) {
+    if (pass.graph != graph_.id() || pass.index >= graph_.passes().size()) {
+        throw GraphError({"set_enabled: not a pass of this graph"});
+    }
+    if (!graph_.passes()[pass.index].conditional) {
+        throw GraphError({"set_enabled: pass '" + graph_.passes()[pass.index].name +
+                          "' is not conditional (PassBuilder::set_conditional)"});
+    }
+    disabled_[pass.index] = !enabled;
+}
+
+bool ExecutableGraph::enabled(PassHandle pass) const {
+    if (pass.graph != graph_.id() || pass.index >= graph_.passes().size()) {
+        throw GraphError({"enabled: not a pass of this graph"});
+    }
+    return !disabled_[pass.index];
 }
 
 VkDescriptorSetLayout ExecutableGraph::set_layout(PassHandle pass) const {

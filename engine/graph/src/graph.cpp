@@ -150,6 +150,7 @@ BufferHandle PassBuilder::access(BufferHandle buffer, const UsageInfo& info, con
 }
 
 void PassBuilder::set_side_effects() { pass_.side_effects = true; }
+void PassBuilder::set_conditional() { pass_.conditional = true; }
 
 // Graph --------------------------------------------------------------------
 
@@ -311,7 +312,7 @@ std::string Graph::signature() const {
             << r.final.stages << ':' << r.final.access << ';';  // states decide the first and last barriers
     }
     for (const PassDecl& p : passes_) {
-        out << 'P' << p.name << ':' << static_cast<int>(p.kind) << ':' << p.side_effects;
+        out << 'P' << p.name << ':' << static_cast<int>(p.kind) << ':' << p.side_effects << ':' << p.conditional;
         for (const Use& u : p.uses) {
             const UsageInfo& info = u.info();
             out << '[' << u.is_image << u.resource << '.' << u.version << '>' << u.produces << ':'

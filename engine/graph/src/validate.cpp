@@ -10,6 +10,7 @@
 #include <string_view>
 #include <tuple>
 #include <functional>
+#include <map>
 #include <utility>
 
 namespace xilight::graph {
@@ -414,6 +415,33 @@ void check_versions_in_order(const Graph& graph, const VersionTable& versions, s
     }
 }
 
+// A conditional pass may be off for an execution; a transient's version that
+// it makes then holds nothing, so no other pass may use it. A persistent or
+// imported resource keeps what it held, which is what switching a pass off is for.
+void check_conditional_outputs(const Graph& graph, std::vector<std::string>& problems) {
+    const auto& passes = graph.passes();
+    const auto& resources = graph.resources();
+    std::map<std::pair<std::uint32_t, std::uint32_t>, std::uint32_t> made_by;  // (resource, version) -> pass
+    for (std::uint32_t p = 0; p < passes.size(); ++p) {
+        if (!passes[p].conditional) continue;
+        for (const Use& use : passes[p].uses) {
+            if (use.produces == invalid_index || use.resource >= resources.size()) continue;
+            if (resources[use.resource].lifetime == Lifetime::transient) made_by[{use.resource, use.produces}] = p;
+        }
+    }
+    if (made_by.empty()) return;
+    for (std::uint32_t p = 0; p < passes.size(); ++p) {
+        for (const Use& use : passes[p].uses) {
+            const auto made = made_by.find({use.resource, use.version});
+            if (made == made_by.end() || made->second == p) continue;
+            const std::string& maker = passes[made->second].name;
+            problems.push_back("pass '" + passes[p].name + "': uses " + describe(graph, use.resource) +
+                               " as the conditional pass '" + maker + "' makes it, which holds nothing when '" +
+                               maker + "' is off: make it persistent, or the pass unconditional");
+        }
+    }
+}
+
 }  // namespace
 
 std::vector<std::string> validate(const Graph& graph) {
@@ -424,6 +452,7 @@ std::vector<std::string> validate(const Graph& graph) {
     std::vector<CellUse> cells;  // reused from pass to pass
     for (std::uint32_t p = 0; p < graph.passes().size(); ++p) check_pass(graph, p, problems, cells, versions);
     check_versions_in_order(graph, versions, problems);
+    check_conditional_outputs(graph, problems);
     return problems;
 }
 

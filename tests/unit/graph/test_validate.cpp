@@ -1,5 +1,6 @@
 // Validation: every mistake is reported, naming the pass and the resource.
 #include "frame.hpp"
+#include "xilight/graph/debug.hpp"
 
 #include <gtest/gtest.h>
 
@@ -165,6 +166,54 @@ TEST(Validate, CompileThrowsWithEveryProblem) {
         EXPECT_NE(std::string(e.what()).find("image 'img' has no format"), std::string::npos);
         EXPECT_NE(std::string(e.what()).find("image 'img' has an empty extent"), std::string::npos);
     }
+}
+
+}  // namespace
+}  // namespace xilight::graph
+
+namespace xilight::graph {
+namespace {
+
+// A conditional pass may be off for an execution: what it makes of a
+// transient then holds nothing, so another pass may not use it; a persistent
+// resource keeps its contents, so reading it after the pass is what the
+// switch is for. The plan text marks the pass.
+TEST(Validate, AConditionalPassMayNotMakeATransientThatAnotherPassUses) {
+    Graph g;
+    ImageHandle temp = g.create_image({"temp", VK_FORMAT_R32_SFLOAT, {16, 16}});
+    ImageHandle out = g.create_image({"out", VK_FORMAT_R32_SFLOAT, {16, 16}});
+    g.add_pass("maybe", PassKind::compute, [&](PassBuilder& b) {
+        b.set_conditional();
+        temp = b.write(temp, Usage::storage_write_compute);
+    }, testing::nothing);
+    g.add_pass("after", PassKind::compute, [&](PassBuilder& b) {
+        b.read(temp, Usage::storage_read_compute);
+        out = b.write(out, Usage::storage_write_compute);
+    }, testing::nothing);
+    g.export_image(out, Usage::transfer_src);
+    const auto problems = validate(g);
+    ASSERT_EQ(problems.size(), 1u);
+    EXPECT_EQ(problems[0], "pass 'after': uses image 'temp' as the conditional pass 'maybe' makes it, which holds "
+                           "nothing when 'maybe' is off: make it persistent, or the pass unconditional");
+}
+
+TEST(Validate, AConditionalPassMayUpdateAPersistentResourceThatLaterPassesRead) {
+    Graph g;
+    ImageHandle state = g.create_persistent_image({"state", VK_FORMAT_R32_SFLOAT, {16, 16}});
+    ImageHandle out = g.create_image({"out", VK_FORMAT_R32_SFLOAT, {16, 16}});
+    g.add_pass("update", PassKind::compute, [&](PassBuilder& b) {
+        b.set_conditional();
+        state = b.write(state, Usage::storage_read_write_compute);
+    }, testing::nothing);
+    g.add_pass("show", PassKind::compute, [&](PassBuilder& b) {
+        b.read(state, Usage::storage_read_compute);
+        out = b.write(out, Usage::storage_write_compute);
+    }, testing::nothing);
+    g.export_image(out, Usage::transfer_src);
+    EXPECT_EQ(validate(g), std::vector<std::string>{});
+    const std::string text = barrier_plan_text(g, compile(g, testing::fake_device()));
+    EXPECT_NE(text.find("pass 'update' (compute, conditional)"), std::string::npos) << text;
+    EXPECT_NE(text.find("pass 'show' (compute)"), std::string::npos) << text;
 }
 
 }  // namespace

@@ -139,6 +139,13 @@ public:
     // False when `graph` would compile differently (extent, passes, uses).
     bool matches(const Graph& graph) const { return graph.signature() == signature_; }
 
+    // Switch a conditional pass (PassBuilder::set_conditional) on or off for
+    // the executions recorded from now on; no recompilation, no new layouts.
+    // Off, it issues its barriers but records nothing (no callback, no
+    // rendering), so the persistent resources it writes keep their contents.
+    void set_enabled(PassHandle pass, bool enabled);
+    bool enabled(PassHandle pass) const;
+
 private:
     friend class PassContext;
     std::vector<detail::Copy*> clear_new_persistent(VkCommandBuffer cmd);
@@ -158,6 +165,7 @@ private:
     VkDeviceSize allocated_bytes_ = 0;
     std::uint64_t frames_ = 0;
     std::optional<FrameTimings> latest_timings_;
+    std::vector<bool> disabled_;  // per pass of the graph: a conditional pass switched off
 };
 
 }  // namespace xilight::graph

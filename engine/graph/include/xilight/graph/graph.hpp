@@ -88,6 +88,7 @@ struct PassDecl {
     PassKind kind = PassKind::graphics;
     std::vector<Use> uses;
     bool side_effects = false;  // never culled (e.g. writes a host-visible buffer it does not declare)
+    bool conditional = false;   // may be switched off per execution (ExecutableGraph::set_enabled)
     RecordFn record;
 };
 
@@ -144,6 +145,11 @@ public:
     BufferHandle access(BufferHandle buffer, const UsageInfo& info, const UseOptions& options = {});
 
     void set_side_effects();  // keep the pass even if nothing reads its results
+    // The pass may be switched off for an execution without recompiling
+    // (ExecutableGraph::set_enabled; it starts on). Off, it records nothing
+    // but its barriers, so what it writes keeps its previous contents:
+    // validate() refuses a transient that it makes and another pass uses.
+    void set_conditional();
 
 private:
     friend class Graph;
