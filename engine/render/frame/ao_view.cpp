@@ -3,6 +3,7 @@
 #include "ao_view.glsl"
 #include "render/bindings.hpp"
 #include "render/frame/forward_shading.hpp"
+#include "render/frame/scene_drawing.hpp"
 
 #include <optional>
 
@@ -35,15 +36,7 @@ void AoView::add_passes(graph::Graph& g, FrameBlackboard& board) {
                    if (resolved) resolved = b.resolve_attachment(*resolved, occlusion);
                },
                [this](const PassContext& pass) {
-                   const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
-                   const VkRect2D scissor{{0, 0}, pass.render_extent};
-                   vkCmdSetViewport(pass.cmd, 0, 1, &viewport);
-                   vkCmdSetScissor(pass.cmd, 0, 1, &scissor);
-                   vkCmdSetDepthBias(pass.cmd, 0.0f, 0.0f, 0.0f);
-                   const PassPipeline& p = pipelines().view;
-                   vkCmdBindPipeline(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.pipeline);
-                   const VkDescriptorSet set = pass.descriptor_set();
-                   vkCmdBindDescriptorSets(pass.cmd, VK_PIPELINE_BIND_POINT_GRAPHICS, p.layout, 0, 1, &set, 0, nullptr);
+                   begin_shader_made_draw(pass, pipelines().view);
                    vkCmdDraw(pass.cmd, 3, 1, 0, 0);
                });
     board.put(ShadedImage{resolved.value_or(occlusion), shaded.depth, multisampled && !resolved});

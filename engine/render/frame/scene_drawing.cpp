@@ -20,6 +20,15 @@ void bind_pass_set(const graph::PassContext& pass, const PassPipeline& p) {
 
 }  // namespace
 
+void begin_shader_made_draw(const graph::PassContext& pass, const PassPipeline& p) {
+    const VkViewport viewport{0, 0, float(pass.render_extent.width), float(pass.render_extent.height), 0, 1};
+    const VkRect2D scissor{{0, 0}, pass.render_extent};
+    vkCmdSetViewport(pass.cmd, 0, 1, &viewport);
+    vkCmdSetScissor(pass.cmd, 0, 1, &scissor);
+    vkCmdSetDepthBias(pass.cmd, 0.0f, 0.0f, 0.0f);
+    bind_pass_set(pass, p);
+}
+
 SceneDrawing::SceneDrawing(const std::vector<Draw>& draws, const MaterialSet* materials)
     : draws_(draws), materials_(materials),
       has_mask_(std::any_of(draws.begin(), draws.end(), [](const Draw& d) { return d.mask; })) {}

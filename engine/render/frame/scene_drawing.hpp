@@ -21,6 +21,11 @@ struct SceneGeometry {
     graph::BufferHandle uniforms, vertices, indices;
 };
 
+// Before a pass draws vertices its shader makes (a full-screen triangle, the
+// probes' spheres): the viewport and scissor over the pass's extent, no depth
+// bias, and `p` bound with the graph's set 0.
+void begin_shader_made_draw(const graph::PassContext& pass, const PassPipeline& p);
+
 class SceneDrawing {
 public:
     // `materials`: each draw's set 1 (null in the GPU-free tests, which record nothing).
