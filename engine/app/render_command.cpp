@@ -96,9 +96,8 @@ void add_scene_options(CLI::App& cmd, RenderOptions& o) {
     cmd.add_option("--show", o.settings.show, views)
         ->delimiter(',')
         ->type_name("VIEW,...")
-        ->check(CLI::Validator(
-            [](std::string& name) { return render::find_debug_view(name) ? std::string() : *render::show_problem({name}); },
-            "VIEW", "a debug view"));
+        ->check(CLI::Validator([](std::string& name) { return render::show_problem({name}).value_or(""); }, "VIEW",
+                               "a debug view"));
     // The numeric settings, each as its row of the option table says.
     for (const render::RenderOption& option : render::render_options()) {
         CLI::Option* added = cmd.add_option_function<double>(

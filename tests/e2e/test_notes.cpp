@@ -14,6 +14,9 @@ namespace {
 
 class Notes : public CornellBoxDevice {
 protected:
+    void TearDown() override {
+        if (context_) EXPECT_EQ(context_->validation_messages(), 0u) << "the validation layers reported messages";
+    }
     static std::vector<std::string> notes_of(Indirect indirect) {
         RenderSettings s;
         s.technique = Technique::phong;
